@@ -1,0 +1,32 @@
+# heed_core: the assembly model and the constraint library (no Spirit, no I/O on hot paths).
+file(GLOB HEED_BUILTIN_ASSEMBLIES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assemblies/*.toml)
+set(HEED_BUILTIN_CPP ${CMAKE_CURRENT_BINARY_DIR}/builtin_assemblies.cpp)
+add_custom_command(
+  OUTPUT ${HEED_BUILTIN_CPP}
+  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${HEED_BUILTIN_ASSEMBLIES}" -DOUTPUT=${HEED_BUILTIN_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${HEED_BUILTIN_ASSEMBLIES} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding the built-in assemblies"
+  VERBATIM)
+
+add_library(heed_core
+  core/assembly.cpp
+  core/constraints.cpp
+  core/counting.cpp
+  core/potential.cpp
+  core/generate.cpp
+  ${HEED_BUILTIN_CPP})
+target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(heed_core PUBLIC fmt::fmt PRIVATE heed_warnings tomlplusplus::tomlplusplus)
+
+# heed_cli: the subcommands; main.cpp only hands argv over.
+add_library(heed_cli
+  cli/cli.cpp
+  cli/common.cpp
+  cli/info.cpp
+  cli/generate.cpp)
+target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(heed_cli PUBLIC heed_core CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
+
+add_executable(heed main.cpp)
+target_link_libraries(heed PRIVATE heed_cli heed_warnings)

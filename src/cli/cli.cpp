@@ -1,0 +1,69 @@
+#include "cli.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <exception>
+#include <iostream>
+#include <new>
+
+#include "heed/version.hpp"
+
+namespace heed::cli {
+
+namespace {
+
+struct Command {
+  CLI::App* app;
+  Runner action;
+};
+
+}  // namespace
+
+int run(int argc, const char* const* argv, Io io) {
+  CLI::App app{"heed: teach a cobot an assembly sequence with plain-English advice", "heed"};
+  app.set_version_flag("--version", std::string(kVersion));
+  app.require_subcommand(0, 1);
+  app.fallthrough(false);
+
+  std::vector<Command> commands;
+  auto add = [&](const char* name, const char* help, const Registrar& reg) {
+    CLI::App* sub = app.add_subcommand(name, help);
+    commands.push_back({sub, reg(*sub)});
+  };
+  add("info", "Print the parts, the physical precedence and the number of valid sequences", register_info);
+  add("generate", "Write a random assembly file (TOML) for scaling tests", register_generate);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    io.out << app.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    io.out << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    io.out << kVersion << '\n';
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    fmt::print(io.err, "heed: {}\n", e.what());
+    fmt::print(io.err, "Run 'heed --help' for the usage.\n");
+    return 2;
+  }
+
+  try {
+    for (auto& c : commands)
+      if (c.app->parsed()) return c.action(io);
+    // No subcommand: the default job.
+    io.out << app.help();
+    return 0;
+  } catch (const std::bad_alloc&) {
+    fmt::print(io.err, "heed: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    fmt::print(io.err, "heed: internal error: {}\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace heed::cli

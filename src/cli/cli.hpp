@@ -1,0 +1,31 @@
+#pragma once
+// The command-line front of heed: one function per subcommand, registered on a CLI11 app.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace heed::cli {
+
+/// Where a command reads and writes; tests pass string streams.
+struct Io {
+  std::istream& in;
+  std::ostream& out;
+  std::ostream& err;
+};
+
+/// A subcommand registers its options on `app` and returns the action to run when chosen.
+/// The action returns the process exit status.
+using Runner = std::function<int(Io&)>;
+using Registrar = std::function<Runner(CLI::App& app)>;
+
+Runner register_info(CLI::App& app);
+Runner register_generate(CLI::App& app);
+
+/// Parses argv, runs the chosen subcommand, and turns every error into a message and an
+/// exit status: 0 success, 1 a failed run, 2 unusable arguments or files.
+int run(int argc, const char* const* argv, Io io);
+
+}  // namespace heed::cli

@@ -1,0 +1,64 @@
+// heed generate: a random assembly file for scaling tests.
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "common.hpp"
+#include "heed/generate.hpp"
+
+namespace heed::cli {
+
+namespace {
+
+struct GenerateCliOptions {
+  GenerateOptions gen;
+  std::string output;
+  bool force = false;
+};
+
+int run_generate(const GenerateCliOptions& o, Io& io) {
+  auto a = generate_assembly(o.gen);
+  if (!a) {
+    fmt::print(io.err, "heed generate: {}\n", format_as(a.error()));
+    return 2;
+  }
+  const std::string text = fmt::format("# {}\n# Made by: heed generate --parts {} --kinds {} --seed {} --relations {}\n{}",
+                                       a->description, o.gen.parts, o.gen.kinds, o.gen.seed,
+                                       o.gen.relations_per_part, to_toml(*a));
+  if (o.output.empty() || o.output == "-") {
+    io.out << text;
+    return 0;
+  }
+  std::error_code ec;
+  if (!o.force && std::filesystem::exists(o.output, ec)) {
+    fmt::print(io.err, "heed generate: {}: already exists (use --force to overwrite)\n", o.output);
+    return 2;
+  }
+  std::ofstream f(o.output, std::ios::binary | std::ios::trunc);
+  f << text;
+  f.close();
+  if (!f) {
+    fmt::print(io.err, "heed generate: {}: cannot write the file\n", o.output);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Runner register_generate(CLI::App& app) {
+  auto o = std::make_shared<GenerateCliOptions>();
+  app.add_option("-n,--parts", o->gen.parts, "Number of parts")->capture_default_str();
+  app.add_option("-k,--kinds", o->gen.kinds, "Number of kinds (colour and part name)")->capture_default_str();
+  app.add_option("-s,--seed", o->gen.seed, "Random seed")->capture_default_str();
+  app.add_option("--relations", o->gen.relations_per_part, "Physical precedence relations per part")
+      ->capture_default_str();
+  app.add_option("-o,--output", o->output, "Write to this file instead of standard output");
+  app.add_flag("--force", o->force, "Overwrite an existing output file");
+  return [o](Io& io) { return run_generate(*o, io); };
+}
+
+}  // namespace heed::cli

@@ -1,0 +1,115 @@
+// heed info: what an assembly is made of and how many sequences it allows.
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <memory>
+
+#include "common.hpp"
+#include "heed/constraints.hpp"
+#include "heed/counting.hpp"
+
+namespace heed::cli {
+
+namespace {
+
+struct InfoOptions {
+  std::string assembly;
+  bool json = false;
+};
+
+std::string kind_text(const SequenceCount& c) {
+  switch (c.kind) {
+    case SequenceCount::Kind::Exact: return "exact";
+    case SequenceCount::Kind::Approximate: return "approximate";
+    case SequenceCount::Kind::UpperBound: return "upper_bound";
+  }
+  return "";
+}
+
+int run_info(const InfoOptions& o, Io& io) {
+  auto loaded = load_or_report(o.assembly, io);
+  if (!loaded) return 2;
+  const Assembly& a = *loaded;
+  KnowledgeBase kb(a);
+  const SequenceCount count = count_sequences(kb, /*with_physical=*/true);
+
+  if (o.json) {
+    nlohmann::json j;
+    j["name"] = a.name;
+    j["description"] = a.description;
+    j["source"] = a.source;
+    j["parts"] = nlohmann::json::array();
+    j["part_details"] = nlohmann::json::array();
+    for (const auto& p : a.parts) {
+      j["parts"].push_back(p.id);
+      nlohmann::json recipe = nlohmann::json::array();
+      for (Action act : p.recipe) recipe.push_back(std::string(to_string(act)));
+      j["part_details"].push_back({{"id", p.id},
+                                   {"colour", p.colour},
+                                   {"name", p.name},
+                                   {"plural", p.plural},
+                                   {"synonyms", p.synonyms},
+                                   {"recipe", recipe}});
+    }
+    j["physical"] = nlohmann::json::array();
+    for (auto [b, af] : a.physical) j["physical"].push_back({a.parts[b].id, a.parts[af].id});
+    j["reference"] = nlohmann::json::array();
+    for (auto i : a.reference) j["reference"].push_back(a.parts[i].id);
+    j["sequences"] = count_json(count);
+    j["sequences_kind"] = kind_text(count);
+    io.out << j.dump() << '\n';
+    return 0;
+  }
+
+  fmt::print(io.out, "{} ({})\n", a.name, a.source);
+  if (!a.description.empty()) fmt::print(io.out, "{}\n", a.description);
+  fmt::print(io.out, "\nParts ({}):\n", a.size());
+  std::size_t w = 0;
+  for (const auto& p : a.parts) w = std::max(w, p.id.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Part& p = a.parts[i];
+    std::string also = p.synonyms.empty() ? "" : fmt::format("  (also {})", fmt::join(p.synonyms, ", "));
+    fmt::print(io.out, "  {:>2}  {:<{}}  {} {}{}\n", i + 1, p.id, w, p.colour, p.name, also);
+  }
+  fmt::print(io.out, "\nPhysical precedence ({} relations):\n", a.physical.size());
+  if (a.physical.empty()) fmt::print(io.out, "  none: any order is physically possible\n");
+  // A part before (after) every other part is shown once, not as n-1 relations.
+  const std::size_t n = a.size();
+  std::vector<std::size_t> later_count(n, 0), earlier_count(n, 0);
+  for (auto [x, y] : a.physical) {
+    ++later_count[x];
+    ++earlier_count[y];
+  }
+  auto is_first = [&](PartIndex x) { return n > 2 && later_count[x] + 1 == n; };
+  auto is_last = [&](PartIndex y) { return n > 2 && earlier_count[y] + 1 == n; };
+  for (PartIndex b = 0; b < n; ++b) {
+    if (is_first(b)) {
+      fmt::print(io.out, "  {} before every other part\n", a.parts[b].id);
+      continue;
+    }
+    std::vector<std::string_view> later;
+    for (auto [x, y] : a.physical)
+      if (x == b && !is_last(y)) later.push_back(a.parts[y].id);
+    if (!later.empty()) fmt::print(io.out, "  {} before {}\n", a.parts[b].id, fmt::join(later, ", "));
+  }
+  for (PartIndex y = 0; y < n; ++y)
+    if (is_last(y)) fmt::print(io.out, "  every other part before {}\n", a.parts[y].id);
+  if (!a.reference.empty()) {
+    std::vector<std::string_view> ids;
+    for (auto i : a.reference) ids.push_back(a.parts[i].id);
+    fmt::print(io.out, "\nReference sequence: {}\n", fmt::join(ids, ", "));
+  }
+  fmt::print(io.out, "\nPhysically valid sequences: {}\n", count.text());
+  return 0;
+}
+
+}  // namespace
+
+Runner register_info(CLI::App& app) {
+  auto o = std::make_shared<InfoOptions>();
+  add_assembly_option(app, o->assembly);
+  app.add_flag("--json", o->json, "Print one JSON object");
+  return [o](Io& io) { return run_info(*o, io); };
+}
+
+}  // namespace heed::cli

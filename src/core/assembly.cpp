@@ -1,0 +1,380 @@
+#include "heed/assembly.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+
+namespace heed {
+namespace detail {
+const std::vector<std::pair<std::string_view, std::string_view>>& builtin_assemblies();
+}
+
+namespace {
+
+constexpr std::array<std::string_view, kActionCount> kActionNames = {"grasp", "transport", "position",
+                                                                     "assemble", "release"};
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::string default_plural(const std::string& name) {
+  if (name.empty()) return name;
+  auto ends = [&](std::string_view suf) { return name.size() >= suf.size() && name.ends_with(suf); };
+  if (ends("s") || ends("x") || ends("z") || ends("ch") || ends("sh")) return name + "es";
+  if (ends("y") && name.size() >= 2 && std::string_view("aeiou").find(name[name.size() - 2]) == std::string_view::npos)
+    return name.substr(0, name.size() - 1) + "ies";
+  return name + "s";
+}
+
+bool valid_id(std::string_view id) {
+  if (id.empty() || std::isdigit(static_cast<unsigned char>(id.front()))) return false;
+  return std::all_of(id.begin(), id.end(), [](char c) {
+    return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+bool valid_words(std::string_view s) {
+  if (s.empty() || s.front() == ' ' || s.back() == ' ') return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == ' ' || c == '-' ||
+           std::isdigit(static_cast<unsigned char>(c));
+  });
+}
+
+// Thrown inside the loader only, caught in parse_assembly.
+struct LoadError {
+  int line;
+  int column;
+  std::string message;
+};
+
+struct Loader {
+  std::string source;
+
+  [[noreturn]] void fail(const toml::node* at, std::string message) const {
+    int line = 0, col = 0;
+    if (at != nullptr) {
+      line = static_cast<int>(at->source().begin.line);
+      col = static_cast<int>(at->source().begin.column);
+    }
+    throw LoadError{line, col, std::move(message)};
+  }
+
+  void check_keys(const toml::table& t, std::initializer_list<std::string_view> allowed, std::string_view where) const {
+    for (auto&& [k, v] : t) {
+      (void)v;
+      if (std::find(allowed.begin(), allowed.end(), k.str()) == allowed.end()) {
+        std::string list;
+        for (auto a : allowed) list += fmt::format("{}'{}'", list.empty() ? "" : ", ", a);
+        throw LoadError{static_cast<int>(k.source().begin.line), static_cast<int>(k.source().begin.column),
+                        fmt::format("unknown key '{}' in {} (expected one of {})", k.str(), where, list)};
+      }
+    }
+  }
+
+  std::string req_string(const toml::table& t, std::string_view key, std::string_view where) const {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) fail(&t, fmt::format("{} is missing the field '{}'", where, key));
+    if (!n->is_string()) fail(n, fmt::format("'{}' in {} must be a string", key, where));
+    return std::string(n->as_string()->get());
+  }
+
+  std::vector<std::pair<std::string, const toml::node*>> string_list(const toml::node& n, std::string_view what) const {
+    std::vector<std::pair<std::string, const toml::node*>> out;
+    if (n.is_string()) {
+      out.emplace_back(std::string(n.as_string()->get()), &n);
+    } else if (const auto* arr = n.as_array()) {
+      for (const auto& e : *arr) {
+        if (!e.is_string()) fail(&e, fmt::format("{} must be a list of strings", what));
+        out.emplace_back(std::string(e.as_string()->get()), &e);
+      }
+    } else {
+      fail(&n, fmt::format("{} must be a string or a list of strings", what));
+    }
+    return out;
+  }
+
+  std::vector<Action> recipe(const toml::node& n, std::string_view where) const {
+    std::vector<Action> out;
+    for (auto& [name, at] : string_list(n, fmt::format("the recipe of {}", where))) {
+      auto a = parse_action(name);
+      if (!a) fail(at, fmt::format("unknown action '{}' in the recipe of {} (expected grasp, transport, position, assemble or release)", name, where));
+      if (std::find(out.begin(), out.end(), *a) != out.end())
+        fail(at, fmt::format("action '{}' appears twice in the recipe of {}", name, where));
+      out.push_back(*a);
+    }
+    if (out.empty()) fail(&n, fmt::format("the recipe of {} is empty", where));
+    bool holding = false;
+    for (Action a : out) {
+      if (!action_allowed(a, holding))
+        fail(&n, fmt::format("the recipe of {} cannot be executed: {} is not possible while {}holding the part", where,
+                             to_string(a), holding ? "" : "not "));
+      if (a == Action::Grasp) holding = true;
+      if (a == Action::Release) holding = false;
+    }
+    if (holding) fail(&n, fmt::format("the recipe of {} never releases the part", where));
+    return out;
+  }
+
+  Assembly load(const toml::table& root) const {
+    Assembly a;
+    a.source = source;
+    check_keys(root, {"name", "description", "defaults", "part", "physical", "reference"}, "the assembly");
+    if (root.contains("name")) a.name = req_string(root, "name", "the assembly");
+    else a.name = std::filesystem::path(source).stem().string();
+    if (root.contains("description")) a.description = req_string(root, "description", "the assembly");
+
+    std::vector<Action> default_r = default_recipe();
+    if (const toml::node* d = root.get("defaults")) {
+      const toml::table* dt = d->as_table();
+      if (dt == nullptr) fail(d, "'defaults' must be a table");
+      check_keys(*dt, {"recipe"}, "[defaults]");
+      if (const toml::node* r = dt->get("recipe")) default_r = recipe(*r, "every part ([defaults])");
+    }
+
+    const toml::node* parts = root.get("part");
+    if (parts == nullptr) fail(nullptr, "the assembly has no parts (expected [[part]] tables)");
+    const toml::array* arr = parts->as_array();
+    if (arr == nullptr || !arr->is_array_of_tables()) fail(parts, "'part' must be an array of tables ([[part]])");
+    if (arr->empty()) fail(parts, "the assembly has no parts");
+    if (arr->size() > kMaxParts) fail(parts, fmt::format("too many parts: {} (at most {})", arr->size(), kMaxParts));
+    std::map<std::string, int> seen;
+    for (const auto& node : *arr) {
+      const toml::table& t = *node.as_table();
+      check_keys(t, {"id", "colour", "color", "name", "plural", "synonyms", "recipe"}, "a [[part]]");
+      Part p;
+      p.line = static_cast<int>(t.source().begin.line);
+      p.id = req_string(t, "id", "a [[part]]");
+      const std::string where = fmt::format("part '{}'", p.id);
+      if (!valid_id(p.id)) fail(t.get("id"), fmt::format("invalid part id '{}': use lower-case letters, digits and '_', not starting with a digit", p.id));
+      if (auto [it, fresh] = seen.emplace(p.id, p.line); !fresh)
+        fail(t.get("id"), fmt::format("duplicate part id '{}' (first declared on line {})", p.id, it->second));
+      const char* colour_key = t.contains("colour") ? "colour" : "color";
+      p.colour = lower(req_string(t, colour_key, where));
+      p.name = lower(req_string(t, "name", where));
+      for (auto* field : {&p.colour, &p.name})
+        if (!valid_words(*field)) fail(&t, fmt::format("{} of {} must be words made of letters: '{}'", field == &p.colour ? "the colour" : "the name", where, *field));
+      p.plural = t.contains("plural") ? lower(req_string(t, "plural", where)) : default_plural(p.name);
+      if (const toml::node* s = t.get("synonyms"))
+        for (auto& [syn, at] : string_list(*s, fmt::format("the synonyms of {}", where))) {
+          if (!valid_words(syn)) fail(at, fmt::format("synonym '{}' of {} must be words made of letters", syn, where));
+          p.synonyms.push_back(lower(syn));
+        }
+      p.recipe = t.contains("recipe") ? recipe(*t.get("recipe"), where) : default_r;
+      a.parts.push_back(std::move(p));
+    }
+
+    auto part_ref = [&](const std::pair<std::string, const toml::node*>& ref, std::string_view what) {
+      auto idx = a.find(ref.first);
+      if (!idx) fail(ref.second, fmt::format("unknown part id '{}' in {}", ref.first, what));
+      return *idx;
+    };
+
+    std::vector<const toml::node*> where_pair;  // source of each physical pair
+    if (const toml::node* ph = root.get("physical")) {
+      const toml::table* pt = ph->as_table();
+      if (pt == nullptr) fail(ph, "'physical' must be a table");
+      check_keys(*pt, {"first", "last", "precedence"}, "[physical]");
+      auto add = [&](PartIndex b, PartIndex af, const toml::node* at) {
+        if (b == af) fail(at, fmt::format("part '{}' cannot precede itself", a.parts[b].id));
+        Precedence pr{b, af};
+        if (std::find(a.physical.begin(), a.physical.end(), pr) == a.physical.end()) {
+          a.physical.push_back(pr);
+          where_pair.push_back(at);
+        }
+      };
+      if (const toml::node* f = pt->get("first"))
+        for (auto& ref : string_list(*f, "physical.first")) {
+          PartIndex x = part_ref(ref, "physical.first");
+          for (PartIndex o = 0; o < a.size(); ++o)
+            if (o != x) add(x, o, ref.second);
+        }
+      if (const toml::node* l = pt->get("last"))
+        for (auto& ref : string_list(*l, "physical.last")) {
+          PartIndex x = part_ref(ref, "physical.last");
+          for (PartIndex o = 0; o < a.size(); ++o)
+            if (o != x) add(o, x, ref.second);
+        }
+      if (const toml::node* pr = pt->get("precedence")) {
+        const toml::array* pa = pr->as_array();
+        if (pa == nullptr) fail(pr, "physical.precedence must be a list of [before, after] pairs");
+        for (const auto& e : *pa) {
+          const toml::array* pair = e.as_array();
+          if (pair == nullptr || pair->size() != 2 || !(*pair)[0].is_string() || !(*pair)[1].is_string())
+            fail(&e, "each physical.precedence entry must be a pair of part ids: [\"before\", \"after\"]");
+          auto b = part_ref({std::string((*pair)[0].as_string()->get()), &(*pair)[0]}, "physical.precedence");
+          auto af = part_ref({std::string((*pair)[1].as_string()->get()), &(*pair)[1]}, "physical.precedence");
+          add(b, af, &e);
+        }
+      }
+    }
+    // Cycle check: add the pairs one by one, reporting the one that closes a cycle.
+    {
+      std::vector<PartSet> reach(a.size());  // reach[x]: parts that must come after x
+      for (std::size_t i = 0; i < a.physical.size(); ++i) {
+        auto [b, af] = a.physical[i];
+        if (b == af || reach[af].contains(b))
+          fail(where_pair[i], fmt::format("physical precedence '{}' before '{}' closes a cycle: '{}' must already come before '{}'",
+                                          a.parts[b].id, a.parts[af].id, a.parts[af].id, a.parts[b].id));
+        PartSet add_set = reach[af].with(af);
+        for (PartIndex x = 0; x < a.size(); ++x)
+          if (x == b || reach[x].contains(b)) reach[x] = reach[x] | add_set;
+      }
+    }
+
+    if (const toml::node* r = root.get("reference")) {
+      std::vector<bool> used(a.size(), false);
+      for (auto& ref : string_list(*r, "reference")) {
+        PartIndex x = part_ref(ref, "reference");
+        if (used[x]) fail(ref.second, fmt::format("part '{}' appears twice in the reference sequence", ref.first));
+        used[x] = true;
+        a.reference.push_back(x);
+      }
+      if (a.reference.size() != a.size())
+        fail(r, fmt::format("the reference sequence lists {} of the {} parts; it must list every part once", a.reference.size(), a.size()));
+      std::vector<std::size_t> pos(a.size());
+      for (std::size_t i = 0; i < a.reference.size(); ++i) pos[a.reference[i]] = i;
+      for (auto [b, af] : a.physical)
+        if (pos[b] > pos[af])
+          fail(r, fmt::format("the reference sequence puts '{}' before '{}', against the physical precedence", a.parts[af].id, a.parts[b].id));
+    }
+    return a;
+  }
+};
+
+}  // namespace
+
+std::string format_as(const Diagnostic& d) {
+  std::string out;
+  if (!d.source.empty()) out += d.source + ":";
+  if (d.line > 0) out += fmt::format("{}:", d.line);
+  if (d.line > 0 && d.column > 0) out += fmt::format("{}:", d.column);
+  if (!out.empty()) out += " ";
+  return out + d.message;
+}
+
+std::string_view to_string(Action a) { return kActionNames[static_cast<std::size_t>(a)]; }
+
+std::optional<Action> parse_action(std::string_view name) {
+  const std::string l = lower(name);
+  for (std::size_t i = 0; i < kActionCount; ++i)
+    if (kActionNames[i] == l) return static_cast<Action>(i);
+  return std::nullopt;
+}
+
+std::optional<PartIndex> Assembly::find(std::string_view id) const {
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (parts[i].id == id) return static_cast<PartIndex>(i);
+  return std::nullopt;
+}
+
+std::vector<std::string> Assembly::colours() const {
+  std::vector<std::string> out;
+  for (const auto& p : parts)
+    if (std::find(out.begin(), out.end(), p.colour) == out.end()) out.push_back(p.colour);
+  return out;
+}
+
+Expected<Assembly> parse_assembly(std::string_view toml_text, std::string source) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source);
+  } catch (const toml::parse_error& e) {
+    return Diagnostic{source, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column),
+                      std::string(e.description())};
+  }
+  try {
+    return Loader{source}.load(root);
+  } catch (const LoadError& e) {
+    return Diagnostic{source, e.line, e.column, e.message};
+  }
+}
+
+Expected<Assembly> load_assembly_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return Diagnostic{path, 0, 0, "is a directory, not an assembly file"};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Diagnostic{path, 0, 0, fmt::format("cannot open the assembly file: {}", std::strerror(errno))};
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return Diagnostic{path, 0, 0, "cannot read the assembly file"};
+  return parse_assembly(ss.str(), path);
+}
+
+std::optional<std::string_view> builtin_assembly_text(std::string_view name) {
+  for (const auto& [n, text] : detail::builtin_assemblies())
+    if (n == name) return text;
+  return std::nullopt;
+}
+
+std::vector<std::string> builtin_assembly_names() {
+  std::vector<std::string> out;
+  for (const auto& [n, text] : detail::builtin_assemblies()) out.emplace_back(n);
+  return out;
+}
+
+Expected<Assembly> load_assembly(const std::string& spec) {
+  std::error_code ec;
+  if (std::filesystem::exists(spec, ec)) return load_assembly_file(spec);
+  if (auto text = builtin_assembly_text(spec)) return parse_assembly(*text, "builtin:" + spec);
+  std::string names;
+  for (const auto& n : builtin_assembly_names()) names += (names.empty() ? "" : ", ") + n;
+  return Diagnostic{spec, 0, 0, fmt::format("no such file, and not a built-in assembly (built-ins: {})", names)};
+}
+
+namespace {
+std::string toml_quote(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+}  // namespace
+
+std::string to_toml(const Assembly& a) {
+  std::string out;
+  out += fmt::format("name = {}\n", toml_quote(a.name));
+  if (!a.description.empty()) out += fmt::format("description = {}\n", toml_quote(a.description));
+  if (!a.reference.empty()) {  // root keys must precede the first table
+    std::vector<std::string> q;
+    for (auto i : a.reference) q.push_back(toml_quote(a.parts[i].id));
+    out += fmt::format("reference = [{}]\n", fmt::join(q, ", "));
+  }
+  for (const auto& p : a.parts) {
+    out += fmt::format("\n[[part]]\nid = {}\ncolour = {}\nname = {}\n", toml_quote(p.id), toml_quote(p.colour), toml_quote(p.name));
+    if (p.plural != default_plural(p.name)) out += fmt::format("plural = {}\n", toml_quote(p.plural));
+    if (!p.synonyms.empty()) {
+      std::vector<std::string> q;
+      for (const auto& s : p.synonyms) q.push_back(toml_quote(s));
+      out += fmt::format("synonyms = [{}]\n", fmt::join(q, ", "));
+    }
+    if (p.recipe != default_recipe()) {
+      std::vector<std::string> q;
+      for (Action act : p.recipe) q.push_back(toml_quote(to_string(act)));
+      out += fmt::format("recipe = [{}]\n", fmt::join(q, ", "));
+    }
+  }
+  if (!a.physical.empty()) {
+    out += "\n[physical]\nprecedence = [\n";
+    for (auto [b, af] : a.physical) out += fmt::format("  [{}, {}],\n", toml_quote(a.parts[b].id), toml_quote(a.parts[af].id));
+    out += "]\n";
+  }
+  return out;
+}
+
+}  // namespace heed

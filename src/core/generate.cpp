@@ -1,0 +1,87 @@
+#include "heed/generate.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+#include <random>
+
+namespace heed {
+
+namespace {
+constexpr std::array<std::string_view, 16> kColours = {"red",    "blue",  "green", "yellow", "white", "black",
+                                                       "purple", "orange", "pink", "grey",   "brown", "cyan",
+                                                       "silver", "gold",  "violet", "teal"};
+constexpr std::array<std::string_view, 12> kNames = {"peg",     "plate", "shaft",  "gear",    "bolt",   "washer",
+                                                     "bracket", "spring", "bearing", "housing", "cover", "pin"};
+
+// A portable uniform integer in [0, n): std::uniform_int_distribution differs between
+// standard libraries, and the same seed must give the same file everywhere.
+std::size_t below(std::mt19937_64& rng, std::size_t n) { return static_cast<std::size_t>(rng() % n); }
+}  // namespace
+
+Expected<Assembly> generate_assembly(const GenerateOptions& opt) {
+  if (opt.parts < 1 || opt.parts > kMaxParts)
+    return Diagnostic{"--parts", 0, 0, fmt::format("must be between 1 and {}, not {}", kMaxParts, opt.parts)};
+  const std::size_t max_kinds = kColours.size() * kNames.size();
+  if (opt.kinds < 1 || opt.kinds > std::min(opt.parts, max_kinds))
+    return Diagnostic{"--kinds", 0, 0,
+                      fmt::format("must be between 1 and {} (the number of parts, at most {}), not {}",
+                                  std::min(opt.parts, max_kinds), max_kinds, opt.kinds)};
+  if (!(opt.relations_per_part >= 0.0) || opt.relations_per_part > 16.0)
+    return Diagnostic{"--relations", 0, 0, "must be between 0 and 16"};
+
+  std::mt19937_64 rng(opt.seed);
+  Assembly a;
+  a.name = fmt::format("generated-{}-{}-{}", opt.parts, opt.kinds, opt.seed);
+  a.description = fmt::format("Random assembly: {} parts of {} kinds, seed {}", opt.parts, opt.kinds, opt.seed);
+  a.source = a.name;
+  // Kinds: distinct (colour, name) pairs, colours varying fastest so that colours alone
+  // already tell most kinds apart.
+  std::vector<std::pair<std::string_view, std::string_view>> kinds;
+  for (std::size_t k = 0; k < opt.kinds; ++k)
+    kinds.emplace_back(kColours[k % kColours.size()], kNames[(k / kColours.size() + k) % kNames.size()]);
+  // Parts per kind: round robin, so every kind has at least one part.
+  std::vector<std::size_t> count(opt.kinds, 0);
+  for (std::size_t i = 0; i < opt.parts; ++i) {
+    const std::size_t k = i < opt.kinds ? i : below(rng, opt.kinds);
+    ++count[k];
+  }
+  for (std::size_t k = 0; k < opt.kinds; ++k) {
+    for (std::size_t j = 1; j <= count[k]; ++j) {
+      Part p;
+      p.colour = std::string(kinds[k].first);
+      p.name = std::string(kinds[k].second);
+      p.plural = p.name + (p.name.ends_with("sh") ? "es" : "s");
+      std::string base = fmt::format("{}_{}", p.colour, p.name);
+      p.id = count[k] > 1 ? fmt::format("{}{}", base, j) : base;
+      p.recipe = default_recipe();
+      a.parts.push_back(std::move(p));
+    }
+  }
+  // A random hidden build order; each relation goes from earlier to later in it, so the
+  // relation is acyclic by construction. The build order is also the reference sequence.
+  std::vector<PartIndex> order(opt.parts);
+  std::iota(order.begin(), order.end(), PartIndex{0});
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[below(rng, i)]);
+  const auto target = static_cast<std::size_t>(opt.relations_per_part * static_cast<double>(opt.parts) + 0.5);
+  std::vector<std::vector<bool>> has(opt.parts, std::vector<bool>(opt.parts, false));
+  const std::size_t max_pairs = opt.parts * (opt.parts - 1) / 2;
+  for (std::size_t added = 0, tries = 0; added < std::min(target, max_pairs) && tries < 100 * (target + 1); ++tries) {
+    std::size_t i = below(rng, opt.parts), j = below(rng, opt.parts);
+    if (i == j) continue;
+    if (i > j) std::swap(i, j);
+    // favour nearby positions: parts rest on what was built shortly before them
+    if (j - i > 1 + opt.parts / 4 && below(rng, 4) != 0) continue;
+    const PartIndex b = order[i], af = order[j];
+    if (has[b][af]) continue;
+    has[b][af] = true;
+    a.physical.push_back({b, af});
+    ++added;
+  }
+  a.reference = order;
+  return a;
+}
+
+}  // namespace heed

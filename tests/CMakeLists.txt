@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+
+# Shared helpers for every test: paths to the source tree, golden-file comparison.
+add_library(heed_test_support STATIC support/test_support.cpp)
+target_include_directories(heed_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(heed_test_support PUBLIC
+  HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HEED_BINARY="$<TARGET_FILE:heed>")
+target_link_libraries(heed_test_support PUBLIC heed_core GTest::gtest GTest::gmock PRIVATE heed_warnings)
+
+# heed_add_test(NAME [LIBS lib...]): tests/NAME.cpp becomes one GoogleTest executable.
+function(heed_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE heed_test_support GTest::gtest_main heed_warnings ${ARG_LIBS})
+  add_dependencies(${name} heed)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
+endfunction()
+include(GoogleTest)
+
+heed_add_test(test_partset)
+heed_add_test(test_assembly)
+heed_add_test(test_constraints)
+heed_add_test(test_counting)
+heed_add_test(test_potential)
+heed_add_test(test_generate)
+heed_add_test(test_cli LIBS heed_cli)

@@ -1,0 +1,135 @@
+#include "heed/assembly.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/test_support.hpp"
+
+namespace heed {
+namespace {
+
+std::string error_of(std::string_view text) {
+  auto a = parse_assembly(text, "bad.toml");
+  if (a) return "loaded";
+  return format_as(a.error());
+}
+
+constexpr std::string_view kTwoParts = R"(
+name = "two"
+[[part]]
+id = "a"
+colour = "red"
+name = "peg"
+[[part]]
+id = "b"
+colour = "blue"
+name = "box"
+)";
+
+TEST(Assembly, CranfieldHasThePaperParts) {
+  const Assembly a = test::builtin("cranfield");
+  ASSERT_EQ(a.size(), 9u);
+  const std::vector<std::string> ids = {"plate1", "plate2", "round_peg1", "round_peg2", "square_peg1",
+                                        "square_peg2", "shaft", "spacer", "lever"};
+  for (std::size_t i = 0; i < ids.size(); ++i) EXPECT_EQ(a.parts[i].id, ids[i]);
+  EXPECT_EQ(a.parts[0].colour, "yellow");
+  EXPECT_EQ(a.parts[0].name, "faceplate");
+  EXPECT_EQ(a.parts[0].plural, "faceplates");
+  EXPECT_EQ(a.parts[0].synonyms, (std::vector<std::string>{"side plate", "plate"}));
+  EXPECT_EQ(a.parts[7].synonyms, (std::vector<std::string>{"separator"}));
+  EXPECT_EQ(a.parts[8].colour, "purple");
+  EXPECT_EQ(a.parts[8].synonyms, (std::vector<std::string>{"pendulum"}));
+  EXPECT_EQ(a.parts[2].recipe, default_recipe());
+  EXPECT_EQ(a.colours(), (std::vector<std::string>{"yellow", "red", "blue", "white", "green", "purple"}));
+  // plate1 before 8 others, 8 others before plate2 (plate1-plate2 once), 3 more.
+  EXPECT_EQ(a.physical.size(), 8u + 7u + 3u);
+  ASSERT_EQ(a.reference.size(), 9u);
+  EXPECT_EQ(a.parts[a.reference[3]].id, "spacer");
+}
+
+TEST(Assembly, BuiltinsAreTheShippedFiles) {
+  for (const auto& name : builtin_assembly_names()) {
+    auto file = load_assembly_file(test::source_path("assemblies/" + name + ".toml"));
+    ASSERT_TRUE(file) << format_as(file.error());
+    const Assembly b = test::builtin(name);
+    EXPECT_EQ(to_toml(*file), to_toml(b)) << name;
+  }
+  EXPECT_EQ(builtin_assembly_names(), (std::vector<std::string>{"cranfield", "pyramid"}));
+}
+
+TEST(Assembly, TomlRoundTrips) {
+  const Assembly a = test::builtin("cranfield");
+  auto again = parse_assembly(to_toml(a), "again");
+  ASSERT_TRUE(again) << format_as(again.error());
+  EXPECT_EQ(to_toml(*again), to_toml(a));
+  EXPECT_EQ(again->physical, a.physical);
+}
+
+TEST(Assembly, DefaultPluralsFollowEnglish) {
+  auto a = parse_assembly(kTwoParts, "two.toml");
+  ASSERT_TRUE(a) << format_as(a.error());
+  EXPECT_EQ(a->parts[0].plural, "pegs");
+  EXPECT_EQ(a->parts[1].plural, "boxes");
+  EXPECT_EQ(a->name, "two");
+}
+
+TEST(Assembly, ErrorsNameFileLineAndProblem) {
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"red\"\n"),
+            "bad.toml:1:1: part 'a' is missing the field 'name'");
+  EXPECT_EQ(error_of(std::string(kTwoParts) + "[physical]\nprecedence = [[\"a\", \"c\"]]\n"),
+            "bad.toml:12:21: unknown part id 'c' in physical.precedence");
+  EXPECT_EQ(error_of(std::string(kTwoParts) + "[[part]]\nid = \"a\"\ncolour = \"red\"\nname = \"x\"\n"),
+            "bad.toml:12:6: duplicate part id 'a' (first declared on line 3)");
+  EXPECT_EQ(error_of(std::string(kTwoParts) + "[physical]\nprecedence = [[\"a\", \"b\"], [\"b\", \"a\"]]\n"),
+            "bad.toml:12:27: physical precedence 'b' before 'a' closes a cycle: 'a' must already come before 'b'");
+  EXPECT_EQ(error_of("name = \"x\"\n"), "bad.toml: the assembly has no parts (expected [[part]] tables)");
+  EXPECT_EQ(error_of("name = \"x\n"), "bad.toml:1:10: Error while parsing string: unescaped control characters other than TAB (U+0009) are "
+            "explicitly prohibited");
+  EXPECT_EQ(error_of(std::string(kTwoParts) + "colur = 1\n"),
+            "bad.toml:11:1: unknown key 'colur' in a [[part]] (expected one of 'id', 'colour', 'color', 'name', "
+            "'plural', 'synonyms', 'recipe')");
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"red\"\nname = \"x\"\nrecipe = [\"grasp\", \"fly\"]\n"),
+            "bad.toml:5:20: unknown action 'fly' in the recipe of part 'a' (expected grasp, transport, position, "
+            "assemble or release)");
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"red\"\nname = \"x\"\nrecipe = [\"transport\", \"release\"]\n"),
+            "bad.toml:5:10: the recipe of part 'a' cannot be executed: transport is not possible while not holding "
+            "the part");
+  EXPECT_EQ(error_of(std::string(kTwoParts) + "reference = [\"a\"]\n"),
+            "bad.toml:11:1: unknown key 'reference' in a [[part]] (expected one of 'id', 'colour', 'color', "
+            "'name', 'plural', 'synonyms', 'recipe')");
+  EXPECT_EQ(error_of("reference = [\"a\"]\n" + std::string(kTwoParts)),
+            "bad.toml:1:13: the reference sequence lists 1 of the 2 parts; it must list every part once");
+  EXPECT_EQ(error_of("[[part]]\nid = \"A b\"\ncolour = \"red\"\nname = \"x\"\n"),
+            "bad.toml:2:6: invalid part id 'A b': use lower-case letters, digits and '_', not starting with a digit");
+}
+
+TEST(Assembly, MissingFileAndUnknownBuiltin) {
+  auto a = load_assembly("/nonexistent/x.toml");
+  ASSERT_FALSE(a);
+  EXPECT_EQ(format_as(a.error()),
+            "/nonexistent/x.toml: no such file, and not a built-in assembly (built-ins: cranfield, pyramid)");
+  auto d = load_assembly_file("/");
+  ASSERT_FALSE(d);
+  EXPECT_EQ(format_as(d.error()), "/: is a directory, not an assembly file");
+}
+
+TEST(Assembly, BinaryGarbageIsAnErrorNotACrash) {
+  std::string junk;
+  for (int i = 0; i < 256; ++i) junk.push_back(static_cast<char>(i));
+  auto a = parse_assembly(junk, "junk");
+  EXPECT_FALSE(a);
+}
+
+TEST(Actions, NamesAndPreconditions) {
+  EXPECT_EQ(parse_action("Grasp"), Action::Grasp);
+  EXPECT_EQ(parse_action("RELEASE"), Action::Release);
+  EXPECT_FALSE(parse_action("fly"));
+  EXPECT_TRUE(action_allowed(Action::Grasp, false));
+  EXPECT_FALSE(action_allowed(Action::Grasp, true));
+  EXPECT_FALSE(action_allowed(Action::Transport, false));
+  EXPECT_FALSE(action_allowed(Action::Release, false));
+  EXPECT_TRUE(action_allowed(Action::Position, false));
+  EXPECT_TRUE(action_allowed(Action::Assemble, true));
+}
+
+}  // namespace
+}  // namespace heed
