@@ -15,6 +15,7 @@ add_library(heed_core
   core/counting.cpp
   core/potential.cpp
   core/generate.cpp
+  core/graph.cpp
   ${HEED_BUILTIN_CPP})
 target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_core PUBLIC fmt::fmt PRIVATE heed_warnings tomlplusplus::tomlplusplus)
