@@ -20,6 +20,23 @@ add_library(heed_core
 target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_core PUBLIC fmt::fmt PRIVATE heed_warnings tomlplusplus::tomlplusplus)
 
+# heed_learn: the simulated environment, MAXQ-0 with dynamic PBRS, the baselines, experiments.
+add_library(heed_learn
+  learn/environment.cpp
+  learn/hyperparameters.cpp
+  learn/learner.cpp)
+target_include_directories(heed_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(heed_learn PUBLIC heed_core Threads::Threads PRIVATE heed_warnings)
+
+# heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
+add_library(heed_repl
+  repl/session.cpp
+  repl/line_editor.cpp
+  repl/repl.cpp)
+target_include_directories(heed_repl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(heed_repl PUBLIC heed_core heed_learn heed_grammar nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE heed_warnings PkgConfig::READLINE)
+
 # heed_cli: the subcommands; main.cpp only hands argv over.
 add_library(heed_cli
   cli/cli.cpp
@@ -27,7 +44,7 @@ add_library(heed_cli
   cli/info.cpp
   cli/generate.cpp)
 target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(heed_cli PUBLIC heed_core CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
+target_link_libraries(heed_cli PUBLIC heed_core heed_learn heed_repl CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 
 add_executable(heed main.cpp)
 target_link_libraries(heed PRIVATE heed_cli heed_warnings)

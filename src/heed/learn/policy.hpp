@@ -1,0 +1,77 @@
+#pragma once
+// Action selection: greedy with ties broken by a fixed order (the lowest index: assembly
+// declaration order for parts, Action enum order for primitives: the paper's "ordered GLIE"),
+// and epsilon-greedy exploration drawing from the run's one engine.
+#include <bit>
+#include <concepts>
+#include <cstdint>
+
+#include "heed/learn/rng.hpp"
+#include "heed/partset.hpp"
+
+namespace heed::learn {
+
+/// Index of the largest value among the members of `mask` (bits); the first one on ties.
+/// `value(i)` gives the value of i. mask must not be empty.
+template <class Mask, class Value>
+constexpr std::size_t argmax_ordered(const Mask& mask, Value&& value) {
+  std::size_t best = 0;
+  double best_v = 0.0;
+  bool first = true;
+  auto visit = [&](std::size_t i) {
+    const double v = value(i);
+    if (first || v > best_v) {
+      best = i;
+      best_v = v;
+      first = false;
+    }
+  };
+  if constexpr (std::is_same_v<Mask, PartSet>) {
+    mask.for_each(visit);
+  } else {
+    auto bits = static_cast<std::uint64_t>(mask);
+    while (bits != 0) {
+      visit(static_cast<std::size_t>(std::countr_zero(bits)));
+      bits &= bits - 1;
+    }
+  }
+  return best;
+}
+
+/// The k-th member (0-based, increasing order) of a mask.
+inline std::size_t nth_member(std::uint64_t bits, std::uint32_t k) {
+  for (; k > 0; --k) bits &= bits - 1;
+  return static_cast<std::size_t>(std::countr_zero(bits));
+}
+inline std::size_t nth_member(const PartSet& s, std::uint32_t k) {
+  const auto w0 = static_cast<std::uint32_t>(std::popcount(s.word(0)));
+  return k < w0 ? nth_member(s.word(0), k) : 64 + nth_member(s.word(1), k - w0);
+}
+inline std::uint32_t member_count(std::uint64_t bits) { return static_cast<std::uint32_t>(std::popcount(bits)); }
+inline std::uint32_t member_count(const PartSet& s) { return static_cast<std::uint32_t>(s.size()); }
+
+/// What the learner needs from a policy.
+template <class P>
+concept ActionPolicy = requires(const P& p, Rng& rng, std::uint64_t mask, PartSet set) {
+  { p.explore(rng) } -> std::same_as<bool>;
+};
+
+/// Epsilon-greedy: explore with probability epsilon (one draw per decision), then pick
+/// uniformly among the allowed actions; epsilon = 0 is the Greedy Action Selector.
+class EpsilonGreedy {
+ public:
+  constexpr EpsilonGreedy() = default;
+  explicit constexpr EpsilonGreedy(double epsilon) : threshold_(probability_threshold(epsilon)) {}
+  bool explore(Rng& rng) const { return threshold_ != 0 && rng.chance(threshold_); }
+  template <class Mask, class Value>
+  std::size_t select(const Mask& mask, Value&& value, Rng& rng) const {
+    if (explore(rng)) return nth_member(mask, rng.below(member_count(mask)));
+    return argmax_ordered(mask, value);
+  }
+
+ private:
+  std::uint64_t threshold_ = 0;
+};
+static_assert(ActionPolicy<EpsilonGreedy>);
+
+}  // namespace heed::learn

@@ -1,0 +1,613 @@
+// MAXQ-0 with dynamic PBRS at both levels (docs/learning.md has the equations as written here).
+#include "heed/learn/learner.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+#include <variant>
+
+#include <fmt/format.h>
+
+#include "heed/learn/environment.hpp"
+#include "heed/learn/policy.hpp"
+#include "heed/learn/rng.hpp"
+#include "heed/potential.hpp"
+
+namespace heed::learn {
+
+namespace {
+
+constexpr std::size_t kAlphaTable = 1U << 16;  // alpha for n >= this stays at alpha(kAlphaTable - 1)
+constexpr std::size_t kRow = LowTable::kRow;
+
+/// Everything a learning run needs that does not depend on the table type.
+struct Common {
+  Assembly assembly;
+  Environment env;
+  Hyperparameters hyper;
+  Method method = Method::Improved;
+  Rng rng;
+  EpsilonGreedy policy;
+  std::vector<Constraint> constraints;
+  Potential potential;
+  std::vector<double> alpha;      // alpha[n] = 1 / n^omega
+  std::vector<double> gamma_pow;  // gamma^N, N <= step cap
+  std::vector<PartIndex> reference;
+  std::vector<std::uint16_t> part_class;  // learner's low-level class of each part
+  std::size_t classes = 0;
+  std::vector<double> fresh;  // one low-level context as initialised
+  std::uint64_t episodes = 0;
+  std::uint64_t stable = 0;
+  std::uint64_t last_signature = 0;
+  bool have_signature = false;
+  bool last_valid = false;
+  bool dirty = true;
+
+  bool feedback() const { return uses_feedback(method); }
+  bool improved() const { return method == Method::Improved; }
+  double w() const { return hyper.weight; }
+
+  void tabulate_alpha() {
+    alpha.assign(kAlphaTable, 1.0);
+    for (std::size_t n = 1; n < kAlphaTable; ++n) alpha[n] = 1.0 / std::pow(static_cast<double>(n), hyper.omega);
+  }
+  double next_alpha(std::uint32_t& count) {
+    if (count != 0xffffffffU) ++count;
+    return alpha[std::min<std::size_t>(count, kAlphaTable - 1)];
+  }
+  TopKey key(const TopState& s) const {
+    return TopKey{s.finished, hyper.gamma < 1.0 && hyper.sticky_violations ? std::bit_cast<std::uint64_t>(s.violated_weight) : 0};
+  }
+  /// Look-ahead advice on the top level (improved): the shaping of finishing t in s,
+  /// gamma^len * Phi(s') - Phi(s), known before acting.
+  double lookahead(const TopState& s, PartIndex t) const {
+    if (hyper.gamma == 1.0 && hyper.sticky_violations) return -w() * potential.newly_violated_weight(s.finished, t);
+    return gamma_pow[env.recipe_length(t)] * finish(s, t).phi() - s.phi();
+  }
+  TopState finish(const TopState& s, PartIndex t) const {
+    TopState n = s;
+    n.finished.insert(t);
+    if (hyper.sticky_violations) {
+      n.violated += static_cast<std::uint32_t>(potential.newly_violated(s.finished, t));
+      n.violated_weight += w() * potential.newly_violated_weight(s.finished, t);
+    } else {
+      n.violated = static_cast<std::uint32_t>(potential.violated(n.finished));
+      n.violated_weight = -w() * potential.phi(n.finished);
+    }
+    return n;
+  }
+  bool low_violated(PartIndex t, std::uint8_t low) const { return potential.low_violated(t, low); }
+
+  /// Learner classes: parts with the same recipe and the same action-level potential share
+  /// Manipulate's table, so that their values are exactly equal (exact top-level ties).
+  std::vector<std::uint16_t> compute_classes(std::size_t& count) const {
+    std::vector<std::uint16_t> cls(env.parts());
+    if (feedback()) {  // rewards depend on the part (is it the next reference part?)
+      for (std::size_t t = 0; t < env.parts(); ++t) cls[t] = static_cast<std::uint16_t>(t);
+      count = env.parts();
+      return cls;
+    }
+    std::vector<PartIndex> reps;
+    for (std::size_t t = 0; t < env.parts(); ++t) {
+      auto same = [&](PartIndex r) {
+        if (env.recipe_class(r) != env.recipe_class(static_cast<PartIndex>(t))) return false;
+        for (std::uint8_t s = 0; s < kLowStates; ++s) {
+          if (potential.phi_low(r, s) != potential.phi_low(static_cast<PartIndex>(t), s)) return false;
+          for (Action a : kAllActions)
+            if (potential.phi_low_action(r, s, a) != potential.phi_low_action(static_cast<PartIndex>(t), s, a)) return false;
+        }
+        return true;
+      };
+      auto it = std::find_if(reps.begin(), reps.end(), same);
+      cls[t] = static_cast<std::uint16_t>(it - reps.begin());
+      if (it == reps.end()) reps.push_back(static_cast<PartIndex>(t));
+    }
+    count = reps.size();
+    return cls;
+  }
+
+  /// Initial low-level values of one context: 0 (the paper), or for the improved method the
+  /// exact values of the known recipe model (dynamic programming along the chain).
+  std::vector<double> make_fresh() const {
+    std::vector<double> f(classes * kLowStates * kRow, 0.0);
+    if (!improved()) return f;
+    for (std::size_t t = 0; t < env.parts(); ++t) {
+      const std::size_t c = part_class[t];
+      const auto pt = static_cast<PartIndex>(t);
+      std::vector<std::uint8_t> chain{kLowDefault};
+      while (env.low(pt, chain.back()).next != kNoAction) chain.push_back(env.low(pt, chain.back()).after);
+      double v_next = 0.0;  // V*(finished) = 0
+      for (std::size_t k = chain.size() - 1; k-- > 0;) {
+        const std::uint8_t s = chain[k];
+        const LowInfo& i = env.low(pt, s);
+        const double q_next = (i.finishes ? 0.0 : -1.0) + hyper.gamma * v_next;
+        double* row = &f[(c * kLowStates + s) * kRow];
+        for (std::size_t a = 0; a < kActionCount; ++a)
+          if ((i.legal >> a) & 1U) row[a] = a == i.next ? q_next : -1.0 + hyper.gamma * q_next;
+        v_next = q_next;
+      }
+    }
+    return f;
+  }
+};
+
+template <TopTable Table>
+class Agent {
+ public:
+  Agent(Common c, Table table) : c_(std::move(c)), top_(std::move(table)), low_(c_.classes, kLowStates) {
+    init_low();
+  }
+
+  Common& common() { return c_; }
+  const Common& common() const { return c_; }
+  Table& top() { return top_; }
+  const Table& top() const { return top_; }
+  LowTable& low() { return low_; }
+  const LowTable& low() const { return low_; }
+
+  void init_low() {
+    low_.clear();
+    low_.set_shape(0, c_.classes);
+    c_.fresh = c_.make_fresh();
+    low_.ensure_contexts(c_.feedback() ? std::max<std::size_t>(top_.size(), 1) : 1, c_.fresh);
+  }
+
+  void set_constraints(std::vector<Constraint> cs) {
+    c_.constraints = std::move(cs);
+    c_.potential = Potential(c_.assembly, c_.constraints);
+    std::size_t count = 0;
+    auto cls = c_.compute_classes(count);
+    if (cls != c_.part_class) {  // re-map Manipulate's tables, keeping each part's values
+      LowTable old = std::move(low_);
+      const auto old_cls = c_.part_class;
+      c_.part_class = cls;
+      c_.classes = count;
+      low_ = LowTable(count, kLowStates);
+      c_.fresh = c_.make_fresh();
+      low_.ensure_contexts(old.contexts(), c_.fresh);
+      for (std::size_t ctx = 0; ctx < old.contexts(); ++ctx)
+        for (std::size_t t = 0; t < c_.env.parts(); ++t)
+          for (std::uint8_t s = 0; s < kLowStates; ++s)
+            std::copy_n(old.values(old.row(ctx, old_cls[t], s)), kRow, low_.values(low_.row(ctx, cls[t], s)));
+    }
+    top_.reset_counts();
+    low_.reset_counts();
+    c_.dirty = true;
+    c_.have_signature = false;
+    c_.stable = 0;
+  }
+
+  // ---- values ----------------------------------------------------------------------
+  std::size_t ctx_of(std::uint32_t slot) const { return c_.feedback() ? slot : 0; }
+  const double* low_row(std::uint32_t slot, PartIndex t, std::uint8_t s) const {
+    if (c_.feedback() && (slot == kNoSlot || slot >= low_.contexts()))
+      return &c_.fresh[(std::size_t{c_.part_class[t]} * kLowStates + s) * kRow];
+    return low_.values(low_.row(ctx_of(slot), c_.part_class[t], s));
+  }
+  /// V(Manipulate(t), s): the best legal low-level value (unshaped by look-ahead advice).
+  double low_value(const double* row, std::uint8_t legal) const {
+    return row[argmax_ordered(static_cast<std::uint64_t>(legal), [&](std::size_t a) { return row[a]; })];
+  }
+  double low_decision(const double* row, PartIndex t, std::uint8_t s, std::size_t a) const {
+    if (c_.improved()) return row[a] + c_.w() * c_.potential.phi_low_action(t, s, static_cast<Action>(a));
+    return row[a];
+  }
+  /// Q(root, s, t) = V(Manipulate(t), initial) + C(root, s, t) [+ look-ahead advice].
+  double top_decision(const double* c_row, std::uint32_t slot, const TopState& s, PartIndex t) const {
+    const double v0 = low_value(low_row(slot, t, kLowDefault), c_.env.low(t, kLowDefault).legal);
+    double q = v0 + c_row[t];
+    if (c_.improved()) q += c_.lookahead(s, t);
+    return q;
+  }
+  double top_value(const double* c_row, std::uint32_t slot, const TopState& s) const {
+    const PartSet avail = c_.env.all() - s.finished;
+    if (avail.empty()) return 0.0;
+    const std::size_t t = argmax_ordered(avail, [&](std::size_t i) { return top_decision(c_row, slot, s, static_cast<PartIndex>(i)); });
+    return top_decision(c_row, slot, s, static_cast<PartIndex>(t));
+  }
+
+  void update(double& q, std::uint32_t& count, double target) {
+    const double alpha = c_.next_alpha(count);
+    const double before = q;
+    q += alpha * (target - q);
+    if (q != before) c_.dirty = true;
+  }
+
+  std::uint32_t top_slot(const TopState& s) {
+    const std::uint32_t slot = top_.slot(c_.key(s));
+    if (c_.feedback() && slot >= low_.contexts()) low_.ensure_contexts(top_.size(), c_.fresh);
+    return slot;
+  }
+
+  // ---- one training episode ---------------------------------------------------------
+  EpisodeStats train() {
+    EpisodeStats st;
+    const Environment& env = c_.env;
+    const double gamma = c_.hyper.gamma;
+    const double w = c_.w();
+    const bool fb = c_.feedback();
+    const bool fbws = c_.method == Method::IrlFbws;
+    const bool pbrs = c_.method == Method::IrlPbrs;
+    const std::uint32_t cap = env.step_cap();
+    std::size_t ref_k = 0;
+    TopState s;
+    std::uint32_t slot = top_slot(s);
+    while (s.finished != env.all() && st.steps < cap) {
+      const PartSet avail = env.all() - s.finished;
+      const auto t = static_cast<PartIndex>(c_.policy.select(avail, [&](std::size_t i) {
+        return top_decision(top_.values(slot), slot, s, static_cast<PartIndex>(i));
+      }, c_.rng));
+      const std::uint16_t cls = c_.part_class[t];
+      const std::size_t ctx = ctx_of(slot);
+      const bool right_part = fb && ref_k < c_.reference.size() && c_.reference[ref_k] == t;
+      // ---- Manipulate(t) ----
+      std::uint8_t low = kLowDefault;
+      std::uint32_t n_steps = 0;
+      bool finished = false;
+      while (st.steps < cap) {
+        const LowInfo& li = env.low(t, low);
+        const std::size_t r = low_.row(ctx, cls, low);
+        auto a = static_cast<std::uint8_t>(c_.policy.select(static_cast<std::uint64_t>(li.legal), [&](std::size_t i) {
+          return low_decision(low_.values(r), t, low, i);
+        }, c_.rng));
+        if (fbws && !(right_part && a == li.next)) {
+          // The human says "wrong" (feedback on the proposed action, which is not executed)
+          // and suggests a valid next action, or a random one when none is valid.
+          ++st.interactions;
+          update(low_.values(r)[a], low_.counts(r)[a],
+                 -1.0 - c_.hyper.feedback + gamma * low_value(low_.values(r), li.legal));
+          a = right_part ? li.next
+                         : static_cast<std::uint8_t>(nth_member(static_cast<std::uint64_t>(li.legal),
+                                                                c_.rng.below(member_count(static_cast<std::uint64_t>(li.legal)))));
+        }
+        const LowStep step = env.step(t, low, static_cast<Action>(a));
+        double reward = step.reward;
+        if (fb && !(right_part && a == li.next)) {
+          reward -= c_.hyper.feedback;
+          if (!fbws) ++st.interactions;
+        }
+        if (pbrs) reward += w * (gamma * c_.potential.phi_low(t, step.low) - c_.potential.phi_low(t, low));
+        const double v_next = step.finished ? 0.0 : low_value(low_.values(low_.row(ctx, cls, step.low)), env.low(t, step.low).legal);
+        update(low_.values(r)[a], low_.counts(r)[a], reward + gamma * v_next);
+        ++st.steps;
+        ++n_steps;
+        st.ret += step.reward;
+        low = step.low;
+        if (step.finished) {
+          finished = true;
+          break;
+        }
+        st.violations += (s.violated > 0 || c_.low_violated(t, low)) ? 1U : 0U;
+      }
+      if (!finished) break;  // step cap
+      const TopState next = c_.finish(s, t);
+      st.violations += next.violated > 0 ? 1U : 0U;
+      const double g_n = c_.gamma_pow[std::min<std::size_t>(n_steps, c_.gamma_pow.size() - 1)];
+      const std::uint32_t next_slot = next.finished == env.all() ? kNoSlot : top_slot(next);
+      const double v_next = next_slot == kNoSlot ? 0.0 : top_value(top_.values(next_slot), next_slot, next);
+      double shaping = 0.0;
+      if (pbrs) shaping = g_n * next.phi() - s.phi();
+      if (c_.improved()) shaping = (g_n * next.phi() - s.phi()) - c_.lookahead(s, t);
+      update(top_.values(slot)[t], top_.counts(slot)[t], shaping + g_n * v_next);
+      while (ref_k < c_.reference.size() && next.finished.contains(c_.reference[ref_k])) ++ref_k;
+      s = next;
+      slot = next_slot;
+    }
+    st.complete = s.finished == env.all();
+    return st;
+  }
+
+  // ---- greedy rollout -------------------------------------------------------------------
+  template <class Sink>
+  PlanSummary rollout(Sink&& sink) const {
+    PlanSummary p;
+    const Environment& env = c_.env;
+    const std::uint32_t cap = env.step_cap();
+    std::uint64_t sig = 0xcbf29ce484222325ULL;
+    std::array<double, kMaxParts> scratch{};
+    TopState s;
+    bool stuck = false;
+    while (s.finished != env.all() && p.steps < cap && !stuck) {
+      const std::uint32_t slot = top_.find(c_.key(s));
+      const double* c_row = slot == kNoSlot ? (top_.initial(s.finished, scratch.data()), scratch.data()) : top_.values(slot);
+      const PartSet avail = env.all() - s.finished;
+      const auto t = static_cast<PartIndex>(argmax_ordered(avail, [&](std::size_t i) {
+        return top_decision(c_row, slot, s, static_cast<PartIndex>(i));
+      }));
+      sink.part(t);
+      std::uint8_t low = kLowDefault;
+      bool finished = false;
+      while (p.steps < cap) {
+        const LowInfo& li = env.low(t, low);
+        const double* row = low_row(slot, t, low);
+        const auto a = static_cast<std::uint8_t>(argmax_ordered(static_cast<std::uint64_t>(li.legal), [&](std::size_t i) {
+          return low_decision(row, t, low, i);
+        }));
+        sink.action(t, static_cast<Action>(a));
+        sig = (sig ^ (std::uint64_t{t} << 8 | a)) * 0x100000001b3ULL;
+        const LowStep step = env.step(t, low, static_cast<Action>(a));
+        ++p.steps;
+        low = step.low;
+        if (step.finished) {
+          finished = true;
+          break;
+        }
+        const bool violating = s.violated > 0 || c_.low_violated(t, low);
+        p.violations += violating ? 1U : 0U;
+        if (!step.applied) {  // no learning: the same choice forever, until the cap
+          if (violating) p.violations += cap - p.steps;
+          p.steps = cap;
+          stuck = true;
+          break;
+        }
+      }
+      if (!finished) break;
+      s = c_.finish(s, t);
+      p.violations += s.violated > 0 ? 1U : 0U;
+    }
+    p.complete = s.finished == env.all();
+    p.shortest = p.complete && p.steps == env.shortest_episode();
+    p.signature = sig;
+    return p;
+  }
+
+  void after_episode() {
+    ++c_.episodes;
+    if (c_.dirty || !c_.have_signature) {
+      struct {
+        void part(PartIndex) {}
+        void action(PartIndex, Action) {}
+      } none;
+      const PlanSummary p = rollout(none);
+      if (p.valid() && c_.have_signature && c_.last_valid && p.signature == c_.last_signature)
+        ++c_.stable;
+      else
+        c_.stable = p.valid() ? 1 : 0;
+      c_.last_signature = p.signature;
+      c_.last_valid = p.valid();
+      c_.have_signature = true;
+      c_.dirty = false;
+    } else if (c_.last_valid) {
+      ++c_.stable;
+    }
+  }
+
+ private:
+  Common c_;
+  Table top_;
+  LowTable low_;
+};
+
+using AnyAgent = std::variant<Agent<DenseTopTable>, Agent<HashedTopTable>>;
+
+}  // namespace
+
+struct Learner::Impl {
+  AnyAgent agent;
+};
+
+namespace {
+template <class F>
+decltype(auto) visit(Learner::Impl& i, F&& f) { return std::visit(std::forward<F>(f), i.agent); }
+template <class F>
+decltype(auto) visit(const Learner::Impl& i, F&& f) { return std::visit(std::forward<F>(f), i.agent); }
+}  // namespace
+
+Expected<Learner> Learner::create(const Assembly& assembly, const Hyperparameters& hyper, Method method,
+                                  std::uint64_t seed) {
+  if (auto d = validate(hyper)) return *d;
+  auto env = Environment::create(assembly, hyper.step_cap);
+  if (!env) return env.error();
+  if (uses_feedback(method) && assembly.reference.size() != assembly.size())
+    return Diagnostic{assembly.source, 0, 0,
+                      fmt::format("method {} needs the assembly's fully constrained reference sequence, and {} has none",
+                                  to_string(method), assembly.name)};
+  Common c;
+  c.assembly = assembly;
+  c.env = std::move(*env);
+  c.hyper = hyper;
+  c.method = method;
+  c.rng.reseed(seed);
+  c.policy = EpsilonGreedy(hyper.epsilon);
+  c.potential = Potential(assembly, {});
+  c.tabulate_alpha();
+  c.gamma_pow.assign(std::size_t{c.env.step_cap()} + 1, 1.0);
+  for (std::size_t n = 1; n < c.gamma_pow.size(); ++n) c.gamma_pow[n] = c.gamma_pow[n - 1] * hyper.gamma;
+  c.reference = assembly.reference;
+  c.part_class = c.compute_classes(c.classes);
+  std::vector<double> ret;
+  for (std::size_t t = 0; t < c.env.parts(); ++t) ret.push_back(c.env.optimal_return(static_cast<PartIndex>(t)));
+  NeutralInit init(std::move(ret));
+  auto impl = std::make_unique<Impl>(Impl{[&]() -> AnyAgent {
+    if (assembly.size() <= DenseTopTable::kMaxParts && hyper.gamma == 1.0)
+      return AnyAgent(std::in_place_index<0>, std::move(c), DenseTopTable(init));
+    HashedTopTable table(init);
+    table.reserve(4096);
+    return AnyAgent(std::in_place_index<1>, std::move(c), std::move(table));
+  }()});
+  return Learner(std::move(impl));
+}
+
+Learner::Learner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Learner::Learner(const Assembly& assembly, const Hyperparameters& hyper, Method method, std::uint64_t seed) {
+  auto l = create(assembly, hyper, method, seed);
+  if (!l) throw std::invalid_argument(l.error().message);
+  impl_ = std::move(l->impl_);
+}
+
+Learner::~Learner() = default;
+Learner::Learner(Learner&&) noexcept = default;
+Learner& Learner::operator=(Learner&&) noexcept = default;
+Learner::Learner(const Learner& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+Learner& Learner::operator=(const Learner& o) {
+  if (this != &o) impl_ = std::make_unique<Impl>(*o.impl_);
+  return *this;
+}
+
+void Learner::set_constraints(const KnowledgeBase& kb) { set_constraints(kb.constraints()); }
+void Learner::set_constraints(const std::vector<Constraint>& constraints) {
+  visit(*impl_, [&](auto& a) { a.set_constraints(constraints); });
+}
+const std::vector<Constraint>& Learner::constraints() const {
+  return visit(*impl_, [](const auto& a) -> const std::vector<Constraint>& { return a.common().constraints; });
+}
+
+EpisodeStats Learner::train_episode() {
+  return visit(*impl_, [](auto& a) {
+    EpisodeStats s = a.train();
+    a.after_episode();
+    return s;
+  });
+}
+
+PlanSummary Learner::greedy_summary() const {
+  return visit(*impl_, [](const auto& a) {
+    struct {
+      void part(PartIndex) {}
+      void action(PartIndex, Action) {}
+    } none;
+    return a.rollout(none);
+  });
+}
+
+Plan Learner::greedy_plan() const {
+  return visit(*impl_, [](const auto& a) {
+    struct Sink {
+      Plan* p;
+      void part(PartIndex t) { p->parts.push_back(t); }
+      void action(PartIndex t, Action x) { p->actions.emplace_back(t, x); }
+    };
+    Plan plan;
+    const PlanSummary s = a.rollout(Sink{&plan});
+    plan.steps = s.steps;
+    plan.violations = s.violations;
+    plan.complete = s.complete;
+    plan.shortest = s.shortest;
+    const auto& c = a.common();
+    std::vector<int> pos(c.env.parts(), -1);
+    for (std::size_t i = 0; i < plan.parts.size(); ++i) pos[plan.parts[i]] = static_cast<int>(i);
+    for (const Constraint& k : c.constraints) {
+      if (k.level != Constraint::Level::Part) continue;
+      if (pos[k.after] >= 0 && (pos[k.before] < 0 || pos[k.before] > pos[k.after])) plan.violated.push_back(k);
+    }
+    return plan;
+  });
+}
+
+std::uint64_t Learner::episodes() const { return visit(*impl_, [](const auto& a) { return a.common().episodes; }); }
+bool Learner::converged(std::uint32_t k) const { return stable_episodes() >= k; }
+std::uint64_t Learner::stable_episodes() const { return visit(*impl_, [](const auto& a) { return a.common().stable; }); }
+Method Learner::method() const { return visit(*impl_, [](const auto& a) { return a.common().method; }); }
+const Hyperparameters& Learner::hyperparameters() const {
+  return visit(*impl_, [](const auto& a) -> const Hyperparameters& { return a.common().hyper; });
+}
+std::size_t Learner::top_states() const { return visit(*impl_, [](const auto& a) { return a.top().size(); }); }
+bool Learner::dense() const { return impl_->agent.index() == 0; }
+
+std::optional<Diagnostic> Learner::set_epsilon(double epsilon) {
+  Hyperparameters h = hyperparameters();
+  h.epsilon = epsilon;
+  if (auto d = validate(h)) return d;
+  visit(*impl_, [&](auto& a) {
+    a.common().hyper.epsilon = epsilon;
+    a.common().policy = EpsilonGreedy(epsilon);
+  });
+  return std::nullopt;
+}
+
+std::optional<Diagnostic> Learner::set_omega(double omega) {
+  Hyperparameters h = hyperparameters();
+  h.omega = omega;
+  if (auto d = validate(h)) return d;
+  visit(*impl_, [&](auto& a) {
+    a.common().hyper.omega = omega;
+    a.common().tabulate_alpha();
+  });
+  return std::nullopt;
+}
+
+double Learner::current_alpha() const {
+  return visit(*impl_, [](const auto& a) {
+    const auto& c = a.common();
+    TopState s;
+    const std::uint32_t slot = a.top().find(c.key(s));
+    if (slot == kNoSlot) return 1.0;
+    const double* row = a.top().values(slot);
+    const auto t = argmax_ordered(c.env.all(), [&](std::size_t i) { return a.top_decision(row, slot, s, static_cast<PartIndex>(i)); });
+    const std::uint32_t n = a.top().counts(slot)[t] + 1;
+    return c.alpha[std::min<std::size_t>(n, kAlphaTable - 1)];
+  });
+}
+
+LearnerState Learner::export_state() const {
+  return visit(*impl_, [](const auto& a) {
+    const auto& c = a.common();
+    LearnerState st;
+    st.method = c.method;
+    st.hyper = c.hyper;
+    st.episodes = c.episodes;
+    st.rng = c.rng.state();
+    st.parts = static_cast<std::uint32_t>(c.env.parts());
+    const auto& top = a.top();
+    for (std::uint32_t s = 0; s < top.size(); ++s) {
+      const TopKey k = top.key(s);
+      st.top_keys.insert(st.top_keys.end(), {k.finished.word(0), k.finished.word(1), k.record});
+      st.top_values.insert(st.top_values.end(), top.values(s), top.values(s) + c.env.parts());
+      st.top_counts.insert(st.top_counts.end(), top.counts(s), top.counts(s) + c.env.parts());
+    }
+    st.low_contexts = static_cast<std::uint32_t>(a.low().contexts());
+    st.low_classes = static_cast<std::uint32_t>(a.low().classes());
+    st.part_class = c.part_class;
+    st.low_values = a.low().raw_values();
+    st.low_counts = a.low().raw_counts();
+    return st;
+  });
+}
+
+std::optional<Diagnostic> Learner::import_state(const LearnerState& st) {
+  return visit(*impl_, [&](auto& a) -> std::optional<Diagnostic> {
+    auto& c = a.common();
+    auto bad = [](std::string m) { return Diagnostic{"", 0, 0, std::move(m)}; };
+    const std::size_t n = c.env.parts();
+    if (st.method != c.method) return bad("the stored state is for another learning method");
+    if (st.parts != n) return bad(fmt::format("the stored state has {} parts, the assembly {}", st.parts, n));
+    if (st.hyper.gamma != c.hyper.gamma) return bad("the stored state was learned with another gamma");
+    const std::size_t slots = st.top_keys.size() / 3;
+    if (st.top_keys.size() % 3 != 0 || st.top_values.size() != slots * n || st.top_counts.size() != slots * n)
+      return bad("the stored top-level table is malformed");
+    if (st.part_class != c.part_class || st.low_classes != c.classes ||
+        st.low_values.size() != std::size_t{st.low_contexts} * c.classes * kLowStates * kRow ||
+        st.low_counts.size() != st.low_values.size())
+      return bad("the stored low-level table does not match the assembly and constraints");
+    for (std::size_t i = 0; i < slots; ++i) {
+      TopKey k;
+      for (std::size_t b = 0; b < 64; ++b) {
+        if ((st.top_keys[3 * i] >> b) & 1U) k.finished.insert(b);
+        if ((st.top_keys[3 * i + 1] >> b) & 1U) k.finished.insert(64 + b);
+      }
+      if (!k.finished.subset_of(c.env.all())) return bad("the stored top-level table names parts the assembly lacks");
+      k.record = st.top_keys[3 * i + 2];
+      const std::uint32_t s = a.top().slot(k);
+      std::copy_n(&st.top_values[i * n], n, a.top().values(s));
+      std::copy_n(&st.top_counts[i * n], n, a.top().counts(s));
+    }
+    a.low().set_shape(st.low_contexts, c.classes);
+    a.low().raw_values() = st.low_values;
+    a.low().raw_counts() = st.low_counts;
+    if (c.feedback()) a.low().ensure_contexts(a.top().size(), c.fresh);
+    c.episodes = st.episodes;
+    c.rng.set_state(st.rng);
+    c.hyper.omega = st.hyper.omega;
+    c.hyper.epsilon = st.hyper.epsilon;
+    c.policy = EpsilonGreedy(c.hyper.epsilon);
+    c.tabulate_alpha();
+    c.dirty = true;
+    c.have_signature = false;
+    c.stable = 0;
+    return std::nullopt;
+  });
+}
+
+}  // namespace heed::learn

@@ -1,0 +1,231 @@
+// MAXQ-0 with dynamic PBRS: exact updates on a two-part assembly, computed by hand, and the
+// learner's contract (validation, determinism, persistence, re-advice).
+#include <gtest/gtest.h>
+
+#include "heed/learn/environment.hpp"
+#include "heed/learn/learner.hpp"
+#include "heed/learn/rng.hpp"
+#include "support/test_support.hpp"
+
+namespace heed::learn {
+namespace {
+
+// Parts A (index 0) and B (index 1), both with recipe [Grasp, Release]; advice before(B, A).
+Assembly two_parts() {
+  Assembly as;
+  as.name = "two";
+  as.source = "test";
+  as.parts.resize(2);
+  as.parts[0].id = "A";
+  as.parts[1].id = "B";
+  for (auto& p : as.parts) p.recipe = {Action::Grasp, Action::Release};
+  as.reference = {1, 0};
+  return as;
+}
+
+Constraint before(PartIndex a, PartIndex b) {
+  Constraint c;
+  c.before = a;
+  c.after = b;
+  return c;
+}
+
+constexpr std::size_t G = 0, T = 1, P = 2, Am = 3, R = 4;  // Action enum order
+constexpr std::size_t kS0 = 0, kS1 = 1;                     // low states: default, after Grasp
+double low_q(const LearnerState& s, std::size_t low, std::size_t a) { return s.low_values[low * 5 + a]; }
+std::uint32_t low_n(const LearnerState& s, std::size_t low, std::size_t a) { return s.low_counts[low * 5 + a]; }
+// Dense top table: slot = bits of the finished set ({} = 0, {A} = 1, {B} = 2).
+double root_c(const LearnerState& s, std::size_t slot, std::size_t t) { return s.top_values[slot * 2 + t]; }
+
+TEST(Maxq, ExactUpdatesByHand) {
+  Hyperparameters h;
+  h.epsilon = 0.0;  // greedy, so the run is the one computed below
+  h.omega = 1.0;    // alpha = 1/n
+  h.gamma = 1.0;
+  h.weight = 10.0;
+  auto made = Learner::create(two_parts(), h, Method::IrlPbrs, 1);
+  ASSERT_TRUE(made) << made.error().message;
+  Learner& l = *made;
+  l.set_constraints(std::vector<Constraint>{before(1, 0)});
+  ASSERT_TRUE(l.dense());
+  // Initial values: Manipulate's Q = 0; C(root, s, t) = neutral completion = the optimal
+  // return of the other unfinished parts: each part is worth -(2 - 1) = -1, so
+  // C({}, A) = C({}, B) = -1 and C({A}, B) = C({B}, A) = 0.
+  LearnerState s = l.export_state();
+  EXPECT_EQ(root_c(s, 0, 0), -1.0);
+  EXPECT_EQ(root_c(s, 0, 1), -1.0);
+  EXPECT_EQ(root_c(s, 1, 1), 0.0);
+
+  // Episode 1. Root in {}: Q = V(Manip, s0) + C = 0 - 1 for both: tie -> A (declaration order).
+  // Manipulate(A), all Q 0:
+  //  s0: Grasp (first of G, P, A): applied. target = -1 + max Q(s1,.) = -1  -> Q(s0,G) = -1
+  //  s1: Transport (first of T, P, A, R): wasted. target = -1 + 0 = -1    -> Q(s1,T) = -1
+  //  s1: Position: wasted, target -1 + max(-1, 0, 0, 0) = -1               -> Q(s1,P) = -1
+  //  s1: Assemble: wasted, target -1 + max(-1, -1, 0, 0) = -1              -> Q(s1,A) = -1
+  //  s1: Release: applied, finishes: r = -1 + 1 = 0, V(finished) = 0        -> Q(s1,R) = 0
+  //  Finishing A with B unfinished violates before(B, A): the record now holds it, so
+  //  Phi({A}) = -10. Root: C({}, A) <- (Phi({A}) - Phi({})) + V(root, {A})
+  //    = -10 + [V(Manip, s0) + C({A}, B)] = -10 + (max(-1, 0, 0) + 0) = -10.
+  // Root in {A}: B. Manipulate(B):
+  //  s0: Position (Q 0, G is -1): wasted, target -1 + max(-1, 0, 0) = -1    -> Q(s0,P) = -1
+  //  s0: Assemble: wasted, target -1 + max(-1, -1, 0) = -1                   -> Q(s0,A) = -1
+  //  s0: tie at -1 -> Grasp: applied, target -1 + max Q(s1,.) = -1 + 0 = -1;
+  //      n = 2, alpha = 1/2: -1 + (-1 - -1)/2 = -1                           -> Q(s0,G) = -1
+  //  s1: Release (0): finishes, target 0, n = 2                              -> Q(s1,R) = 0
+  //  Root: C({A}, B) <- (Phi({A,B}) - Phi({A})) + 0 = (-10 - -10) + 0 = 0.
+  // Steps 5 + 4 = 9. Violations: A's finishing step (record non-empty) and then every one of
+  // B's 4 steps: 5. Return: A -1-1-1-1+0 = -4, B -1-1-1+0 = -3: -7.
+  EpisodeStats e1 = l.train_episode();
+  EXPECT_EQ(e1.steps, 9U);
+  EXPECT_EQ(e1.violations, 5U);
+  EXPECT_EQ(e1.ret, -7.0);
+  EXPECT_TRUE(e1.complete);
+  s = l.export_state();
+  EXPECT_EQ(low_q(s, kS0, G), -1.0);
+  EXPECT_EQ(low_n(s, kS0, G), 2U);
+  EXPECT_EQ(low_q(s, kS0, P), -1.0);
+  EXPECT_EQ(low_q(s, kS0, Am), -1.0);
+  EXPECT_EQ(low_q(s, kS1, T), -1.0);
+  EXPECT_EQ(low_q(s, kS1, P), -1.0);
+  EXPECT_EQ(low_q(s, kS1, Am), -1.0);
+  EXPECT_EQ(low_q(s, kS1, R), 0.0);
+  EXPECT_EQ(low_n(s, kS1, R), 2U);
+  EXPECT_EQ(root_c(s, 0, 0), -10.0);
+  EXPECT_EQ(root_c(s, 0, 1), -1.0);
+  EXPECT_EQ(root_c(s, 1, 1), 0.0);
+
+  // The greedy plan now: in {}, Q(A) = -1 - 10 = -11 < Q(B) = -1 - 1 = -2 -> B; its
+  // Manipulate picks Grasp (tie at -1, first) then Release (0); then A the same way.
+  Plan plan = l.greedy_plan();
+  EXPECT_EQ(plan.parts, (std::vector<PartIndex>{1, 0}));
+  ASSERT_EQ(plan.actions.size(), 4U);
+  EXPECT_EQ(plan.actions[0], std::make_pair(PartIndex{1}, Action::Grasp));
+  EXPECT_EQ(plan.actions[1], std::make_pair(PartIndex{1}, Action::Release));
+  EXPECT_TRUE(plan.valid());
+  EXPECT_TRUE(plan.shortest);
+  EXPECT_TRUE(plan.violated.empty());
+
+  // Episode 2: B (Grasp: target -1 + 0 = -1, n = 3; Release: 0), root C({}, B) <- 0 +
+  // V(root, {B}) = V(Manip, s0) + C({B}, A) = -1 + 0 = -1 (alpha 1, first visit); then A.
+  EpisodeStats e2 = l.train_episode();
+  EXPECT_EQ(e2.steps, 4U);
+  EXPECT_EQ(e2.violations, 0U);
+  EXPECT_EQ(e2.ret, -2.0);
+  s = l.export_state();
+  EXPECT_EQ(root_c(s, 0, 1), -1.0);
+  EXPECT_EQ(root_c(s, 2, 0), 0.0);
+  EXPECT_EQ(low_n(s, kS0, G), 4U);  // B's and A's Grasp
+  EXPECT_EQ(l.episodes(), 2U);
+  EXPECT_EQ(l.stable_episodes(), 2U);  // valid and unchanged after episodes 1 and 2
+  EXPECT_TRUE(l.converged(2));
+  EXPECT_FALSE(l.converged(3));
+}
+
+TEST(Maxq, NewAdviceResetsCountsKeepsValues) {
+  Hyperparameters h;
+  h.epsilon = 0.0;
+  Learner l(two_parts(), h, Method::IrlPbrs, 3);
+  l.set_constraints(std::vector<Constraint>{before(1, 0)});
+  l.train_episode();
+  const LearnerState before_advice = l.export_state();
+  l.set_constraints(std::vector<Constraint>{});
+  const LearnerState after = l.export_state();
+  EXPECT_EQ(after.top_values, before_advice.top_values);
+  EXPECT_EQ(after.low_values, before_advice.low_values);
+  for (auto n : after.top_counts) EXPECT_EQ(n, 0U);
+  for (auto n : after.low_counts) EXPECT_EQ(n, 0U);
+  EXPECT_FALSE(l.converged(1));
+}
+
+TEST(Maxq, RejectsBadHyperparameters) {
+  const Assembly as = test::builtin("cranfield");
+  struct Case {
+    Hyperparameters h;
+    const char* needle;
+  };
+  std::vector<Case> cases;
+  Hyperparameters h;
+  h.omega = 0.4;
+  cases.push_back({h, "omega must be in [0.5, 1]"});
+  h = {};
+  h.omega = 1.01;
+  cases.push_back({h, "omega must be in [0.5, 1]"});
+  h = {};
+  h.gamma = 0.0;
+  cases.push_back({h, "gamma must be in (0, 1]"});
+  h = {};
+  h.gamma = 1.5;
+  cases.push_back({h, "gamma must be in (0, 1]"});
+  h = {};
+  h.epsilon = -0.1;
+  cases.push_back({h, "epsilon must be in [0, 1]"});
+  h = {};
+  h.weight = 0.0;
+  cases.push_back({h, "weight w must be positive"});
+  h = {};
+  h.feedback = -1.0;
+  cases.push_back({h, "feedback penalty"});
+  for (const auto& c : cases) {
+    auto l = Learner::create(as, c.h, Method::IrlPbrs, 1);
+    ASSERT_FALSE(l) << c.needle;
+    EXPECT_NE(l.error().message.find(c.needle), std::string::npos) << l.error().message;
+  }
+  EXPECT_THROW(Learner(as, cases[0].h, Method::IrlPbrs, 1), std::invalid_argument);
+  Learner ok(as, {}, Method::Improved, 1);
+  EXPECT_TRUE(ok.set_epsilon(2.0).has_value());
+  EXPECT_EQ(ok.hyperparameters().epsilon, 0.01);
+  EXPECT_FALSE(ok.set_epsilon(0.05).has_value());
+  EXPECT_EQ(ok.hyperparameters().epsilon, 0.05);
+  EXPECT_TRUE(ok.set_omega(0.2).has_value());
+  // The feedback baselines need the reference sequence.
+  Assembly no_ref = as;
+  no_ref.reference.clear();
+  auto fb = Learner::create(no_ref, {}, Method::IrlFb, 1);
+  ASSERT_FALSE(fb);
+  EXPECT_NE(fb.error().message.find("reference sequence"), std::string::npos);
+}
+
+TEST(Maxq, MethodNames) {
+  for (Method m : kAllMethods) EXPECT_EQ(parse_method(to_string(m)), m);
+  EXPECT_EQ(parse_method("IRL-PBRS"), Method::IrlPbrs);
+  EXPECT_FALSE(parse_method("sarsa"));
+  auto list = parse_methods("irl-pbrs, improved");
+  ASSERT_TRUE(list);
+  EXPECT_EQ(list->size(), 2U);
+  auto bad = parse_methods("irl-pbrs,foo");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("'foo'"), std::string::npos);
+}
+
+TEST(Maxq, SameSeedSameRunAndPersistence) {
+  const Assembly as = test::builtin("cranfield");
+  for (Method m : kAllMethods) {
+    const std::uint64_t seed = 42;
+    Learner a(as, {}, m, seed), b(as, {}, m, seed);
+    a.set_constraints(reference_constraints(as));
+    b.set_constraints(reference_constraints(as));
+    for (int e = 0; e < 30; ++e) {
+      const EpisodeStats x = a.train_episode(), y = b.train_episode();
+      ASSERT_EQ(x.steps, y.steps) << to_string(m) << " seed " << seed << " episode " << e;
+      ASSERT_EQ(x.ret, y.ret);
+    }
+    // Export, import into a fresh learner, continue: identical to continuing the original.
+    Learner c(as, {}, m, 999);
+    c.set_constraints(reference_constraints(as));
+    ASSERT_FALSE(c.import_state(a.export_state()).has_value()) << to_string(m);
+    for (int e = 0; e < 20; ++e) {
+      const EpisodeStats x = a.train_episode(), y = c.train_episode();
+      ASSERT_EQ(x.steps, y.steps) << to_string(m) << " seed " << seed << " episode " << e;
+      ASSERT_EQ(x.violations, y.violations);
+    }
+    EXPECT_EQ(a.export_state().top_values, c.export_state().top_values);
+    EXPECT_EQ(a.greedy_plan().actions, c.greedy_plan().actions);
+  }
+  Learner x(as, {}, Method::IrlFb, 1);
+  LearnerState wrong = x.export_state();
+  wrong.parts = 3;
+  EXPECT_TRUE(x.import_state(wrong).has_value());
+}
+
+}  // namespace
+}  // namespace heed::learn
