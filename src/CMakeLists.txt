@@ -24,7 +24,8 @@ target_link_libraries(heed_core PUBLIC fmt::fmt PRIVATE heed_warnings tomlpluspl
 add_library(heed_learn
   learn/environment.cpp
   learn/hyperparameters.cpp
-  learn/learner.cpp)
+  learn/learner.cpp
+  learn/experiment.cpp)
 target_include_directories(heed_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_learn PUBLIC heed_core Threads::Threads PRIVATE heed_warnings)
 
@@ -42,7 +43,8 @@ add_library(heed_cli
   cli/cli.cpp
   cli/common.cpp
   cli/info.cpp
-  cli/generate.cpp)
+  cli/generate.cpp
+  cli/experiment.cpp)
 target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_cli PUBLIC heed_core heed_learn heed_repl CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 

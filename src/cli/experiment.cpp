@@ -1,0 +1,144 @@
+// heed experiment: the paper's Section 5.1 simulated experiment (docs/experiments.md).
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "common.hpp"
+#include "heed/learn/experiment.hpp"
+
+namespace heed::cli {
+
+namespace {
+
+struct ExperimentOptions {
+  std::string assembly = kDefaultAssembly;
+  std::string methods = "irl-pbrs,irl-fb,irl-fbws,improved";
+  std::uint32_t runs = 30;
+  std::uint32_t episodes = 500;
+  std::uint64_t seed = 1;
+  std::uint32_t threads = 0;
+  std::string csv, plot;
+  double omega = learn::Hyperparameters{}.omega;
+  double epsilon = learn::Hyperparameters{}.epsilon;
+  double weight = learn::Hyperparameters{}.weight;
+};
+
+bool find_in_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::stringstream ss(path);
+  std::string dir;
+  while (std::getline(ss, dir, ':'))
+    if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+bool write_file(const std::string& path, const std::string& text, Io& io) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  f.close();
+  if (!f) {
+    fmt::print(io.err, "heed: cannot write {}\n", path);
+    return false;
+  }
+  return true;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int run_experiment_cmd(const ExperimentOptions& o, Io& io) {
+  auto loaded = load_or_report(o.assembly, io);
+  if (!loaded) return 2;
+  auto methods = learn::parse_methods(o.methods);
+  if (!methods) {
+    fmt::print(io.err, "heed: {}\n", methods.error().message);
+    return 2;
+  }
+  if (!o.plot.empty()) {
+    const bool ok_ext = o.plot.ends_with(".svg") || o.plot.ends_with(".png");
+    if (!ok_ext) {
+      fmt::print(io.err, "heed: --plot must name a .svg or .png file, got {}\n", o.plot);
+      return 2;
+    }
+    if (!find_in_path("gnuplot")) {
+      fmt::print(io.err, "heed: --plot needs gnuplot, which is not on PATH (Debian: apt-get install gnuplot-nox)\n");
+      return 2;
+    }
+  }
+  learn::ExperimentConfig cfg;
+  cfg.methods = *methods;
+  cfg.runs = o.runs;
+  cfg.episodes = o.episodes;
+  cfg.seed = o.seed;
+  cfg.threads = o.threads != 0 ? o.threads : std::max(1U, std::thread::hardware_concurrency());
+  cfg.hyper.omega = o.omega;
+  cfg.hyper.epsilon = o.epsilon;
+  cfg.hyper.weight = o.weight;
+  if (auto d = learn::validate(cfg.hyper)) {
+    fmt::print(io.err, "heed: {}\n", d->message);
+    return 2;
+  }
+  const bool bar = &io.err == &std::cerr && ::isatty(STDERR_FILENO) == 1;
+  if (bar) {
+    cfg.progress = [&io](std::size_t done, std::size_t total) {
+      const std::size_t width = 40, fill = total == 0 ? width : done * width / total;
+      fmt::print(io.err, "\r[{}{}] {}/{} runs", std::string(fill, '#'), std::string(width - fill, ' '), done, total);
+      if (done == total) fmt::print(io.err, "\n");
+      io.err.flush();
+    };
+  }
+  auto result = learn::run_experiment(*loaded, cfg);
+  if (!result) {
+    fmt::print(io.err, "heed: {}\n", result.error().message);
+    return 2;
+  }
+  if (!o.csv.empty()) {
+    if (o.csv == "-")
+      io.out << learn::experiment_csv(*result);
+    else if (!write_file(o.csv, learn::experiment_csv(*result), io))
+      return 1;
+  }
+  io.out << learn::experiment_summary(*result);
+  if (!o.plot.empty()) {
+    const std::string script = o.plot + ".gp";
+    if (!write_file(script, learn::experiment_gnuplot(*result, o.plot), io)) return 1;
+    const int rc = std::system(fmt::format("gnuplot {}", shell_quote(script)).c_str());
+    if (rc != 0) {
+      fmt::print(io.err, "heed: gnuplot failed on {} (status {})\n", script, rc);
+      return 1;
+    }
+    fmt::print(io.out, "plot: {} (script {})\n", o.plot, script);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Runner register_experiment(CLI::App& app) {
+  auto o = std::make_shared<ExperimentOptions>();
+  add_assembly_option(app, o->assembly);
+  app.add_option("--methods", o->methods, "Comma-separated: irl-pbrs, irl-fb, irl-fbws, improved")->capture_default_str();
+  app.add_option("--runs", o->runs, "Independent seeded runs per method")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--episodes", o->episodes, "Training episodes per run")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--seed", o->seed, "Seed; run i uses an engine seeded from (seed, i)")->capture_default_str();
+  app.add_option("--threads", o->threads, "Worker threads (default: all cores); results do not depend on it");
+  app.add_option("--csv", o->csv, "Write one row per method and episode to FILE ('-': stdout)");
+  app.add_option("--plot", o->plot, "Draw Figures 4 and 5 with gnuplot into FILE.svg or FILE.png");
+  app.add_option("--omega", o->omega, "Learning-rate exponent, alpha = 1/n^omega, in [0.5, 1]")->capture_default_str();
+  app.add_option("--epsilon", o->epsilon, "Exploration probability, in [0, 1]")->capture_default_str();
+  app.add_option("--weight", o->weight, "Weight w of a violated constraint in the potential")->capture_default_str();
+  return [o](Io& io) { return run_experiment_cmd(*o, io); };
+}
+
+}  // namespace heed::cli

@@ -1,0 +1,60 @@
+#pragma once
+// The paper's Section 5.1 experiment: all knowledge before learning starts, fully constrained
+// by the reference order, several seeded runs per method spread over threads.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "heed/assembly.hpp"
+#include "heed/diagnostic.hpp"
+#include "heed/learn/hyperparameters.hpp"
+
+namespace heed::learn {
+
+struct ExperimentConfig {
+  std::vector<Method> methods{Method::IrlPbrs, Method::IrlFb, Method::IrlFbws, Method::Improved};
+  std::uint32_t runs = 30;
+  std::uint32_t episodes = 500;
+  std::uint64_t seed = 1;
+  std::uint32_t threads = 1;
+  Hyperparameters hyper;
+  /// Called on the calling thread, about ten times a second, with (runs done, runs total).
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+/// Per method, per episode e (1-based: after e training episodes), over the runs.
+struct MethodSeries {
+  Method method = Method::IrlPbrs;
+  std::vector<double> violations_mean, violations_std;
+  std::vector<double> greedy_mean, greedy_std;
+  std::vector<double> valid_share;  ///< share of runs whose greedy plan is complete and violation-free
+  std::vector<double> interactions_mean;
+  /// First episode from which >= 90% of runs have a valid greedy plan (to the end).
+  std::optional<std::uint32_t> convergence;
+  double interactions_per_episode = 0.0;  ///< mean over runs and episodes
+  double interactions_total = 0.0;        ///< mean over runs of the run's total
+};
+
+struct ExperimentResult {
+  std::string assembly;
+  std::uint32_t runs = 0, episodes = 0;
+  std::uint64_t seed = 0;
+  std::size_t constraints = 0;
+  std::vector<MethodSeries> series;
+};
+
+/// Fails when the assembly has no full reference sequence or a method cannot run on it.
+Expected<ExperimentResult> run_experiment(const Assembly& assembly, const ExperimentConfig& config);
+
+/// Header: method,episode,violations_mean,violations_std,greedy_violations_mean,
+/// greedy_violations_std,valid_share,interactions_mean
+std::string experiment_csv(const ExperimentResult& r);
+/// Convergence episode, interactions per episode and in total, per method.
+std::string experiment_summary(const ExperimentResult& r);
+/// A self-contained gnuplot script (data inline) drawing Figures 4 and 5 into `output`,
+/// SVG or PNG by its extension.
+std::string experiment_gnuplot(const ExperimentResult& r, const std::string& output);
+
+}  // namespace heed::learn

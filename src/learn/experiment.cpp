@@ -1,0 +1,212 @@
+#include "heed/learn/experiment.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "heed/learn/environment.hpp"
+#include "heed/learn/learner.hpp"
+#include "heed/learn/rng.hpp"
+
+namespace heed::learn {
+
+namespace {
+
+struct RunTrace {
+  std::vector<std::uint32_t> violations, greedy, interactions;
+  std::vector<std::uint8_t> valid;
+};
+
+void mean_std(const std::vector<RunTrace>& runs, std::size_t e, std::vector<std::uint32_t> RunTrace::*field, double& mean,
+              double& sd) {
+  double s = 0.0;
+  for (const auto& r : runs) s += (r.*field)[e];
+  mean = s / static_cast<double>(runs.size());
+  double q = 0.0;
+  for (const auto& r : runs) q += ((r.*field)[e] - mean) * ((r.*field)[e] - mean);
+  sd = std::sqrt(q / static_cast<double>(runs.size()));
+}
+
+std::string_view colour(Method m) {
+  switch (m) {
+    case Method::IrlPbrs: return "#1f4fd8";
+    case Method::IrlFb: return "#1a9e3a";
+    case Method::IrlFbws: return "#d62728";
+    case Method::Improved: return "#e08a00";
+  }
+  return "#000000";
+}
+
+}  // namespace
+
+Expected<ExperimentResult> run_experiment(const Assembly& assembly, const ExperimentConfig& cfg) {
+  auto bad = [](std::string m) { return Diagnostic{"", 0, 0, std::move(m)}; };
+  if (assembly.reference.size() != assembly.size() || assembly.size() < 2)
+    return bad(fmt::format("assembly {} has no fully constrained reference sequence to run the experiment with",
+                           assembly.name));
+  if (cfg.runs == 0 || cfg.episodes == 0) return bad("--runs and --episodes must be at least 1");
+  if (cfg.methods.empty()) return bad("no method to run");
+  const std::vector<Constraint> constraints = reference_constraints(assembly);
+  for (Method m : cfg.methods) {
+    auto probe = Learner::create(assembly, cfg.hyper, m, 0);
+    if (!probe) return probe.error();
+  }
+  const std::size_t jobs = cfg.methods.size() * cfg.runs;
+  std::vector<RunTrace> traces(jobs);
+  std::atomic<std::size_t> next{0}, done{0};
+  auto worker = [&]() {
+    for (std::size_t j = next++; j < jobs; j = next++) {
+      const Method m = cfg.methods[j / cfg.runs];
+      const std::uint64_t run = j % cfg.runs;
+      // The seed depends on the run index only: every method sees the same seeds, and the
+      // results do not depend on which thread ran the job.
+      Learner l(assembly, cfg.hyper, m, run_seed(cfg.seed, run));
+      l.set_constraints(constraints);
+      RunTrace& t = traces[j];
+      t.violations.resize(cfg.episodes);
+      t.greedy.resize(cfg.episodes);
+      t.interactions.resize(cfg.episodes);
+      t.valid.resize(cfg.episodes);
+      for (std::uint32_t e = 0; e < cfg.episodes; ++e) {
+        const EpisodeStats s = l.train_episode();
+        const PlanSummary g = l.greedy_summary();
+        t.violations[e] = s.violations;
+        t.interactions[e] = s.interactions;
+        t.greedy[e] = g.violations;
+        t.valid[e] = g.valid() ? 1 : 0;
+      }
+      ++done;
+    }
+  };
+  const std::size_t nthreads = std::max<std::size_t>(1, std::min<std::size_t>(cfg.threads, jobs));
+  std::vector<std::thread> pool;
+  for (std::size_t i = 0; i < nthreads; ++i) pool.emplace_back(worker);
+  if (cfg.progress) {
+    while (done.load() < jobs) {
+      cfg.progress(done.load(), jobs);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    cfg.progress(jobs, jobs);
+  }
+  for (auto& th : pool) th.join();
+
+  ExperimentResult res;
+  res.assembly = assembly.name;
+  res.runs = cfg.runs;
+  res.episodes = cfg.episodes;
+  res.seed = cfg.seed;
+  res.constraints = constraints.size();
+  for (std::size_t mi = 0; mi < cfg.methods.size(); ++mi) {
+    const std::vector<RunTrace> runs(traces.begin() + static_cast<std::ptrdiff_t>(mi * cfg.runs),
+                                     traces.begin() + static_cast<std::ptrdiff_t>((mi + 1) * cfg.runs));
+    MethodSeries s;
+    s.method = cfg.methods[mi];
+    double total = 0.0;
+    for (std::uint32_t e = 0; e < cfg.episodes; ++e) {
+      double m = 0, sd = 0;
+      mean_std(runs, e, &RunTrace::violations, m, sd);
+      s.violations_mean.push_back(m);
+      s.violations_std.push_back(sd);
+      mean_std(runs, e, &RunTrace::greedy, m, sd);
+      s.greedy_mean.push_back(m);
+      s.greedy_std.push_back(sd);
+      mean_std(runs, e, &RunTrace::interactions, m, sd);
+      s.interactions_mean.push_back(m);
+      total += m;
+      std::size_t ok = 0;
+      for (const auto& r : runs) ok += r.valid[e];
+      s.valid_share.push_back(static_cast<double>(ok) / static_cast<double>(runs.size()));
+    }
+    for (std::uint32_t e = cfg.episodes; e-- > 0;) {
+      if (s.valid_share[e] < 0.9) break;
+      s.convergence = e + 1;
+    }
+    s.interactions_total = total;
+    s.interactions_per_episode = total / cfg.episodes;
+    res.series.push_back(std::move(s));
+  }
+  return res;
+}
+
+std::string experiment_csv(const ExperimentResult& r) {
+  std::string out =
+      "method,episode,violations_mean,violations_std,greedy_violations_mean,greedy_violations_std,valid_share,"
+      "interactions_mean\n";
+  for (const auto& s : r.series)
+    for (std::size_t e = 0; e < s.violations_mean.size(); ++e)
+      out += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", to_string(s.method), e + 1,
+                         s.violations_mean[e], s.violations_std[e], s.greedy_mean[e], s.greedy_std[e],
+                         s.valid_share[e], s.interactions_mean[e]);
+  return out;
+}
+
+std::string experiment_summary(const ExperimentResult& r) {
+  std::string out = fmt::format("Simulated experiment on {}: {} runs x {} episodes, seed {}, {} constraints (fully constrained)\n\n",
+                                r.assembly, r.runs, r.episodes, r.seed, r.constraints);
+  out += fmt::format("{:<10}  {:>11}  {:>20}  {:>18}\n", "method", "convergence", "interactions/episode",
+                     "total interactions");
+  for (const auto& s : r.series) {
+    const std::string conv = s.convergence ? fmt::format("{}", *s.convergence) : "never";
+    std::string total = uses_feedback(s.method) ? fmt::format("{:.1f}", s.interactions_total)
+                                                : fmt::format("{} advice", r.constraints);
+    std::string per = uses_feedback(s.method) ? fmt::format("{:.2f}", s.interactions_per_episode) : "0";
+    out += fmt::format("{:<10}  {:>11}  {:>20}  {:>18}\n", to_string(s.method), conv, per, total);
+  }
+  out += "\nconvergence: first episode from which >= 90% of runs have a complete, violation-free greedy plan\n";
+  return out;
+}
+
+std::string experiment_gnuplot(const ExperimentResult& r, const std::string& output) {
+  const bool png = output.size() >= 4 && output.compare(output.size() - 4, 4, ".png") == 0;
+  std::string g;
+  g += png ? "set terminal pngcairo size 1000,1200 font 'sans,11'\n" : "set terminal svg size 1000,1200 dynamic font 'sans,11'\n";
+  g += fmt::format("set output '{}'\n", output);
+  g += "set datafile separator ','\n";
+  for (std::size_t i = 0; i < r.series.size(); ++i) {
+    const auto& s = r.series[i];
+    g += fmt::format("$m{} << EOD\n", i);
+    for (std::size_t e = 0; e < s.violations_mean.size(); ++e)
+      g += fmt::format("{},{:.6g},{:.6g},{:.6g},{:.6g}\n", e + 1, s.violations_mean[e], s.violations_std[e],
+                       s.greedy_mean[e], s.valid_share[e]);
+    g += "EOD\n";
+  }
+  g += "set multiplot layout 3,1\n";
+  g += "set grid\nset key top right\nset xlabel 'episode'\nset style fill transparent solid 0.18 noborder\n";
+  g += fmt::format("set xrange [1:{}]\n", r.episodes);
+  g += fmt::format("set title 'Figure 4: constraint violations per training episode, mean and std over {} runs ({})'\n",
+                   r.runs, r.assembly);
+  g += "set ylabel 'violations'\nset yrange [0:*]\n";
+  std::string plot = "plot ";
+  for (std::size_t i = 0; i < r.series.size(); ++i) {
+    const auto c = colour(r.series[i].method);
+    plot += fmt::format("$m{0} using 1:($2-$3 < 0 ? 0 : $2-$3):($2+$3) with filledcurves lc rgb '{1}' notitle, "
+                        "$m{0} using 1:2 with lines lw 2 lc rgb '{1}' title '{2}'", i, c, to_string(r.series[i].method));
+    plot += i + 1 < r.series.size() ? ", " : "\n";
+  }
+  g += plot;
+  g += fmt::format("set title 'Figure 5: constraint violations of the Greedy Action Selector (epsilon = 0), mean over {} runs'\n", r.runs);
+  g += "set ylabel 'greedy violations'\n";
+  plot = "plot ";
+  for (std::size_t i = 0; i < r.series.size(); ++i) {
+    plot += fmt::format("$m{0} using 1:4 with lines lw 2 lc rgb '{1}' title '{2}'", i, colour(r.series[i].method),
+                        to_string(r.series[i].method));
+    plot += i + 1 < r.series.size() ? ", " : "\n";
+  }
+  g += plot;
+  g += "set title 'Share of runs whose greedy plan is complete and violation-free (convergence: >= 0.9 to the end)'\n";
+  g += "set ylabel 'valid share'\nset yrange [0:1.05]\nset key bottom right\n";
+  plot = "plot 0.9 with lines dt 2 lc rgb '#888888' title '90%', ";
+  for (std::size_t i = 0; i < r.series.size(); ++i) {
+    plot += fmt::format("$m{0} using 1:5 with lines lw 2 lc rgb '{1}' title '{2}'", i, colour(r.series[i].method),
+                        to_string(r.series[i].method));
+    plot += i + 1 < r.series.size() ? ", " : "\n";
+  }
+  g += plot;
+  g += "unset multiplot\n";
+  return g;
+}
+
+}  // namespace heed::learn

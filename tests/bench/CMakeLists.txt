@@ -1,0 +1,5 @@
+# Google Benchmark microbenchmarks (Debian: libbenchmark-dev); not part of ctest.
+find_package(benchmark REQUIRED)
+
+add_executable(bench_learn bench_learn.cpp)
+target_link_libraries(bench_learn PRIVATE heed_learn benchmark::benchmark heed_warnings)

@@ -1,0 +1,88 @@
+// heed experiment: CSV format, determinism across thread counts, summary, errors.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "heed/learn/experiment.hpp"
+#include "support/test_support.hpp"
+
+namespace heed::learn {
+namespace {
+
+TEST(Experiment, CsvIdenticalForOneAndTwoThreads) {
+  test::TempDir dir;
+  const std::string seed = "77";
+  auto one = test::run_heed({"experiment", "--runs", "6", "--episodes", "40", "--seed", seed, "--threads", "1", "--csv",
+                             dir.file("one.csv")});
+  auto two = test::run_heed({"experiment", "--runs", "6", "--episodes", "40", "--seed", seed, "--threads", "2", "--csv",
+                             dir.file("two.csv")});
+  ASSERT_EQ(one.status, 0) << one.err;
+  ASSERT_EQ(two.status, 0) << two.err;
+  const std::string a = test::read_file(dir.file("one.csv")), b = test::read_file(dir.file("two.csv"));
+  EXPECT_EQ(a, b) << "seed " << seed;
+  EXPECT_EQ(one.out, two.out);
+  std::istringstream in(a);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header,
+            "method,episode,violations_mean,violations_std,greedy_violations_mean,greedy_violations_std,valid_share,"
+            "interactions_mean");
+  std::size_t rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 4U * 40U);
+  for (const char* m : {"irl-pbrs", "irl-fb", "irl-fbws", "improved"}) EXPECT_NE(one.out.find(m), std::string::npos);
+  EXPECT_NE(one.out.find("convergence"), std::string::npos);
+}
+
+TEST(Experiment, LibraryResultsAndOrdering) {
+  ExperimentConfig cfg;
+  cfg.runs = 30;
+  cfg.episodes = 200;
+  cfg.seed = 5;
+  cfg.threads = 2;
+  auto r = run_experiment(test::builtin("cranfield"), cfg);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r->series.size(), 4U);
+  const auto conv = [&](std::size_t i) { return r->series[i].convergence.value_or(1000000U); };
+  // The paper's ordering: IRL-PBRS before IRL-FBWS before IRL-FB; improved within 2.
+  EXPECT_LE(conv(0), 50U) << "seed " << cfg.seed;
+  EXPECT_LT(conv(0), conv(2)) << "seed " << cfg.seed;
+  EXPECT_LT(conv(2), conv(1)) << "seed " << cfg.seed;
+  EXPECT_LE(conv(3), 2U) << "seed " << cfg.seed;
+  EXPECT_EQ(r->series[0].interactions_total, 0.0);
+  EXPECT_GT(r->series[1].interactions_total, 0.0);
+  const std::string g = experiment_gnuplot(*r, "x.svg");
+  EXPECT_NE(g.find("set terminal svg"), std::string::npos);
+  EXPECT_NE(experiment_gnuplot(*r, "x.png").find("pngcairo"), std::string::npos);
+}
+
+TEST(Experiment, Errors) {
+  auto bad = test::run_heed({"experiment", "--methods", "irl-pbrs,sarsa"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("unknown method 'sarsa'"), std::string::npos) << bad.err;
+  auto omega = test::run_heed({"experiment", "--omega", "0.2", "--runs", "1", "--episodes", "1"});
+  EXPECT_EQ(omega.status, 2);
+  EXPECT_NE(omega.err.find("omega"), std::string::npos) << omega.err;
+  auto plot = test::run_heed({"experiment", "--plot", "figure.pdf"});
+  EXPECT_EQ(plot.status, 2);
+  EXPECT_NE(plot.err.find(".svg or .png"), std::string::npos) << plot.err;
+  Assembly no_ref = test::builtin("cranfield");
+  no_ref.reference.clear();
+  auto r = run_experiment(no_ref, ExperimentConfig{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("reference sequence"), std::string::npos);
+}
+
+TEST(Experiment, PlotWithGnuplot) {
+  test::TempDir dir;
+  auto r = test::run_heed({"experiment", "--runs", "2", "--episodes", "20", "--methods", "irl-pbrs,improved", "--plot",
+                           dir.file("fig.svg")});
+  if (r.status == 2 && r.err.find("gnuplot") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = test::read_file(dir.file("fig.svg"));
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("Figure 4"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace heed::learn
