@@ -28,6 +28,7 @@ struct ExperimentOptions {
   double omega = learn::Hyperparameters{}.omega;
   double epsilon = learn::Hyperparameters{}.epsilon;
   double weight = learn::Hyperparameters{}.weight;
+  bool finished_only = false;
 };
 
 bool find_in_path(const std::string& program) {
@@ -85,6 +86,7 @@ int run_experiment_cmd(const ExperimentOptions& o, Io& io) {
   cfg.hyper.omega = o.omega;
   cfg.hyper.epsilon = o.epsilon;
   cfg.hyper.weight = o.weight;
+  cfg.hyper.sticky_violations = !o.finished_only;
   if (auto d = learn::validate(cfg.hyper)) {
     fmt::print(io.err, "heed: {}\n", d->message);
     return 2;
@@ -138,6 +140,8 @@ Runner register_experiment(CLI::App& app) {
   app.add_option("--omega", o->omega, "Learning-rate exponent, alpha = 1/n^omega, in [0.5, 1]")->capture_default_str();
   app.add_option("--epsilon", o->epsilon, "Exploration probability, in [0, 1]")->capture_default_str();
   app.add_option("--weight", o->weight, "Weight w of a violated constraint in the potential")->capture_default_str();
+  app.add_flag("--finished-only-potential", o->finished_only,
+               "Evaluate the potential on the finished set only (paper-literal; telescopes away, see docs/learning.md)");
   return [o](Io& io) { return run_experiment_cmd(*o, io); };
 }
 
