@@ -46,7 +46,7 @@ add_library(heed_cli
   cli/generate.cpp
   cli/experiment.cpp)
 target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(heed_cli PUBLIC heed_core heed_learn heed_repl CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
+target_link_libraries(heed_cli PUBLIC heed_core heed_grammar heed_learn heed_repl CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 
 add_executable(heed main.cpp)
 target_link_libraries(heed PRIVATE heed_cli heed_warnings)

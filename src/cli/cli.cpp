@@ -33,6 +33,7 @@ int run(int argc, const char* const* argv, Io io) {
   };
   add("info", "Print the parts, the physical precedence and the number of valid sequences", register_info);
   add("generate", "Write a random assembly file (TOML) for scaling tests", register_generate);
+  add("translate", "Translate advice sentences from standard input, one per line (no training)", register_translate);
   add("experiment", "Run the paper's simulated experiment (Section 5.1): Figures 4 and 5, interactions", register_experiment);
 
   try {

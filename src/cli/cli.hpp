@@ -23,6 +23,7 @@ using Registrar = std::function<Runner(CLI::App& app)>;
 
 Runner register_info(CLI::App& app);
 Runner register_generate(CLI::App& app);
+Runner register_translate(CLI::App& app);
 Runner register_experiment(CLI::App& app);
 
 /// Parses argv, runs the chosen subcommand, and turns every error into a message and an

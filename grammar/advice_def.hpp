@@ -1,0 +1,300 @@
+#pragma once
+// The advice grammar (Boost.Spirit X3). Included by advice.cpp only.
+//
+// It reads a normalised sentence (see front.hpp: lower case, single spaces, ',' and ';'
+// as separate tokens, final punctuation and soft markers removed). The fixed words come
+// from lexicon.hpp; the assembly's colours and part names from the run-time symbol tables
+// in the context (ParseState::symbols), so that a new assembly file needs no recompiling.
+// docs/grammar.md has the EBNF.
+#include <boost/fusion/include/at_c.hpp>
+#include <boost/spirit/home/x3.hpp>
+
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "grammar/advice.hpp"
+#include "grammar/ast.hpp"
+#include "grammar/ast_adapted.hpp"
+#include "grammar/config.hpp"
+#include "grammar/lexicon.hpp"
+
+namespace heed::grammar::parser {
+
+using boost::fusion::at_c;
+using x3::lit;
+using x3::omit;
+
+// ---- lexical helpers ------------------------------------------------------------------
+
+constexpr bool is_word_char(char ch) {
+  const auto c = static_cast<unsigned char>(ch);
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '\'' ||
+         c == '-' || c == '_' || c >= 0x80;
+}
+
+struct word_char_parser : x3::char_parser<word_char_parser> {
+  using attribute_type = char;
+  static bool const has_attribute = true;
+  template <class Char, class Context>
+  bool test(Char ch, Context const&) const {
+    return is_word_char(static_cast<char>(ch));
+  }
+};
+word_char_parser const wc{};
+
+/// A whole word (or fixed phrase): not a prefix of a longer word.
+inline auto kw(char const* s) { return x3::lexeme[lit(s) >> !wc]; }
+
+/// The byte offset of the next token (after skipping spaces).
+struct offset_parser : x3::parser<offset_parser> {
+  using attribute_type = std::size_t;
+  static bool const has_attribute = true;
+  bool skip = true;
+  template <class It, class Ctx, class RCtx, class Attr>
+  bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
+    if (skip) x3::skip_over(first, last, ctx);
+    x3::traits::move_to(static_cast<std::size_t>(first - x3::get<state_tag>(ctx).begin), attr);
+    return true;
+  }
+};
+offset_parser const begin_offset{{}, true};
+offset_parser const end_offset{{}, false};
+
+/// A colour (Which == 0) or a noun (Which == 1) of the loaded assembly.
+template <int Which>
+struct vocabulary_parser : x3::parser<vocabulary_parser<Which>> {
+  using attribute_type = std::conditional_t<Which == 0, int, ast::Noun>;
+  static bool const has_attribute = true;
+  template <class It, class Ctx, class RCtx, class Attr>
+  bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
+    It const save = first;
+    x3::skip_over(first, last, ctx);
+    CompiledSymbols const& syms = *x3::get<state_tag>(ctx).symbols;
+    It it = first;
+    auto const* value = [&] {
+      if constexpr (Which == 0) return syms.colours.prefix_find(it, last);
+      else return syms.nouns.prefix_find(it, last);
+    }();
+    if (value == nullptr || (it != last && is_word_char(*it))) {
+      first = save;
+      return false;
+    }
+    x3::traits::move_to(*value, attr);
+    first = it;
+    return true;
+  }
+};
+vocabulary_parser<0> const colour{};
+vocabulary_parser<1> const noun{};
+
+template <class T, std::size_t N>
+x3::symbols<T> table(std::pair<std::string_view, T> const (&words)[N]) {
+  x3::symbols<T> s;
+  for (auto const& [w, v] : words) s.add(std::string(w), v);
+  return s;
+}
+template <std::size_t N>
+x3::symbols<int> table(std::string_view const (&words)[N]) {
+  x3::symbols<int> s;
+  for (auto const& w : words) s.add(std::string(w), 0);
+  return s;
+}
+
+x3::symbols<ast::Det> const det_table = table(lexicon::kDeterminers);
+x3::symbols<unsigned> const number_table = table(lexicon::kNumbers);
+x3::symbols<ast::Rel> const rel_table = table(lexicon::kRelations);
+x3::symbols<Action> const action_verb_table = table(lexicon::kActionVerbs);
+x3::symbols<Action> const gerund_table = table(lexicon::kActionGerunds);
+x3::symbols<int> const aux_table = table(lexicon::kAuxiliaries);
+x3::symbols<int> const verb_table = table(lexicon::kPlacingVerbs);
+x3::symbols<int> const neg_table = table(lexicon::kNegations);
+x3::symbols<int> const filler_table = table(lexicon::kFillers);
+x3::symbols<int> const then_table = table(lexicon::kThen);
+
+auto const det = x3::lexeme[det_table >> !wc];
+auto const number = x3::lexeme[number_table >> !wc] | x3::lexeme[x3::uint_ >> !wc];
+auto const rel = x3::lexeme[rel_table >> !wc];
+auto const action_verb = x3::lexeme[action_verb_table >> !wc];
+auto const gerund = x3::lexeme[gerund_table >> !wc];
+auto const aux = omit[x3::lexeme[aux_table >> !wc]];
+auto const verb = omit[x3::lexeme[verb_table >> !wc]];
+auto const neg = omit[x3::lexeme[neg_table >> !wc]];
+auto const filler = omit[x3::lexeme[filler_table >> !wc]];
+auto const end_filler = kw("please") | kw("thanks") | (kw("thank") >> kw("you")) | kw("always");
+auto const then_word = omit[x3::lexeme[then_table >> !wc]];
+
+// ---- rules ----------------------------------------------------------------------------
+
+struct ref_class;
+struct lhs_class;
+struct rhs_class;
+struct precedence_class;
+struct fronted_class;
+struct edge_class;
+struct chain_class;
+struct any_order_class;
+struct action_class;
+struct clause_class;
+struct matter_class;
+struct with_class;
+struct order_class;
+struct anchor_class;
+
+x3::rule<ref_class, ast::Ref, true> const ref = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<lhs_class, ast::RefList> const lhs_list = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<rhs_class, ast::RefList> const rhs_list = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<anchor_class, ast::RefList> const anchor_list = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<precedence_class, ast::Precedence> const precedence = "precedence";
+x3::rule<fronted_class, ast::Fronted> const fronted = "fronted precedence";
+x3::rule<edge_class, ast::Edge> const edge = "first or last";
+x3::rule<chain_class, ast::Chain> const chain = "chain";
+x3::rule<any_order_class, ast::AnyOrder> const any_order = "any order";
+x3::rule<action_class, ast::ActionOrder> const action_order = "action order";
+x3::rule<clause_class, ast::Clause> const clause =
+    "advice (such as 'X before Y', 'start with X', 'X then Y' or 'X last')";
+x3::rule<matter_class> const matter = "'does not matter'";
+x3::rule<with_class> const with_ = "'with'";
+x3::rule<order_class> const order_ = "'order'";
+sentence_type const sentence = "advice (such as 'X before Y', 'start with X', 'X then Y' or 'X last')";
+
+auto const list_sep = (lit(',') >> -kw("and")) | kw("and") | kw("or");
+/// What may follow a subject: a reference list ends before it.
+auto const stop = rel | aux | neg | kw("first") | kw("last") | kw("in") | kw("at") | then_word;
+auto const colour_list = colour >> *(list_sep >> colour >> !stop);
+
+auto const check_ref = [](auto& ctx) {
+  ast::Ref const& r = x3::_attr(ctx);
+  x3::_pass(ctx) = !r.colours.empty() || r.noun.kind != ast::kNone || r.det == ast::Det::Other ||
+                  r.det == ast::Det::AllOther;
+};
+auto const ref_def = (begin_offset >> (det | x3::attr(ast::Det::None)) >> (number | x3::attr(0u)) >>
+                      (colour_list | x3::attr(std::vector<int>())) >> (noun | x3::attr(ast::Noun{})) >>
+                      end_offset)[check_ref];
+auto const lhs_list_def = ref % list_sep;
+auto const rhs_list_def = ref >> *(list_sep >> ref >> !stop);
+
+auto const mid = omit[*aux] >> x3::matches[neg] >> omit[*aux];
+auto const precedence_def = x3::matches[neg] >> omit[-verb] >> lhs_list >> mid >> rel > rhs_list;
+/// The anchor of a fronted clause ends at its comma: "After the shaft, (place) the lever".
+auto const anchor_list_def = ref % (kw("and") | kw("or"));
+auto const fronted_def = (rel > anchor_list) >> -lit(',') >> omit[-verb] > lhs_list;
+
+auto const start_word = kw("start") | kw("begin") | kw("starting") | kw("beginning") | kw("starts") | kw("begins");
+auto const end_word = kw("end") | kw("finish") | kw("ending") | kw("finishing") | kw("ends") | kw("finishes");
+auto const with__def = kw("with");
+auto const order__def = kw("order");
+auto const at_start = kw("first") | (kw("at") >> kw("the") >> (kw("start") | kw("beginning")));
+auto const at_end = kw("last") | (kw("at") >> kw("the") >> -kw("very") >> kw("end"));
+
+auto const make_edge = [](bool last) {
+  return [last](auto& ctx) {
+    x3::_val(ctx).last = last;
+    x3::_val(ctx).refs = x3::_attr(ctx);
+  };
+};
+auto const edge_def =
+    (start_word >> with_ > lhs_list)[make_edge(false)] |
+    (end_word >> with_ > lhs_list)[make_edge(true)] |
+    (kw("the") >> kw("first") >> omit[-noun] >> omit[+aux] > lhs_list)[make_edge(false)] |
+    (kw("the") >> kw("last") >> omit[-noun] >> omit[+aux] > lhs_list)[make_edge(true)] |
+    (omit[-verb] >> lhs_list >> omit[*aux] >> at_start)[make_edge(false)] |
+    (omit[-verb] >> lhs_list >> omit[*aux] >> at_end)[make_edge(true)] |
+    (kw("first") >> omit[-verb] >> lhs_list)[make_edge(false)] |
+    (kw("last") >> omit[-verb] >> lhs_list)[make_edge(true)];
+
+auto const clause_end = &(lit(',') | lit(';') | kw("and") | kw("but") | kw("then") | end_filler | x3::eoi);
+auto const then_sep = -lit(',') >> -kw("and") >> then_word >> omit[-verb];
+auto const make_chain = [](bool pinned) {
+  return [pinned](auto& ctx) {
+    auto& a = x3::_attr(ctx);
+    ast::Chain& c = x3::_val(ctx);
+    c.pinned_start = pinned;
+    c.items.clear();
+    c.items.push_back(at_c<0>(a));
+    for (auto& item : at_c<1>(a)) c.items.push_back(item);
+  };
+};
+auto const make_listed = [](auto& ctx) {
+  ast::Chain& c = x3::_val(ctx);
+  c.listed = true;
+  c.items.clear();
+  for (auto const& r : x3::_attr(ctx)) c.items.push_back({r});
+};
+auto const in_that_order = kw("in") >> (kw("that") | kw("this") | (kw("the") >> (kw("given") | kw("same")))) > order_;
+auto const chain_def =
+    (start_word >> with_ >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(true)] |
+    (kw("first") >> omit[-verb] >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
+    (omit[-verb] >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
+    (omit[-verb] >> lhs_list >> omit[*aux] >> in_that_order)[make_listed];
+
+auto const matter_def = omit[*aux] >> ((neg >> (kw("matter") | kw("matters") | kw("important"))) | kw("irrelevant"));
+auto const make_any = [](auto& ctx) { x3::_val(ctx).refs = x3::_attr(ctx); };
+auto const any_order_def =
+    (omit[-verb] >> lhs_list >> omit[*aux] >> kw("in") >> kw("any") > order_)[make_any] |
+    (kw("the") >> order_ >> (kw("of") | kw("between")) > lhs_list > matter)[make_any];
+
+auto const pronoun = kw("it") | kw("them") | kw("each") >> -noun | kw("every") >> noun;
+auto const action_order_def = x3::matches[neg] >> action_verb >> (lhs_list | x3::attr(ast::RefList())) >> rel >>
+                              (gerund | action_verb) >> omit[-pronoun];
+
+/// Wraps a clause alternative: parses its body and records where the clause is.
+template <class T, class Subject>
+struct body_parser : x3::unary_parser<Subject, body_parser<T, Subject>> {
+  using base_type = x3::unary_parser<Subject, body_parser<T, Subject>>;
+  using attribute_type = ast::Clause;
+  static bool const has_attribute = true;
+  constexpr body_parser(Subject const& s) : base_type(s) {}
+  template <class It, class Ctx, class RCtx, class Attr>
+  bool parse(It& first, It const& last, Ctx const& ctx, RCtx& rctx, Attr& attr) const {
+    x3::skip_over(first, last, ctx);
+    It const start = first;
+    T value{};
+    if (!this->subject.parse(first, last, ctx, rctx, value)) {
+      first = start;
+      return false;
+    }
+    auto const& st = x3::get<state_tag>(ctx);
+    ast::Clause c;
+    c.begin = static_cast<std::size_t>(start - st.begin);
+    c.end = static_cast<std::size_t>(first - st.begin);
+    c.body = std::move(value);
+    attr = std::move(c);
+    return true;
+  }
+};
+template <class T, class Subject>
+body_parser<T, Subject> body(Subject const& s) {
+  return {s};
+}
+
+auto const clause_def = body<ast::ActionOrder>(action_order) | body<ast::Chain>(chain) |
+                        body<ast::AnyOrder>(any_order) | body<ast::Edge>(edge) | body<ast::Fronted>(fronted) |
+                        body<ast::Precedence>(precedence);
+
+auto const clause_sep = lit(';') >> -kw("and") >> -kw("then") |
+                        lit(',') >> -kw("and") >> -kw("then") >> -kw("also") |
+                        kw("and") >> -kw("then") >> -kw("also") | kw("but") >> -kw("also") | kw("then");
+auto const trailing = omit[*(end_filler | lit(','))] >> x3::eoi;
+auto const sentence_def = omit[*(filler | lit(','))] >> clause >> *(clause_sep >> !trailing > clause) >>
+                          omit[*(end_filler | lit(','))];
+
+BOOST_SPIRIT_DEFINE(ref, lhs_list, rhs_list, anchor_list, precedence, fronted, edge, chain, any_order, action_order, clause, matter,
+                    with_, order_, sentence)
+
+/// The outermost rule records the first expectation failure instead of printing it.
+struct sentence_class {
+  template <class It, class Exception, class Context>
+  x3::error_handler_result on_error(It&, It const&, Exception const& x, Context const& ctx) {
+    ParseState& st = x3::get<state_tag>(ctx);
+    if (!st.failed) {
+      st.failed = true;
+      st.error_offset = static_cast<std::size_t>(x.where() - st.begin);
+      st.expected = x.which();
+    }
+    return x3::error_handler_result::fail;
+  }
+};
+
+}  // namespace heed::grammar::parser

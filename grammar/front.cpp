@@ -1,0 +1,444 @@
+// The front of the grammar without Spirit: the vocabulary, normalisation, the word check
+// with suggestions, and the caret-line diagnostics.
+#include "grammar/front.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+
+#include "grammar/lexicon.hpp"
+
+namespace heed::grammar {
+
+namespace {
+
+std::string lower_ascii(std::string_view s) {
+  std::string out(s);
+  for (auto& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+/// Lower case, one space between words.
+std::string clean_phrase(std::string_view s) {
+  std::string out;
+  bool space = false;
+  for (char c : lower_ascii(s)) {
+    if (c == ' ' || c == '\t' || c == '-') {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += c;
+  }
+  return out;
+}
+
+std::string pluralise(const std::string& phrase) {
+  auto ends = [&](std::string_view suf) {
+    return phrase.size() >= suf.size() && phrase.compare(phrase.size() - suf.size(), suf.size(), suf) == 0;
+  };
+  if (ends("s") || ends("x") || ends("z") || ends("ch") || ends("sh")) return phrase + "es";
+  if (ends("y") && phrase.size() >= 2 && std::string_view("aeiou").find(phrase[phrase.size() - 2]) == std::string::npos)
+    return phrase.substr(0, phrase.size() - 1) + "ies";
+  return phrase + "s";
+}
+
+void add_words(std::vector<std::string>& out, std::string_view phrase) {
+  std::size_t i = 0;
+  while (i < phrase.size()) {
+    std::size_t j = phrase.find(' ', i);
+    if (j == std::string_view::npos) j = phrase.size();
+    if (j > i) out.emplace_back(phrase.substr(i, j - i));
+    i = j + 1;
+  }
+}
+
+template <class Table>
+void add_table(std::vector<std::string>& out, const Table& t) {
+  for (const auto& e : t) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(e)>, std::string_view>) add_words(out, e);
+    else add_words(out, e.first);
+  }
+}
+
+void sort_unique(std::vector<std::string>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+/// Optimal string alignment distance (edits and adjacent transpositions).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
+struct CodePoint {
+  std::size_t offset = 0;  ///< byte offset in the input
+  std::size_t length = 1;  ///< bytes
+  char32_t value = 0;
+  bool valid = true;
+};
+
+/// Decodes UTF-8; an invalid byte becomes one invalid code point of one byte.
+std::vector<CodePoint> decode(std::string_view s) {
+  std::vector<CodePoint> out;
+  out.reserve(s.size());
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    CodePoint cp;
+    cp.offset = i;
+    std::size_t len = 0;
+    char32_t v = 0;
+    char32_t min = 0;
+    if (c < 0x80) {
+      len = 1;
+      v = c;
+    } else if ((c & 0xE0) == 0xC0) {
+      len = 2;
+      v = c & 0x1F;
+      min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      len = 3;
+      v = c & 0x0F;
+      min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      len = 4;
+      v = c & 0x07;
+      min = 0x10000;
+    }
+    bool ok = len > 0 && i + len <= s.size();
+    for (std::size_t k = 1; ok && k < len; ++k) {
+      const auto cc = static_cast<unsigned char>(s[i + k]);
+      if ((cc & 0xC0) != 0x80) ok = false;
+      else v = (v << 6) | (cc & 0x3F);
+    }
+    if (ok && len > 1 && (v < min || v > 0x10FFFF || (v >= 0xD800 && v <= 0xDFFF))) ok = false;
+    if (!ok) {
+      cp.length = 1;
+      cp.value = c;
+      cp.valid = false;
+      i += 1;
+    } else {
+      cp.length = len;
+      cp.value = v;
+      i += len;
+    }
+    out.push_back(cp);
+  }
+  return out;
+}
+
+bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == 0xA0; }
+bool is_control(char32_t c) { return c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0); }
+bool is_apostrophe(char32_t c) { return c == '\'' || c == 0x2018 || c == 0x2019; }
+bool is_ascii_word(char32_t c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+struct Token {
+  std::string text;
+  std::vector<int> columns;  ///< per byte of text
+  int end_column = 0;        ///< column just past it
+  bool word = true;
+  std::vector<std::size_t> bytes;  ///< per byte of text: offset in the original
+};
+
+std::string join_words(const std::vector<std::string>& v, std::string_view last_sep) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) out += i + 1 == v.size() ? last_sep : std::string_view(", ");
+    out += v[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+Vocabulary make_vocabulary(const Assembly& a) {
+  Vocabulary v;
+  v.part_count = a.size();
+  for (const auto& c : a.colours()) {
+    v.colours.push_back(clean_phrase(c));
+    PartSet s;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (a.parts[i].colour == c) s.insert(i);
+    v.colour_parts.push_back(s);
+  }
+  auto kind_of = [&](const std::string& singular) -> int {
+    for (std::size_t k = 0; k < v.kinds.size(); ++k)
+      if (v.kinds[k].singular == singular) return static_cast<int>(k);
+    return -1;
+  };
+  auto add_noun = [&](const std::string& word, ast::Noun n) {
+    for (const auto& [w, existing] : v.nouns)
+      if (w == word) return;
+    v.nouns.emplace_back(word, n);
+  };
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Part& p = a.parts[i];
+    std::vector<std::pair<std::string, std::string>> names;
+    const std::string name = clean_phrase(p.name);
+    names.emplace_back(name, p.plural.empty() ? pluralise(name) : clean_phrase(p.plural));
+    for (const auto& syn : p.synonyms) {
+      const std::string s = clean_phrase(syn);
+      names.emplace_back(s, pluralise(s));
+    }
+    for (const auto& [singular, plural] : names) {
+      if (singular.empty()) continue;
+      int k = kind_of(singular);
+      if (k < 0) {
+        v.kinds.push_back({singular, plural, {}});
+        k = static_cast<int>(v.kinds.size() - 1);
+      }
+      v.kinds[static_cast<std::size_t>(k)].parts.insert(i);
+    }
+  }
+  // The head noun of a multi-word name names every part it heads: "peg" for "round peg"
+  // and "square peg", so that "the red pegs" works.
+  const std::size_t named = v.kinds.size();
+  for (std::size_t k = 0; k < named; ++k) {
+    const auto sp = v.kinds[k].singular.rfind(' ');
+    const auto pp = v.kinds[k].plural.rfind(' ');
+    if (sp == std::string::npos || pp == std::string::npos) continue;
+    const std::string head = v.kinds[k].singular.substr(sp + 1);
+    const std::string heads = v.kinds[k].plural.substr(pp + 1);
+    int h = kind_of(head);
+    if (h < 0) {
+      v.kinds.push_back({head, heads, {}});
+      h = static_cast<int>(v.kinds.size() - 1);
+    } else if (static_cast<std::size_t>(h) < named) {
+      continue;  // a name of its own
+    }
+    v.kinds[static_cast<std::size_t>(h)].parts = v.kinds[static_cast<std::size_t>(h)].parts | v.kinds[k].parts;
+  }
+  for (std::size_t k = 0; k < v.kinds.size(); ++k) {
+    add_noun(v.kinds[k].singular, {static_cast<int>(k), false});
+    add_noun(v.kinds[k].plural, {static_cast<int>(k), true});
+  }
+  for (const auto& [w, plural] : lexicon::kGenericNouns)
+    add_noun(std::string(w), {w == "one" || w == "ones" ? ast::kOne : ast::kGeneric, plural});
+
+  for (const auto& c : v.colours) add_words(v.assembly_words, c);
+  for (const auto& k : v.kinds) {
+    add_words(v.assembly_words, k.singular);
+    add_words(v.assembly_words, k.plural);
+  }
+  sort_unique(v.assembly_words);
+  v.known_words = v.assembly_words;
+  add_table(v.known_words, lexicon::kDeterminers);
+  add_table(v.known_words, lexicon::kNumbers);
+  add_table(v.known_words, lexicon::kGenericNouns);
+  add_table(v.known_words, lexicon::kRelations);
+  add_table(v.known_words, lexicon::kAuxiliaries);
+  add_table(v.known_words, lexicon::kPlacingVerbs);
+  add_table(v.known_words, lexicon::kNegations);
+  add_table(v.known_words, lexicon::kFillers);
+  add_table(v.known_words, lexicon::kSoftMarkers);
+  add_table(v.known_words, lexicon::kThen);
+  add_table(v.known_words, lexicon::kActionVerbs);
+  add_table(v.known_words, lexicon::kActionGerunds);
+  add_table(v.known_words, lexicon::kOtherWords);
+  sort_unique(v.known_words);
+  v.symbols = compile_symbols(v);
+  return v;
+}
+
+std::vector<std::string> suggestions(std::string_view word, const Vocabulary& v) {
+  const std::size_t limit = word.size() <= 3 ? 1 : word.size() <= 6 ? 2 : 3;
+  struct Candidate {
+    std::size_t distance;
+    bool generic;
+    std::string word;
+  };
+  std::vector<Candidate> c;
+  for (const auto& w : v.known_words) {
+    if (w.size() < 2 && word.size() > 2) continue;
+    const std::size_t d = edit_distance(word, w);
+    if (d <= limit)
+      c.push_back({d, !std::binary_search(v.assembly_words.begin(), v.assembly_words.end(), w), w});
+  }
+  std::sort(c.begin(), c.end(), [](const Candidate& x, const Candidate& y) {
+    return std::tie(x.distance, x.generic, x.word) < std::tie(y.distance, y.generic, y.word);
+  });
+  std::vector<std::string> out;
+  for (const auto& x : c) {
+    if (out.size() == 3 || x.distance > c.front().distance) break;
+    out.push_back(x.word);
+  }
+  return out;
+}
+
+Diagnostic point_at(std::string_view original, int column, int width, std::string message) {
+  // Display cells, one per code point (invalid bytes and control characters as '?').
+  std::vector<std::string> cells;
+  for (const auto& cp : decode(original)) {
+    if (!cp.valid || (is_control(cp.value) && cp.value != '\t')) cells.emplace_back("?");
+    else if (is_space(cp.value)) cells.emplace_back(" ");
+    else cells.emplace_back(original.substr(cp.offset, cp.length));
+  }
+  const std::size_t col = static_cast<std::size_t>(std::max(1, column));
+  std::size_t first = 0, last = cells.size();
+  constexpr std::size_t kWindow = 72;
+  if (cells.size() > kWindow) {
+    first = col > kWindow / 2 ? col - kWindow / 2 : 0;
+    if (first + kWindow > cells.size()) first = cells.size() > kWindow ? cells.size() - kWindow : 0;
+    last = std::min(cells.size(), first + kWindow);
+  }
+  std::string line = first > 0 ? "..." : "";
+  std::size_t caret_at = line.size() + (col - 1 >= first ? col - 1 - first : 0);
+  for (std::size_t i = first; i < last; ++i) line += cells[i];
+  if (last < cells.size()) line += "...";
+  Diagnostic d;
+  d.column = column;
+  d.message = std::move(message);
+  if (!cells.empty()) {
+    d.message += "\n  " + line + "\n  " + std::string(caret_at, ' ') +
+                 std::string(static_cast<std::size_t>(std::max(1, width)), '^');
+  }
+  return d;
+}
+
+Expected<Normalised> normalise(std::string_view s, const Vocabulary& v) {
+  if (s.size() > kMaxSentenceBytes) {
+    Diagnostic d;
+    d.message = fmt::format("the sentence is too long ({} bytes; at most {}): give one piece of advice at a time",
+                            s.size(), kMaxSentenceBytes);
+    return d;
+  }
+  const auto cps = decode(s);
+  std::vector<Token> tokens;
+  bool in_word = false;
+  bool trailing_end_mark = false;
+  for (std::size_t i = 0; i < cps.size(); ++i) {
+    const CodePoint& cp = cps[i];
+    const int col = static_cast<int>(i) + 1;
+    if (!cp.valid)
+      return point_at(s, col, 1, fmt::format("invalid UTF-8 at column {} (byte 0x{:02X})", col, static_cast<unsigned>(cp.value)));
+    if (is_control(cp.value) && !is_space(cp.value))
+      return point_at(s, col, 1, fmt::format("control character U+{:04X} at column {}", static_cast<unsigned>(cp.value), col));
+    const char32_t c = cp.value;
+    const bool word_char = is_ascii_word(c) || is_apostrophe(c) || (c >= 0x80 && !is_space(c) && c != 0x201C && c != 0x201D);
+    if (word_char) {
+      if (!in_word) {
+        tokens.push_back({});
+        in_word = true;
+      }
+      Token& t = tokens.back();
+      if (is_apostrophe(c)) {
+        t.text += '\'';
+        t.columns.push_back(col);
+        t.bytes.push_back(cp.offset + cp.length - 1);
+      } else if (c < 0x80) {
+        t.text += lower_ascii(std::string(1, static_cast<char>(c)));
+        t.columns.push_back(col);
+        t.bytes.push_back(cp.offset);
+      } else {
+        t.text.append(s.substr(cp.offset, cp.length));
+        t.columns.insert(t.columns.end(), cp.length, col);
+        for (std::size_t k = 0; k < cp.length; ++k) t.bytes.push_back(cp.offset + k);
+      }
+      t.end_column = col + 1;
+      trailing_end_mark = false;
+      continue;
+    }
+    in_word = false;
+    if (is_space(c) || c == '-') continue;
+    if (c == ',' || c == ';' || c == ':') {
+      tokens.push_back({c == ';' ? ";" : ",", {col}, col + 1, false, {cp.offset}});
+      continue;
+    }
+    if (c == '.' || c == '!' || c == '?') {
+      // Final punctuation is optional; inside the line it separates clauses like ';'.
+      if (!trailing_end_mark) tokens.push_back({";", {col}, col + 1, false, {cp.offset}});
+      trailing_end_mark = true;
+      continue;
+    }
+    const std::string shown = c < 0x80 ? std::string(1, static_cast<char>(c)) : std::string(s.substr(cp.offset, cp.length));
+    return point_at(s, col, 1, fmt::format("unexpected character '{}' at column {}", shown, col));
+  }
+  // Drop final punctuation (and separators) at the end.
+  while (!tokens.empty() && !tokens.back().word) tokens.pop_back();
+  if (tokens.empty()) {
+    Diagnostic d;
+    d.message = "empty sentence: give advice such as 'the red pegs before the shaft' or 'start with a yellow block'";
+    return d;
+  }
+
+  Normalised n;
+  n.original = std::string(s);
+  // Soft markers, anywhere.
+  for (std::size_t i = 0; i < tokens.size();) {
+    bool removed = false;
+    for (std::string_view marker : lexicon::kSoftMarkers) {
+      std::vector<std::string> words;
+      add_words(words, marker);
+      if (i + words.size() > tokens.size()) continue;
+      bool match = true;
+      for (std::size_t k = 0; k < words.size() && match; ++k)
+        match = tokens[i + k].word && tokens[i + k].text == words[k];
+      if (!match) continue;
+      n.soft = true;
+      n.soft_words.emplace_back(marker);
+      tokens.erase(tokens.begin() + static_cast<std::ptrdiff_t>(i),
+                   tokens.begin() + static_cast<std::ptrdiff_t>(i + words.size()));
+      removed = true;
+      break;
+    }
+    if (!removed) ++i;
+  }
+  while (!tokens.empty() && !tokens.back().word) tokens.pop_back();
+  if (tokens.empty()) {
+    Diagnostic d;
+    d.message = fmt::format("'{}' on its own is not advice: say what should come before what", n.soft_words.front());
+    return d;
+  }
+  // Every word must be known.
+  for (const Token& t : tokens) {
+    if (!t.word) continue;
+    if (std::all_of(t.text.begin(), t.text.end(), [](char c) { return c >= '0' && c <= '9'; })) continue;
+    if (std::binary_search(v.known_words.begin(), v.known_words.end(), t.text)) continue;
+    const int col = t.columns.front();
+    const int width = t.end_column - col;
+    const auto sugg = suggestions(t.text, v);
+    std::string msg = fmt::format("unknown word '{}' at column {}", t.text, col);
+    if (!sugg.empty()) {
+      std::vector<std::string> quoted;
+      for (const auto& w : sugg) quoted.push_back("'" + w + "'");
+      msg += fmt::format(": did you mean {}?", join_words(quoted, " or "));
+    } else {
+      std::vector<std::string> kinds;
+      for (const auto& k : v.kinds) kinds.push_back(k.singular);
+      msg += fmt::format(": the colours here are {}, and the parts are {}", join_words(v.colours, " and "),
+                         join_words(kinds, " and "));
+    }
+    return point_at(s, col, width, std::move(msg));
+  }
+  for (const Token& t : tokens) {
+    if (!n.text.empty()) {
+      n.text += ' ';
+      n.column.push_back(t.columns.front());
+      n.source.push_back(t.bytes.front());
+    }
+    n.text += t.text;
+    n.column.insert(n.column.end(), t.columns.begin(), t.columns.end());
+    n.source.insert(n.source.end(), t.bytes.begin(), t.bytes.end());
+  }
+  n.column.push_back(tokens.back().end_column);
+  n.source.push_back(s.size());
+  return n;
+}
+
+}  // namespace heed::grammar

@@ -1,0 +1,90 @@
+// heed translate: reads advice sentences from standard input, one per line, applies them in
+// order to one knowledge base exactly as the REPL would (no training), and prints one result
+// per sentence: readable text, or with --json one JSON object per line.
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <istream>
+#include <memory>
+#include <string>
+
+#include "common.hpp"
+#include "grammar/translator.hpp"
+#include "heed/constraints.hpp"
+#include "heed/counting.hpp"
+
+namespace heed::cli {
+
+namespace {
+
+struct TranslateOptions {
+  std::string assembly;
+  bool json = false;
+};
+
+nlohmann::json outcome_json(const Assembly& a, const std::string& sentence, const AdviceOutcome& o,
+                            const SequenceCount& count) {
+  nlohmann::json j;
+  j["sentence"] = sentence;
+  j["ok"] = o.ok();
+  j["added"] = nlohmann::json::array();
+  j["added_actions"] = nlohmann::json::array();
+  if (o.ok()) {
+    for (const auto& c : o.added.added) {
+      if (c.level == Constraint::Level::Part)
+        j["added"].push_back({a.parts[c.before].id, a.parts[c.after].id});
+      else
+        j["added_actions"].push_back(
+            {a.parts[c.part].id, std::string(to_string(c.p)), std::string(to_string(c.q))});
+    }
+  }
+  j["left_out"] = o.left_out_ids;
+  j["predicates"] = o.predicates_text;
+  j["notes"] = o.translation.notes;
+  j["soft"] = o.translation.soft;
+  j["weight"] = o.translation.weight;
+  if (o.ok() && o.added.id != 0) j["advice"] = o.added.id;
+  j["sequences"] = count_json(count);
+  if (!o.ok()) {
+    const Diagnostic* d = o.translation.error ? &*o.translation.error : nullptr;
+    j["error"] = d ? d->message : o.message();
+    if (d && d->column > 0) j["column"] = d->column;
+    if (o.translation.conflict) j["conflict"] = o.translation.conflict->message;
+  }
+  return j;
+}
+
+int run_translate(const TranslateOptions& opt, Io& io) {
+  auto loaded = load_or_report(opt.assembly, io);
+  if (!loaded) return 2;
+  const Assembly& a = *loaded;
+  KnowledgeBase kb(a);
+  const Translator translator(a);
+  std::string line;
+  while (std::getline(io.in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const AdviceOutcome o = give_advice(translator, kb, line);
+    const SequenceCount count = count_sequences(kb, /*with_physical=*/false);
+    if (opt.json) {
+      // Invalid UTF-8 in the sentence is replaced in the JSON text, never an exception.
+      io.out << outcome_json(a, line, o, count).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    } else {
+      std::string shown = line;  // control characters would garble the terminal
+      for (auto& c : shown)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+      fmt::print(io.out, "> {}\n{}\n  sequences (advice only): {}\n", shown, o.message(), count.text());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+Runner register_translate(CLI::App& app) {
+  auto o = std::make_shared<TranslateOptions>();
+  add_assembly_option(app, o->assembly);
+  app.add_flag("--json", o->json, "Print one JSON object per sentence");
+  return [o](Io& io) { return run_translate(*o, io); };
+}
+
+}  // namespace heed::cli

@@ -1,0 +1,129 @@
+// End to end: `heed translate` reads sentences from standard input and prints one result each.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/test_support.hpp"
+
+namespace heed {
+namespace {
+
+using test::run_heed;
+
+std::vector<nlohmann::json> json_lines(const std::string& out) {
+  std::vector<nlohmann::json> v;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) v.push_back(nlohmann::json::parse(line));
+  return v;
+}
+
+TEST(TranslateCli, Participant2Json) {
+  auto r = run_heed({"translate", "--json"},
+                    "Start with one yellow block\n"
+                    "Place all red, blue and white objects before the green, purple and yellow block\n"
+                    "End with a yellow block\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = json_lines(r.out);
+  ASSERT_EQ(j.size(), 3u);
+  EXPECT_EQ(j[0]["sentence"], "Start with one yellow block");
+  EXPECT_EQ(j[0]["ok"], true);
+  EXPECT_EQ(j[0]["added"].size(), 8u);
+  EXPECT_EQ(j[0]["added"][0], nlohmann::json::array({"plate1", "plate2"}));
+  EXPECT_EQ(j[0]["sequences"], 40320);
+  EXPECT_EQ(j[1]["left_out"], nlohmann::json::array({"plate1"}));
+  EXPECT_EQ(j[1]["added"].size(), 15u);
+  EXPECT_EQ(j[1]["sequences"], 720);
+  EXPECT_EQ(j[2]["added"], nlohmann::json::parse(R"([["spacer","plate2"],["lever","plate2"]])"));
+  EXPECT_EQ(j[2]["sequences"], 240);
+  EXPECT_FALSE(j[2].contains("error"));
+}
+
+TEST(TranslateCli, Participant5Json) {
+  auto r = run_heed({"translate", "--json", "--assembly", test::source_path("assemblies/cranfield.toml")},
+                    "Start with yellow\nYellow after red\nBlue before yellow\nWhite before yellow\n"
+                    "Green before yellow\nPurple before yellow\nGreen after blue\nPurple after white\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = json_lines(r.out);
+  ASSERT_EQ(j.size(), 8u);
+  std::size_t pairs = 0;
+  for (const auto& x : j) pairs += x["added"].size();
+  EXPECT_EQ(pairs, 18u);
+  EXPECT_EQ(j[1]["left_out"], nlohmann::json::array({"plate1"}));
+  EXPECT_EQ(j[7]["sequences"], 840);
+}
+
+TEST(TranslateCli, FailuresAreReportedAndChangeNothing) {
+  auto r = run_heed({"translate", "--json"},
+                    "the shaft before the spacer\nGreen before purpel\nthe spacer before the shaft\n\n"
+                    "the shaft before\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = json_lines(r.out);
+  ASSERT_EQ(j.size(), 5u);
+  EXPECT_EQ(j[0]["sequences"], 181440);
+  EXPECT_EQ(j[1]["ok"], false);
+  EXPECT_EQ(j[1]["column"], 14);
+  EXPECT_EQ(j[1]["added"], nlohmann::json::array());
+  EXPECT_EQ(j[1]["sequences"], 181440);
+  EXPECT_EQ(j[1]["error"], "unknown word 'purpel' at column 14: did you mean 'purple'?\n"
+                           "  Green before purpel\n"
+                           "               ^^^^^^");
+  EXPECT_EQ(j[2]["ok"], false);
+  EXPECT_EQ(j[2]["column"], 1);
+  EXPECT_NE(j[2]["error"].get<std::string>().find("advice 1: \"the shaft before the spacer\""), std::string::npos);
+  EXPECT_EQ(j[3]["ok"], false);
+  EXPECT_FALSE(j[3].contains("column"));
+  EXPECT_EQ(j[4]["ok"], false);
+  EXPECT_EQ(j[4]["column"], 17);
+  EXPECT_EQ(j[4]["sequences"], 181440);
+}
+
+TEST(TranslateCli, TextModeGolden) {
+  auto r = run_heed({"translate"},
+                    "Start with yellow\nYellow after red\nthe shaft before the lever and the spacer before the lever\n"
+                    "preferably the lever before the shaft\nthe red pegs and the shaft in any order\n"
+                    "position the part before assembling it\nthe spacer before the shaft\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  test::expect_golden("translate_text.txt", r.out);
+}
+
+TEST(TranslateCli, ErrorMessagesGolden) {
+  auto r = run_heed({"translate"},
+                    "Green before purpel\n"
+                    "the shaft before\n"
+                    "start with\n"
+                    "the shaft before the lever the spacer\n"
+                    "before\n"
+                    "the three red pegs before the lever\n"
+                    "the red faceplate before the lever\n"
+                    "the other red peg before the lever\n"
+                    "red \x01 before blue\n"
+                    "red \xff before blue\n"
+                    "\n"
+                    "the shaft (first)\n"
+                    "xyzzy before the lever\n"
+                    "the order of the shaft and the lever\n"
+                    "the shaft ahed of the lever\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  test::expect_golden("translate_errors.txt", r.out);
+}
+
+TEST(TranslateCli, HugeLineGivesAClearMessage) {
+  auto r = run_heed({"translate", "--json"}, std::string(100000, 'x') + "\n", 60);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = json_lines(r.out);
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0]["ok"], false);
+  EXPECT_EQ(j[0]["error"], "the sentence is too long (100000 bytes; at most 1000): give one piece of advice at a time");
+}
+
+TEST(TranslateCli, UnusableArgumentsExit2) {
+  EXPECT_EQ(run_heed({"translate", "--assembly", "/nonexistent/x.toml"}, "").status, 2);
+  EXPECT_EQ(run_heed({"translate", "--bogus"}, "").status, 2);
+}
+
+}  // namespace
+}  // namespace heed

@@ -1,0 +1,328 @@
+// The Constraint Translator's semantics: every family of the issue, every reference rule,
+// and the paper's two published dialogues, sentence by sentence, on Cranfield.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "grammar/translator.hpp"
+#include "heed/counting.hpp"
+#include "support/test_support.hpp"
+
+namespace heed {
+namespace {
+
+class Translate : public ::testing::Test {
+ protected:
+  Assembly a = test::builtin("cranfield");
+  KnowledgeBase kb{a};
+  Translator tr{a};
+
+  /// Gives advice that must be accepted; returns the predicates, described.
+  std::vector<std::string> ok(const std::string& s) {
+    const AdviceOutcome o = give_advice(tr, kb, s);
+    EXPECT_TRUE(o.ok()) << s << "\n" << o.message();
+    return o.predicates_text;
+  }
+  std::string one(const std::string& s) {
+    auto p = ok(s);
+    EXPECT_EQ(p.size(), 1u) << s;
+    return p.empty() ? "" : p.front();
+  }
+  /// Gives advice that must be refused; the knowledge base must not change.
+  std::string refused(const std::string& s) {
+    const auto before = kb.revision();
+    const std::size_t history = kb.history().size();
+    const AdviceOutcome o = give_advice(tr, kb, s);
+    EXPECT_FALSE(o.ok()) << s;
+    EXPECT_EQ(kb.revision(), before);
+    EXPECT_EQ(kb.history().size(), history);
+    return o.translation.error ? o.translation.error->message : "";
+  }
+  std::uint64_t sequences() const { return static_cast<std::uint64_t>(count_sequences(kb, false).value); }
+  std::vector<std::string> left_out(const std::string& s) {
+    const AdviceOutcome o = give_advice(tr, kb, s);
+    EXPECT_TRUE(o.ok()) << o.message();
+    return o.left_out_ids;
+  }
+};
+
+using Strings = std::vector<std::string>;
+const std::string kShaftLever = "before({shaft}, {lever})";
+
+TEST_F(Translate, Participant2Gives240) {
+  EXPECT_EQ(ok("Start with one yellow block"), Strings{"first(plate1)"});
+  EXPECT_EQ(sequences(), 40320u);
+  const AdviceOutcome o =
+      give_advice(tr, kb, "Place all red, blue and white objects before the green, purple and yellow block");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.predicates_text,
+            Strings{"before({round_peg1, round_peg2, square_peg1, square_peg2, shaft}, {plate2, spacer, lever})"});
+  EXPECT_EQ(o.left_out_ids, Strings{"plate1"});
+  EXPECT_EQ(o.added.added.size(), 15u);
+  EXPECT_EQ(sequences(), 720u);
+  EXPECT_EQ(ok("End with a yellow block"), Strings{"last(plate2)"});
+  EXPECT_EQ(sequences(), 240u);
+  EXPECT_EQ(kb.part_constraint_count(), 25u);
+}
+
+TEST_F(Translate, Participant5Gives840With18Constraints) {
+  const std::vector<std::pair<std::string, std::uint64_t>> dialogue = {
+      {"Start with yellow", 40320}, {"Yellow after red", 13440},  {"Blue before yellow", 8064},
+      {"White before yellow", 6720}, {"Green before yellow", 5760}, {"Purple before yellow", 5040},
+      {"Green after blue", 1680},   {"Purple after white", 840}};
+  for (const auto& [s, n] : dialogue) {
+    ok(s);
+    EXPECT_EQ(sequences(), n) << s;
+  }
+  EXPECT_EQ(kb.part_constraint_count(), 18u);
+  EXPECT_EQ(kb.history()[0].predicates.size(), 1u);
+  EXPECT_EQ(describe(a, kb.history()[0].predicates[0]), "first(plate1)");
+  EXPECT_EQ(describe(a, kb.history()[1].predicates[0]), "before({round_peg1, round_peg2}, {plate2})");
+}
+
+TEST_F(Translate, PrecedenceFamily) {
+  for (const char* s :
+       {"the shaft before the lever", "The lever after the shaft.", "the shaft comes before the lever",
+        "the shaft goes before the lever", "the shaft is placed before the lever",
+        "the shaft must be placed before the lever", "the shaft should go before the lever",
+        "place the shaft before the lever", "put the shaft before the lever", "assemble the shaft before the lever",
+        "mount the shaft before the lever", "install the shaft before the lever", "insert the shaft before the lever",
+        "the lever only after the shaft", "the shaft ahead of the lever", "the shaft prior to the lever",
+        "the lever following the shaft", "the shaft precedes the lever", "the lever follows the shaft",
+        "Before the lever, place the shaft", "After the shaft, the lever", "after the shaft place the lever",
+        "white before purple", "the white part before the purple one", "shaft before pendulum",
+        "SHAFT BEFORE LEVER!", "  the   shaft before the lever  ?"})
+    EXPECT_EQ(one(s), kShaftLever) << s;
+}
+
+TEST_F(Translate, FillersAndPoliteness) {
+  for (const char* s : {"please put the shaft before the lever", "I think the shaft goes before the lever",
+                        "you should place the shaft before the lever", "always place the shaft before the lever",
+                        "I think you should place the shaft before the lever, please",
+                        "the shaft should always go before the lever"})
+    EXPECT_EQ(one(s), kShaftLever) << s;
+}
+
+TEST_F(Translate, KindsPluralsAndQuantifiers) {
+  EXPECT_EQ(one("the red pegs before the lever"), "before({round_peg1, round_peg2}, {lever})");
+  EXPECT_EQ(one("all blue objects before the spacer"), "before({square_peg1, square_peg2}, {spacer})");
+  EXPECT_EQ(one("both square pegs before the spacer"), "before({square_peg1, square_peg2}, {spacer})");
+  EXPECT_EQ(one("the two round pegs before the lever"), "before({round_peg1, round_peg2}, {lever})");
+  EXPECT_EQ(one("every round peg before the lever"), "before({round_peg1, round_peg2}, {lever})");
+  EXPECT_EQ(one("each red piece before the lever"), "before({round_peg1, round_peg2}, {lever})");
+  EXPECT_EQ(one("2 red pegs before the lever"), "before({round_peg1, round_peg2}, {lever})");
+  EXPECT_EQ(one("the pegs before the shaft"),
+            "before({round_peg1, round_peg2, square_peg1, square_peg2}, {shaft})");
+  EXPECT_EQ(one("red before the spacer"), "before({round_peg1, round_peg2}, {spacer})");
+  EXPECT_EQ(one("the separator before the pendulum"), "before({spacer}, {lever})");
+  EXPECT_EQ(one("the red pegs and the shaft before the lever"), "before({round_peg1, round_peg2, shaft}, {lever})");
+}
+
+TEST_F(Translate, SingularPicksLowestConsistentPart) {
+  EXPECT_EQ(one("a red peg before the shaft"), "before({round_peg1}, {shaft})");
+  EXPECT_EQ(one("one blue block before the shaft"), "before({square_peg1}, {shaft})");
+  EXPECT_EQ(one("the red peg before the lever"), "before({round_peg1}, {lever})");
+  // The lowest-numbered one that does not contradict: round_peg1 is already before the shaft.
+  EXPECT_EQ(one("a red peg after the shaft"), "before({shaft}, {round_peg2})");
+  EXPECT_EQ(one("a blue peg before a red peg"), "before(square_peg1, round_peg1)");
+}
+
+TEST_F(Translate, TheOtherAndTheRemaining) {
+  EXPECT_EQ(one("start with a yellow block"), "first(plate1)");
+  EXPECT_EQ(one("end with the other yellow block"), "last(plate2)");
+  ok("a red peg before the shaft");
+  EXPECT_EQ(one("the other red peg after the shaft"), "before({shaft}, {round_peg2})");
+  EXPECT_EQ(one("the remaining blue pegs before the spacer"), "before({square_peg1, square_peg2}, {spacer})");
+  // "every other part": every part not named on the other side (plate1 is physically first,
+  // so it is left out, and plate2 is kept since the physics puts it last anyway).
+  const AdviceOutcome o = give_advice(tr, kb, "the spacer before every other part");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.predicates_text, Strings{"before({spacer}, {plate2, round_peg1, round_peg2, shaft, lever})"});
+  EXPECT_EQ(o.left_out_ids, (Strings{"plate1", "square_peg1", "square_peg2"}));
+  EXPECT_EQ(one("the lever after all other parts"),
+            "before({plate1, round_peg1, round_peg2, square_peg1, square_peg2, shaft, spacer}, {lever})");
+}
+
+TEST_F(Translate, TheOtherNeedsSomethingSingledOut) {
+  EXPECT_NE(refused("the other red peg before the lever").find("no such part has been singled out yet"),
+            std::string::npos);
+}
+
+TEST_F(Translate, StartAndEndBindOnePartOrTheWholeSet) {
+  EXPECT_EQ(one("start with yellow"), "first(plate1)");
+  EXPECT_EQ(one("end with yellow"), "last(plate2)");
+  KnowledgeBase fresh(a);
+  AdviceOutcome o = give_advice(tr, fresh, "start with the red ones");
+  EXPECT_FALSE(o.ok()) << "plate1 is physically first";
+  o = give_advice(tr, fresh, "the round pegs then the square pegs");
+  EXPECT_TRUE(o.ok());
+}
+
+TEST_F(Translate, FirstAndLastForms) {
+  for (const char* s : {"start with the faceplate", "begin with a plate", "the faceplate first", "first a side plate",
+                        "the first part is a yellow plate", "the first one should be a faceplate",
+                        "a yellow part comes first", "a plate at the start"}) {
+    KnowledgeBase fresh(a);
+    const AdviceOutcome o = give_advice(tr, fresh, s);
+    ASSERT_TRUE(o.ok()) << s << "\n" << o.message();
+    EXPECT_EQ(o.predicates_text, Strings{"first(plate1)"}) << s;
+  }
+  for (const char* s : {"end with the faceplate", "finish with a plate", "the faceplate last", "a plate comes last",
+                        "the last part is a yellow plate", "last the faceplate", "a plate at the end"}) {
+    KnowledgeBase fresh(a);
+    const AdviceOutcome o = give_advice(tr, fresh, s);
+    ASSERT_TRUE(o.ok()) << s << "\n" << o.message();
+    EXPECT_EQ(o.predicates_text, Strings{"last(plate2)"}) << s;
+  }
+}
+
+TEST_F(Translate, PluralStartPutsTheWholeSetFirst) {
+  Assembly p = test::builtin("pyramid");
+  KnowledgeBase pk(p);
+  const AdviceOutcome o = give_advice(pk, "start with the red blocks");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.predicates_text,
+            Strings{"before({left_block, centre_block, right_block}, {middle_left, middle_right, top})"});
+  EXPECT_EQ(o.added.added.size() + o.added.duplicates.size(), 9u);
+}
+
+TEST_F(Translate, Chains) {
+  EXPECT_EQ(ok("the shaft then the spacer then the lever"),
+            (Strings{"before({shaft}, {spacer})", "before({spacer}, {lever})"}));
+  KnowledgeBase k2(a);
+  const AdviceOutcome o = give_advice(tr, k2, "first the square pegs, then the spacer, and finally the lever");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.predicates_text,
+            (Strings{"before({square_peg1, square_peg2}, {spacer})", "before({spacer}, {lever})"}))
+      << "a chain does not pin the start";
+  KnowledgeBase k3(a);
+  const AdviceOutcome l = give_advice(tr, k3, "red, blue and white in that order");
+  ASSERT_TRUE(l.ok()) << l.message();
+  EXPECT_EQ(l.predicates_text, (Strings{"before({round_peg1, round_peg2}, {square_peg1, square_peg2})",
+                                        "before({square_peg1, square_peg2}, {shaft})"}));
+  KnowledgeBase k4(a);
+  const AdviceOutcome b = give_advice(tr, k4, "begin with a yellow block, then the shaft");
+  ASSERT_TRUE(b.ok()) << b.message();
+  EXPECT_EQ(b.predicates_text, (Strings{"first(plate1)", "before({plate1}, {shaft})"}));
+}
+
+TEST_F(Translate, SeveralClauses) {
+  EXPECT_EQ(ok("the shaft before the lever and the square pegs before the spacer"),
+            (Strings{kShaftLever, "before({square_peg1, square_peg2}, {spacer})"}));
+  EXPECT_EQ(ok("start with yellow; the shaft before the lever, and then red before blue").size(), 3u);
+  EXPECT_EQ(ok("Start with yellow. End with yellow").size(), 2u);
+  EXPECT_EQ(sequences(), 84u);
+}
+
+TEST_F(Translate, Negation) {
+  for (const char* s : {"don't place the lever before the shaft", "do not put the lever before the shaft",
+                        "never place the lever before the shaft", "the lever must not go before the shaft",
+                        "the lever should never come before the shaft", "don't put the shaft after the lever"})
+    EXPECT_EQ(one(s), kShaftLever) << s;
+}
+
+TEST_F(Translate, AnyOrderAddsNothingAndSaysSo) {
+  for (const char* s : {"the red pegs and the shaft in any order", "the red pegs and the shaft can go in any order",
+                        "the order of the shaft and the spacer does not matter",
+                        "the order of red and blue doesn't matter"}) {
+    const AdviceOutcome o = give_advice(tr, kb, s);
+    ASSERT_TRUE(o.ok()) << s;
+    EXPECT_TRUE(o.translation.predicates.empty());
+    ASSERT_EQ(o.translation.notes.size(), 1u);
+    EXPECT_EQ(o.translation.notes[0].rfind("adds nothing", 0), 0u) << o.translation.notes[0];
+    EXPECT_EQ(o.added.id, 0u);
+  }
+  EXPECT_TRUE(kb.history().empty());
+  EXPECT_EQ(sequences(), 362880u);
+}
+
+TEST_F(Translate, SoftAdvice) {
+  for (const char* s : {"preferably the shaft before the lever", "ideally, the shaft before the lever",
+                        "the shaft before the lever if possible"}) {
+    KnowledgeBase k(a);
+    const AdviceOutcome o = give_advice(tr, k, s);
+    ASSERT_TRUE(o.ok()) << s;
+    EXPECT_TRUE(o.translation.soft);
+    EXPECT_EQ(o.translation.weight, kSoftWeight);
+    ASSERT_EQ(k.constraints().size(), 1u);
+    EXPECT_TRUE(k.constraints()[0].soft);
+    EXPECT_EQ(count_sequences(k, false).value, 362880u) << "soft advice does not change the count";
+  }
+  ok("the shaft before the lever");
+  // Soft advice that hard advice rules out is kept and reported, never a contradiction.
+  const AdviceOutcome o = give_advice(tr, kb, "preferably the lever before the shaft");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.added.unsatisfiable.size(), 1u);
+  EXPECT_NE(o.message().find("impossible to meet"), std::string::npos);
+}
+
+TEST_F(Translate, ActionLevelAdvice) {
+  EXPECT_EQ(one("position the part before assembling it"),
+            "before(position, assemble) on {plate1, plate2, round_peg1, round_peg2, square_peg1, square_peg2, shaft, "
+            "spacer, lever}");
+  EXPECT_EQ(one("grasp the blue block before transporting it"), "before(grasp, transport) on {square_peg1, square_peg2}");
+  EXPECT_EQ(one("always position before assembling"),
+            "before(position, assemble) on {plate1, plate2, round_peg1, round_peg2, square_peg1, square_peg2, shaft, "
+            "spacer, lever}");
+  EXPECT_EQ(one("assemble the lever after positioning it"), "before(position, assemble) on {lever}");
+  EXPECT_EQ(kb.action_constraint_count(), 11u);
+  EXPECT_EQ(kb.part_constraint_count(), 0u);
+}
+
+TEST_F(Translate, KindReferenceLeavesOutAndSaysWhat) {
+  ok("Start with yellow");
+  EXPECT_EQ(left_out("Yellow after red"), Strings{"plate1"});
+  EXPECT_TRUE(left_out("the shaft before the lever").empty());
+}
+
+TEST_F(Translate, ReferenceThatLeavesNothingIsAnError) {
+  ok("the shaft before the lever");
+  const std::string e = refused("the shaft after purple");
+  EXPECT_NE(e.find("contradicts"), std::string::npos) << e;
+  EXPECT_NE(refused("the three red pegs before the lever").find("there are 2 such parts (round_peg1, round_peg2), not 3"),
+            std::string::npos);
+  EXPECT_NE(refused("both yellow plates and the lever before the shaft").find("contradicts"), std::string::npos);
+}
+
+TEST_F(Translate, ContradictionNamesTheEarlierAdviceAndChangesNothing) {
+  ok("the shaft before the spacer");
+  const std::string e = refused("the spacer before the shaft");
+  EXPECT_NE(e.find("advice 1: \"the shaft before the spacer\""), std::string::npos) << e;
+  EXPECT_EQ(kb.part_constraint_count(), 1u);
+}
+
+TEST_F(Translate, SentenceIsAtomic) {
+  const std::string e = refused("the shaft before the spacer and the spacer before the shaft");
+  EXPECT_NE(e.find("this same sentence"), std::string::npos) << e;
+  EXPECT_EQ(kb.part_constraint_count(), 0u);
+}
+
+TEST_F(Translate, TranslateDoesNotChangeTheKnowledgeBase) {
+  const Translation t = translate("Start with yellow", kb);
+  ASSERT_TRUE(t.ok);
+  EXPECT_EQ(t.predicates.size(), 1u);
+  EXPECT_TRUE(kb.history().empty());
+}
+
+TEST_F(Translate, AnyBytesGiveAMessage) {
+  for (const std::string& s : {std::string(), std::string("   "), std::string(100000, 'a'), std::string("red \xff before"),
+                              std::string("red\x01 before blue"), std::string(".,;"), std::string("\xe2\x80"),
+                              std::string("preferably")}) {
+    const Translation t = translate(s, kb);
+    EXPECT_FALSE(t.ok);
+    ASSERT_TRUE(t.error.has_value());
+    EXPECT_FALSE(t.error->message.empty());
+  }
+}
+
+TEST_F(Translate, WorksForAnotherAssemblyWithoutRecompiling) {
+  Assembly p = test::builtin("pyramid");
+  KnowledgeBase pk(p);
+  const AdviceOutcome o = give_advice(pk, "the blue cubes before the yellow brick");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.predicates_text, Strings{"before({middle_left, middle_right}, {top})"});
+}
+
+}  // namespace
+}  // namespace heed
