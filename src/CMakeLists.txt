@@ -25,7 +25,8 @@ add_library(heed_learn
   learn/environment.cpp
   learn/hyperparameters.cpp
   learn/learner.cpp
-  learn/experiment.cpp)
+  learn/experiment.cpp
+  learn/schedule.cpp)
 target_include_directories(heed_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_learn PUBLIC heed_core Threads::Threads PRIVATE heed_warnings)
 
@@ -33,7 +34,8 @@ target_link_libraries(heed_learn PUBLIC heed_core Threads::Threads PRIVATE heed_
 add_library(heed_repl
   repl/session.cpp
   repl/line_editor.cpp
-  repl/repl.cpp)
+  repl/repl.cpp
+  repl/replay.cpp)
 target_include_directories(heed_repl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_repl PUBLIC heed_core heed_learn heed_grammar nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE heed_warnings PkgConfig::READLINE)
@@ -44,7 +46,9 @@ add_library(heed_cli
   cli/common.cpp
   cli/info.cpp
   cli/generate.cpp
-  cli/experiment.cpp)
+  cli/replay.cpp
+  cli/experiment.cpp
+  cli/translate.cpp)
 target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_cli PUBLIC heed_core heed_grammar heed_learn heed_repl CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 

@@ -4,6 +4,6 @@
 #include "cli/cli.hpp"
 
 int main(int argc, char** argv) {
-  heed::cli::Io io{std::cin, std::cout, std::cerr};
+  heed::cli::Io io{std::cin, std::cout, std::cerr, 0, 1, 2};
   return heed::cli::run(argc, argv, io);
 }

@@ -29,12 +29,13 @@ heed_add_test(test_cli LIBS heed_cli)
 heed_add_test(test_environment LIBS heed_learn)
 heed_add_test(test_maxq LIBS heed_learn)
 heed_add_test(test_convergence LIBS heed_learn)
-heed_add_test(test_experiment LIBS heed_learn)
 
 # The advice REPL
 heed_add_test(test_repl)
 heed_add_test(test_terminal)
 heed_add_test(test_trainer LIBS heed_repl)
+heed_add_test(test_replay LIBS heed_repl)
+heed_add_test(test_experiment LIBS heed_learn)
 
 if(HEED_BUILD_BENCH)
   add_subdirectory(bench)

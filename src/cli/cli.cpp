@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include "common.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
@@ -8,6 +10,7 @@
 #include <new>
 
 #include "heed/version.hpp"
+#include "repl/repl.hpp"
 
 namespace heed::cli {
 
@@ -26,6 +29,18 @@ int run(int argc, const char* const* argv, Io io) {
   app.require_subcommand(0, 1);
   app.fallthrough(false);
 
+  // Without a subcommand heed is the advice REPL; these options are its own.
+  repl::ReplOptions ro;
+  add_assembly_option(app, ro.assembly);
+  app.add_option("-m,--method", ro.method, "Learning method: irl-pbrs, irl-fb, irl-fbws or improved")->capture_default_str();
+  app.add_option("-s,--seed", ro.seed, "Seed of every random draw")->capture_default_str();
+  app.add_option("--pace", ro.pace, "Training episodes per second (the paper's 0.1 s per episode is 10); 0 = full speed")
+      ->capture_default_str();
+  app.add_option("--budget", ro.budget, "Episodes after advice before an unconverged trainer idles (0 = never)")
+      ->capture_default_str();
+  app.add_flag("--bail", ro.bail, "Piped input: stop at the first line that fails");
+  app.add_flag("--json", ro.json, "Piped input: one JSON object per input line");
+
   std::vector<Command> commands;
   auto add = [&](const char* name, const char* help, const Registrar& reg) {
     CLI::App* sub = app.add_subcommand(name, help);
@@ -33,8 +48,9 @@ int run(int argc, const char* const* argv, Io io) {
   };
   add("info", "Print the parts, the physical precedence and the number of valid sequences", register_info);
   add("generate", "Write a random assembly file (TOML) for scaling tests", register_generate);
-  add("translate", "Translate advice sentences from standard input, one per line (no training)", register_translate);
+  add("replay", "Learn a user-study transcript over many seeded runs (Figure 8, Table 1)", register_replay);
   add("experiment", "Run the paper's simulated experiment (Section 5.1): Figures 4 and 5, interactions", register_experiment);
+  add("translate", "Translate advice sentences from standard input, one per line (no training)", register_translate);
 
   try {
     app.parse(argc, argv);
@@ -56,9 +72,8 @@ int run(int argc, const char* const* argv, Io io) {
   try {
     for (auto& c : commands)
       if (c.app->parsed()) return c.action(io);
-    // No subcommand: the default job.
-    io.out << app.help();
-    return 0;
+    // No subcommand: the default job, the advice REPL.
+    return repl::run_repl(ro, repl::Streams{io.in, io.out, io.err, io.in_fd, io.out_fd});
   } catch (const std::bad_alloc&) {
     fmt::print(io.err, "heed: out of memory\n");
     return 1;

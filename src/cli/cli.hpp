@@ -14,6 +14,9 @@ struct Io {
   std::istream& in;
   std::ostream& out;
   std::ostream& err;
+  int in_fd = -1;   ///< the descriptors behind in and out, when there are any (isatty)
+  int out_fd = -1;
+  int err_fd = -1;
 };
 
 /// A subcommand registers its options on `app` and returns the action to run when chosen.
@@ -23,8 +26,9 @@ using Registrar = std::function<Runner(CLI::App& app)>;
 
 Runner register_info(CLI::App& app);
 Runner register_generate(CLI::App& app);
-Runner register_translate(CLI::App& app);
+Runner register_replay(CLI::App& app);
 Runner register_experiment(CLI::App& app);
+Runner register_translate(CLI::App& app);
 
 /// Parses argv, runs the chosen subcommand, and turns every error into a message and an
 /// exit status: 0 success, 1 a failed run, 2 unusable arguments or files.

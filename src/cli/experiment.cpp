@@ -1,13 +1,8 @@
 // heed experiment: the paper's Section 5.1 simulated experiment (docs/experiments.md).
 #include <fmt/format.h>
 #include <fmt/ostream.h>
-#include <unistd.h>
 
-#include <cstdlib>
-#include <fstream>
-#include <iostream>
 #include <memory>
-#include <sstream>
 #include <thread>
 
 #include "common.hpp"
@@ -31,33 +26,6 @@ struct ExperimentOptions {
   bool finished_only = false;
 };
 
-bool find_in_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return false;
-  std::stringstream ss(path);
-  std::string dir;
-  while (std::getline(ss, dir, ':'))
-    if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
-  return false;
-}
-
-bool write_file(const std::string& path, const std::string& text, Io& io) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) {
-    fmt::print(io.err, "heed: cannot write {}\n", path);
-    return false;
-  }
-  return true;
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 int run_experiment_cmd(const ExperimentOptions& o, Io& io) {
   auto loaded = load_or_report(o.assembly, io);
   if (!loaded) return 2;
@@ -66,17 +34,7 @@ int run_experiment_cmd(const ExperimentOptions& o, Io& io) {
     fmt::print(io.err, "heed: {}\n", methods.error().message);
     return 2;
   }
-  if (!o.plot.empty()) {
-    const bool ok_ext = o.plot.ends_with(".svg") || o.plot.ends_with(".png");
-    if (!ok_ext) {
-      fmt::print(io.err, "heed: --plot must name a .svg or .png file, got {}\n", o.plot);
-      return 2;
-    }
-    if (!find_in_path("gnuplot")) {
-      fmt::print(io.err, "heed: --plot needs gnuplot, which is not on PATH (Debian: apt-get install gnuplot-nox)\n");
-      return 2;
-    }
-  }
+  if (!o.plot.empty() && !plot_possible(o.plot, io)) return 2;
   learn::ExperimentConfig cfg;
   cfg.methods = *methods;
   cfg.runs = o.runs;
@@ -91,15 +49,7 @@ int run_experiment_cmd(const ExperimentOptions& o, Io& io) {
     fmt::print(io.err, "heed: {}\n", d->message);
     return 2;
   }
-  const bool bar = &io.err == &std::cerr && ::isatty(STDERR_FILENO) == 1;
-  if (bar) {
-    cfg.progress = [&io](std::size_t done, std::size_t total) {
-      const std::size_t width = 40, fill = total == 0 ? width : done * width / total;
-      fmt::print(io.err, "\r[{}{}] {}/{} runs", std::string(fill, '#'), std::string(width - fill, ' '), done, total);
-      if (done == total) fmt::print(io.err, "\n");
-      io.err.flush();
-    };
-  }
+  cfg.progress = progress_bar(io, "runs");
   auto result = learn::run_experiment(*loaded, cfg);
   if (!result) {
     fmt::print(io.err, "heed: {}\n", result.error().message);
@@ -108,19 +58,13 @@ int run_experiment_cmd(const ExperimentOptions& o, Io& io) {
   if (!o.csv.empty()) {
     if (o.csv == "-")
       io.out << learn::experiment_csv(*result);
-    else if (!write_file(o.csv, learn::experiment_csv(*result), io))
+    else if (!write_text_file(o.csv, learn::experiment_csv(*result), io))
       return 1;
   }
   io.out << learn::experiment_summary(*result);
   if (!o.plot.empty()) {
-    const std::string script = o.plot + ".gp";
-    if (!write_file(script, learn::experiment_gnuplot(*result, o.plot), io)) return 1;
-    const int rc = std::system(fmt::format("gnuplot {}", shell_quote(script)).c_str());
-    if (rc != 0) {
-      fmt::print(io.err, "heed: gnuplot failed on {} (status {})\n", script, rc);
-      return 1;
-    }
-    fmt::print(io.out, "plot: {} (script {})\n", o.plot, script);
+    if (!run_gnuplot(learn::experiment_gnuplot(*result, o.plot), o.plot, io)) return 1;
+    fmt::print(io.out, "plot: {} (script {}.gp)\n", o.plot, o.plot);
   }
   return 0;
 }

@@ -2,33 +2,15 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
-#include <chrono>
-#include <cmath>
-#include <thread>
 
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
 #include "heed/learn/rng.hpp"
+#include "heed/learn/schedule.hpp"
 
 namespace heed::learn {
 
 namespace {
-
-struct RunTrace {
-  std::vector<std::uint32_t> violations, greedy, interactions;
-  std::vector<std::uint8_t> valid;
-};
-
-void mean_std(const std::vector<RunTrace>& runs, std::size_t e, std::vector<std::uint32_t> RunTrace::*field, double& mean,
-              double& sd) {
-  double s = 0.0;
-  for (const auto& r : runs) s += (r.*field)[e];
-  mean = s / static_cast<double>(runs.size());
-  double q = 0.0;
-  for (const auto& r : runs) q += ((r.*field)[e] - mean) * ((r.*field)[e] - mean);
-  sd = std::sqrt(q / static_cast<double>(runs.size()));
-}
 
 std::string_view colour(Method m) {
   switch (m) {
@@ -54,78 +36,37 @@ Expected<ExperimentResult> run_experiment(const Assembly& assembly, const Experi
     auto probe = Learner::create(assembly, cfg.hyper, m, 0);
     if (!probe) return probe.error();
   }
-  const std::size_t jobs = cfg.methods.size() * cfg.runs;
-  std::vector<RunTrace> traces(jobs);
-  std::atomic<std::size_t> next{0}, done{0};
-  auto worker = [&]() {
-    for (std::size_t j = next++; j < jobs; j = next++) {
-      const Method m = cfg.methods[j / cfg.runs];
-      const std::uint64_t run = j % cfg.runs;
-      // The seed depends on the run index only: every method sees the same seeds, and the
-      // results do not depend on which thread ran the job.
-      Learner l(assembly, cfg.hyper, m, run_seed(cfg.seed, run));
-      l.set_constraints(constraints);
-      RunTrace& t = traces[j];
-      t.violations.resize(cfg.episodes);
-      t.greedy.resize(cfg.episodes);
-      t.interactions.resize(cfg.episodes);
-      t.valid.resize(cfg.episodes);
-      for (std::uint32_t e = 0; e < cfg.episodes; ++e) {
-        const EpisodeStats s = l.train_episode();
-        const PlanSummary g = l.greedy_summary();
-        t.violations[e] = s.violations;
-        t.interactions[e] = s.interactions;
-        t.greedy[e] = g.violations;
-        t.valid[e] = g.valid() ? 1 : 0;
-      }
-      ++done;
-    }
-  };
-  const std::size_t nthreads = std::max<std::size_t>(1, std::min<std::size_t>(cfg.threads, jobs));
-  std::vector<std::thread> pool;
-  for (std::size_t i = 0; i < nthreads; ++i) pool.emplace_back(worker);
-  if (cfg.progress) {
-    while (done.load() < jobs) {
-      cfg.progress(done.load(), jobs);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    cfg.progress(jobs, jobs);
-  }
-  for (auto& th : pool) th.join();
-
   ExperimentResult res;
   res.assembly = assembly.name;
   res.runs = cfg.runs;
   res.episodes = cfg.episodes;
   res.seed = cfg.seed;
   res.constraints = constraints.size();
+  // One schedule per method: all the advice before the first episode.
+  const std::vector<ScheduledAdvice> schedule{{0, constraints}};
   for (std::size_t mi = 0; mi < cfg.methods.size(); ++mi) {
-    const std::vector<RunTrace> runs(traces.begin() + static_cast<std::ptrdiff_t>(mi * cfg.runs),
-                                     traces.begin() + static_cast<std::ptrdiff_t>((mi + 1) * cfg.runs));
+    ScheduleConfig sc;
+    sc.method = cfg.methods[mi];
+    sc.runs = cfg.runs;
+    sc.episodes = cfg.episodes;
+    sc.seed = cfg.seed;
+    sc.threads = cfg.threads;
+    sc.hyper = cfg.hyper;
+    if (cfg.progress)
+      sc.progress = [&, mi](std::size_t done, std::size_t) { cfg.progress(mi * cfg.runs + done, cfg.methods.size() * cfg.runs); };
+    auto run = run_schedule(assembly, schedule, sc);
+    if (!run) return run.error();
     MethodSeries s;
     s.method = cfg.methods[mi];
-    double total = 0.0;
-    for (std::uint32_t e = 0; e < cfg.episodes; ++e) {
-      double m = 0, sd = 0;
-      mean_std(runs, e, &RunTrace::violations, m, sd);
-      s.violations_mean.push_back(m);
-      s.violations_std.push_back(sd);
-      mean_std(runs, e, &RunTrace::greedy, m, sd);
-      s.greedy_mean.push_back(m);
-      s.greedy_std.push_back(sd);
-      mean_std(runs, e, &RunTrace::interactions, m, sd);
-      s.interactions_mean.push_back(m);
-      total += m;
-      std::size_t ok = 0;
-      for (const auto& r : runs) ok += r.valid[e];
-      s.valid_share.push_back(static_cast<double>(ok) / static_cast<double>(runs.size()));
-    }
-    for (std::uint32_t e = cfg.episodes; e-- > 0;) {
-      if (s.valid_share[e] < 0.9) break;
-      s.convergence = e + 1;
-    }
-    s.interactions_total = total;
-    s.interactions_per_episode = total / cfg.episodes;
+    s.violations_mean = std::move(run->violations_mean);
+    s.violations_std = std::move(run->violations_std);
+    s.greedy_mean = std::move(run->greedy_mean);
+    s.greedy_std = std::move(run->greedy_std);
+    s.valid_share = std::move(run->valid_share);
+    s.interactions_mean = std::move(run->interactions_mean);
+    s.convergence = run->advice.front().converged_after;  // advice at episode 0: 1-based episode
+    for (double m : s.interactions_mean) s.interactions_total += m;
+    s.interactions_per_episode = s.interactions_total / cfg.episodes;
     res.series.push_back(std::move(s));
   }
   return res;

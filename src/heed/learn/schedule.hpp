@@ -1,0 +1,53 @@
+#pragma once
+// Runs of a learner under a schedule of advice: each entry replaces the constraints in force
+// at a given episode (the paper's user study, Section 5.2, Figure 8 and Table 1).
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "heed/assembly.hpp"
+#include "heed/constraints.hpp"
+#include "heed/diagnostic.hpp"
+#include "heed/learn/hyperparameters.hpp"
+
+namespace heed::learn {
+
+struct ScheduledAdvice {
+  std::uint32_t episode = 0;             ///< advice enters before this (0-based) training episode
+  std::vector<Constraint> constraints;   ///< all constraints in force from then on
+};
+
+struct ScheduleConfig {
+  Method method = Method::Improved;
+  std::uint32_t runs = 30;
+  std::uint32_t episodes = 0;  ///< total training episodes per run
+  std::uint64_t seed = 1;
+  std::uint32_t threads = 1;
+  Hyperparameters hyper;
+  std::function<void(std::size_t, std::size_t)> progress;  ///< (runs done, runs), on the calling thread
+};
+
+struct ScheduleResult {
+  /// Per training episode e (0-based), over the runs.
+  std::vector<double> violations_mean, violations_std;
+  std::vector<double> valid_share;  ///< runs whose greedy plan after episode e is complete and violation-free
+  std::vector<double> clean_share;  ///< runs whose training episode e had no violation (the paper's Fig. 8 c, d)
+  std::vector<double> greedy_mean, greedy_std;  ///< violations of the greedy plan after episode e
+  std::vector<double> interactions_mean;        ///< simulated-human interactions (feedback baselines)
+  struct PerAdvice {
+    std::uint32_t episode = 0;
+    /// Episodes from the advice until the first episode from which >= 90% of runs have a
+    /// valid greedy plan up to the next advice (0: already valid at once); nullopt: never.
+    std::optional<std::uint32_t> converged_after;
+    std::optional<std::uint32_t> episodes_until_next;  ///< nullopt for the last advice
+  };
+  std::vector<PerAdvice> advice;
+};
+
+/// Entries must be in non-decreasing episode order and within `episodes`. Runs use
+/// run_seed(seed, run); the result does not depend on the thread count.
+Expected<ScheduleResult> run_schedule(const Assembly& assembly, const std::vector<ScheduledAdvice>& schedule,
+                                      const ScheduleConfig& config);
+
+}  // namespace heed::learn

@@ -1,0 +1,168 @@
+#include "repl/line_editor.hpp"
+
+#include <poll.h>
+#include <readline/history.h>
+#include <readline/readline.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+namespace heed::repl {
+
+namespace {
+
+constexpr int kHistoryCap = 1000;
+
+// readline's callbacks are C functions without a user pointer: one editor at a time.
+std::vector<std::string>* g_words = nullptr;
+std::optional<std::string>* g_result = nullptr;
+bool* g_done = nullptr;
+int g_sigint_pipe[2] = {-1, -1};
+
+void on_line(char* line) {
+  if (line == nullptr) {
+    g_result->reset();
+  } else {
+    *g_result = std::string(line);
+    std::free(line);
+  }
+  *g_done = true;
+  rl_callback_handler_remove();
+}
+
+char* complete_word(const char* text, int state) {
+  static std::size_t index = 0;
+  static std::size_t length = 0;
+  if (state == 0) {
+    index = 0;
+    length = std::strlen(text);
+  }
+  while (g_words != nullptr && index < g_words->size()) {
+    const std::string& w = (*g_words)[index++];
+    if (w.compare(0, length, text) == 0) return strdup(w.c_str());
+  }
+  return nullptr;
+}
+
+char** complete(const char* text, int /*start*/, int /*end*/) {
+  rl_attempted_completion_over = 1;  // no file-name completion
+  return rl_completion_matches(text, complete_word);
+}
+
+void on_sigint(int) {
+  const char c = 'i';
+  [[maybe_unused]] auto n = write(g_sigint_pipe[1], &c, 1);
+}
+
+}  // namespace
+
+std::string LineEditor::default_history_file() {
+  std::filesystem::path dir;
+  if (const char* x = std::getenv("XDG_STATE_HOME"); x != nullptr && *x == '/') dir = x;
+  else if (const char* h = std::getenv("HOME"); h != nullptr && *h != 0) dir = std::filesystem::path(h) / ".local/state";
+  else return {};
+  return (dir / "heed" / "history").string();
+}
+
+LineEditor::LineEditor(std::string history_file, std::vector<std::string> words) : history_file_(std::move(history_file)) {
+  static std::vector<std::string> word_store;
+  word_store = std::move(words);
+  std::sort(word_store.begin(), word_store.end());
+  word_store.erase(std::unique(word_store.begin(), word_store.end()), word_store.end());
+  g_words = &word_store;
+  rl_readline_name = "heed";
+  rl_catch_signals = 0;
+  rl_catch_sigwinch = 1;
+  rl_attempted_completion_function = complete;
+  using_history();
+  stifle_history(kHistoryCap);
+  if (!history_file_.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(history_file_).parent_path(), ec);
+    read_history(history_file_.c_str());
+  }
+  if (g_sigint_pipe[0] < 0 && pipe(g_sigint_pipe) == 0) {
+    struct sigaction sa {};
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+  }
+}
+
+LineEditor::~LineEditor() {
+  if (!history_file_.empty()) {
+    write_history(history_file_.c_str());
+    history_truncate_file(history_file_.c_str(), kHistoryCap);
+  }
+  g_words = nullptr;
+}
+
+std::optional<std::string> LineEditor::read_line(const std::function<std::string()>& prompt, int wake_fd,
+                                                 const std::function<void()>& on_wake) {
+  std::optional<std::string> result;
+  bool done = false;
+  g_result = &result;
+  g_done = &done;
+  std::string shown = prompt();
+  rl_callback_handler_install(shown.c_str(), on_line);
+  while (!done) {
+    pollfd fds[3] = {{STDIN_FILENO, POLLIN, 0}, {wake_fd, POLLIN, 0}, {g_sigint_pipe[0], POLLIN, 0}};
+    const int n = poll(fds, 3, -1);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    if (fds[2].revents & POLLIN) {  // Ctrl-C: clear the line
+      char buf[64];
+      [[maybe_unused]] auto r = read(g_sigint_pipe[0], buf, sizeof buf);
+      rl_replace_line("", 0);
+      rl_point = rl_end = 0;
+      std::fputs("^C\n", rl_outstream ? rl_outstream : stdout);
+      rl_on_new_line();
+      rl_redisplay();
+    }
+    if (fds[1].revents & POLLIN) {
+      char buf[256];
+      [[maybe_unused]] auto r = read(wake_fd, buf, sizeof buf);
+      if (on_wake) on_wake();
+      const std::string now = prompt();
+      if (now != shown) {
+        shown = now;
+        rl_set_prompt(shown.c_str());
+        rl_forced_update_display();
+      }
+    }
+    if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) rl_callback_read_char();
+  }
+  if (!done) rl_callback_handler_remove();
+  if (result && !result->empty()) {
+    add_history(result->c_str());
+    if (!history_file_.empty()) {
+      append_history(1, history_file_.c_str());
+    }
+  }
+  return result;
+}
+
+void LineEditor::print_above(const std::string& text) {
+  const int saved_point = rl_point;
+  char* saved = rl_copy_text(0, rl_end);
+  rl_save_prompt();
+  rl_replace_line("", 0);
+  rl_redisplay();
+  std::fputs(text.c_str(), rl_outstream ? rl_outstream : stdout);
+  rl_restore_prompt();
+  rl_replace_line(saved, 0);
+  rl_point = saved_point;
+  rl_redisplay();
+  std::free(saved);
+}
+
+}  // namespace heed::repl

@@ -1,0 +1,34 @@
+#pragma once
+// The advice REPL: one input loop for a terminal (GNU readline), a pipe and a script.
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace heed::repl {
+
+struct ReplOptions {
+  std::string assembly = "cranfield";
+  std::string method = "improved";
+  std::uint64_t seed = 1;
+  double pace = 0.0;             ///< episodes per second, 0 = full speed
+  bool bail = false;             ///< stop at the first failed line
+  bool json = false;             ///< one JSON object per input line
+  std::size_t budget = 5000;     ///< episodes after advice before the trainer gives up and idles
+  std::string source = "<stdin>";  ///< name used in batch error messages
+};
+
+struct Streams {
+  std::istream& in;
+  std::ostream& out;
+  std::ostream& err;
+  int in_fd = 0;     ///< for isatty and the readline loop
+  int out_fd = 1;
+};
+
+/// Runs the REPL. Interactive (readline, banner, prompt, history) when both in_fd and out_fd
+/// are terminals; otherwise batch. Returns the exit status: 0 when every line succeeded, 1
+/// when some line failed, 2 when the assembly or options are unusable.
+int run_repl(const ReplOptions& options, Streams io);
+
+}  // namespace heed::repl

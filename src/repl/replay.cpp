@@ -1,0 +1,70 @@
+#include "repl/replay.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+
+#include "grammar/translator.hpp"
+#include "heed/counting.hpp"
+
+namespace heed::repl {
+
+Expected<std::vector<TranscriptLine>> parse_transcript(std::string_view text, const std::string& source) {
+  std::vector<TranscriptLine> out;
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t eol = text.find('\n', pos);
+    std::string_view line = text.substr(pos, eol == std::string_view::npos ? std::string_view::npos : eol - pos);
+    pos = eol == std::string_view::npos ? text.size() + 1 : eol + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string_view::npos || line[first] == '#') continue;
+    auto err = [&](std::size_t col, std::string msg) {
+      return Diagnostic{source, line_no, static_cast<int>(col) + 1, std::move(msg)};
+    };
+    std::size_t i = first;
+    while (i < line.size() && line[i] >= '0' && line[i] <= '9') ++i;
+    if (i == first) return err(first, "expected an episode number at the start of the line, e.g. '155: Start with the shaft'");
+    std::uint64_t episode = 0;
+    auto [p, ec] = std::from_chars(line.data() + first, line.data() + i, episode);
+    if (ec != std::errc{} || episode > 100'000'000) return err(first, "the episode number is too large (at most 100000000)");
+    std::size_t j = i;
+    while (j < line.size() && (line[j] == ' ' || line[j] == '\t')) ++j;
+    if (j >= line.size() || line[j] != ':') return err(j, "expected ':' after the episode number");
+    ++j;
+    while (j < line.size() && (line[j] == ' ' || line[j] == '\t')) ++j;
+    if (j >= line.size()) return err(j, "expected a sentence after ':'");
+    if (!out.empty() && episode < out.back().episode)
+      return err(first, fmt::format("episode {} comes before the previous line's episode {}: lines must be in episode order",
+                                    episode, out.back().episode));
+    out.push_back({static_cast<std::uint32_t>(episode), std::string(line.substr(j)), line_no, static_cast<int>(j) + 1});
+  }
+  if (out.empty()) return Diagnostic{source, 0, 0, "the transcript has no sentence"};
+  return out;
+}
+
+Expected<PreparedReplay> prepare_replay(const Assembly& assembly, std::vector<TranscriptLine> lines,
+                                        const std::string& source) {
+  PreparedReplay r;
+  KnowledgeBase kb(assembly);
+  const Translator translator(assembly);
+  for (const auto& l : lines) {
+    auto outcome = give_advice(translator, kb, l.sentence, l.episode);
+    if (!outcome.ok()) {
+      int col = l.column;
+      if (outcome.translation.error && outcome.translation.error->column > 0)
+        col = l.column + outcome.translation.error->column - 1;
+      return Diagnostic{source, l.line, col, outcome.message()};
+    }
+    r.schedule.push_back({l.episode, kb.constraints()});
+    r.translations.push_back(outcome.message());
+    const auto c = count_sequences(kb, false);
+    r.sequences.push_back(c.fits_u64() ? static_cast<std::size_t>(c.value) : SIZE_MAX);
+  }
+  r.lines = std::move(lines);
+  return r;
+}
+
+}  // namespace heed::repl

@@ -1,0 +1,398 @@
+#include "repl/session.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "heed/counting.hpp"
+#include "heed/graph.hpp"
+#include "repl/manual.hpp"
+#include "repl/sparkline.hpp"
+
+namespace heed::repl {
+
+namespace {
+
+using Snapshot = LearnerTrainer::Snapshot;
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+nlohmann::json ids(const Assembly& a, const std::vector<PartIndex>& parts) {
+  nlohmann::json j = nlohmann::json::array();
+  for (auto p : parts) j.push_back(a.parts[p].id);
+  return j;
+}
+
+std::string plan_text(const Assembly& a, const learn::Plan& p) {
+  std::vector<std::string_view> names;
+  for (auto x : p.parts) names.push_back(a.parts[x].id);
+  std::string s = names.empty() ? std::string("(no part finished)") : fmt::format("{}", fmt::join(names, " → "));
+  if (!p.complete) s += "  (incomplete)";
+  return s;
+}
+
+nlohmann::json count_json(const SequenceCount& c) {
+  if (c.fits_u64()) return static_cast<std::uint64_t>(c.value);
+  return c.approx;
+}
+
+/// The common fields of every JSON reply.
+void add_state(const Session& s, const Snapshot& snap, nlohmann::json& j) {
+  j["sequences"] = count_json(count_sequences(*s.kb, /*with_physical=*/false));
+  j["plan"] = ids(s.assembly, snap.plan.parts);
+  j["plan_violations"] = snap.plan.violations;
+  j["plan_complete"] = snap.plan.complete;
+  j["episodes"] = snap.episodes;
+  j["converged"] = snap.converged;
+}
+
+std::string plan_line(const Session& s, const Snapshot& snap) {
+  std::string when;
+  if (snap.ticket < s.ticket)
+    when = "still taking up the advice";
+  else if (snap.converged && snap.adapted_after)
+    when = fmt::format("valid after {} episode{}", *snap.adapted_after, *snap.adapted_after == 1 ? "" : "s");
+  else if (snap.plan.valid())
+    when = "valid, still settling";
+  else if (snap.idle)
+    when = fmt::format("no valid plan after {} episodes", snap.episodes_since_advice);
+  else
+    when = "still adapting";
+  return fmt::format("plan: {}\n      {} violation{}; {}; episode {}; {:.1f}% of recent training episodes violate",
+                     plan_text(s.assembly, snap.plan), snap.plan.violations, snap.plan.violations == 1 ? "" : "s", when,
+                     snap.episodes, 100.0 * snap.violation_rate);
+}
+
+std::string sequences_line(const KnowledgeBase& kb) {
+  const auto advice = count_sequences(kb, false);
+  const auto both = count_sequences(kb, true);
+  if (advice.exact() && both.exact() && advice.value == both.value)
+    return fmt::format("sequences left: {}", advice.text());
+  return fmt::format("sequences left: {} ({} of them physically possible)", advice.text(), both.text());
+}
+
+Reply failure(std::string input, Diagnostic d) {
+  Reply r;
+  r.ok = false;
+  r.json = {{"input", input}, {"ok", false}, {"error", d.message}};
+  if (d.column > 0) r.json["column"] = d.column;
+  r.text = d.message;
+  r.error = std::move(d);
+  return r;
+}
+
+Reply command_error(const std::string& input, const std::string& message) {
+  Reply r = failure(input, Diagnostic{"", 0, 1, message});
+  return r;
+}
+
+}  // namespace
+
+Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, bool interactive,
+                                                   LearnerTrainer::Notify notify) {
+  auto a = load_assembly(options.assembly);
+  if (!a) return a.error();
+  auto m = learn::parse_method(options.method);
+  if (!m) return Diagnostic{"--method", 0, 0, fmt::format("unknown method '{}' (expected irl-pbrs, irl-fb, irl-fbws or improved)", options.method)};
+  if (!(options.pace >= 0.0) || options.pace > 1e9) return Diagnostic{"--pace", 0, 0, "must be a number of episodes per second, 0 or more"};
+  auto s = std::make_unique<Session>();
+  s->options = options;
+  s->assembly = std::move(a).value();
+  s->kb = std::make_unique<KnowledgeBase>(s->assembly);
+  s->translator = std::make_unique<Translator>(s->assembly);
+  s->method = *m;
+  s->interactive = interactive;
+  s->notify = std::move(notify);
+  if (interactive) s->settle_wait = std::chrono::milliseconds(400);
+  auto probe = learn::Learner::create(s->assembly, s->hyper, s->method, options.seed);
+  if (!probe) return probe.error();
+  s->start_trainer();
+  return s;
+}
+
+Session::~Session() {
+  if (trainer) trainer->stop();
+}
+
+void Session::start_trainer() {
+  if (trainer) trainer->stop();
+  TrainerSettings settings;
+  settings.pace = options.pace;
+  settings.budget_episodes = options.budget;
+  const Assembly* a = &assembly;
+  const auto hp = hyper;
+  const auto m = method;
+  const auto seed = options.seed;
+  trainer = std::make_unique<LearnerTrainer>(
+      [a, hp, m, seed] { return std::make_unique<learn::Learner>(*a, hp, m, seed); }, settings, notify);
+  ticket = 0;
+  if (!kb->constraints().empty()) ticket = trainer->advise(kb->constraints());
+}
+
+std::shared_ptr<const LearnerTrainer::Snapshot> Session::settle() const {
+  return trainer->wait_settled(ticket, settle_wait);
+}
+
+std::string Session::prompt() const {
+  const auto snap = trainer->snapshot();
+  const char* state = snap->ticket < ticket ? "adapting" : snap->converged ? "ready" : snap->idle ? "stuck" : "adapting";
+  return fmt::format("heed [{}]> ", state);
+}
+
+Reply Session::handle_line(const std::string& raw) {
+  const std::string line = trim(raw);
+  Reply r;
+  if (line.empty() || line.front() == '#') {
+    r.json = {{"input", raw}, {"ok", true}, {"kind", "comment"}};
+    return r;
+  }
+
+  if (line.front() != ':') {
+    // ---- advice ----
+    const auto before = trainer->snapshot();
+    auto outcome = give_advice(*translator, *kb, line, static_cast<std::int64_t>(before->episodes));
+    if (!outcome.ok()) {
+      Diagnostic d;
+      if (outcome.translation.error) d = *outcome.translation.error;
+      else d.message = outcome.message();
+      if (d.column == 0) d.column = 1;
+      Reply f = failure(raw, d);
+      f.json["kind"] = "advice";
+      f.json["sequences"] = count_json(count_sequences(*kb, false));
+      return f;
+    }
+    ticket = trainer->advise(kb->constraints());
+    const auto snap = settle();
+    std::string text = outcome.message();
+    if (!text.empty() && text.back() != '\n') text += '\n';
+    text += sequences_line(*kb) + "\n" + plan_line(*this, *snap);
+    r.text = text;
+    nlohmann::json added = nlohmann::json::array();
+    for (const auto& c : outcome.added.added)
+      if (c.level == Constraint::Level::Part)
+        added.push_back({assembly.parts[c.before].id, assembly.parts[c.after].id});
+    r.json = {{"input", raw}, {"ok", true}, {"kind", "advice"}, {"added", added},
+              {"left_out", ids(assembly, outcome.translation.left_out)},
+              {"advice_id", outcome.added.id}, {"notes", outcome.translation.notes}};
+    add_state(*this, *snap, r.json);
+    return r;
+  }
+
+  // ---- commands ----
+  std::istringstream words(line.substr(1));
+  std::string cmd, arg, extra;
+  words >> cmd;
+  std::getline(words >> std::ws, arg);
+  arg = trim(arg);
+  r.json = {{"input", raw}, {"ok", true}, {"command", cmd}};
+  auto snap = [&] { return settle(); };
+
+  if (cmd == "help" || cmd == "h" || cmd == "?") {
+    r.text = std::string(kManual);
+    r.json["help"] = r.text;
+    return r;
+  }
+  if (cmd == "quit" || cmd == "q" || cmd == "exit") {
+    r.quit = true;
+    return r;
+  }
+  if (cmd == "plan") {
+    const auto sn = snap();
+    std::string t = plan_line(*this, *sn) + "\n";
+    nlohmann::json actions = nlohmann::json::array();
+    std::size_t step = 0;
+    PartIndex current = static_cast<PartIndex>(assembly.size());
+    std::vector<std::string> current_actions;
+    auto flush = [&] {
+      if (current < assembly.size())
+        t += fmt::format("  {:>2}. {:<14} {}\n", ++step, assembly.parts[current].id, fmt::join(current_actions, ", "));
+      current_actions.clear();
+    };
+    for (auto [part, act] : sn->plan.actions) {
+      if (part != current) {
+        flush();
+        current = part;
+      }
+      current_actions.emplace_back(to_string(act));
+      actions.push_back({{"part", assembly.parts[part].id}, {"action", std::string(to_string(act))}});
+    }
+    flush();
+    nlohmann::json violated = nlohmann::json::array();
+    for (const auto& c : sn->plan.violated) {
+      t += fmt::format("  violates {}\n", describe(assembly, c));
+      violated.push_back(describe(assembly, c));
+    }
+    r.text = t;
+    r.json["actions"] = actions;
+    r.json["violated"] = violated;
+    add_state(*this, *sn, r.json);
+    return r;
+  }
+  if (cmd == "status") {
+    const auto sn = trainer->snapshot();
+    r.text = fmt::format(
+        "method {}, seed {}; {} training episodes, {} since the last advice; epsilon {}, alpha {:.3g}\n"
+        "recent violation rate {:.1f}%  {}\n{}",
+        learn::to_string(method), options.seed, sn->episodes, sn->episodes_since_advice, sn->epsilon, sn->alpha,
+        100.0 * sn->violation_rate, sparkline(sn->rate_history),
+        sn->converged ? "converged: the trainer idles until new advice" : sn->idle ? "idle: training budget spent" : "training");
+    r.json["method"] = std::string(learn::to_string(method));
+    r.json["epsilon"] = sn->epsilon;
+    r.json["alpha"] = sn->alpha;
+    r.json["violation_rate"] = sn->violation_rate;
+    r.json["rate_history"] = sn->rate_history;
+    r.json["idle"] = sn->idle;
+    add_state(*this, *sn, r.json);
+    return r;
+  }
+  if (cmd == "advice") {
+    std::string t;
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& a : kb->history()) {
+      std::size_t in_force = 0;
+      for (const auto& c : kb->constraints()) in_force += c.source == a.id ? 1 : 0;
+      t += fmt::format("  {:>2}. {}{}  ({} constraint{}{})\n", a.id, a.retracted ? "[retracted] " : "", a.text,
+                       a.constraints.size(), a.constraints.size() == 1 ? "" : "s",
+                       a.retracted ? "" : fmt::format(", {} first given here", in_force));
+      list.push_back({{"id", a.id}, {"sentence", a.text}, {"constraints", a.constraints.size()},
+                      {"retracted", a.retracted}, {"episode", a.episode}});
+    }
+    if (t.empty()) t = "no advice yet\n";
+    r.text = t + fmt::format("{} part-level and {} action-level constraints in force", kb->part_constraint_count(),
+                             kb->action_constraint_count());
+    r.json["advice"] = list;
+    return r;
+  }
+  if (cmd == "undo" || cmd == "forget") {
+    std::optional<AdviceId> id;
+    if (cmd == "undo") {
+      auto act = kb->active();
+      if (act.empty()) return command_error(raw, "there is no advice to undo");
+      id = act.back()->id;
+    } else {
+      try {
+        std::size_t used = 0;
+        const unsigned long v = std::stoul(arg, &used);
+        if (used != arg.size() || v > UINT32_MAX) throw std::invalid_argument(arg);
+        id = static_cast<AdviceId>(v);
+      } catch (const std::exception&) {
+        return command_error(raw, fmt::format(":forget needs the number of an advice (see :advice), not '{}'", arg));
+      }
+    }
+    const Advice* adv = kb->find(*id);
+    if (adv == nullptr || !kb->retract(*id))
+      return command_error(raw, fmt::format("there is no advice {} in force (see :advice)", *id));
+    ticket = trainer->advise(kb->constraints());
+    const auto sn = settle();
+    r.text = fmt::format("retracted {}. \"{}\"\n{}\n{}", adv->id, adv->text, sequences_line(*kb), plan_line(*this, *sn));
+    r.json["retracted"] = *id;
+    add_state(*this, *sn, r.json);
+    return r;
+  }
+  if (cmd == "why") {
+    auto p = assembly.find(arg);
+    if (!p) {
+      std::vector<std::string_view> all;
+      for (const auto& part : assembly.parts) all.push_back(part.id);
+      return command_error(raw, fmt::format(":why needs a part id ({}), not '{}'", fmt::join(all, ", "), arg));
+    }
+    std::string t;
+    nlohmann::json reasons = nlohmann::json::array();
+    for (const auto& c : kb->constraints()) {
+      if (c.level == Constraint::Level::Part && c.before != *p && c.after != *p) continue;
+      if (c.level == Constraint::Level::Action && c.part != *p) continue;
+      const Advice* a = kb->find(c.source);
+      const std::string why = a ? fmt::format("advice {}: \"{}\"", a->id, a->text) : "advice";
+      t += fmt::format("  {}  ({})\n", describe(assembly, c), why);
+      reasons.push_back({{"constraint", describe(assembly, c)}, {"advice", c.source}});
+    }
+    for (auto [b, af] : assembly.physical)
+      if (b == *p || af == *p) t += fmt::format("  before({}, {})  (physical precedence)\n", assembly.parts[b].id, assembly.parts[af].id);
+    const auto sn = trainer->snapshot();
+    const auto pos = std::find(sn->plan.parts.begin(), sn->plan.parts.end(), *p);
+    if (t.empty()) t = "  no advice mentions it: the agent places it where it is cheapest, in the fixed tie-breaking order\n";
+    r.text = fmt::format("{} is {} in the current plan\n{}", arg,
+                         pos == sn->plan.parts.end() ? std::string("not placed") : fmt::format("number {}", pos - sn->plan.parts.begin() + 1), t);
+    r.json["part"] = arg;
+    r.json["reasons"] = reasons;
+    return r;
+  }
+  if (cmd == "count") {
+    r.text = sequences_line(*kb);
+    r.json["sequences"] = count_json(count_sequences(*kb, false));
+    r.json["physical_sequences"] = count_json(count_sequences(*kb, true));
+    return r;
+  }
+  if (cmd == "graph") {
+    const auto g = precedence_graph(*kb);
+    if (arg.empty()) {
+      r.text = render_text(assembly, g);
+      r.json["graph"] = r.text;
+      return r;
+    }
+    const std::string dot = render_dot(assembly, g);
+    const std::string ext = std::filesystem::path(arg).extension().string();
+    if (ext == ".dot" || ext == ".gv") {
+      std::ofstream f(arg, std::ios::binary | std::ios::trunc);
+      f << dot;
+      f.close();
+      if (!f) return command_error(raw, fmt::format("{}: cannot write the file", arg));
+    } else if (ext == ".svg" || ext == ".png" || ext == ".pdf") {
+      const std::string tmp = arg + ".dot.tmp";
+      {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        f << dot;
+        if (!f) return command_error(raw, fmt::format("{}: cannot write the file", arg));
+      }
+      const std::string command = fmt::format("dot -T{} '{}' -o '{}' 2>&1", ext.substr(1), tmp, arg);
+      if (arg.find('\'') != std::string::npos) {
+        std::filesystem::remove(tmp);
+        return command_error(raw, "the file name must not contain a quote");
+      }
+      const int status = std::system(command.c_str());
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      if (status != 0) return command_error(raw, fmt::format("{}: Graphviz 'dot' failed (is graphviz installed?)", arg));
+    } else {
+      return command_error(raw, fmt::format("{}: the graph file must end in .dot, .svg, .png or .pdf", arg));
+    }
+    r.text = fmt::format("wrote the precedence graph to {}", arg);
+    r.json["file"] = arg;
+    return r;
+  }
+  if (cmd == "reset") {
+    kb = std::make_unique<KnowledgeBase>(assembly);
+    start_trainer();
+    const auto sn = settle();
+    r.text = "all advice forgotten; the agent starts again\n" + sequences_line(*kb) + "\n" + plan_line(*this, *sn);
+    add_state(*this, *sn, r.json);
+    return r;
+  }
+  if (cmd == "pace") {
+    double v = -1;
+    try {
+      std::size_t used = 0;
+      v = std::stod(arg, &used);
+      if (used != arg.size()) v = -1;
+    } catch (const std::exception&) {
+    }
+    if (!(v >= 0) || v > 1e9) return command_error(raw, fmt::format(":pace needs episodes per second (0 for full speed), not '{}'", arg));
+    options.pace = v;
+    trainer->set_pace(v);
+    r.text = v == 0 ? "training at full speed" : fmt::format("training at {} episodes per second", v);
+    r.json["pace"] = v;
+    return r;
+  }
+  return command_error(raw, fmt::format("unknown command ':{}' (:help lists the commands)", cmd));
+}
+
+}  // namespace heed::repl

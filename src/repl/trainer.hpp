@@ -1,0 +1,241 @@
+#pragma once
+// The background trainer: one thread that keeps training a learner in the simulated
+// environment. It shares nothing mutable with the REPL thread except a message queue
+// (advice in) and immutable published snapshots (plans and statistics out).
+#include <chrono>
+#include <concepts>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#include "heed/constraints.hpp"
+
+namespace heed::repl {
+
+/// What the trainer needs of a learner.
+template <class L>
+concept TrainableLearner = requires(L& l, const L& cl, const std::vector<Constraint>& cs) {
+  l.set_constraints(cs);
+  { l.train_episode().violations } -> std::convertible_to<std::size_t>;
+  { cl.greedy_summary().valid() } -> std::convertible_to<bool>;
+  { cl.greedy_summary().signature } -> std::convertible_to<std::uint64_t>;
+  { cl.greedy_plan().parts } -> std::convertible_to<std::vector<PartIndex>>;
+  { cl.greedy_plan().violations } -> std::convertible_to<std::size_t>;
+  { cl.greedy_plan().complete } -> std::convertible_to<bool>;
+};
+
+struct TrainerSettings {
+  /// The greedy plan must be complete, violation-free and unchanged for this many
+  /// consecutive episodes before the trainer calls it converged and idles.
+  std::size_t stable_episodes = 20;
+  /// After new advice the trainer stops after at most this many episodes even when it has
+  /// not converged, and idles until the next advice (0 = never stop).
+  std::size_t budget_episodes = 5000;
+  /// Episodes per second; 0 = full speed.
+  double pace = 0.0;
+  /// Training episodes over which the recent violation rate is measured.
+  std::size_t window = 100;
+  /// Points kept for the sparkline of the recent violation rate.
+  std::size_t history_points = 40;
+};
+
+template <class Plan>
+struct TrainerSnapshot {
+  std::uint64_t episodes = 0;              ///< training episodes so far
+  std::uint64_t ticket = 0;                ///< last advice ticket the learner uses
+  std::uint64_t episodes_since_advice = 0;
+  std::optional<std::uint64_t> adapted_after;  ///< episodes after the advice until the plan first became valid
+  bool converged = false;  ///< valid plan, stable for stable_episodes
+  bool idle = false;       ///< not training: converged or budget spent
+  Plan plan{};
+  double violation_rate = 0.0;        ///< share of recent training episodes with a violation
+  std::vector<double> rate_history;   ///< violation rate per block of episodes, oldest first
+  double epsilon = 0.0;  ///< exploration rate in use (when the learner reports it)
+  double alpha = 0.0;    ///< learning rate of the greedy first decision (when reported)
+};
+
+/// Runs `Learner` on a background thread. Learner is built on that thread by `make`.
+template <TrainableLearner Learner>
+class Trainer {
+ public:
+  using Plan = std::decay_t<decltype(std::declval<const Learner&>().greedy_plan())>;
+  using Snapshot = TrainerSnapshot<Plan>;
+  using Notify = std::function<void()>;  ///< called on the trainer thread after a state change
+
+  Trainer(std::function<std::unique_ptr<Learner>()> make, TrainerSettings settings, Notify notify = {})
+      : settings_(settings), notify_(std::move(notify)) {
+    snapshot_ = std::make_shared<const Snapshot>();
+    thread_ = std::thread([this, make = std::move(make)] { loop(make()); });
+  }
+  ~Trainer() { stop(); }
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  /// Sends new constraints; returns the ticket that snapshots will report once in use.
+  std::uint64_t advise(std::vector<Constraint> constraints) {
+    std::lock_guard lock(mutex_);
+    const std::uint64_t t = ++last_ticket_;
+    queue_.push_back(Advise{std::move(constraints), t});
+    cv_.notify_all();
+    return t;
+  }
+  void set_pace(double episodes_per_second) {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(Pace{episodes_per_second});
+    cv_.notify_all();
+  }
+  void stop() {
+    {
+      std::lock_guard lock(mutex_);
+      if (stopping_) return;
+      stopping_ = true;
+      cv_.notify_all();
+    }
+    if (thread_.joinable()) thread_.join();
+  }
+
+  std::shared_ptr<const Snapshot> snapshot() const {
+    std::lock_guard lock(mutex_);
+    return snapshot_;
+  }
+
+  /// Blocks until the trainer has taken up `ticket` and settled (idle), or until `timeout`.
+  std::shared_ptr<const Snapshot> wait_settled(std::uint64_t ticket, std::chrono::milliseconds timeout) const {
+    std::unique_lock lock(mutex_);
+    published_.wait_for(lock, timeout, [&] { return snapshot_->ticket >= ticket && snapshot_->idle; });
+    return snapshot_;
+  }
+  /// Blocks until the snapshot satisfies pred or timeout.
+  template <class Pred>
+  std::shared_ptr<const Snapshot> wait_for(Pred pred, std::chrono::milliseconds timeout) const {
+    std::unique_lock lock(mutex_);
+    published_.wait_for(lock, timeout, [&] { return pred(*snapshot_); });
+    return snapshot_;
+  }
+
+ private:
+  struct Advise {
+    std::vector<Constraint> constraints;
+    std::uint64_t ticket;
+  };
+  struct Pace {
+    double eps;
+  };
+  using Message = std::variant<Advise, Pace>;
+
+  void publish(const Snapshot& s) {
+    {
+      std::lock_guard lock(mutex_);
+      snapshot_ = std::make_shared<const Snapshot>(s);
+    }
+    published_.notify_all();
+    if (notify_) notify_();
+  }
+
+  void loop(std::unique_ptr<Learner> learner) {
+    Snapshot s;
+    std::deque<bool> window;  // recent episodes: had a violation?
+    std::size_t window_violations = 0, block = 0, block_violations = 0;
+    std::size_t stable = 0;
+    double pace = settings_.pace;
+    auto next_tick = std::chrono::steady_clock::now();
+    auto last_publish = next_tick;
+    s.plan = learner->greedy_plan();
+    std::uint64_t signature = learner->greedy_summary().signature;
+    for (;;) {
+      std::deque<Message> inbox;
+      {
+        std::unique_lock lock(mutex_);
+        if (s.idle && queue_.empty() && !stopping_) {
+          cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+        }
+        if (stopping_) return;
+        inbox.swap(queue_);
+      }
+      for (auto& m : inbox) {
+        if (auto* a = std::get_if<Advise>(&m)) {
+          learner->set_constraints(a->constraints);
+          s.ticket = a->ticket;
+          s.episodes_since_advice = 0;
+          s.adapted_after.reset();
+          s.converged = false;
+          s.idle = false;
+          stable = 0;
+          s.plan = learner->greedy_plan();
+          signature = learner->greedy_summary().signature;
+        } else if (auto* p = std::get_if<Pace>(&m)) {
+          pace = p->eps;
+          next_tick = std::chrono::steady_clock::now();
+        }
+      }
+      if (!inbox.empty()) publish(s);
+      if (s.idle) continue;
+
+      // One episode.
+      const auto stats = learner->train_episode();
+      ++s.episodes;
+      ++s.episodes_since_advice;
+      const bool violated = stats.violations > 0;
+      window.push_back(violated);
+      window_violations += violated ? 1 : 0;
+      if (window.size() > settings_.window) {
+        window_violations -= window.front() ? 1 : 0;
+        window.pop_front();
+      }
+      s.violation_rate = static_cast<double>(window_violations) / static_cast<double>(window.size());
+      block_violations += violated ? 1 : 0;
+      if (++block == settings_.window) {
+        s.rate_history.push_back(static_cast<double>(block_violations) / static_cast<double>(block));
+        if (s.rate_history.size() > settings_.history_points) s.rate_history.erase(s.rate_history.begin());
+        block = block_violations = 0;
+      }
+      // The allocation-free summary decides; the full plan is rebuilt only when it changed.
+      const auto summary = learner->greedy_summary();
+      const bool valid = summary.valid();
+      if (valid && !s.adapted_after) s.adapted_after = s.episodes_since_advice;
+      const bool changed = summary.signature != signature;
+      stable = (valid && !changed) ? stable + 1 : (valid ? 1 : 0);
+      if (changed) {
+        signature = summary.signature;
+        s.plan = learner->greedy_plan();
+      }
+      if constexpr (requires { learner->current_alpha(); learner->hyperparameters().epsilon; }) {
+        s.alpha = learner->current_alpha();
+        s.epsilon = learner->hyperparameters().epsilon;
+      }
+      const bool was_converged = s.converged;
+      s.converged = stable >= settings_.stable_episodes;
+      s.idle = s.converged || (settings_.budget_episodes != 0 && s.episodes_since_advice >= settings_.budget_episodes);
+      const auto now = std::chrono::steady_clock::now();
+      if (s.idle || changed || s.converged != was_converged || now - last_publish > std::chrono::milliseconds(50)) {
+        publish(s);
+        last_publish = now;
+      }
+      if (pace > 0) {
+        next_tick += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / pace));
+        std::unique_lock lock(mutex_);
+        cv_.wait_until(lock, next_tick, [&] { return stopping_ || !queue_.empty(); });
+      }
+    }
+  }
+
+  TrainerSettings settings_;
+  Notify notify_;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;                  // messages for the trainer
+  mutable std::condition_variable published_;   // snapshots for the REPL
+  std::deque<Message> queue_;
+  std::shared_ptr<const Snapshot> snapshot_;
+  std::uint64_t last_ticket_ = 0;
+  bool stopping_ = false;
+  std::thread thread_;
+};
+
+}  // namespace heed::repl

@@ -1,0 +1,157 @@
+// End-to-end runs of the REPL through pipes: scripted dialogues, JSON answers, errors.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "heed/assembly.hpp"
+#include "support/test_support.hpp"
+
+namespace heed {
+namespace {
+
+using test::run_heed;
+
+std::vector<nlohmann::json> json_lines(const std::string& out) {
+  std::vector<nlohmann::json> v;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) v.push_back(nlohmann::json::parse(line));
+  return v;
+}
+
+/// Position of each part id in a plan.
+std::map<std::string, std::size_t> positions(const nlohmann::json& plan) {
+  std::map<std::string, std::size_t> pos;
+  for (std::size_t i = 0; i < plan.size(); ++i) pos[plan[i].get<std::string>()] = i;
+  return pos;
+}
+
+const char* kParticipant2 =
+    "Start with one yellow block\n"
+    "Place all red, blue and white objects before the green, purple and yellow block\n"
+    "End with a yellow block\n";
+
+TEST(Repl, ParticipantTwoDialogueGivesAValidPlanAfterEverySentence) {
+  auto r = run_heed({"--json", "--seed", "7"}, kParticipant2);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 3u);
+  for (const auto& j : lines) {
+    EXPECT_TRUE(j["ok"].get<bool>()) << j.dump();
+    EXPECT_EQ(j["plan_violations"], 0) << j.dump();
+    EXPECT_EQ(j["plan"].size(), 9u) << j.dump();
+  }
+  EXPECT_EQ(lines[2]["sequences"], 240);
+  // the final plan obeys the advice: plate1 first, plate2 last, the five before the three
+  auto pos = positions(lines[2]["plan"]);
+  EXPECT_EQ(pos["plate1"], 0u);
+  EXPECT_EQ(pos["plate2"], 8u);
+  for (auto early : {"round_peg1", "round_peg2", "square_peg1", "square_peg2", "shaft"})
+    for (auto late : {"spacer", "lever"}) EXPECT_LT(pos[early], pos[late]) << early << " " << late;
+  EXPECT_GT(lines[2]["episodes"].get<int>(), lines[0]["episodes"].get<int>());
+}
+
+TEST(Repl, SameSeedSameAnswers) {
+  const std::string script = std::string(kParticipant2) + ":plan\n:status\n:advice\n";
+  auto a = run_heed({"--json", "--seed", "3"}, script);
+  auto b = run_heed({"--json", "--seed", "3"}, script);
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  auto t1 = run_heed({"--seed", "3"}, script);
+  auto t2 = run_heed({"--seed", "3"}, script);
+  EXPECT_EQ(t1.out, t2.out);
+  EXPECT_FALSE(t1.out.empty());
+}
+
+TEST(Repl, ErrorsGoToStderrWithLineAndColumnAndTheExitStatusReflectsThem) {
+  auto r = run_heed({"--json"}, "Start with one yellow block\nPlace the purpel block last\n:plan\n");
+  EXPECT_EQ(r.status, 1);
+  auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 3u);  // one object per input line, also for the failed one
+  EXPECT_FALSE(lines[1]["ok"].get<bool>());
+  EXPECT_EQ(lines[1]["column"], 11);
+  EXPECT_TRUE(lines[2]["ok"].get<bool>());
+  EXPECT_EQ(r.err.rfind("<stdin>:2:11: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("purple"), std::string::npos) << r.err;
+}
+
+TEST(Repl, BailStopsAtTheFirstFailure) {
+  auto r = run_heed({"--json", "--bail"}, "Start with one yellow block\n:nonsense\nEnd with a yellow block\n");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(json_lines(r.out).size(), 2u);
+  EXPECT_EQ(r.err, "<stdin>:2:1: unknown command ':nonsense' (:help lists the commands)\n");
+}
+
+TEST(Repl, AdviceAgainstThePhysicsIsRefused) {
+  auto r = run_heed({}, "Start with the shaft\n");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("<stdin>:1:1: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the assembly's physical precedence"), std::string::npos) << r.err;
+}
+
+TEST(Repl, AContradictionChangesNothing) {
+  auto r = run_heed({"--json"}, "Place the shaft before the spacer\nPlace the spacer before the shaft\n:count\n");
+  EXPECT_EQ(r.status, 1);
+  auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_FALSE(lines[1]["ok"].get<bool>());
+  EXPECT_EQ(lines[2]["sequences"], 181440);  // still 9!/2: shaft before spacer
+  EXPECT_NE(r.err.find("advice 1: \"Place the shaft before the spacer\""), std::string::npos) << r.err;
+}
+
+TEST(Repl, UndoAndForgetRetractAndTheAgentAdapts) {
+  auto r = run_heed({"--json"}, "Start with one yellow block\nEnd with a yellow block\n:undo\n:forget 1\n:forget 9\n:advice\n");
+  auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_EQ(lines[1]["sequences"], 5040);
+  EXPECT_EQ(lines[2]["retracted"], 2);
+  EXPECT_EQ(lines[2]["sequences"], 40320);
+  EXPECT_EQ(lines[3]["retracted"], 1);
+  EXPECT_EQ(lines[3]["sequences"], 362880);
+  EXPECT_FALSE(lines[4]["ok"].get<bool>());
+  EXPECT_EQ(lines[5]["advice"].size(), 2u);
+  EXPECT_TRUE(lines[5]["advice"][0]["retracted"].get<bool>());
+  EXPECT_EQ(r.status, 1);
+}
+
+TEST(Repl, CommandsAnswerInJson) {
+  test::TempDir dir;
+  const std::string dot = dir.file("g.dot");
+  auto r = run_heed({"--json"}, "Start with one yellow block\n:why plate1\n:graph " + dot + "\n:count\n:graph\n:help\n:pace 0\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 7u);
+  EXPECT_EQ(lines[1]["command"], "why");
+  EXPECT_EQ(lines[1]["reasons"].size(), 8u);
+  EXPECT_NE(test::read_file(dot).find("\"plate1\" -> \"round_peg1\""), std::string::npos);
+  EXPECT_EQ(lines[3]["physical_sequences"], 840);
+  EXPECT_NE(lines[4]["graph"].get<std::string>().find("plate1"), std::string::npos);
+  EXPECT_NE(lines[5]["help"].get<std::string>().find(":forget N"), std::string::npos);
+}
+
+TEST(Repl, BadOptionsAreUnusable) {
+  EXPECT_EQ(run_heed({"--method", "sarsa"}, "").status, 2);
+  EXPECT_EQ(run_heed({"--assembly", "/nonexistent.toml"}, "").status, 2);
+  auto r = run_heed({"--pace", "-3"}, "");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--pace"), std::string::npos);
+}
+
+TEST(Repl, BinaryGarbageIsAnErrorLineNotACrash) {
+  std::string junk = "\xff\xfe\x01\x02 before \x80\n";
+  junk += std::string(100000, 'a') + "\n";
+  junk += "\n# a comment\n:status\n";
+  auto r = run_heed({"--json"}, junk);
+  EXPECT_EQ(r.status, 1);
+  auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_FALSE(lines[0]["ok"].get<bool>());
+  EXPECT_FALSE(lines[1]["ok"].get<bool>());
+  EXPECT_TRUE(lines[4]["ok"].get<bool>());
+}
+
+}  // namespace
+}  // namespace heed

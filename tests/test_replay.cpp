@@ -1,0 +1,116 @@
+// Transcript replay: the format, its errors, and the paper's two published dialogues.
+#include "repl/replay.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+#include "support/test_support.hpp"
+
+namespace heed::repl {
+namespace {
+
+std::string error_of(std::string_view text) {
+  auto r = parse_transcript(text, "t.txt");
+  return r ? "parsed" : format_as(r.error());
+}
+
+TEST(Transcript, FormatCommentsAndBlankLines) {
+  auto r = parse_transcript("# comment\n\n0: Start with yellow\r\n  56 :  Yellow after red\n", "t.txt");
+  ASSERT_TRUE(r) << format_as(r.error());
+  ASSERT_EQ(r->size(), 2u);
+  EXPECT_EQ((*r)[0].episode, 0u);
+  EXPECT_EQ((*r)[0].sentence, "Start with yellow");
+  EXPECT_EQ((*r)[1].episode, 56u);
+  EXPECT_EQ((*r)[1].sentence, "Yellow after red");
+  EXPECT_EQ((*r)[1].line, 4);
+  EXPECT_EQ((*r)[1].column, 9);
+}
+
+TEST(Transcript, ErrorsSayWhereAndWhat) {
+  EXPECT_EQ(error_of("Start with yellow\n"),
+            "t.txt:1:1: expected an episode number at the start of the line, e.g. '155: Start with the shaft'");
+  EXPECT_EQ(error_of("12 Start\n"), "t.txt:1:4: expected ':' after the episode number");
+  EXPECT_EQ(error_of("12:\n"), "t.txt:1:4: expected a sentence after ':'");
+  EXPECT_EQ(error_of("5: a\n3: b\n"),
+            "t.txt:2:1: episode 3 comes before the previous line's episode 5: lines must be in episode order");
+  EXPECT_EQ(error_of("# nothing\n"), "t.txt: the transcript has no sentence");
+  EXPECT_EQ(error_of("99999999999999999999: x\n"), "t.txt:1:1: the episode number is too large (at most 100000000)");
+}
+
+TEST(Transcript, ASentenceThatFailsPointsIntoTheFile) {
+  const Assembly a = test::builtin("cranfield");
+  auto lines = parse_transcript("0: Start with yellow\n10: Place the purpel part last\n", "t.txt");
+  ASSERT_TRUE(lines);
+  auto p = prepare_replay(a, *lines, "t.txt");
+  ASSERT_FALSE(p);
+  EXPECT_EQ(p.error().line, 2);
+  EXPECT_EQ(p.error().column, 15);  // "10: " + "Place the " puts 'purpel' at column 15
+  EXPECT_NE(p.error().message.find("purple"), std::string::npos) << p.error().message;
+}
+
+nlohmann::json replay_json(const std::string& transcript, const std::string& method, const std::string& threads = "2") {
+  auto r = test::run_heed({"replay", test::source_path("assemblies/transcripts/" + transcript), "--json", "--method",
+                           method, "--threads", threads});
+  EXPECT_EQ(r.status, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+void expect_reproduces(const nlohmann::json& j, std::uint32_t paper_max) {
+  for (const auto& s : j["sentences"]) {
+    ASSERT_FALSE(s["converged_after"].is_null()) << s.dump();
+    if (!s["episodes_until_next"].is_null()) {
+      EXPECT_LT(s["converged_after"].get<int>(), s["episodes_until_next"].get<int>()) << s.dump();
+    }
+  }
+  EXPECT_LE(j["max_converged_after"].get<std::uint32_t>(), paper_max);
+}
+
+TEST(Replay, ParticipantTwoConvergesBeforeEveryNextSentence) {
+  for (const char* m : {"improved", "irl-pbrs"}) {
+    auto j = replay_json("cranfield-participant2.txt", m);
+    ASSERT_EQ(j["sentences"].size(), 3u);
+    EXPECT_EQ(j["sentences"][2]["sequences"], 240);
+    expect_reproduces(j, 16);  // Table 1, participant 2
+  }
+}
+
+TEST(Replay, ParticipantFiveConvergesBeforeEveryNextSentence) {
+  for (const char* m : {"improved", "irl-pbrs"}) {
+    auto j = replay_json("cranfield-participant5.txt", m);
+    ASSERT_EQ(j["sentences"].size(), 8u);
+    EXPECT_EQ(j["sentences"][7]["sequences"], 840);
+    EXPECT_EQ(j["min_episodes_between"], 21);
+    expect_reproduces(j, 11);  // Table 1, participant 5
+  }
+}
+
+TEST(Replay, TheImprovedMethodIsValidAfterOneEpisode) {
+  auto j = replay_json("cranfield-participant5.txt", "improved");
+  EXPECT_EQ(j["max_converged_after"], 1);
+}
+
+TEST(Replay, ResultsDoNotDependOnTheThreadCount) {
+  EXPECT_EQ(replay_json("cranfield-participant2.txt", "irl-pbrs", "1"), replay_json("cranfield-participant2.txt", "irl-pbrs", "2"));
+}
+
+TEST(Replay, CsvAndBadArguments) {
+  test::TempDir dir;
+  const std::string csv = dir.file("r.csv");
+  auto r = test::run_heed({"replay", test::source_path("assemblies/transcripts/cranfield-participant2.txt"), "--csv", csv,
+                           "--runs", "3", "--episodes", "250"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = test::read_file(csv);
+  EXPECT_EQ(text.rfind("episode,violations_mean,violations_std,valid_share,clean_share\n0,", 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 251);
+  auto past = test::run_heed({"replay", test::source_path("assemblies/transcripts/cranfield-participant2.txt"), "--episodes", "100"});
+  EXPECT_EQ(past.status, 2);
+  EXPECT_EQ(past.err, "heed replay: advice at episode 155 is past the last episode (99)\n");
+  auto missing = test::run_heed({"replay", "/nonexistent"});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err, "heed replay: /nonexistent: cannot open the transcript\n");
+}
+
+}  // namespace
+}  // namespace heed::repl

@@ -1,0 +1,85 @@
+// The background trainer with the real learner: advice in through the queue, snapshots out.
+#include "repl/trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "heed/learn/learner.hpp"
+#include "support/test_support.hpp"
+
+namespace heed::repl {
+namespace {
+
+using T = Trainer<learn::Learner>;
+
+std::unique_ptr<T> make(const Assembly& a, std::uint64_t seed, TrainerSettings s = {}) {
+  return std::make_unique<T>([&a, seed] { return std::make_unique<learn::Learner>(a, learn::Hyperparameters{}, learn::Method::Improved, seed); }, s);
+}
+
+std::vector<Constraint> reference_chain(const Assembly& a) {
+  KnowledgeBase kb(a);
+  std::vector<Predicate> preds;
+  for (std::size_t i = 0; i + 1 < a.reference.size(); ++i) preds.push_back(Before{a.reference[i], a.reference[i + 1]});
+  EXPECT_TRUE(kb.add("reference", preds).ok);
+  return kb.constraints();
+}
+
+TEST(Trainer, SettlesOnAdviceWithAValidPlanAndThenIdles) {
+  const Assembly a = test::builtin("cranfield");
+  auto t = make(a, 11);
+  const auto ticket = t->advise(reference_chain(a));
+  auto s = t->wait_settled(ticket, std::chrono::seconds(60));
+  ASSERT_EQ(s->ticket, ticket);
+  ASSERT_TRUE(s->idle);
+  EXPECT_TRUE(s->converged);
+  EXPECT_TRUE(s->plan.valid());
+  EXPECT_EQ(s->plan.parts, a.reference);
+  ASSERT_TRUE(s->adapted_after);
+  // idle means idle: no more episodes until new advice
+  const auto episodes = s->episodes;
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(t->snapshot()->episodes, episodes);
+}
+
+TEST(Trainer, SameSeedSameSettledState) {
+  const Assembly a = test::builtin("cranfield");
+  auto run = [&] {
+    auto t = make(a, 4);
+    auto first = t->wait_for([](const auto& s) { return s.idle; }, std::chrono::seconds(60));
+    const auto ticket = t->advise(reference_chain(a));
+    auto s = t->wait_settled(ticket, std::chrono::seconds(60));
+    return std::make_pair(first->episodes, s->episodes);
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST(Trainer, BudgetBoundsAnUnconvergedRun) {
+  const Assembly a = test::builtin("cranfield");
+  TrainerSettings st;
+  st.budget_episodes = 7;
+  st.stable_episodes = 1000000;  // never "converged"
+  auto t = make(a, 2, st);
+  auto s = t->wait_for([](const auto& x) { return x.idle; }, std::chrono::seconds(60));
+  EXPECT_TRUE(s->idle);
+  EXPECT_FALSE(s->converged);
+  EXPECT_EQ(s->episodes, 7u);
+}
+
+TEST(Trainer, PaceThrottlesAndStopIsPrompt) {
+  const Assembly a = test::builtin("cranfield");
+  TrainerSettings st;
+  st.pace = 20;  // 20 episodes per second
+  st.stable_episodes = 1000000;
+  st.budget_episodes = 0;
+  auto t = make(a, 2, st);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto n = t->snapshot()->episodes;
+  EXPECT_LE(n, 20u);  // far below full speed, whatever the machine
+  const auto start = std::chrono::steady_clock::now();
+  t->stop();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+}  // namespace
+}  // namespace heed::repl
