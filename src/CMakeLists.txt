@@ -30,6 +30,14 @@ add_library(heed_learn
 target_include_directories(heed_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_learn PUBLIC heed_core Threads::Threads PRIVATE heed_warnings)
 
+# heed_store: sessions in an embedded SQLite database (WAL): advice, fitness tables (issue 6).
+add_library(heed_store
+  store/sqlite.cpp
+  store/codec.cpp
+  store/database.cpp)
+target_include_directories(heed_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(heed_store PUBLIC heed_core heed_learn PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json heed_warnings)
+
 # heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
 add_library(heed_repl
   repl/session.cpp
@@ -54,3 +62,7 @@ target_link_libraries(heed_cli PUBLIC heed_core heed_grammar heed_learn heed_rep
 
 add_executable(heed main.cpp)
 target_link_libraries(heed PRIVATE heed_cli heed_warnings)
+
+# Sessions in SQLite (issue 6): the Greedy Action Selector and the export read a database.
+target_sources(heed_cli PRIVATE cli/stored_session.cpp cli/plan.cpp cli/export.cpp)
+target_link_libraries(heed_cli PUBLIC heed_store)

@@ -42,3 +42,6 @@ if(HEED_BUILD_BENCH)
 endif()
 heed_add_test(test_translator LIBS heed_grammar)
 heed_add_test(test_translate_cli)
+
+# Sessions that last (issue 6)
+heed_add_test(test_store LIBS heed_store SQLite::SQLite3)

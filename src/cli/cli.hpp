@@ -28,6 +28,8 @@ Runner register_info(CLI::App& app);
 Runner register_generate(CLI::App& app);
 Runner register_replay(CLI::App& app);
 Runner register_experiment(CLI::App& app);
+Runner register_plan(CLI::App& app);    // heed plan --db FILE: the Greedy Action Selector
+Runner register_export(CLI::App& app);  // heed export --db FILE --json
 Runner register_translate(CLI::App& app);
 
 /// Parses argv, runs the chosen subcommand, and turns every error into a message and an

@@ -1,0 +1,40 @@
+#pragma once
+// How heed values are written into the database (internal to heed_store): predicates and
+// constraints as JSON naming parts by id (readable with the sqlite3 shell, independent of
+// part indices), tables as little-endian blobs, hyperparameters as JSON.
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "heed/assembly.hpp"
+#include "heed/constraints.hpp"
+#include "heed/diagnostic.hpp"
+#include "heed/learn/hyperparameters.hpp"
+
+namespace heed::store::codec {
+
+nlohmann::json predicates_json(const Assembly& a, const std::vector<Predicate>& ps);
+nlohmann::json constraints_json(const Assembly& a, const std::vector<Constraint>& cs);
+nlohmann::json hyper_json(const learn::Hyperparameters& h);
+
+/// The inverses; the error message says what is wrong (the caller adds the file and row).
+Expected<std::vector<Predicate>> parse_predicates(const Assembly& a, const std::string& text);
+Expected<std::vector<Constraint>> parse_constraints(const Assembly& a, const std::string& text);
+Expected<learn::Hyperparameters> parse_hyper(const std::string& text);
+
+std::string encode(const std::vector<std::uint64_t>& v);
+std::string encode(const std::vector<std::uint32_t>& v);
+std::string encode(const std::vector<std::uint16_t>& v);
+std::string encode(const std::vector<double>& v);
+bool decode(const std::string& bytes, std::vector<std::uint64_t>& out);
+bool decode(const std::string& bytes, std::vector<std::uint32_t>& out);
+bool decode(const std::string& bytes, std::vector<std::uint16_t>& out);
+bool decode(const std::string& bytes, std::vector<double>& out);
+
+/// FNV-1a 64.
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325ULL);
+std::string hex64(std::uint64_t v);
+
+}  // namespace heed::store::codec

@@ -1,0 +1,410 @@
+// heed_store: round trips of advice and fitness tables, and every bad file the issue names
+// (corrupt, truncated, read-only, foreign, another assembly, a future schema) gives a clear
+// error naming the file and leaves the file as it was.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <sys/stat.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "heed/store.hpp"
+#include "support/test_support.hpp"
+
+namespace heed::store {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+PartIndex P(const Assembly& a, const char* id) {
+  auto p = a.find(id);
+  EXPECT_TRUE(p.has_value()) << id;
+  return p.value_or(0);
+}
+
+std::string message(const Diagnostic& d) { return format_as(d); }
+
+/// A session with three pieces of advice (one retracted, one soft, one action-level) and a
+/// trained learner, stored in `path`.
+struct Fixture {
+  Assembly a = test::builtin("cranfield");
+  SessionSettings settings;
+  std::unique_ptr<KnowledgeBase> kb;
+  std::optional<learn::Learner> learner;
+
+  void build(const std::string& path, std::uint64_t episodes = 300) {
+    settings.seed = 7;
+    kb = std::make_unique<KnowledgeBase>(a);
+    auto db = Database::open(path, Mode::Create, &a, &settings);
+    ASSERT_TRUE(db) << message(db.error());
+    auto r1 = kb->add("the first red peg before the shaft", {Before{P(a, "round_peg1"), P(a, "shaft")}}, 1.0, false, 0);
+    ASSERT_TRUE(r1.ok);
+    ASSERT_FALSE(db->add_advice(*kb->find(r1.id)));
+    PartSet later;
+    later.insert(P(a, "round_peg1"));
+    later.insert(P(a, "round_peg2"));
+    auto r2 = kb->add("preferably a blue peg before the red pegs", {SetBefore{PartSet().with(P(a, "square_peg1")), later}},
+                      kSoftWeight, true, 10);
+    ASSERT_TRUE(r2.ok);
+    ASSERT_FALSE(db->add_advice(*kb->find(r2.id)));
+    auto r3 = kb->add("always position before assembling", {ActionBefore{a.all(), Action::Position, Action::Assemble}}, 1.0,
+                      false, 20);
+    ASSERT_TRUE(r3.ok);
+    ASSERT_FALSE(db->add_advice(*kb->find(r3.id)));
+    ASSERT_TRUE(kb->retract(r2.id));
+    ASSERT_FALSE(db->retract_advice(r2.id, 30));
+    learner.emplace(a, settings.hyper, settings.method, settings.seed);
+    learner->set_constraints(*kb);
+    for (std::uint64_t e = 0; e < episodes; ++e) learner->train_episode();
+    ASSERT_FALSE(db->save_checkpoint(make_checkpoint(*learner, kb->revision())));
+  }
+};
+
+TEST(Store, RoundTripAdviceAndTables) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path);
+  ASSERT_FALSE(HasFatalFailure());
+
+  auto db = Database::open(path, Mode::ReadOnly);
+  ASSERT_TRUE(db) << message(db.error());
+  EXPECT_EQ(db->schema_version(), kSchemaVersion);
+  EXPECT_EQ(db->assembly_hash(), assembly_hash(f.a));
+  EXPECT_EQ(db->assembly().name, f.a.name);
+  EXPECT_EQ(db->settings().seed, 7U);
+  EXPECT_EQ(db->settings().method, f.settings.method);
+
+  auto advice = db->advice();
+  ASSERT_TRUE(advice) << message(advice.error());
+  ASSERT_EQ(advice->size(), 3U);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Advice& want = f.kb->history()[i];
+    const Advice& got = (*advice)[i];
+    EXPECT_EQ(got.id, want.id);
+    EXPECT_EQ(got.text, want.text);
+    EXPECT_EQ(got.episode, want.episode);
+    EXPECT_EQ(got.unix_ms, want.unix_ms);
+    EXPECT_EQ(got.retracted, want.retracted);
+    EXPECT_EQ(got.soft, want.soft);
+    EXPECT_EQ(got.weight, want.weight);
+    EXPECT_EQ(got.predicates.size(), want.predicates.size());
+    ASSERT_EQ(got.constraints.size(), want.constraints.size());
+    for (std::size_t k = 0; k < got.predicates.size(); ++k)
+      EXPECT_EQ(describe(f.a, got.predicates[k]), describe(f.a, want.predicates[k]));
+  }
+
+  KnowledgeBase kb(db->assembly());
+  ASSERT_FALSE(db->restore_into(kb));
+  EXPECT_EQ(constraints_fingerprint(kb.constraints()), constraints_fingerprint(f.kb->constraints()));
+  EXPECT_EQ(kb.active().size(), 2U);
+
+  auto ck = db->checkpoint();
+  ASSERT_TRUE(ck) << message(ck.error());
+  ASSERT_TRUE(ck->has_value());
+  EXPECT_EQ((*ck)->state.episodes, 300U);
+  auto l = restore_learner(db->assembly(), db->settings(), *ck, kb.constraints(), path);
+  ASSERT_TRUE(l) << message(l.error());
+  const auto want = f.learner->export_state();
+  const auto got = l->export_state();
+  EXPECT_EQ(got.top_values, want.top_values);
+  EXPECT_EQ(got.top_counts, want.top_counts);
+  EXPECT_EQ(got.low_values, want.low_values);
+  EXPECT_EQ(got.low_counts, want.low_counts);
+  EXPECT_EQ(got.rng, want.rng);
+  EXPECT_EQ(got.episodes, want.episodes);
+  EXPECT_EQ(l->greedy_plan().parts, f.learner->greedy_plan().parts);
+  // The resumed learner continues exactly as the original would have.
+  for (int e = 0; e < 50; ++e) {
+    f.learner->train_episode();
+    l->train_episode();
+  }
+  EXPECT_EQ(l->export_state().top_values, f.learner->export_state().top_values);
+}
+
+TEST(Store, NewAdviceAfterTheCheckpointKeepsValuesResetsCounts) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path);
+  ASSERT_FALSE(HasFatalFailure());
+  auto r = f.kb->add("the lever before the second red peg", {Before{P(f.a, "lever"), P(f.a, "round_peg2")}}, 1.0, false, 300);
+  ASSERT_TRUE(r.ok);
+  {
+    auto db = Database::open(path, Mode::ReadWrite, &f.a);
+    ASSERT_TRUE(db) << message(db.error());
+    ASSERT_FALSE(db->add_advice(*f.kb->find(r.id)));
+  }
+  auto db = Database::open(path, Mode::ReadOnly);
+  ASSERT_TRUE(db);
+  KnowledgeBase kb(db->assembly());
+  ASSERT_FALSE(db->restore_into(kb));
+  EXPECT_EQ(kb.history().size(), 4U);
+  auto ck = db->checkpoint();
+  ASSERT_TRUE(ck && ck->has_value());
+  EXPECT_NE((*ck)->constraints_hash, constraints_fingerprint(kb.constraints()));
+  auto l = restore_learner(db->assembly(), db->settings(), *ck, kb.constraints(), path);
+  ASSERT_TRUE(l) << message(l.error());
+  EXPECT_EQ(constraints_fingerprint(l->constraints()), constraints_fingerprint(kb.constraints()));
+  EXPECT_EQ(l->export_state().top_values, f.learner->export_state().top_values);
+  for (auto c : l->export_state().top_counts) ASSERT_EQ(c, 0U);
+}
+
+TEST(Store, CreateRefusesAnExistingFileButTakesAnEmptyOne) {
+  TempDir dir;
+  Fixture f;
+  const auto path = dir.file("s.heed");
+  f.build(path);
+  ASSERT_FALSE(HasFatalFailure());
+  const std::string before = test::read_file(path);
+  auto again = Database::open(path, Mode::Create, &f.a, &f.settings);
+  ASSERT_FALSE(again);
+  EXPECT_NE(message(again.error()).find(path), std::string::npos);
+  EXPECT_NE(message(again.error()).find("never overwrites"), std::string::npos) << message(again.error());
+  EXPECT_EQ(test::read_file(path), before);
+
+  const auto empty = dir.file("empty.heed");
+  std::ofstream(empty).close();
+  auto made = Database::open(empty, Mode::OpenOrCreate, &f.a, &f.settings);
+  ASSERT_TRUE(made) << message(made.error());
+  EXPECT_TRUE(made->created());
+
+  auto missing = Database::open(dir.file("missing.heed"), Mode::ReadOnly);
+  ASSERT_FALSE(missing);
+  EXPECT_NE(message(missing.error()).find("missing.heed: no such file"), std::string::npos) << message(missing.error());
+  EXPECT_FALSE(fs::exists(dir.file("missing.heed")));
+}
+
+void expect_refused(const std::string& path, Mode mode, const std::string& fragment, const Assembly* a = nullptr) {
+  const std::string before = test::read_file(path);
+  SessionSettings s;
+  auto db = Database::open(path, mode, a, &s);
+  ASSERT_FALSE(db) << "opened " << path;
+  const std::string m = message(db.error());
+  EXPECT_EQ(m.rfind(path + ":", 0), 0U) << m;
+  EXPECT_NE(m.find(fragment), std::string::npos) << m;
+  EXPECT_EQ(test::read_file(path), before) << "the file was changed";
+}
+
+TEST(Store, NotADatabase) {
+  TempDir dir;
+  const auto path = dir.file("notes.heed");
+  std::ofstream(path) << "this is a shopping list, not a database\n";
+  for (Mode m : {Mode::ReadOnly, Mode::ReadWrite, Mode::OpenOrCreate}) expect_refused(path, m, "not an SQLite database");
+}
+
+TEST(Store, Truncated) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path, 2000);
+  ASSERT_FALSE(HasFatalFailure());
+  f.kb.reset();
+  const auto size = fs::file_size(path);
+  ASSERT_GT(size, 8192U);
+  fs::resize_file(path, size / 2);
+  expect_refused(path, Mode::ReadOnly, "truncated");
+  expect_refused(path, Mode::ReadWrite, "truncated");
+  fs::resize_file(path, 60);
+  expect_refused(path, Mode::OpenOrCreate, "truncated");
+}
+
+TEST(Store, CorruptBytes) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path, 2000);
+  ASSERT_FALSE(HasFatalFailure());
+  // Overwrite every page after the first with seeded noise: b-tree pages are garbage.
+  const std::string original = test::read_file(path);
+  std::string bytes = original;
+  std::uint64_t x = 12345;
+  for (std::size_t i = 4096; i < bytes.size(); ++i) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    bytes[i] = static_cast<char>(x >> 56);
+  }
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  expect_refused(path, Mode::ReadOnly, "corrupted");
+  expect_refused(path, Mode::ReadWrite, "corrupted");
+}
+
+TEST(Store, DamagedCheckpointIsCaughtByItsChecksum) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path);
+  ASSERT_FALSE(HasFatalFailure());
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "UPDATE checkpoints SET top_values = zeroblob(length(top_values))", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(raw);
+  auto db = Database::open(path, Mode::ReadOnly);
+  ASSERT_TRUE(db) << message(db.error());
+  auto ck = db->checkpoint();
+  ASSERT_FALSE(ck);
+  EXPECT_NE(message(ck.error()).find(path + ": the database is damaged: checkpoint"), std::string::npos)
+      << message(ck.error());
+}
+
+TEST(Store, ReadOnlyFileAndDirectory) {
+  TempDir dir;
+  const auto sub = dir.file("ro");
+  fs::create_directory(sub);
+  const auto path = sub + "/s.heed";
+  Fixture f;
+  f.build(path);
+  ASSERT_FALSE(HasFatalFailure());
+  fs::permissions(path, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  expect_refused(path, Mode::ReadWrite, "read-only");
+  expect_refused(path, Mode::OpenOrCreate, "read-only");
+  {
+    auto db = Database::open(path, Mode::ReadOnly);  // heed plan still reads it
+    ASSERT_TRUE(db) << message(db.error());
+    EXPECT_TRUE(db->advice());
+  }
+  fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write);
+  fs::permissions(sub, fs::perms::owner_read | fs::perms::owner_exec);
+  expect_refused(path, Mode::ReadWrite, "directory");
+  auto created = Database::open(sub + "/new.heed", Mode::Create, &f.a, &f.settings);
+  EXPECT_FALSE(created);
+  EXPECT_FALSE(fs::exists(sub + "/new.heed"));
+  {
+    auto db = Database::open(path, Mode::ReadOnly);
+    ASSERT_TRUE(db) << message(db.error());
+    EXPECT_TRUE(db->checkpoint());
+  }
+  fs::permissions(sub, fs::perms::owner_all);
+}
+
+TEST(Store, ForeignSqliteDatabase) {
+  TempDir dir;
+  const auto path = dir.file("other.db");
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "CREATE TABLE customers(id INTEGER PRIMARY KEY, name TEXT); INSERT INTO customers(name) VALUES ('x')",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(raw);
+  const Assembly a = test::builtin("cranfield");
+  for (Mode m : {Mode::ReadOnly, Mode::ReadWrite, Mode::OpenOrCreate, Mode::Create})
+    expect_refused(path, m, m == Mode::Create ? "never overwrites" : "another program", &a);
+}
+
+TEST(Store, AnotherAssembly) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path);
+  ASSERT_FALSE(HasFatalFailure());
+  const Assembly pyramid = test::builtin("pyramid");
+  expect_refused(path, Mode::ReadWrite, "another assembly", &pyramid);
+  expect_refused(path, Mode::ReadOnly, "another assembly", &pyramid);
+  EXPECT_TRUE(Database::open(path, Mode::ReadWrite, &f.a));
+}
+
+TEST(Store, FutureSchemaVersionIsRefused) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path);
+  ASSERT_FALSE(HasFatalFailure());
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA user_version = 99; UPDATE meta SET value = '99' WHERE key = 'schema_version'", nullptr,
+                         nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(raw);
+  expect_refused(path, Mode::ReadOnly, "schema version 99, newer than this heed");
+  expect_refused(path, Mode::ReadWrite, "schema version 99, newer than this heed");
+}
+
+TEST(Store, AnInterruptedCreationIsCompletedNotRefused) {
+  // An SQLite file without any table (creation killed before its first commit) holds
+  // nothing: OpenOrCreate initialises it, ReadOnly says it holds no session.
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA journal_mode = WAL", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+  ASSERT_GT(fs::file_size(path), 0U);
+  expect_refused(path, Mode::ReadOnly, "holds no heed session");
+  const Assembly a = test::builtin("cranfield");
+  SessionSettings s;
+  auto db = Database::open(path, Mode::OpenOrCreate, &a, &s);
+  ASSERT_TRUE(db) << message(db.error());
+  EXPECT_TRUE(db->created());
+}
+
+TEST(Store, ReplaceSessionForResetAndLoad) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path);
+  ASSERT_FALSE(HasFatalFailure());
+  auto db = Database::open(path, Mode::ReadWrite, &f.a);
+  ASSERT_TRUE(db);
+  SessionSettings s = f.settings;
+  s.method = learn::Method::IrlPbrs;
+  ASSERT_FALSE(db->replace_session({}, std::nullopt, s));
+  auto ro = Database::open(path, Mode::ReadOnly);
+  ASSERT_TRUE(ro);
+  EXPECT_TRUE(ro->advice()->empty());
+  EXPECT_FALSE(ro->checkpoint()->has_value());
+  EXPECT_EQ(ro->settings().method, learn::Method::IrlPbrs);
+}
+
+TEST(Store, AReaderNeverSeesAHalfWrittenCheckpoint) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path, 10);
+  ASSERT_FALSE(HasFatalFailure());
+  std::atomic<bool> done{false};
+  std::atomic<int> reads{0}, bad{0};
+  std::string first_bad;
+  std::thread reader([&] {
+    auto db = Database::open(path, Mode::ReadOnly);
+    if (!db) {
+      first_bad = message(db.error());
+      ++bad;
+      return;
+    }
+    KnowledgeBase kb(db->assembly());
+    if (db->restore_into(kb)) ++bad;
+    while (!done) {
+      auto ck = db->checkpoint();
+      if (!ck || !ck->has_value()) {
+        if (first_bad.empty()) first_bad = ck ? "no checkpoint" : message(ck.error());
+        ++bad;
+        continue;
+      }
+      auto l = restore_learner(db->assembly(), db->settings(), *ck, kb.constraints(), path);
+      if (!l) {
+        if (first_bad.empty()) first_bad = message(l.error());
+        ++bad;
+      }
+      ++reads;
+    }
+  });
+  {
+    auto db = Database::open(path, Mode::ReadWrite, &f.a);
+    ASSERT_TRUE(db) << message(db.error());
+    for (int i = 0; i < 40; ++i) {
+      for (int e = 0; e < 25; ++e) f.learner->train_episode();
+      ASSERT_FALSE(db->save_checkpoint(make_checkpoint(*f.learner, f.kb->revision())));
+    }
+  }
+  while (reads < 20 && bad == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  done = true;
+  reader.join();
+  EXPECT_EQ(bad.load(), 0) << first_bad;
+  EXPECT_GE(reads.load(), 20);
+}
+
+}  // namespace
+}  // namespace heed::store
