@@ -52,8 +52,9 @@ std::string gnuplot_script(const learn::ScheduleResult& r, const std::string& ti
 set grid
 set xlabel 'episode'
 set ylabel 'constraint violations per episode'
+set yrange [0:*]
 set key top right
-plot $data using 1:($2-$3):($2+$3) with filledcurves fillcolor rgb '#1f4fd8' fillstyle transparent solid 0.2 noborder title 'mean ± std', \
+plot $data using 1:($2-$3 < 0 ? 0 : $2-$3):($2+$3) with filledcurves fillcolor rgb '#1f4fd8' fillstyle transparent solid 0.2 noborder title 'mean ± std', \
      '' using 1:2 with lines linecolor rgb '#1f4fd8' linewidth 1.5 title 'mean over runs'
 set ylabel 'share of runs'
 set yrange [0:1.05]
