@@ -7,3 +7,15 @@ add_library(heed_grammar
   translator.cpp)
 target_include_directories(heed_grammar PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heed_grammar PUBLIC heed_core PRIVATE Boost::headers heed_warnings)
+
+if(HEED_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HEED_BUILD_FUZZ needs clang++ (scripts/build fuzz)")
+  endif()
+  # Coverage and sanitizers in the code under test, not only in the fuzz driver.
+  set(HEED_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(heed_grammar PRIVATE ${HEED_FUZZ_FLAGS})
+  target_compile_options(heed_core PRIVATE ${HEED_FUZZ_FLAGS})
+  target_link_options(heed_grammar INTERFACE -fsanitize=address,undefined)
+  add_subdirectory(fuzz)
+endif()

@@ -53,6 +53,7 @@ Expected<ast::Sentence> parse_advice(const Normalised& n, const Vocabulary& v) {
   const bool ok =
       x3::phrase_parse(first, last, x3::with<parser::state_tag>(st)[parser::sentence], x3::ascii::space, clauses);
   if (st.failed) {
+    while (st.error_offset < n.text.size() && n.text[st.error_offset] == ' ') ++st.error_offset;
     return point_at(n.original, n.column_at(st.error_offset), word_width(n, st.error_offset),
                     fmt::format("expected {} at column {}, found {}", st.expected, n.column_at(st.error_offset),
                                 found_text(n, st.error_offset)));

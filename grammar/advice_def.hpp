@@ -176,10 +176,10 @@ auto const lhs_list_def = ref % list_sep;
 auto const rhs_list_def = ref >> *(list_sep >> ref >> !stop);
 
 auto const mid = omit[*aux] >> x3::matches[neg] >> omit[*aux];
-auto const precedence_def = x3::matches[neg] >> omit[-verb] >> lhs_list >> mid >> rel > rhs_list;
+auto const precedence_def = (x3::matches[neg] >> omit[-verb] >> lhs_list >> mid >> rel) > rhs_list;
 /// The anchor of a fronted clause ends at its comma: "After the shaft, (place) the lever".
 auto const anchor_list_def = ref % (kw("and") | kw("or"));
-auto const fronted_def = (rel > anchor_list) >> -lit(',') >> omit[-verb] > lhs_list;
+auto const fronted_def = ((rel > anchor_list) >> -lit(',') >> omit[-verb]) > lhs_list;
 
 auto const start_word = kw("start") | kw("begin") | kw("starting") | kw("beginning") | kw("starts") | kw("begins");
 auto const end_word = kw("end") | kw("finish") | kw("ending") | kw("finishing") | kw("ends") | kw("finishes");
@@ -195,10 +195,10 @@ auto const make_edge = [](bool last) {
   };
 };
 auto const edge_def =
-    (start_word >> with_ > lhs_list)[make_edge(false)] |
-    (end_word >> with_ > lhs_list)[make_edge(true)] |
-    (kw("the") >> kw("first") >> omit[-noun] >> omit[+aux] > lhs_list)[make_edge(false)] |
-    (kw("the") >> kw("last") >> omit[-noun] >> omit[+aux] > lhs_list)[make_edge(true)] |
+    ((start_word >> with_) > rhs_list)[make_edge(false)] |
+    ((end_word >> with_) > rhs_list)[make_edge(true)] |
+    ((kw("the") >> kw("first") >> omit[-noun] >> omit[+aux]) > rhs_list)[make_edge(false)] |
+    ((kw("the") >> kw("last") >> omit[-noun] >> omit[+aux]) > rhs_list)[make_edge(true)] |
     (omit[-verb] >> lhs_list >> omit[*aux] >> at_start)[make_edge(false)] |
     (omit[-verb] >> lhs_list >> omit[*aux] >> at_end)[make_edge(true)] |
     (kw("first") >> omit[-verb] >> lhs_list)[make_edge(false)] |
@@ -222,7 +222,7 @@ auto const make_listed = [](auto& ctx) {
   c.items.clear();
   for (auto const& r : x3::_attr(ctx)) c.items.push_back({r});
 };
-auto const in_that_order = kw("in") >> (kw("that") | kw("this") | (kw("the") >> (kw("given") | kw("same")))) > order_;
+auto const in_that_order = (kw("in") >> (kw("that") | kw("this") | (kw("the") >> (kw("given") | kw("same"))))) > order_;
 auto const chain_def =
     (start_word >> with_ >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(true)] |
     (kw("first") >> omit[-verb] >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
@@ -232,8 +232,8 @@ auto const chain_def =
 auto const matter_def = omit[*aux] >> ((neg >> (kw("matter") | kw("matters") | kw("important"))) | kw("irrelevant"));
 auto const make_any = [](auto& ctx) { x3::_val(ctx).refs = x3::_attr(ctx); };
 auto const any_order_def =
-    (omit[-verb] >> lhs_list >> omit[*aux] >> kw("in") >> kw("any") > order_)[make_any] |
-    (kw("the") >> order_ >> (kw("of") | kw("between")) > lhs_list > matter)[make_any];
+    ((omit[-verb] >> lhs_list >> omit[*aux] >> kw("in") >> kw("any")) > order_)[make_any] |
+    (((kw("the") >> order_ >> (kw("of") | kw("between"))) > lhs_list) > matter)[make_any];
 
 auto const pronoun = kw("it") | kw("them") | kw("each") >> -noun | kw("every") >> noun;
 auto const action_order_def = x3::matches[neg] >> action_verb >> (lhs_list | x3::attr(ast::RefList())) >> rel >>
@@ -277,7 +277,7 @@ auto const clause_sep = lit(';') >> -kw("and") >> -kw("then") |
                         lit(',') >> -kw("and") >> -kw("then") >> -kw("also") |
                         kw("and") >> -kw("then") >> -kw("also") | kw("but") >> -kw("also") | kw("then");
 auto const trailing = omit[*(end_filler | lit(','))] >> x3::eoi;
-auto const sentence_def = omit[*(filler | lit(','))] >> clause >> *(clause_sep >> !trailing > clause) >>
+auto const sentence_def = omit[*(filler | lit(','))] >> clause >> *((clause_sep >> !trailing) > clause) >>
                           omit[*(end_filler | lit(','))];
 
 BOOST_SPIRIT_DEFINE(ref, lhs_list, rhs_list, anchor_list, precedence, fronted, edge, chain, any_order, action_order, clause, matter,

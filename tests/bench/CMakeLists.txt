@@ -3,3 +3,6 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench_learn bench_learn.cpp)
 target_link_libraries(bench_learn PRIVATE heed_learn benchmark::benchmark heed_warnings)
+
+add_executable(bench_translate bench_translate.cpp)
+target_link_libraries(bench_translate PRIVATE heed_grammar benchmark::benchmark heed_warnings)
