@@ -1,6 +1,7 @@
 #include "heed/potential.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace heed {
 
@@ -36,6 +37,27 @@ void Potential::compile(const Assembly& assembly, const std::vector<Constraint>&
   };
   flatten(by_after, by_after_offset_, by_after_part_, by_after_weight_);
   flatten(by_before, by_before_offset_, by_before_part_, by_before_weight_);
+
+  // Fast path of newly_violated*: x's constraints name distinct earlier parts and share one
+  // weight u that is a multiple of 2^-16 below 2^20 in magnitude. Every partial sum of k < 2^16
+  // copies of u is then a multiple of 2^-16 below 2^36, exact in a double, so count * u equals
+  // the sum in list order bit for bit.
+  uniform_.assign(parts_, 0);
+  uniform_weight_.assign(parts_, 0.0);
+  for (std::size_t x = 0; x < parts_; ++x) {
+    const auto& l = by_after[x];
+    if (l.size() >= (1U << 16)) continue;
+    const double u = l.empty() ? 1.0 : l.front().second;
+    const double scaled = u * 65536.0;
+    bool ok = u > 0.0 && u < 1048576.0 && scaled == std::floor(scaled);
+    PartSet seen;
+    for (auto [a, wt] : l) {
+      if (wt != u || seen.contains(a)) ok = false;
+      seen.insert(a);
+    }
+    uniform_[x] = ok ? 1 : 0;
+    uniform_weight_[x] = u;
+  }
 
   // Low level: applied(part, state) = the recipe prefix up to the state's action.
   low_phi_.assign(parts_ * kLowStates, 0.0);
@@ -76,14 +98,14 @@ std::size_t Potential::violated(const PartSet& finished) const {
   return n;
 }
 
-double Potential::newly_violated_weight(const PartSet& finished, PartIndex x) const {
+double Potential::newly_violated_weight_slow(const PartSet& finished, PartIndex x) const {
   double w = 0.0;
   for (auto i = by_after_offset_[x]; i < by_after_offset_[x + 1]; ++i)
     if (!finished.contains(by_after_part_[i])) w += by_after_weight_[i];
   return w;
 }
 
-std::size_t Potential::newly_violated(const PartSet& finished, PartIndex x) const {
+std::size_t Potential::newly_violated_slow(const PartSet& finished, PartIndex x) const {
   std::size_t n = 0;
   for (auto i = by_after_offset_[x]; i < by_after_offset_[x + 1]; ++i)
     if (!finished.contains(by_after_part_[i])) ++n;

@@ -28,6 +28,7 @@ class Potential {
   std::size_t parts() const { return parts_; }
   std::size_t part_constraints() const { return before_.size(); }
   bool empty() const { return before_.empty() && !has_action_constraints_; }
+  bool has_action_constraints() const { return has_action_constraints_; }
 
   // ---- top level: the state is the set of finished parts ----
   /// eval(c, s) summed: -sum w over before(a, b) with b finished and a not.
@@ -38,8 +39,20 @@ class Potential {
   double delta_finish(const PartSet& finished, PartIndex x) const;
   /// Weight of the constraints that finishing x now would newly violate (x before a
   /// required part): the "sticky" violations that never resolve once x is assembled.
-  double newly_violated_weight(const PartSet& finished, PartIndex x) const;
-  std::size_t newly_violated(const PartSet& finished, PartIndex x) const;
+  /// O(1) per word when x's constraints have distinct earlier parts and one common weight
+  /// that sums exactly (dyadic, small): the result is then bit-identical to the sum in list
+  /// order; otherwise the list is walked.
+  double newly_violated_weight(const PartSet& finished, PartIndex x) const {
+    if (uniform_[x]) {
+      const std::uint32_t n = count_missing(required_before_[x], finished);
+      return n == 0 ? 0.0 : static_cast<double>(n) * uniform_weight_[x];
+    }
+    return newly_violated_weight_slow(finished, x);
+  }
+  std::size_t newly_violated(const PartSet& finished, PartIndex x) const {
+    if (uniform_[x]) return count_missing(required_before_[x], finished);
+    return newly_violated_slow(finished, x);
+  }
   /// Would finishing x in `finished` violate a part-level constraint?
   bool finishing_violates(const PartSet& finished, PartIndex x) const {
     return !required_before(x).subset_of(finished);
@@ -58,6 +71,16 @@ class Potential {
   }
 
  private:
+  /// Members of `need` not in `have` (few on a learning step: clears bits one by one, which
+  /// needs no popcnt instruction).
+  static std::uint32_t count_missing(const PartSet& need, const PartSet& have) {
+    std::uint32_t n = 0;
+    for (std::size_t w = 0; w < PartSet::kWords; ++w)
+      for (std::uint64_t b = need.word(w) & ~have.word(w); b != 0; b &= b - 1) ++n;
+    return n;
+  }
+  double newly_violated_weight_slow(const PartSet& finished, PartIndex x) const;
+  std::size_t newly_violated_slow(const PartSet& finished, PartIndex x) const;
   void compile(const Assembly& assembly, const std::vector<Constraint>& constraints);
 
   std::size_t parts_ = 0;
@@ -73,6 +96,8 @@ class Potential {
   std::vector<PartIndex> after_;
   std::vector<double> weight_;
   std::vector<PartSet> required_before_;
+  std::vector<std::uint8_t> uniform_;    // per part: the fast path of newly_violated* applies
+  std::vector<double> uniform_weight_;   // the common weight of x's constraints
   // low level
   bool has_action_constraints_ = false;
   std::vector<double> low_phi_;         // parts * kLowStates

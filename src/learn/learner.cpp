@@ -151,6 +151,28 @@ class Agent {
     low_.set_shape(0, c_.classes);
     c_.fresh = c_.make_fresh();
     low_.ensure_contexts(c_.feedback() ? std::max<std::size_t>(top_.size(), 1) : 1, c_.fresh);
+    refresh_v0();
+  }
+
+  /// The cache of every row's greedy action and value, argmax_ordered over the legal actions
+  /// of Q(s, .), in context 0 (every method but the feedback baselines, whose context is the
+  /// top-level slot): V(Manipulate(t), s) becomes one load. Call after any change of the
+  /// low-level table other than update_low().
+  void refresh_v0() {
+    const std::size_t rows = c_.classes * kLowStates;
+    best_v_.assign(rows, 0.0);
+    best_a_.assign(rows, 0);
+    legal_.assign(rows, 0);
+    if (c_.feedback()) return;
+    for (std::size_t t = 0; t < c_.env.parts(); ++t)
+      for (std::uint8_t l = 0; l < kLowStates; ++l)
+        legal_[std::size_t{c_.part_class[t]} * kLowStates + l] = c_.env.low(static_cast<PartIndex>(t), l).legal;
+    for (std::size_t r = 0; r < rows; ++r) refresh_row(r, low_.values(r * kRow));
+  }
+  void refresh_row(std::size_t r, const double* row) {
+    const auto a = static_cast<std::uint8_t>(argmax_ordered(static_cast<std::uint64_t>(legal_[r]), [&](std::size_t i) { return row[i]; }));
+    best_a_[r] = a;
+    best_v_[r] = row[a];
   }
 
   void set_constraints(std::vector<Constraint> cs) {
@@ -171,6 +193,7 @@ class Agent {
           for (std::uint8_t s = 0; s < kLowStates; ++s)
             std::copy_n(old.values(old.row(ctx, old_cls[t], s)), kRow, low_.values(low_.row(ctx, cls[t], s)));
     }
+    refresh_v0();
     top_.reset_counts();
     low_.reset_counts();
     c_.dirty = true;
@@ -193,25 +216,50 @@ class Agent {
     if (c_.improved()) return row[a] + c_.w() * c_.potential.phi_low_action(t, s, static_cast<Action>(a));
     return row[a];
   }
+  /// V(Manipulate(t), initial): cached per class in context 0.
+  double v0(std::uint32_t slot, PartIndex t) const {
+    if (!c_.feedback()) return best_v_[std::size_t{c_.part_class[t]} * kLowStates];
+    return low_value(low_row(slot, t, kLowDefault), c_.env.low(t, kLowDefault).legal);
+  }
   /// Q(root, s, t) = V(Manipulate(t), initial) + C(root, s, t) [+ look-ahead advice].
   double top_decision(const double* c_row, std::uint32_t slot, const TopState& s, PartIndex t) const {
-    const double v0 = low_value(low_row(slot, t, kLowDefault), c_.env.low(t, kLowDefault).legal);
-    double q = v0 + c_row[t];
+    double q = v0(slot, t) + c_row[t];
     if (c_.improved()) q += c_.lookahead(s, t);
     return q;
   }
-  double top_value(const double* c_row, std::uint32_t slot, const TopState& s) const {
+  /// top_decision() of every unfinished part into q[t]; returns their argmax_ordered.
+  std::size_t top_decisions(const double* c_row, std::uint32_t slot, const TopState& s, double* q) const {
     const PartSet avail = c_.env.all() - s.finished;
-    if (avail.empty()) return 0.0;
-    const std::size_t t = argmax_ordered(avail, [&](std::size_t i) { return top_decision(c_row, slot, s, static_cast<PartIndex>(i)); });
-    return top_decision(c_row, slot, s, static_cast<PartIndex>(t));
+    std::size_t best = 0;
+    double best_v = 0.0;
+    bool first = true;
+    avail.for_each([&](std::size_t i) {
+      const double v = top_decision(c_row, slot, s, static_cast<PartIndex>(i));
+      q[i] = v;
+      if (first || v > best_v) {
+        best = i;
+        best_v = v;
+        first = false;
+      }
+    });
+    return best;
   }
-
   void update(double& q, std::uint32_t& count, double target) {
     const double alpha = c_.next_alpha(count);
     const double before = q;
     q += alpha * (target - q);
     if (q != before) c_.dirty = true;
+  }
+  /// update() of Manipulate's Q(s, a) in row `row` of class `cls` in low state `low`,
+  /// keeping the V(Manipulate, initial) cache exact.
+  void update_low(double* row, std::uint32_t* counts, std::size_t a, double target, std::size_t cache_row) {
+    const double alpha = c_.next_alpha(counts[a]);
+    const double before = row[a];
+    row[a] += alpha * (target - row[a]);
+    if (row[a] != before) {
+      c_.dirty = true;
+      if (!c_.feedback()) refresh_row(cache_row, row);
+    }
   }
 
   std::uint32_t top_slot(const TopState& s) {
@@ -229,34 +277,47 @@ class Agent {
     const bool fb = c_.feedback();
     const bool fbws = c_.method == Method::IrlFbws;
     const bool pbrs = c_.method == Method::IrlPbrs;
+    const bool improved = c_.improved();
+    const bool action_advice = improved && c_.potential.has_action_constraints();
     const std::uint32_t cap = env.step_cap();
     std::size_t ref_k = 0;
     TopState s;
     std::uint32_t slot = top_slot(s);
+    // Decision values of the current state's unfinished parts: computed once per state (the
+    // update target of the previous root transition is their maximum, and nothing between
+    // that and the next choice changes them).
+    std::array<double, kMaxParts> q;
+    std::size_t q_best = top_decisions(top_.values(slot), slot, s, q.data());
     while (s.finished != env.all() && st.steps < cap) {
       const PartSet avail = env.all() - s.finished;
-      const auto t = static_cast<PartIndex>(c_.policy.select(avail, [&](std::size_t i) {
-        return top_decision(top_.values(slot), slot, s, static_cast<PartIndex>(i));
-      }, c_.rng));
+      const auto t = static_cast<PartIndex>(c_.policy.select_known(avail, [&] { return q_best; }, c_.rng));
       const std::uint16_t cls = c_.part_class[t];
       const std::size_t ctx = ctx_of(slot);
       const bool right_part = fb && ref_k < c_.reference.size() && c_.reference[ref_k] == t;
       // ---- Manipulate(t) ----
+      // Rows of (ctx, cls, low) for low = 0..kLowStates-1 are contiguous.
+      double* const rows = low_.values(low_.row(ctx, cls, 0));
+      std::uint32_t* const row_counts = low_.counts(low_.row(ctx, cls, 0));
+      const LowInfo* const info = &env.low(t, 0);
+      const std::size_t cache = std::size_t{cls} * kLowStates;  // rows of the greedy cache (!fb)
       std::uint8_t low = kLowDefault;
       std::uint32_t n_steps = 0;
       bool finished = false;
       while (st.steps < cap) {
-        const LowInfo& li = env.low(t, low);
-        const std::size_t r = low_.row(ctx, cls, low);
-        auto a = static_cast<std::uint8_t>(c_.policy.select(static_cast<std::uint64_t>(li.legal), [&](std::size_t i) {
-          return low_decision(low_.values(r), t, low, i);
+        const LowInfo& li = info[low];
+        double* const row = rows + std::size_t{low} * kRow;
+        std::uint32_t* const counts = row_counts + std::size_t{low} * kRow;
+        const auto legal = static_cast<std::uint64_t>(li.legal);
+        auto a = static_cast<std::uint8_t>(c_.policy.select_known(legal, [&]() -> std::size_t {
+          if (action_advice) return argmax_ordered(legal, [&](std::size_t i) { return low_decision(row, t, low, i); });
+          if (!fb) return best_a_[cache + low];
+          return argmax_ordered(legal, [&](std::size_t i) { return row[i]; });
         }, c_.rng));
         if (fbws && !(right_part && a == li.next)) {
           // The human says "wrong" (feedback on the proposed action, which is not executed)
           // and suggests a valid next action, or a random one when none is valid.
           ++st.interactions;
-          update(low_.values(r)[a], low_.counts(r)[a],
-                 -1.0 - c_.hyper.feedback + gamma * low_value(low_.values(r), li.legal));
+          update(row[a], counts[a], -1.0 - c_.hyper.feedback + gamma * low_value(row, li.legal));
           a = right_part ? li.next
                          : static_cast<std::uint8_t>(nth_member(static_cast<std::uint64_t>(li.legal),
                                                                 c_.rng.below(member_count(static_cast<std::uint64_t>(li.legal)))));
@@ -268,8 +329,10 @@ class Agent {
           if (!fbws) ++st.interactions;
         }
         if (pbrs) reward += w * (gamma * c_.potential.phi_low(t, step.low) - c_.potential.phi_low(t, low));
-        const double v_next = step.finished ? 0.0 : low_value(low_.values(low_.row(ctx, cls, step.low)), env.low(t, step.low).legal);
-        update(low_.values(r)[a], low_.counts(r)[a], reward + gamma * v_next);
+        const double v_next = step.finished ? 0.0
+                              : !fb      ? best_v_[cache + step.low]
+                                         : low_value(rows + std::size_t{step.low} * kRow, info[step.low].legal);
+        update_low(row, counts, a, reward + gamma * v_next, cache + low);
         ++st.steps;
         ++n_steps;
         st.ret += step.reward;
@@ -285,10 +348,14 @@ class Agent {
       st.violations += next.violated > 0 ? 1U : 0U;
       const double g_n = c_.gamma_pow[std::min<std::size_t>(n_steps, c_.gamma_pow.size() - 1)];
       const std::uint32_t next_slot = next.finished == env.all() ? kNoSlot : top_slot(next);
-      const double v_next = next_slot == kNoSlot ? 0.0 : top_value(top_.values(next_slot), next_slot, next);
+      double v_next = 0.0;  // V(root, next) = max over next's unfinished parts
+      if (next_slot != kNoSlot) {
+        q_best = top_decisions(top_.values(next_slot), next_slot, next, q.data());
+        v_next = q[q_best];
+      }
       double shaping = 0.0;
       if (pbrs) shaping = g_n * next.phi() - s.phi();
-      if (c_.improved()) shaping = (g_n * next.phi() - s.phi()) - c_.lookahead(s, t);
+      if (improved) shaping = (g_n * next.phi() - s.phi()) - c_.lookahead(s, t);
       update(top_.values(slot)[t], top_.counts(slot)[t], shaping + g_n * v_next);
       while (ref_k < c_.reference.size() && next.finished.contains(c_.reference[ref_k])) ++ref_k;
       s = next;
@@ -304,8 +371,9 @@ class Agent {
     PlanSummary p;
     const Environment& env = c_.env;
     const std::uint32_t cap = env.step_cap();
+    const bool action_advice = c_.improved() && c_.potential.has_action_constraints();
     std::uint64_t sig = 0xcbf29ce484222325ULL;
-    std::array<double, kMaxParts> scratch{};
+    std::array<double, kMaxParts> scratch;
     TopState s;
     bool stuck = false;
     while (s.finished != env.all() && p.steps < cap && !stuck) {
@@ -321,9 +389,11 @@ class Agent {
       while (p.steps < cap) {
         const LowInfo& li = env.low(t, low);
         const double* row = low_row(slot, t, low);
-        const auto a = static_cast<std::uint8_t>(argmax_ordered(static_cast<std::uint64_t>(li.legal), [&](std::size_t i) {
-          return low_decision(row, t, low, i);
-        }));
+        const auto a = !c_.feedback() && !action_advice
+                           ? best_a_[std::size_t{c_.part_class[t]} * kLowStates + low]
+                           : static_cast<std::uint8_t>(argmax_ordered(static_cast<std::uint64_t>(li.legal), [&](std::size_t i) {
+                               return low_decision(row, t, low, i);
+                             }));
         sink.action(t, static_cast<Action>(a));
         sig = (sig ^ (std::uint64_t{t} << 8 | a)) * 0x100000001b3ULL;
         const LowStep step = env.step(t, low, static_cast<Action>(a));
@@ -377,6 +447,11 @@ class Agent {
   Common c_;
   Table top_;
   LowTable low_;
+  // Greedy cache of context 0, per row (class x low state): argmax_ordered of the legal
+  // actions' Q and its value (best_v_[class * kLowStates] is V(Manipulate, initial)).
+  std::vector<double> best_v_;
+  std::vector<std::uint8_t> best_a_;
+  std::vector<std::uint8_t> legal_;
 };
 
 using AnyAgent = std::variant<Agent<DenseTopTable>, Agent<HashedTopTable>>;
@@ -597,6 +672,7 @@ std::optional<Diagnostic> Learner::import_state(const LearnerState& st) {
     a.low().raw_values() = st.low_values;
     a.low().raw_counts() = st.low_counts;
     if (c.feedback()) a.low().ensure_contexts(a.top().size(), c.fresh);
+    a.refresh_v0();
     c.episodes = st.episodes;
     c.rng.set_state(st.rng);
     c.hyper.omega = st.hyper.omega;

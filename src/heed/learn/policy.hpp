@@ -65,8 +65,14 @@ class EpsilonGreedy {
   bool explore(Rng& rng) const { return threshold_ != 0 && rng.chance(threshold_); }
   template <class Mask, class Value>
   std::size_t select(const Mask& mask, Value&& value, Rng& rng) const {
+    return select_known(mask, [&] { return argmax_ordered(mask, value); }, rng);
+  }
+  /// As select(), with the greedy choice given by `greedy()` (e.g. a cached argmax): the
+  /// same draws from the engine.
+  template <class Mask, class Greedy>
+  std::size_t select_known(const Mask& mask, Greedy&& greedy, Rng& rng) const {
     if (explore(rng)) return nth_member(mask, rng.below(member_count(mask)));
-    return argmax_ordered(mask, value);
+    return greedy();
   }
 
  private:
