@@ -66,3 +66,4 @@ target_link_libraries(heed PRIVATE heed_cli heed_warnings)
 # Sessions in SQLite (issue 6): the Greedy Action Selector and the export read a database.
 target_sources(heed_cli PRIVATE cli/stored_session.cpp cli/plan.cpp cli/export.cpp)
 target_link_libraries(heed_cli PUBLIC heed_store)
+target_link_libraries(heed_repl PUBLIC heed_store)

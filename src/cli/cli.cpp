@@ -40,6 +40,7 @@ int run(int argc, const char* const* argv, Io io) {
       ->capture_default_str();
   app.add_flag("--bail", ro.bail, "Piped input: stop at the first line that fails");
   app.add_flag("--json", ro.json, "Piped input: one JSON object per input line");
+  app.add_option("--db", ro.db, "Keep the session in this SQLite database: created if missing, resumed if it exists");
 
   std::vector<Command> commands;
   auto add = [&](const char* name, const char* help, const Registrar& reg) {
@@ -51,6 +52,8 @@ int run(int argc, const char* const* argv, Io io) {
   add("replay", "Learn a user-study transcript over many seeded runs (Figure 8, Table 1)", register_replay);
   add("experiment", "Run the paper's simulated experiment (Section 5.1): Figures 4 and 5, interactions", register_experiment);
   add("translate", "Translate advice sentences from standard input, one per line (no training)", register_translate);
+  add("plan", "The Greedy Action Selector: the plan and primitive actions from a session database", register_plan);
+  add("export", "Print a session database's advice history and current plan as JSON", register_export);
 
   try {
     app.parse(argc, argv);
@@ -73,6 +76,8 @@ int run(int argc, const char* const* argv, Io io) {
     for (auto& c : commands)
       if (c.app->parsed()) return c.action(io);
     // No subcommand: the default job, the advice REPL.
+    ro.assembly_given = app.count("--assembly") > 0;
+    ro.method_given = app.count("--method") > 0;
     return repl::run_repl(ro, repl::Streams{io.in, io.out, io.err, io.in_fd, io.out_fd});
   } catch (const std::bad_alloc&) {
     fmt::print(io.err, "heed: out of memory\n");

@@ -23,6 +23,10 @@ Commands start with ':'
   :why PART         what places PART there  :graph [FILE]  the precedence graph (FILE: .dot, .svg, .png)
   :count            sequences that remain   :pace N        N training episodes per second (0: full speed)
   :reset            forget all advice       :quit          leave (Ctrl-D too)
+  :save FILE        copy the session (advice and learned values) into a new file
+  :load FILE        replace the session by the one in FILE (same assembly)
+Started with --db FILE, the session lives in FILE: advice is saved before it is answered,
+the learned values every few seconds, and the next heed --db FILE goes on from there.
 )";
 
 }  // namespace heed::repl

@@ -27,7 +27,8 @@ constexpr const char* kKeywords[] = {
     "positioning", "grasping", "transporting", "releasing", "always", "parts",     "objects",  "blocks",
     "pieces",   "components"};
 constexpr const char* kCommands[] = {":help", ":plan",  ":status", ":advice", ":undo",  ":forget",
-                                     ":why",  ":graph", ":count",  ":reset",  ":quit",  ":pace"};
+                                     ":why",  ":graph", ":count",  ":reset",  ":quit",  ":pace",
+                                     ":save", ":load"};
 
 std::vector<std::string> completion_words(const Assembly& a) {
   std::vector<std::string> w(std::begin(kKeywords), std::end(kKeywords));

@@ -16,6 +16,9 @@ struct ReplOptions {
   bool json = false;             ///< one JSON object per input line
   std::size_t budget = 5000;     ///< episodes after advice before the trainer gives up and idles
   std::string source = "<stdin>";  ///< name used in batch error messages
+  std::string db;                ///< --db FILE: keep the session in this SQLite database ("" = none)
+  bool assembly_given = false;   ///< -a was on the command line (else a stored session's assembly is used)
+  bool method_given = false;     ///< -m was on the command line (else a stored session's method is used)
 };
 
 struct Streams {

@@ -99,24 +99,82 @@ Reply command_error(const std::string& input, const std::string& message) {
 
 Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, bool interactive,
                                                    LearnerTrainer::Notify notify) {
-  auto a = load_assembly(options.assembly);
-  if (!a) return a.error();
   auto m = learn::parse_method(options.method);
   if (!m) return Diagnostic{"--method", 0, 0, fmt::format("unknown method '{}' (expected irl-pbrs, irl-fb, irl-fbws or improved)", options.method)};
   if (!(options.pace >= 0.0) || options.pace > 1e9) return Diagnostic{"--pace", 0, 0, "must be a number of episodes per second, 0 or more"};
   auto s = std::make_unique<Session>();
   s->options = options;
-  s->assembly = std::move(a).value();
-  s->kb = std::make_unique<KnowledgeBase>(s->assembly);
-  s->translator = std::make_unique<Translator>(s->assembly);
   s->method = *m;
   s->interactive = interactive;
   s->notify = std::move(notify);
   if (interactive) s->settle_wait = std::chrono::milliseconds(400);
-  auto probe = learn::Learner::create(s->assembly, s->hyper, s->method, options.seed);
-  if (!probe) return probe.error();
+
+  std::error_code ec;
+  const bool resume = !options.db.empty() && std::filesystem::exists(options.db, ec) &&
+                      std::filesystem::is_regular_file(options.db, ec) && std::filesystem::file_size(options.db, ec) > 0;
+  if (resume) {
+    // The stored session decides the assembly and the method; a conflicting -a or -m is an error.
+    std::optional<Assembly> given;
+    if (options.assembly_given) {
+      auto a = load_assembly(options.assembly);
+      if (!a) return a.error();
+      given = std::move(a).value();
+    }
+    auto db = store::Database::open(options.db, store::Mode::ReadWrite, given ? &*given : nullptr);
+    if (!db) return db.error();
+    if (options.method_given && db->settings().method != *m)
+      return Diagnostic{options.db, 0, 0,
+                        fmt::format("the session was trained with method {}, not {}: leave out --method, or use another file",
+                                    learn::to_string(db->settings().method), learn::to_string(*m))};
+    s->assembly = db->assembly();
+    s->db = std::make_unique<store::Database>(std::move(db).value());
+    s->translator = std::make_unique<Translator>(s->assembly);
+    if (auto e = s->adopt(*s->db)) return *e;
+  } else {
+    auto a = load_assembly(options.assembly);
+    if (!a) return a.error();
+    s->assembly = std::move(a).value();
+    s->kb = std::make_unique<KnowledgeBase>(s->assembly);
+    s->translator = std::make_unique<Translator>(s->assembly);
+    auto probe = learn::Learner::create(s->assembly, s->hyper, s->method, options.seed);
+    if (!probe) return probe.error();
+    if (!options.db.empty()) {
+      const auto settings = s->settings();
+      auto db = store::Database::open(options.db, store::Mode::OpenOrCreate, &s->assembly, &settings);
+      if (!db) return db.error();
+      s->db = std::make_unique<store::Database>(std::move(db).value());
+    }
+  }
   s->start_trainer();
   return s;
+}
+
+store::SessionSettings Session::settings() const { return store::SessionSettings{method, hyper, options.seed}; }
+
+std::optional<Diagnostic> Session::adopt(const store::Database& from) {
+  auto fresh = std::make_unique<KnowledgeBase>(assembly);
+  if (auto e = from.restore_into(*fresh)) return e;
+  auto ck = from.checkpoint();
+  if (!ck) return ck.error();
+  auto learner = store::restore_learner(assembly, from.settings(), *ck, fresh->constraints(), from.path());
+  if (!learner) return learner.error();
+  kb = std::move(fresh);
+  method = from.settings().method;
+  hyper = from.settings().hyper;
+  options.seed = from.settings().seed;
+  ready = std::make_unique<learn::Learner>(std::move(learner).value());
+  return std::nullopt;
+}
+
+void CheckpointSink::write(const learn::Learner& learner, std::uint64_t ticket) {
+  auto e = db->save_checkpoint(store::make_checkpoint(learner, ticket));
+  std::lock_guard lock(mutex);
+  if (e) {
+    error = std::move(e);
+  } else {
+    error.reset();
+    ++written;
+  }
 }
 
 Session::~Session() {
@@ -132,10 +190,30 @@ void Session::start_trainer() {
   const auto hp = hyper;
   const auto m = method;
   const auto seed = options.seed;
+  LearnerTrainer::Checkpoint checkpoint;
+  if (db) {
+    // The trainer thread gets its own connection to the same file.
+    sink = std::make_shared<CheckpointSink>();
+    auto own = store::Database::open(db->path(), store::Mode::ReadWrite, &assembly);
+    if (own) {
+      sink->db = std::make_unique<store::Database>(std::move(own).value());
+      checkpoint = [s = sink](const learn::Learner& l, std::uint64_t t) { s->write(l, t); };
+    } else {
+      sink->error = own.error();
+    }
+  }
+  // A resumed learner is already on the current constraints, with its visit counts: it is
+  // not re-advised (that would reset the counts).
+  const bool resumed = ready != nullptr;
+  std::shared_ptr<learn::Learner> prepared(std::move(ready));
   trainer = std::make_unique<LearnerTrainer>(
-      [a, hp, m, seed] { return std::make_unique<learn::Learner>(*a, hp, m, seed); }, settings, notify);
+      [a, hp, m, seed, prepared] {
+        if (prepared) return std::make_unique<learn::Learner>(std::move(*prepared));
+        return std::make_unique<learn::Learner>(*a, hp, m, seed);
+      },
+      settings, notify, std::move(checkpoint));
   ticket = 0;
-  if (!kb->constraints().empty()) ticket = trainer->advise(kb->constraints());
+  if (!resumed && !kb->constraints().empty()) ticket = trainer->advise(kb->constraints());
 }
 
 std::shared_ptr<const LearnerTrainer::Snapshot> Session::settle() const {
@@ -169,6 +247,15 @@ Reply Session::handle_line(const std::string& raw) {
       f.json["kind"] = "advice";
       f.json["sequences"] = count_json(count_sequences(*kb, false));
       return f;
+    }
+    if (db && outcome.added.id != 0) {
+      // Durability: committed before the answer; advice that cannot be recorded is not taken.
+      if (auto e = db->add_advice(*kb->find(outcome.added.id))) {
+        kb->retract(outcome.added.id);
+        Reply f = failure(raw, Diagnostic{"", 0, 1, fmt::format("the advice was not taken: {}", format_as(*e))});
+        f.json["kind"] = "advice";
+        return f;
+      }
     }
     ticket = trainer->advise(kb->constraints());
     const auto snap = settle();
@@ -251,6 +338,15 @@ Reply Session::handle_line(const std::string& raw) {
     r.json["violation_rate"] = sn->violation_rate;
     r.json["rate_history"] = sn->rate_history;
     r.json["idle"] = sn->idle;
+    if (db) {
+      std::lock_guard lock(sink->mutex);
+      r.text += fmt::format("\nsession database {}: {} checkpoint{} written by this run", db->path(), sink->written,
+                            sink->written == 1 ? "" : "s");
+      if (sink->error) r.text += fmt::format("\nwarning: the last checkpoint failed: {}", format_as(*sink->error));
+      r.json["db"] = db->path();
+      r.json["checkpoints_written"] = sink->written;
+      if (sink->error) r.json["checkpoint_error"] = format_as(*sink->error);
+    }
     add_state(*this, *sn, r.json);
     return r;
   }
@@ -291,6 +387,11 @@ Reply Session::handle_line(const std::string& raw) {
     const Advice* adv = kb->find(*id);
     if (adv == nullptr || !kb->retract(*id))
       return command_error(raw, fmt::format("there is no advice {} in force (see :advice)", *id));
+    if (db)
+      if (auto e = db->retract_advice(*id, static_cast<std::int64_t>(trainer->snapshot()->episodes))) {
+        trainer->advise(kb->constraints());
+        return command_error(raw, fmt::format("retracted for now, but not recorded: {}", format_as(*e)));
+      }
     ticket = trainer->advise(kb->constraints());
     const auto sn = settle();
     r.text = fmt::format("retracted {}. \"{}\"\n{}\n{}", adv->id, adv->text, sequences_line(*kb), plan_line(*this, *sn));
@@ -370,10 +471,77 @@ Reply Session::handle_line(const std::string& raw) {
     return r;
   }
   if (cmd == "reset") {
+    trainer->stop();  // its last checkpoint goes in before the session is emptied
+    if (db)
+      if (auto e = db->replace_session({}, std::nullopt, settings())) {
+        start_trainer();
+        return command_error(raw, fmt::format("nothing was reset: {}", format_as(*e)));
+      }
     kb = std::make_unique<KnowledgeBase>(assembly);
+    ready.reset();
     start_trainer();
     const auto sn = settle();
     r.text = "all advice forgotten; the agent starts again\n" + sequences_line(*kb) + "\n" + plan_line(*this, *sn);
+    add_state(*this, *sn, r.json);
+    return r;
+  }
+  if (cmd == "save") {
+    if (arg.empty()) return command_error(raw, ":save needs the name of a new file, e.g. :save monday.heed");
+    auto taken = std::make_shared<std::optional<store::Checkpoint>>();
+    const std::uint64_t t = ticket;
+    if (!trainer->with_learner([taken, t](const learn::Learner& l) { *taken = store::make_checkpoint(l, t); },
+                               std::chrono::seconds(30)) ||
+        !taken->has_value())
+      return command_error(raw, "the trainer did not hand over its fitness values; nothing was saved");
+    const auto st = settings();
+    auto out = store::Database::open(arg, store::Mode::Create, &assembly, &st);
+    if (!out) return command_error(raw, format_as(out.error()));
+    if (auto e = out->replace_session(kb->history(), *taken, st)) return command_error(raw, format_as(*e));
+    r.text = fmt::format("saved {} piece{} of advice and the fitness values after {} episodes to {}", kb->history().size(),
+                         kb->history().size() == 1 ? "" : "s", (*taken)->state.episodes, arg);
+    r.json["file"] = arg;
+    r.json["advice"] = kb->history().size();
+    r.json["episodes"] = (*taken)->state.episodes;
+    return r;
+  }
+  if (cmd == "load") {
+    if (arg.empty()) return command_error(raw, ":load needs the name of a session file, e.g. :load monday.heed");
+    auto in = store::Database::open(arg, store::Mode::ReadOnly, &assembly);
+    if (!in) return command_error(raw, format_as(in.error()));
+    // Check everything before the running session is touched.
+    {
+      KnowledgeBase probe(assembly);
+      if (auto e = in->restore_into(probe)) return command_error(raw, format_as(*e));
+      auto ck = in->checkpoint();
+      if (!ck) return command_error(raw, format_as(ck.error()));
+      auto l = store::restore_learner(assembly, in->settings(), *ck, probe.constraints(), arg);
+      if (!l) return command_error(raw, format_as(l.error()));
+    }
+    trainer->stop();  // its last checkpoint goes in first, so it cannot overwrite the loaded one
+    if (db) {
+      auto advice = in->advice();
+      auto ck = in->checkpoint();
+      std::optional<Diagnostic> e;
+      if (!advice) e = advice.error();
+      else if (!ck) e = ck.error();
+      else e = db->replace_session(*advice, *ck, in->settings());
+      if (e) {
+        if (auto back = adopt(*db)) ready.reset();
+        start_trainer();
+        return command_error(raw, fmt::format("nothing was loaded: {}", format_as(*e)));
+      }
+    }
+    if (auto e = adopt(*in)) {
+      start_trainer();
+      return command_error(raw, format_as(*e));
+    }
+    start_trainer();
+    const auto sn = settle();
+    r.text = fmt::format("loaded {} piece{} of advice and the fitness values after {} episodes from {}\n{}\n{}",
+                         kb->history().size(), kb->history().size() == 1 ? "" : "s", sn->episodes, arg,
+                         sequences_line(*kb), plan_line(*this, *sn));
+    r.json["file"] = arg;
+    r.json["advice"] = kb->history().size();
     add_state(*this, *sn, r.json);
     return r;
   }

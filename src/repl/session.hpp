@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -13,6 +14,7 @@
 #include "heed/diagnostic.hpp"
 #include "grammar/translator.hpp"
 #include "heed/learn/learner.hpp"
+#include "heed/store.hpp"
 #include "repl/repl.hpp"
 #include "repl/trainer.hpp"
 
@@ -26,6 +28,16 @@ struct Reply {
   nlohmann::json json;              ///< the same as one JSON object
   std::optional<Diagnostic> error;  ///< for a failed line: message and column
   bool quit = false;
+};
+
+/// The trainer thread's end of --db: its own connection, and what went wrong there (the
+/// trainer thread never prints; :status shows it).
+struct CheckpointSink {
+  std::unique_ptr<store::Database> db;  ///< used on the trainer thread only
+  std::mutex mutex;
+  std::optional<Diagnostic> error;  ///< the last failed checkpoint (cleared by a good one)
+  std::uint64_t written = 0;
+  void write(const learn::Learner& learner, std::uint64_t ticket);
 };
 
 struct Session {
@@ -42,6 +54,12 @@ struct Session {
   /// be deterministic), short on a terminal (the plan is shown as it is then).
   std::chrono::milliseconds settle_wait{120000};
   LearnerTrainer::Notify notify;  ///< passed to every trainer (wakes the terminal loop)
+  /// --db FILE (docs/persistence.md): the REPL thread's connection; advice is committed in it
+  /// before the answer is shown. The trainer checkpoints through `sink`.
+  std::unique_ptr<store::Database> db;
+  std::shared_ptr<CheckpointSink> sink;
+  /// A resumed or loaded learner for the next start_trainer() (already on the current constraints).
+  std::unique_ptr<learn::Learner> ready;
 
   /// Loads the assembly and checks the method; the error is for the user as it is.
   static Expected<std::unique_ptr<Session>> create(const ReplOptions& options, bool interactive,
@@ -50,6 +68,11 @@ struct Session {
 
   /// Starts (or restarts) the trainer on the current knowledge base.
   void start_trainer();
+  /// The method, hyperparameters and seed as a database stores them.
+  store::SessionSettings settings() const;
+  /// Takes the advice, settings and fitness tables of a stored session (the trainer must be
+  /// stopped or not started; start_trainer() afterwards).
+  std::optional<Diagnostic> adopt(const store::Database& from);
   /// Waits until the trainer has taken up the last advice and settled, or settle_wait ends.
   std::shared_ptr<const LearnerTrainer::Snapshot> settle() const;
   std::shared_ptr<const LearnerTrainer::Snapshot> snapshot() const { return trainer->snapshot(); }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -40,6 +41,9 @@ struct TrainerSettings {
   std::size_t budget_episodes = 5000;
   /// Episodes per second; 0 = full speed.
   double pace = 0.0;
+  /// While training, the checkpoint callback (if any) runs at most this often; it also runs
+  /// when the trainer becomes idle (before that snapshot is published) and when it stops.
+  std::chrono::milliseconds checkpoint_every{2000};
   /// Training episodes over which the recent violation rate is measured.
   std::size_t window = 100;
   /// Points kept for the sparkline of the recent violation rate.
@@ -68,9 +72,13 @@ class Trainer {
   using Plan = std::decay_t<decltype(std::declval<const Learner&>().greedy_plan())>;
   using Snapshot = TrainerSnapshot<Plan>;
   using Notify = std::function<void()>;  ///< called on the trainer thread after a state change
+  /// Called on the trainer thread, between episodes, with the learner and the advice ticket
+  /// it uses: writes a checkpoint (it must not print; it has its own database connection).
+  using Checkpoint = std::function<void(const Learner&, std::uint64_t ticket)>;
 
-  Trainer(std::function<std::unique_ptr<Learner>()> make, TrainerSettings settings, Notify notify = {})
-      : settings_(settings), notify_(std::move(notify)) {
+  Trainer(std::function<std::unique_ptr<Learner>()> make, TrainerSettings settings, Notify notify = {},
+          Checkpoint checkpoint = {})
+      : settings_(settings), notify_(std::move(notify)), checkpoint_(std::move(checkpoint)) {
     snapshot_ = std::make_shared<const Snapshot>();
     thread_ = std::thread([this, make = std::move(make)] { loop(make()); });
   }
@@ -106,6 +114,20 @@ class Trainer {
     return snapshot_;
   }
 
+  /// Runs `f` on the trainer thread between episodes (e.g. to export the tables for :save)
+  /// and waits for it; false when the trainer is stopping or `timeout` passed.
+  bool with_learner(std::function<void(const Learner&)> f, std::chrono::milliseconds timeout) {
+    auto done = std::make_shared<std::promise<void>>();
+    auto fut = done->get_future();
+    {
+      std::lock_guard lock(mutex_);
+      if (stopping_) return false;
+      queue_.push_back(Visit{std::move(f), done});
+      cv_.notify_all();
+    }
+    return fut.wait_for(timeout) == std::future_status::ready;
+  }
+
   /// Blocks until the trainer has taken up `ticket` and settled (idle), or until `timeout`.
   std::shared_ptr<const Snapshot> wait_settled(std::uint64_t ticket, std::chrono::milliseconds timeout) const {
     std::unique_lock lock(mutex_);
@@ -128,7 +150,11 @@ class Trainer {
   struct Pace {
     double eps;
   };
-  using Message = std::variant<Advise, Pace>;
+  struct Visit {
+    std::function<void(const Learner&)> f;
+    std::shared_ptr<std::promise<void>> done;
+  };
+  using Message = std::variant<Advise, Pace, Visit>;
 
   void publish(const Snapshot& s) {
     {
@@ -147,6 +173,14 @@ class Trainer {
     double pace = settings_.pace;
     auto next_tick = std::chrono::steady_clock::now();
     auto last_publish = next_tick;
+    auto last_checkpoint = next_tick;
+    bool unsaved = false;  // trained or re-advised since the last checkpoint
+    auto checkpoint = [&] {
+      if (checkpoint_ && unsaved) checkpoint_(*learner, s.ticket);
+      unsaved = false;
+      last_checkpoint = std::chrono::steady_clock::now();
+    };
+    if constexpr (requires { learner->episodes(); }) s.episodes = learner->episodes();  // a resumed learner
     s.plan = learner->greedy_plan();
     std::uint64_t signature = learner->greedy_summary().signature;
     for (;;) {
@@ -156,7 +190,13 @@ class Trainer {
         if (s.idle && queue_.empty() && !stopping_) {
           cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
         }
-        if (stopping_) return;
+        if (stopping_) {
+          for (auto& m : queue_)
+            if (auto* v = std::get_if<Visit>(&m)) v->done->set_value();
+          lock.unlock();
+          checkpoint();
+          return;
+        }
         inbox.swap(queue_);
       }
       for (auto& m : inbox) {
@@ -170,9 +210,13 @@ class Trainer {
           stable = 0;
           s.plan = learner->greedy_plan();
           signature = learner->greedy_summary().signature;
+          unsaved = true;
         } else if (auto* p = std::get_if<Pace>(&m)) {
           pace = p->eps;
           next_tick = std::chrono::steady_clock::now();
+        } else if (auto* v = std::get_if<Visit>(&m)) {
+          v->f(*learner);
+          v->done->set_value();
         }
       }
       if (!inbox.empty()) publish(s);
@@ -180,6 +224,7 @@ class Trainer {
 
       // One episode.
       const auto stats = learner->train_episode();
+      unsaved = true;
       ++s.episodes;
       ++s.episodes_since_advice;
       const bool violated = stats.violations > 0;
@@ -211,9 +256,13 @@ class Trainer {
         s.epsilon = learner->hyperparameters().epsilon;
       }
       const bool was_converged = s.converged;
+      const bool was_idle = s.idle;
       s.converged = stable >= settings_.stable_episodes;
       s.idle = s.converged || (settings_.budget_episodes != 0 && s.episodes_since_advice >= settings_.budget_episodes);
       const auto now = std::chrono::steady_clock::now();
+      // Checkpoint before the idle snapshot is published: whoever sees "idle" finds the
+      // tables committed.
+      if ((s.idle && !was_idle) || now - last_checkpoint >= settings_.checkpoint_every) checkpoint();
       if (s.idle || changed || s.converged != was_converged || now - last_publish > std::chrono::milliseconds(50)) {
         publish(s);
         last_publish = now;
@@ -228,6 +277,7 @@ class Trainer {
 
   TrainerSettings settings_;
   Notify notify_;
+  Checkpoint checkpoint_;
   mutable std::mutex mutex_;
   std::condition_variable cv_;                  // messages for the trainer
   mutable std::condition_variable published_;   // snapshots for the REPL
