@@ -46,8 +46,9 @@ struct TrainerSettings {
   std::chrono::milliseconds checkpoint_every{2000};
   /// Training episodes over which the recent violation rate is measured.
   std::size_t window = 100;
-  /// Points kept for the sparkline of the recent violation rate.
+  /// Points kept for the sparkline of the recent violation rate, one per block of episodes.
   std::size_t history_points = 40;
+  std::size_t history_block = 10;
 };
 
 template <class Plan>
@@ -236,7 +237,7 @@ class Trainer {
       }
       s.violation_rate = static_cast<double>(window_violations) / static_cast<double>(window.size());
       block_violations += violated ? 1 : 0;
-      if (++block == settings_.window) {
+      if (++block == settings_.history_block) {
         s.rate_history.push_back(static_cast<double>(block_violations) / static_cast<double>(block));
         if (s.rate_history.size() > settings_.history_points) s.rate_history.erase(s.rate_history.begin());
         block = block_violations = 0;
