@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <numeric>
 #include <random>
 
@@ -82,6 +83,40 @@ Expected<Assembly> generate_assembly(const GenerateOptions& opt) {
   }
   a.reference = order;
   return a;
+}
+
+Expected<std::vector<Constraint>> generate_advice(const Assembly& assembly, const AdviceOptions& opt) {
+  const std::size_t n = assembly.size();
+  if (n == 0 || assembly.reference.size() != n)
+    return Diagnostic{assembly.source, 0, 0,
+                      fmt::format("{} has no reference order naming every part to draw advice from", assembly.name)};
+  if (!(opt.per_part >= 0.0) || opt.per_part > 64.0) return Diagnostic{"--advice", 0, 0, "must be between 0 and 64 per part"};
+  if (!(opt.weight > 0.0)) return Diagnostic{"--weight", 0, 0, "must be positive"};
+  const auto& order = assembly.reference;
+  const std::size_t max_pairs = n * (n - 1) / 2;
+  const std::size_t target = std::min(max_pairs, static_cast<std::size_t>(opt.per_part * static_cast<double>(n) + 0.5));
+  std::mt19937_64 rng(opt.seed ^ 0x5bd1e9955bd1e995ULL);
+  std::vector<std::vector<bool>> has(n, std::vector<bool>(n, false));
+  std::vector<Constraint> out;
+  auto add = [&](std::size_t i, std::size_t j) {
+    if (has[i][j]) return;
+    has[i][j] = true;
+    Constraint c;
+    c.before = order[i];
+    c.after = order[j];
+    c.weight = opt.weight;
+    out.push_back(c);
+  };
+  for (std::size_t tries = 0; out.size() < target && tries < 64 * (target + 1); ++tries) {
+    const std::size_t i = below(rng, n - 1);
+    // span 1 + (trailing zeros of a random word): 1 with probability 1/2, 2 with 1/4, ...
+    const std::size_t span = 1 + static_cast<std::size_t>(std::countr_zero(rng() | (std::uint64_t{1} << 63)));
+    add(i, std::min(n - 1, i + span));
+  }
+  // Dense requests (near every pair) that random spans cannot fill: the remaining pairs in order.
+  for (std::size_t i = 0; i + 1 < n && out.size() < target; ++i)
+    for (std::size_t j = i + 1; j < n && out.size() < target; ++j) add(i, j);
+  return out;
 }
 
 }  // namespace heed
