@@ -48,3 +48,6 @@ if(HEED_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(HEED_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)  # the grammar's own target is in grammar/fuzz
+endif()
