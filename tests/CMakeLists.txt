@@ -46,3 +46,6 @@ heed_add_test(test_grammar LIBS heed_grammar)
 
 # Sessions that last (issue 6)
 heed_add_test(test_store LIBS heed_store SQLite::SQLite3)
+heed_add_test(test_plan_cli LIBS nlohmann_json::nlohmann_json)
+heed_add_test(test_durability LIBS nlohmann_json::nlohmann_json)
+heed_add_test(test_repl_db LIBS nlohmann_json::nlohmann_json)

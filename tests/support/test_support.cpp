@@ -100,3 +100,121 @@ RunResult run_heed(const std::vector<std::string>& args, const std::string& inpu
 }
 
 }  // namespace heed::test
+
+// ---- HeedProcess (issue 6) ------------------------------------------------------------
+#include <poll.h>
+
+#include <cerrno>
+#include <csignal>
+
+namespace heed::test {
+
+HeedProcess::HeedProcess(const std::vector<std::string>& args) {
+  dir_ = new TempDir();
+  err_path_ = dir_->file("stderr");
+  int to_child[2], from_child[2];
+  if (pipe2(to_child, O_CLOEXEC) != 0) return;
+  if (pipe2(from_child, O_CLOEXEC) != 0) {
+    close(to_child[0]);
+    close(to_child[1]);
+    return;
+  }
+  std::signal(SIGPIPE, SIG_IGN);  // a killed child must not kill the test on write
+  const pid_t pid = fork();
+  if (pid < 0) return;
+  if (pid == 0) {
+    int err = open(err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    if (err < 0) _exit(127);
+    dup2(to_child[0], 0);
+    dup2(from_child[1], 1);
+    dup2(err, 2);
+    close(to_child[1]);
+    close(from_child[0]);
+    std::vector<char*> argv;
+    std::string bin = HEED_BINARY;
+    argv.push_back(bin.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(bin.c_str(), argv.data());
+    _exit(127);
+  }
+  close(to_child[0]);
+  close(from_child[1]);
+  in_ = to_child[1];
+  out_ = from_child[0];
+  pid_ = pid;
+}
+
+HeedProcess::~HeedProcess() {
+  if (pid_ > 0) kill_and_wait(SIGKILL);
+  if (in_ >= 0) close(in_);
+  if (out_ >= 0) close(out_);
+  delete dir_;
+}
+
+bool HeedProcess::write_line(const std::string& line) {
+  if (in_ < 0) return false;
+  const std::string data = line + "\n";
+  std::size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = write(in_, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+std::optional<std::string> HeedProcess::read_line(int timeout_ms) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  for (;;) {
+    const auto nl = buffer_.find('\n');
+    if (nl != std::string::npos) {
+      std::string line = buffer_.substr(0, nl);
+      buffer_.erase(0, nl + 1);
+      return line;
+    }
+    if (out_ < 0) return std::nullopt;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return std::nullopt;
+    pollfd p{out_, POLLIN, 0};
+    const int r = poll(&p, 1, static_cast<int>(left.count()));
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return std::nullopt;
+    char chunk[4096];
+    const ssize_t n = read(out_, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return std::nullopt;
+    buffer_.append(chunk, static_cast<std::size_t>(n));
+  }
+}
+
+int HeedProcess::kill_and_wait(int sig) {
+  if (pid_ <= 0) return -1;
+  kill(pid_, sig);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  pid_ = -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int HeedProcess::close_and_wait(int timeout_s) {
+  if (in_ >= 0) close(in_);
+  in_ = -1;
+  if (pid_ <= 0) return -1;
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
+  for (;;) {
+    const pid_t done = waitpid(pid_, &status, WNOHANG);
+    if (done == pid_) break;
+    if (std::chrono::steady_clock::now() > deadline) return kill_and_wait(SIGKILL);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  pid_ = -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string HeedProcess::err() const { return read_file(err_path_); }
+
+}  // namespace heed::test

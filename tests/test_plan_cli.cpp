@@ -1,0 +1,172 @@
+// heed plan --db FILE and heed export --db FILE --json: the Greedy Action Selector reads a
+// stored session, also while a REPL trains into the same file; bad files are clear errors.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "support/test_support.hpp"
+
+namespace heed {
+namespace {
+
+using nlohmann::json;
+using test::run_heed;
+using test::TempDir;
+
+const std::vector<std::string> kSentences = {
+    "Place the square pegs before the round pegs.",
+    "Place the red pegs before the spacer.",
+    "The lever goes after the shaft.",
+    "Start with the yellow faceplate.",
+};
+
+std::string lines(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& l : v) s += l + "\n";
+  return s;
+}
+
+json last_json_line(const std::string& out) {
+  std::string last;
+  std::size_t start = 0;
+  while (start < out.size()) {
+    const auto nl = out.find('\n', start);
+    const std::string line = out.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+    if (!line.empty()) last = line;
+    if (nl == std::string::npos) break;
+    start = nl + 1;
+  }
+  return json::parse(last);
+}
+
+TEST(PlanCli, ReadsTheStoredPlanAndActions) {
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  auto repl = run_heed({"--db", db, "--json"}, lines(kSentences) + ":forget 2\n:plan\n");
+  ASSERT_EQ(repl.status, 0) << repl.err;
+  const json last = last_json_line(repl.out);  // the REPL's own :plan
+
+  auto r = run_heed({"plan", "--db", db, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["plan"], last["plan"]);
+  EXPECT_EQ(j["actions"], last["actions"]);
+  EXPECT_EQ(j["violations"], last["plan_violations"]);
+  EXPECT_EQ(j["plan"].size(), 9U);
+  EXPECT_EQ(j["advice_in_force"], 3);
+  EXPECT_TRUE(j["checkpoint_current"].get<bool>());
+  EXPECT_GE(j["episodes"].get<int>(), last["episodes"].get<int>());
+  // The actions follow the part order, each part's recipe in turn.
+  std::vector<std::string> order;
+  for (const auto& a : j["actions"])
+    if (order.empty() || order.back() != a["part"]) order.push_back(a["part"]);
+  EXPECT_EQ(json(order), j["plan"]);
+  EXPECT_EQ(j["actions"][0]["action"], "grasp");
+
+  auto text = run_heed({"plan", "--db", db});
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("plan: " + j["plan"][0].get<std::string>()), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("grasp, transport"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("0 violations"), std::string::npos) << text.out;
+}
+
+TEST(PlanCli, ExportHasTheAdviceHistoryAndThePlan) {
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  ASSERT_EQ(run_heed({"--db", db, "--json"}, lines(kSentences) + ":undo\n").status, 0);
+  auto r = run_heed({"export", "--db", db, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["advice"].size(), kSentences.size());
+  for (std::size_t i = 0; i < kSentences.size(); ++i) {
+    EXPECT_EQ(j["advice"][i]["sentence"], kSentences[i]);
+    EXPECT_EQ(j["advice"][i]["retracted"], i + 1 == kSentences.size());
+    EXPECT_TRUE(j["advice"][i]["episode"].is_number_integer());
+  }
+  EXPECT_LE(j["advice"][0]["episode"].get<int>(), j["advice"][1]["episode"].get<int>());
+  EXPECT_EQ(j["plan"].size(), 9U);
+  EXPECT_EQ(j["assembly"]["name"], "cranfield");
+  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_EQ(run_heed({"plan", "--db", db, "--json"}).out.find(j["plan"].dump()) != std::string::npos, true);
+
+  auto no_json = run_heed({"export", "--db", db});
+  EXPECT_EQ(no_json.status, 2);
+  EXPECT_NE(no_json.err.find("--json"), std::string::npos);
+}
+
+TEST(PlanCli, BadFilesAreClearErrors) {
+  TempDir dir;
+  auto missing = run_heed({"plan", "--db", dir.file("none.heed")});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("none.heed: no such file"), std::string::npos) << missing.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("none.heed")));
+
+  const auto notes = dir.file("notes.txt");
+  std::ofstream(notes) << "milk, eggs, bread\n";
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"plan", "--db", notes}, {"export", "--db", notes, "--json"}, {"--db", notes, "--json"}}) {
+    auto r = run_heed(args, "Start with the yellow faceplate.\n");
+    EXPECT_EQ(r.status, 2) << args[0];
+    EXPECT_NE(r.err.find(notes + ": not a heed database"), std::string::npos) << r.err;
+    EXPECT_EQ(test::read_file(notes), "milk, eggs, bread\n") << "the file was changed";
+  }
+
+  const auto db = dir.file("s.heed");
+  ASSERT_EQ(run_heed({"--db", db, "--json"}, "Start with the yellow faceplate.\n").status, 0);
+  auto other = run_heed({"--db", db, "-a", "pyramid", "--json"}, "Start with the yellow block.\n");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find(db + ": the database was made for another assembly: 'cranfield'"), std::string::npos)
+      << other.err;
+  auto method = run_heed({"--db", db, "-m", "irl-pbrs", "--json"}, "");
+  EXPECT_EQ(method.status, 2);
+  EXPECT_NE(method.err.find("trained with method improved"), std::string::npos) << method.err;
+}
+
+TEST(PlanCli, ReadsWhileARunningReplWritesTheSameFile) {
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  test::HeedProcess repl({"--db", db, "--json", "--pace", "400"});
+  ASSERT_TRUE(repl.running());
+  ASSERT_TRUE(repl.write_line(kSentences[0]));
+  auto first = repl.read_line(20000);
+  ASSERT_TRUE(first) << repl.err();
+
+  std::atomic<bool> writing{true};
+  std::atomic<int> acks{0};
+  std::thread teacher([&] {
+    // Keep the REPL training and checkpointing: advice, undo, advice again.
+    for (int round = 0; round < 3; ++round)
+      for (const auto& line : {kSentences[1], std::string(":undo"), kSentences[2], std::string(":undo")}) {
+        if (!repl.write_line(line)) break;
+        if (repl.read_line(20000)) ++acks;
+      }
+    writing = false;
+  });
+  int reads = 0;
+  while (writing || reads < 3) {
+    auto r = run_heed({"plan", "--db", db, "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["plan"].size(), 9U);
+    EXPECT_TRUE(j["violations"].is_number_integer());
+    ++reads;
+  }
+  teacher.join();
+  EXPECT_EQ(acks.load(), 12);
+  EXPECT_GE(reads, 3);
+  EXPECT_EQ(repl.close_and_wait(30), 0) << repl.err();
+  // After the REPL's last checkpoint the reader sees the final state.
+  const json j = json::parse(run_heed({"export", "--db", db, "--json"}).out);
+  ASSERT_EQ(j["advice"].size(), 7U);  // one kept, six given and undone
+  int retracted = 0;
+  for (const auto& a : j["advice"]) retracted += a["retracted"].get<bool>() ? 1 : 0;
+  EXPECT_EQ(retracted, 6);
+  EXPECT_TRUE(j["checkpoint_current"].get<bool>());
+}
+
+}  // namespace
+}  // namespace heed

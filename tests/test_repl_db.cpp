@@ -1,0 +1,115 @@
+// heed --db FILE in the REPL: resuming, :save (never overwrites), :load (checks the
+// assembly, replaces the session, also in the --db file), :reset.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "support/test_support.hpp"
+
+namespace heed {
+namespace {
+
+using nlohmann::json;
+using test::run_heed;
+using test::TempDir;
+
+std::vector<json> json_lines(const std::string& out) {
+  std::vector<json> v;
+  std::size_t start = 0;
+  while (start < out.size()) {
+    const auto nl = out.find('\n', start);
+    const std::string line = out.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+    if (!line.empty()) v.push_back(json::parse(line));
+    if (nl == std::string::npos) break;
+    start = nl + 1;
+  }
+  return v;
+}
+
+std::vector<std::string> sentences(const json& advice_reply) {
+  std::vector<std::string> v;
+  for (const auto& a : advice_reply["advice"])
+    if (!a["retracted"].get<bool>()) v.push_back(a["sentence"]);
+  return v;
+}
+
+TEST(ReplDb, ResumesAdviceAndTraining) {
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  std::ofstream(db).close();  // an empty file is taken as a new session
+  auto first = run_heed({"--db", db, "--json", "-m", "irl-pbrs", "-s", "5"},
+                        "Place the square pegs before the round pegs.\nThe lever goes after the shaft.\n:status\n");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const auto a = json_lines(first.out);
+  ASSERT_EQ(a.size(), 3U);
+  const auto episodes = a[2]["episodes"].get<std::uint64_t>();
+  ASSERT_GT(episodes, 0U);
+
+  auto second = run_heed({"--db", db, "--json"}, ":advice\n:status\n");  // no -m: the stored method
+  ASSERT_EQ(second.status, 0) << second.err;
+  const auto b = json_lines(second.out);
+  ASSERT_EQ(b.size(), 2U);
+  EXPECT_EQ(sentences(b[0]), (std::vector<std::string>{"Place the square pegs before the round pegs.",
+                                                        "The lever goes after the shaft."}));
+  EXPECT_EQ(b[1]["method"], "irl-pbrs");
+  EXPECT_GE(b[1]["episodes"].get<std::uint64_t>(), episodes);
+  EXPECT_EQ(b[1]["plan"], a[2]["plan"]);
+}
+
+TEST(ReplDb, SaveNeverOverwritesAndLoadReplaces) {
+  TempDir dir;
+  const auto a = dir.file("a.heed"), b = dir.file("b.heed"), copy = dir.file("copy.heed");
+  ASSERT_EQ(run_heed({"--db", b, "--json"}, "Start with the yellow faceplate.\n").status, 0);
+  auto r = run_heed({"--db", a, "--json"},
+                    "Place the red pegs before the spacer.\n:save " + copy + "\n:save " + copy + "\n:load " + b +
+                        "\n:advice\n");
+  EXPECT_EQ(r.status, 1);  // the second :save fails
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 5U);
+  EXPECT_TRUE(lines[1]["ok"].get<bool>());
+  EXPECT_FALSE(lines[2]["ok"].get<bool>());
+  EXPECT_NE(lines[2]["error"].get<std::string>().find(copy + ": the file already exists"), std::string::npos);
+  EXPECT_TRUE(lines[3]["ok"].get<bool>()) << lines[3].dump();
+  EXPECT_EQ(sentences(lines[4]), std::vector<std::string>{"Start with the yellow faceplate."});
+
+  // The copy holds the session as it was saved; a.heed now holds what was loaded.
+  const json saved = json::parse(run_heed({"export", "--db", copy, "--json"}).out);
+  ASSERT_EQ(saved["advice"].size(), 1U);
+  EXPECT_EQ(saved["advice"][0]["sentence"], "Place the red pegs before the spacer.");
+  EXPECT_TRUE(saved["checkpoint"].get<bool>());
+  const json now = json::parse(run_heed({"export", "--db", a, "--json"}).out);
+  ASSERT_EQ(now["advice"].size(), 1U);
+  EXPECT_EQ(now["advice"][0]["sentence"], "Start with the yellow faceplate.");
+}
+
+TEST(ReplDb, LoadChecksTheAssemblyAndTheFile) {
+  TempDir dir;
+  const auto pyr = dir.file("pyramid.heed");
+  ASSERT_EQ(run_heed({"--db", pyr, "-a", "pyramid", "--json"}, ":status\n").status, 0);
+  const auto junk = dir.file("junk.heed");
+  std::ofstream(junk) << "not a session";
+  auto r = run_heed({"--json"}, ":load " + pyr + "\n:load " + junk + "\n:load " + dir.file("none.heed") + "\n:advice\n");
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 4U);
+  EXPECT_NE(lines[0]["error"].get<std::string>().find(pyr + ": the database was made for another assembly"),
+            std::string::npos)
+      << lines[0].dump();
+  EXPECT_NE(lines[1]["error"].get<std::string>().find(junk + ": not a heed database"), std::string::npos);
+  EXPECT_NE(lines[2]["error"].get<std::string>().find("none.heed: no such file"), std::string::npos);
+  EXPECT_TRUE(lines[3]["advice"].empty());
+  EXPECT_EQ(test::read_file(junk), "not a session");
+}
+
+TEST(ReplDb, ResetEmptiesTheStoredSession) {
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  ASSERT_EQ(run_heed({"--db", db, "--json"}, "Start with the yellow faceplate.\n:reset\nBlue before green.\n").status, 0);
+  const json j = json::parse(run_heed({"export", "--db", db, "--json"}).out);
+  ASSERT_EQ(j["advice"].size(), 1U);
+  EXPECT_EQ(j["advice"][0]["sentence"], "Blue before green.");
+  EXPECT_EQ(j["advice"][0]["id"], 1);
+}
+
+}  // namespace
+}  // namespace heed
