@@ -67,3 +67,6 @@ target_link_libraries(heed PRIVATE heed_cli heed_warnings)
 target_sources(heed_cli PRIVATE cli/stored_session.cpp cli/plan.cpp cli/export.cpp)
 target_link_libraries(heed_cli PUBLIC heed_store)
 target_link_libraries(heed_repl PUBLIC heed_store)
+
+# heed bench: speed and memory figures (issue 7, docs/performance.md).
+target_sources(heed_cli PRIVATE cli/bench.cpp)

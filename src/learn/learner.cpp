@@ -40,6 +40,7 @@ struct Common {
   std::uint64_t episodes = 0;
   std::uint64_t stable = 0;
   std::uint64_t last_signature = 0;
+  PlanSummary last_summary;  // the rollout after_episode() made; current while !dirty && have_signature
   bool have_signature = false;
   bool last_valid = false;
   bool dirty = true;
@@ -435,6 +436,7 @@ class Agent {
       else
         c_.stable = p.valid() ? 1 : 0;
       c_.last_signature = p.signature;
+      c_.last_summary = p;
       c_.last_valid = p.valid();
       c_.have_signature = true;
       c_.dirty = false;
@@ -539,6 +541,8 @@ EpisodeStats Learner::train_episode() {
 
 PlanSummary Learner::greedy_summary() const {
   return visit(*impl_, [](const auto& a) {
+    // No value changed since the last episode's rollout (and no new constraints): the same plan.
+    if (!a.common().dirty && a.common().have_signature) return a.common().last_summary;
     struct {
       void part(PartIndex) {}
       void action(PartIndex, Action) {}
@@ -580,6 +584,9 @@ const Hyperparameters& Learner::hyperparameters() const {
 }
 std::size_t Learner::top_states() const { return visit(*impl_, [](const auto& a) { return a.top().size(); }); }
 bool Learner::dense() const { return impl_->agent.index() == 0; }
+std::size_t Learner::table_bytes() const {
+  return visit(*impl_, [](const auto& a) { return a.top().memory_bytes() + a.low().memory_bytes(); });
+}
 
 std::optional<Diagnostic> Learner::set_epsilon(double epsilon) {
   Hyperparameters h = hyperparameters();

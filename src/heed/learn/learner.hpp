@@ -111,6 +111,8 @@ class Learner {
   /// Top-level states stored (2^parts for a dense table).
   std::size_t top_states() const;
   bool dense() const;
+  /// Bytes held by the fitness tables and visit counts (both levels).
+  std::size_t table_bytes() const;
 
   LearnerState export_state() const;
   /// Restores tables, counts, episode count and engine state. Call set_constraints() first

@@ -77,6 +77,8 @@ class DenseTopTable {
     return k;
   }
   void initial(const PartSet& f, double* out) const { init_(f, out); }
+  /// Bytes held by the table's arrays.
+  std::size_t memory_bytes() const { return values_.capacity() * sizeof(double) + counts_.capacity() * sizeof(std::uint32_t); }
   void reset_counts() { std::fill(counts_.begin(), counts_.end(), 0U); }
   void clear() {
     values_.assign(size() * n_, 0.0);
@@ -130,6 +132,11 @@ class HashedTopTable {
   std::size_t size() const { return keys_.size(); }
   TopKey key(std::uint32_t s) const { return keys_[s]; }
   void initial(const PartSet& f, double* out) const { init_(f, out); }
+  /// Bytes held by the table's arrays (keys, values, counts, index).
+  std::size_t memory_bytes() const {
+    return keys_.capacity() * sizeof(TopKey) + values_.capacity() * sizeof(double) +
+           counts_.capacity() * sizeof(std::uint32_t) + index_.capacity() * sizeof(std::uint32_t);
+  }
   void reset_counts() { std::fill(counts_.begin(), counts_.end(), 0U); }
   void clear() {
     keys_.clear();
@@ -190,6 +197,7 @@ class LowTable {
   std::uint32_t* counts(std::size_t r) { return &counts_[r]; }
   std::size_t contexts() const { return contexts_; }
   std::size_t classes() const { return classes_; }
+  std::size_t memory_bytes() const { return values_.capacity() * sizeof(double) + counts_.capacity() * sizeof(std::uint32_t); }
   /// Makes contexts [0, n) exist; new ones start from `fresh` (a one-context template).
   void ensure_contexts(std::size_t n, const std::vector<double>& fresh) {
     if (n <= contexts_) return;

@@ -1,0 +1,642 @@
+// heed bench: the user-facing speed figures of issue 7 (docs/performance.md): training
+// episodes per second and nanoseconds per primitive step on one core after convergence,
+// advice-to-valid-plan latency, peak memory; with --scale, how time and table memory grow
+// with the number of parts on generated assemblies with generated advice.
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <sys/resource.h>
+#include <sys/utsname.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "common.hpp"
+#include "grammar/translator.hpp"
+#include "heed/constraints.hpp"
+#include "heed/counting.hpp"
+#include "heed/generate.hpp"
+#include "heed/learn/environment.hpp"
+#include "heed/learn/learner.hpp"
+#include "repl/replay.hpp"
+
+namespace heed::cli {
+
+namespace {
+
+// The paper's participant 2 and 5 dialogues on Cranfield (Table 2), as in
+// assemblies/transcripts/cranfield-participant{2,5}.txt: the default advice-latency input.
+constexpr const char* kParticipant2 =
+    "0: Start with one yellow block\n"
+    "155: Place all red, blue and white objects before the green, purple and yellow block\n"
+    "203: End with a yellow block\n";
+constexpr const char* kParticipant5 =
+    "0: Start with yellow\n"
+    "56: Yellow after red\n"
+    "113: Blue before yellow\n"
+    "147: White before yellow\n"
+    "179: Green before yellow\n"
+    "200: Purple before yellow\n"
+    "283: Green after blue\n"
+    "322: Purple after white\n";
+
+/// Episodes the trainer needs stable before it idles (TrainerSettings::stable_episodes).
+constexpr std::uint32_t kStable = 20;
+/// Episodes after which an advice step counts as not converging (TrainerSettings::budget_episodes).
+constexpr std::uint64_t kBudget = 5000;
+
+struct BenchOptions {
+  std::string assembly = kDefaultAssembly;
+  bool json = false;
+  double seconds = 1.0;
+  std::uint32_t repetitions = 5;
+  std::uint64_t seed = 1;
+  std::vector<std::string> transcripts;
+  double advice = 1.5;
+  // --scale
+  bool scale = false;
+  std::string sizes = "10,20,40,80";
+  std::string methods = "improved";
+  std::uint32_t runs = 5;
+  double cap_seconds = 10.0;
+  std::string csv, plot;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+double peak_rss_mib() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  utsname u{};
+  return uname(&u) == 0 ? std::string(u.machine) : std::string("unknown");
+}
+
+/// The advice a benchmark trains with: the reference chain when the assembly has a complete
+/// reference order (Cranfield: the paper's 8 constraints), else nothing to stand on.
+Expected<std::vector<Constraint>> full_advice(const Assembly& a) {
+  if (a.reference.size() == a.size() && a.size() > 1) return learn::reference_constraints(a);
+  return Diagnostic{a.source, 0, 0, fmt::format("{} has no reference order to advise with", a.name)};
+}
+
+// ---- throughput ---------------------------------------------------------------------------
+struct Throughput {
+  learn::Method method = learn::Method::Improved;
+  std::uint64_t converged_after = 0;  ///< episodes until converged(kStable)
+  std::vector<double> eps_cpu, eps_wall, ns_step, trainer_eps;  ///< one per repetition
+  std::uint64_t episodes = 0, steps = 0;
+};
+
+/// Trains to convergence, then measures `reps` repetitions of about `seconds / reps` each:
+/// train_episode() alone, and the trainer's loop (train_episode() + greedy_summary()).
+Expected<Throughput> measure_throughput(const Assembly& a, learn::Method m, const std::vector<Constraint>& advice,
+                                        const BenchOptions& o) {
+  auto made = learn::Learner::create(a, {}, m, o.seed);
+  if (!made) return made.error();
+  learn::Learner& l = *made;
+  l.set_constraints(advice);
+  Throughput t;
+  t.method = m;
+  while (!l.converged(kStable) && l.episodes() < 200'000) l.train_episode();
+  t.converged_after = l.episodes();
+  for (int e = 0; e < 2000; ++e) l.train_episode();  // warm caches and branch predictors
+  const double slice = o.seconds / static_cast<double>(o.repetitions);
+  constexpr int kBatch = 256;
+  for (std::uint32_t r = 0; r < o.repetitions; ++r) {
+    std::uint64_t episodes = 0, steps = 0;
+    const double c0 = thread_cpu_seconds();
+    const auto w0 = Clock::now();
+    do {
+      for (int i = 0; i < kBatch; ++i) steps += l.train_episode().steps;
+      episodes += kBatch;
+    } while (thread_cpu_seconds() - c0 < 0.5 * slice);
+    const double cpu = thread_cpu_seconds() - c0, wall = seconds_since(w0);
+    t.eps_cpu.push_back(static_cast<double>(episodes) / cpu);
+    t.eps_wall.push_back(static_cast<double>(episodes) / wall);
+    t.ns_step.push_back(1e9 * cpu / static_cast<double>(steps));
+    t.episodes += episodes;
+    t.steps += steps;
+    // the trainer's loop: every episode is followed by the allocation-free plan summary
+    std::uint64_t n = 0, sink = 0;
+    const double c1 = thread_cpu_seconds();
+    do {
+      for (int i = 0; i < kBatch; ++i) {
+        l.train_episode();
+        sink += l.greedy_summary().signature;
+      }
+      n += kBatch;
+    } while (thread_cpu_seconds() - c1 < 0.5 * slice);
+    t.trainer_eps.push_back(static_cast<double>(n) / (thread_cpu_seconds() - c1) + static_cast<double>(sink & 0));
+  }
+  return t;
+}
+
+// ---- advice latency -----------------------------------------------------------------------
+struct LatencyStep {
+  std::string dialogue, sentence;
+  std::uint64_t run = 0;
+  double ms = 0.0;               ///< sentence in -> violation-free greedy plan
+  std::uint64_t episodes = 0;    ///< training episodes in between
+  bool reached = false;
+};
+
+/// After advice: trains as the REPL's trainer does (one episode, then the plan summary; the
+/// full plan rebuilt when its signature changed) until the greedy plan is valid.
+template <class Add>
+Expected<LatencyStep> advice_step(learn::Learner& l, KnowledgeBase& kb, Add&& add) {
+  LatencyStep st;
+  const auto t0 = Clock::now();
+  if (auto d = add(kb)) return *d;
+  l.set_constraints(kb);
+  learn::Plan plan = l.greedy_plan();
+  std::uint64_t signature = l.greedy_summary().signature;
+  while (st.episodes < kBudget) {
+    l.train_episode();
+    ++st.episodes;
+    const auto summary = l.greedy_summary();
+    if (summary.signature != signature) {
+      signature = summary.signature;
+      plan = l.greedy_plan();
+    }
+    if (summary.valid()) {
+      st.reached = true;
+      break;
+    }
+  }
+  st.ms = 1e3 * seconds_since(t0);
+  // then the trainer goes on until the plan is stable, and idles (not timed)
+  const std::uint64_t end = l.episodes() + kBudget;
+  while (!l.converged(kStable) && l.episodes() < end) l.train_episode();
+  return st;
+}
+
+struct Dialogue {
+  std::string name;
+  std::vector<std::string> sentences;  ///< empty: generated advice, one constraint per step
+};
+
+Expected<std::vector<LatencyStep>> measure_latency(const Assembly& a, const std::vector<Dialogue>& dialogues,
+                                                   const std::vector<Constraint>& generated, const BenchOptions& o) {
+  std::vector<LatencyStep> steps;
+  const Translator translator(a);  // built once, as the REPL does at start-up
+  for (const Dialogue& d : dialogues) {
+    for (std::uint32_t r = 0; r < o.repetitions; ++r) {
+      auto made = learn::Learner::create(a, {}, learn::Method::Improved, o.seed + r);
+      if (!made) return made.error();
+      KnowledgeBase kb(a);
+      auto record = [&](Expected<LatencyStep> st, const std::string& what) -> std::optional<Diagnostic> {
+        if (!st) return st.error();
+        st->dialogue = d.name;
+        st->sentence = what;
+        st->run = r;
+        steps.push_back(*st);
+        return std::nullopt;
+      };
+      if (!d.sentences.empty()) {
+        for (const std::string& s : d.sentences) {
+          auto st = advice_step(*made, kb, [&](KnowledgeBase& k) -> std::optional<Diagnostic> {
+            const AdviceOutcome out = give_advice(translator, k, s);
+            if (!out.ok()) return Diagnostic{d.name, 0, 0, fmt::format("'{}' was not accepted: {}", s, out.message())};
+            return std::nullopt;
+          });
+          if (auto e = record(std::move(st), s)) return *e;
+        }
+      } else {
+        for (const Constraint& c : generated) {
+          auto st = advice_step(*made, kb, [&](KnowledgeBase& k) -> std::optional<Diagnostic> {
+            const AddResult res = k.add("generated", {Before{c.before, c.after}}, c.weight);
+            if (!res.ok) return Diagnostic{d.name, 0, 0, "generated advice was refused"};
+            return std::nullopt;
+          });
+          if (auto e = record(std::move(st), fmt::format("{} before {}", a.parts[c.before].id, a.parts[c.after].id))) return *e;
+        }
+      }
+    }
+  }
+  return steps;
+}
+
+// ---- scale ------------------------------------------------------------------------------------
+struct ScaleRow {
+  std::size_t parts = 0;
+  learn::Method method = learn::Method::Improved;
+  std::uint32_t run = 0;
+  std::size_t constraints = 0;
+  bool reached = false, stable = false;
+  std::uint64_t episodes_valid = 0, episodes_stable = 0;
+  double ms_valid = 0.0, ms_stable = 0.0;
+  std::size_t top_states = 0;
+  double table_mib = 0.0;
+  double us_per_episode = 0.0;  ///< after convergence (0 when it did not converge)
+  std::string count_kind;
+  double count_ms = 0.0;
+};
+
+std::optional<std::vector<std::size_t>> parse_sizes(const std::string& text) {
+  std::vector<std::size_t> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const unsigned long v = std::stoul(item, &used);
+      if (used != item.size() || v < 2 || v > kMaxParts) return std::nullopt;
+      out.push_back(v);
+    } catch (...) {
+      return std::nullopt;
+    }
+  }
+  if (out.empty()) return std::nullopt;
+  return out;
+}
+
+Expected<ScaleRow> scale_run(std::size_t n, learn::Method m, std::uint32_t run, const BenchOptions& o) {
+  auto a = generate_assembly({.parts = n, .kinds = std::min<std::size_t>(n, 8), .seed = o.seed + run, .relations_per_part = 1.0});
+  if (!a) return a.error();
+  auto advice = generate_advice(*a, {.per_part = o.advice, .seed = o.seed + run});
+  if (!advice) return advice.error();
+  ScaleRow row;
+  row.parts = n;
+  row.method = m;
+  row.run = run;
+  row.constraints = advice->size();
+  {
+    // what exhaustive reasoning costs: counting the sequences the advice allows
+    std::vector<PartSet> pred(n);
+    for (const Constraint& c : *advice) pred[c.after].insert(c.before);
+    const auto c0 = Clock::now();
+    const SequenceCount count = count_sequences(pred);
+    row.count_ms = 1e3 * seconds_since(c0);
+    row.count_kind = count.exact() ? "exact" : count.kind == SequenceCount::Kind::Approximate ? "approximate" : "bound";
+  }
+  auto made = learn::Learner::create(*a, {}, m, o.seed + run);
+  if (!made) return made.error();
+  learn::Learner& l = *made;
+  const auto t0 = Clock::now();
+  l.set_constraints(*advice);
+  while (seconds_since(t0) < o.cap_seconds) {
+    l.train_episode();
+    if (!row.reached && l.greedy_summary().valid()) {
+      row.reached = true;
+      row.episodes_valid = l.episodes();
+      row.ms_valid = 1e3 * seconds_since(t0);
+    }
+    if (l.converged(kStable)) {
+      row.stable = true;
+      row.episodes_stable = l.episodes();
+      row.ms_stable = 1e3 * seconds_since(t0);
+      break;
+    }
+  }
+  if (!row.reached) row.episodes_valid = l.episodes();
+  if (!row.stable) row.episodes_stable = l.episodes();
+  if (row.stable) {
+    constexpr int kEpisodes = 200;
+    const double c0 = thread_cpu_seconds();
+    for (int e = 0; e < kEpisodes; ++e) l.train_episode();
+    row.us_per_episode = 1e6 * (thread_cpu_seconds() - c0) / kEpisodes;
+  }
+  row.top_states = l.top_states();
+  row.table_mib = static_cast<double>(l.table_bytes()) / (1024.0 * 1024.0);
+  return row;
+}
+
+std::string scale_csv(const std::vector<ScaleRow>& rows) {
+  std::string s =
+      "parts,method,run,constraints,valid,episodes_to_valid,ms_to_valid,stable,episodes_to_stable,ms_to_stable,"
+      "top_states,table_mib,us_per_episode,count,count_ms\n";
+  for (const auto& r : rows)
+    s += fmt::format("{},{},{},{},{},{},{:.3f},{},{},{:.3f},{},{:.3f},{:.3f},{},{:.3f}\n", r.parts, to_string(r.method), r.run,
+                     r.constraints, r.reached ? 1 : 0, r.episodes_valid, r.ms_valid, r.stable ? 1 : 0, r.episodes_stable,
+                     r.ms_stable, r.top_states, r.table_mib, r.us_per_episode, r.count_kind, r.count_ms);
+  return s;
+}
+
+/// Medians over the runs of one (parts, method).
+struct ScaleSummary {
+  std::size_t parts = 0;
+  learn::Method method{};
+  std::size_t runs = 0, reached = 0;
+  double constraints = 0, episodes_valid = 0, ms_valid = 0, ms_stable = 0, table_mib = 0, top_states = 0, us_episode = 0,
+         count_ms = 0;
+  std::string count_kind;
+};
+
+std::vector<ScaleSummary> summarise(const std::vector<ScaleRow>& rows) {
+  std::vector<ScaleSummary> out;
+  for (const auto& r : rows) {
+    auto it = std::find_if(out.begin(), out.end(), [&](const ScaleSummary& s) { return s.parts == r.parts && s.method == r.method; });
+    if (it == out.end()) {
+      ScaleSummary s;
+      s.parts = r.parts;
+      s.method = r.method;
+      out.push_back(s);
+    }
+  }
+  for (auto& s : out) {
+    std::vector<double> c, ev, mv, ms, tm, ts, us, cm;
+    std::size_t exact = 0;
+    for (const auto& r : rows) {
+      if (r.parts != s.parts || r.method != s.method) continue;
+      ++s.runs;
+      s.reached += r.reached ? 1 : 0;
+      c.push_back(static_cast<double>(r.constraints));
+      ev.push_back(static_cast<double>(r.episodes_valid));
+      mv.push_back(r.ms_valid);
+      ms.push_back(r.ms_stable);
+      tm.push_back(r.table_mib);
+      ts.push_back(static_cast<double>(r.top_states));
+      if (r.stable) us.push_back(r.us_per_episode);
+      cm.push_back(r.count_ms);
+      exact += r.count_kind == "exact" ? 1 : 0;
+    }
+    s.constraints = median(c);
+    s.episodes_valid = median(ev);
+    s.ms_valid = median(mv);
+    s.ms_stable = median(ms);
+    s.table_mib = median(tm);
+    s.top_states = median(ts);
+    s.us_episode = median(us);
+    s.count_ms = median(cm);
+    s.count_kind = exact == s.runs ? "exact" : exact == 0 ? "bound" : "mixed";
+  }
+  return out;
+}
+
+std::string scale_gnuplot(const std::string& csv, const std::string& output, const std::vector<learn::Method>& methods) {
+  const bool png = output.ends_with(".png");
+  std::string s = fmt::format(
+      "# Made by heed bench --scale; run: gnuplot {0}.gp\n"
+      "set terminal {1} size 900,420 {2}\nset output '{0}'\nset datafile separator ','\n"
+      "set multiplot layout 1,2 title 'heed: generated assemblies, 1.5 advice constraints per part (one core)'\n"
+      "set logscale y\nset key top left\nset xlabel 'parts'\nset grid\n"
+      "set ylabel 'ms to a violation-free greedy plan'\n",
+      output, png ? "pngcairo" : "svg", png ? "" : "dynamic background rgb 'white'");
+  auto plots = [&](int col) {
+    std::string p = "plot ";
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+      if (i) p += ", ";
+      p += fmt::format("'{}' using 1:(strcol(2) eq '{}' && ${} > 0 ? ${} : 1/0) with points pt 7 title '{}'", csv,
+                       to_string(methods[i]), col, col, to_string(methods[i]));
+    }
+    return p + "\n";
+  };
+  s += plots(7);
+  s += "set ylabel 'fitness tables (MiB)'\n";
+  s += plots(12);
+  s += "unset multiplot\n";
+  return s;
+}
+
+int run_scale(const BenchOptions& o, Io& io) {
+  auto sizes = parse_sizes(o.sizes);
+  if (!sizes) {
+    fmt::print(io.err, "heed: --sizes: a comma-separated list of part counts between 2 and {}\n", kMaxParts);
+    return 2;
+  }
+  auto methods = learn::parse_methods(o.methods);
+  if (!methods) {
+    fmt::print(io.err, "heed: {}\n", methods.error().message);
+    return 2;
+  }
+  for (learn::Method m : *methods)
+    if (learn::uses_feedback(m)) {
+      fmt::print(io.err, "heed: --scale measures the advice methods (irl-pbrs, improved), not {}\n", to_string(m));
+      return 2;
+    }
+  if (!o.plot.empty() && (o.csv.empty() || o.csv == "-")) {
+    fmt::print(io.err, "heed: --plot needs --csv FILE (the plot reads it)\n");
+    return 2;
+  }
+  if (!o.plot.empty() && !plot_possible(o.plot, io)) return 2;
+  std::vector<ScaleRow> rows;
+  auto progress = progress_bar(io, "runs");
+  const std::size_t total = sizes->size() * methods->size() * o.runs;
+  for (std::size_t n : *sizes)
+    for (learn::Method m : *methods)
+      for (std::uint32_t r = 0; r < o.runs; ++r) {
+        auto row = scale_run(n, m, r, o);
+        if (!row) {
+          fmt::print(io.err, "heed: {}\n", row.error().message);
+          return 1;
+        }
+        rows.push_back(*row);
+        if (progress) progress(rows.size(), total);
+      }
+  const auto sum = summarise(rows);
+  if (!o.csv.empty()) {
+    if (o.csv == "-")
+      io.out << scale_csv(rows);
+    else if (!write_text_file(o.csv, scale_csv(rows), io))
+      return 1;
+  }
+  if (o.json) {
+    nlohmann::json j;
+    j["machine"] = cpu_model();
+    j["runs"] = o.runs;
+    j["cap_seconds"] = o.cap_seconds;
+    for (const auto& s : sum)
+      j["sizes"].push_back({{"parts", s.parts},
+                            {"method", std::string(to_string(s.method))},
+                            {"runs", s.runs},
+                            {"valid_runs", s.reached},
+                            {"constraints", s.constraints},
+                            {"episodes_to_valid", s.episodes_valid},
+                            {"ms_to_valid", s.ms_valid},
+                            {"ms_to_stable", s.ms_stable},
+                            {"top_states", s.top_states},
+                            {"table_mib", s.table_mib},
+                            {"us_per_episode", s.us_episode},
+                            {"count", s.count_kind},
+                            {"count_ms", s.count_ms}});
+    j["peak_rss_mib"] = peak_rss_mib();
+    io.out << j.dump() << "\n";
+  } else if (o.csv != "-") {
+    fmt::print(io.out, "generated assemblies, {} advice constraints per part, medians of {} runs (cap {} s per run)\n",
+               o.advice, o.runs, o.cap_seconds);
+    fmt::print(io.out, "{:>5} {:>9} {:>11} {:>6} {:>9} {:>10} {:>10} {:>10} {:>10} {:>9} {:>13}\n", "parts", "method",
+               "constraints", "valid", "episodes", "ms valid", "ms stable", "states", "table MiB", "us/ep", "count ms");
+    for (const auto& s : sum)
+      fmt::print(io.out, "{:>5} {:>9} {:>11} {:>6} {:>9} {:>10.3f} {:>10.3f} {:>10} {:>10.3f} {:>9.3f} {:>8.3f} {}\n", s.parts,
+                 to_string(s.method), s.constraints, fmt::format("{}/{}", s.reached, s.runs), s.episodes_valid, s.ms_valid,
+                 s.ms_stable, s.top_states, s.table_mib, s.us_episode, s.count_ms, s.count_kind);
+    fmt::print(io.out, "peak RSS {:.1f} MiB\n", peak_rss_mib());
+  }
+  if (!o.plot.empty()) {
+    if (!run_gnuplot(scale_gnuplot(o.csv, o.plot, *methods), o.plot, io)) return 1;
+    if (!o.json) fmt::print(io.out, "plot: {} (script {}.gp)\n", o.plot, o.plot);
+  }
+  return 0;
+}
+
+// ---- the default figures --------------------------------------------------------------------
+int run_bench(const BenchOptions& o, Io& io) {
+  if (!(o.seconds > 0.0) || o.repetitions == 0) {
+    fmt::print(io.err, "heed: --seconds and --repetitions must be positive\n");
+    return 2;
+  }
+  if (o.scale) return run_scale(o, io);
+  auto loaded = load_or_report(o.assembly, io);
+  if (!loaded) return 2;
+  const Assembly& a = *loaded;
+  auto advice = full_advice(a);
+  if (!advice) {
+    fmt::print(io.err, "heed: {}\n", advice.error().message);
+    return 2;
+  }
+  // dialogues: --transcript files, else the paper's on Cranfield, else generated advice
+  std::vector<Dialogue> dialogues;
+  auto add_transcript = [&](const std::string& name, const std::string& text) -> bool {
+    auto lines = repl::parse_transcript(text, name);
+    if (!lines) {
+      fmt::print(io.err, "{}\n", format_as(lines.error()));
+      return false;
+    }
+    Dialogue d{name, {}};
+    for (auto& l : *lines) d.sentences.push_back(l.sentence);
+    dialogues.push_back(std::move(d));
+    return true;
+  };
+  for (const std::string& path : o.transcripts) {
+    std::ifstream in(path);
+    if (!in) {
+      fmt::print(io.err, "heed: cannot read {}\n", path);
+      return 2;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (!add_transcript(path, ss.str())) return 2;
+  }
+  std::vector<Constraint> generated;
+  if (dialogues.empty() && a.name == "cranfield") {
+    if (!add_transcript("participant 2", kParticipant2) || !add_transcript("participant 5", kParticipant5)) return 1;
+  } else if (dialogues.empty()) {
+    auto g = generate_advice(a, {.per_part = o.advice, .seed = o.seed});
+    if (!g) {
+      fmt::print(io.err, "heed: {}\n", g.error().message);
+      return 2;
+    }
+    generated = std::move(*g);
+    dialogues.push_back({"generated advice", {}});
+  }
+
+  std::vector<Throughput> tp;
+  for (learn::Method m : {learn::Method::Improved, learn::Method::IrlPbrs}) {
+    auto t = measure_throughput(a, m, *advice, o);
+    if (!t) {
+      fmt::print(io.err, "heed: {}\n", t.error().message);
+      return 1;
+    }
+    tp.push_back(std::move(*t));
+  }
+  auto steps = measure_latency(a, dialogues, generated, o);
+  if (!steps) {
+    fmt::print(io.err, "heed: {}\n", format_as(steps.error()));
+    return 1;
+  }
+  std::vector<double> ms, eps;
+  std::size_t reached = 0;
+  for (const auto& s : *steps) {
+    ms.push_back(s.ms);
+    eps.push_back(static_cast<double>(s.episodes));
+    reached += s.reached ? 1 : 0;
+  }
+  const double rss = peak_rss_mib();
+  const Throughput& main = tp.front();
+
+  if (o.json) {
+    nlohmann::json j;
+    j["assembly"] = a.name;
+    j["machine"] = cpu_model();
+    j["method"] = std::string(to_string(main.method));
+    j["repetitions"] = o.repetitions;
+    j["episodes_per_second"] = median(main.eps_cpu);
+    j["ns_per_step"] = median(main.ns_step);
+    j["episodes_per_second_wall"] = median(main.eps_wall);
+    j["trainer_episodes_per_second"] = median(main.trainer_eps);
+    j["advice_latency_ms"] = median(ms);
+    j["advice_latency_max_ms"] = ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end());
+    j["advice_episodes_median"] = median(eps);
+    j["advice_steps"] = steps->size();
+    j["advice_steps_valid"] = reached;
+    j["peak_rss_mib"] = rss;
+    for (const auto& t : tp)
+      j["methods"][std::string(to_string(t.method))] = {{"episodes_per_second", median(t.eps_cpu)},
+                                                         {"ns_per_step", median(t.ns_step)},
+                                                         {"episodes_per_second_wall", median(t.eps_wall)},
+                                                         {"trainer_episodes_per_second", median(t.trainer_eps)},
+                                                         {"converged_after_episodes", t.converged_after}};
+    for (const auto& d : dialogues) j["dialogues"].push_back(d.name);
+    io.out << j.dump() << "\n";
+    return 0;
+  }
+  fmt::print(io.out, "heed bench: {} on {} (one core; medians of {} repetitions)\n", a.name, cpu_model(), o.repetitions);
+  for (const auto& t : tp)
+    fmt::print(io.out,
+               "  {:<9} {:>12.0f} training episodes/s ({:.1f} ns per primitive step; {:.0f}/s wall clock; {:.0f}/s with the "
+               "trainer's plan check), converged after {} episodes\n",
+               to_string(t.method), median(t.eps_cpu), median(t.ns_step), median(t.eps_wall), median(t.trainer_eps),
+               t.converged_after);
+  std::string names;
+  for (const auto& d : dialogues) names += (names.empty() ? "" : ", ") + d.name;
+  fmt::print(io.out,
+             "  advice to a violation-free greedy plan (improved): median {:.3f} ms, max {:.3f} ms, median {} episodes, "
+             "over {} advice steps ({}; {} reached a valid plan)\n",
+             median(ms), ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end()), median(eps), steps->size(), names,
+             reached);
+  fmt::print(io.out, "  peak RSS {:.1f} MiB\n", rss);
+  return 0;
+}
+
+}  // namespace
+
+Runner register_bench(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  add_assembly_option(app, o->assembly);
+  app.add_flag("--json", o->json, "Print one JSON object");
+  app.add_option("--seconds", o->seconds, "CPU seconds per method for the throughput measurement")->capture_default_str();
+  app.add_option("--repetitions", o->repetitions, "Repetitions (throughput) and runs per dialogue (latency); medians")
+      ->capture_default_str();
+  app.add_option("--seed", o->seed, "Seed of the learners and of generated advice")->capture_default_str();
+  app.add_option("--transcript", o->transcripts,
+                 "Advice latency over this transcript's sentences (repeatable; default on Cranfield: the paper's "
+                 "participants 2 and 5; elsewhere: generated advice, one constraint per step)");
+  app.add_option("--advice", o->advice, "Generated advice constraints per part")->capture_default_str();
+  app.add_flag("--scale", o->scale, "Scaling study on generated assemblies (--sizes, --runs, --csv, --plot)");
+  app.add_option("--sizes", o->sizes, "--scale: part counts")->capture_default_str();
+  app.add_option("--methods", o->methods, "--scale: irl-pbrs and/or improved")->capture_default_str();
+  app.add_option("--runs", o->runs, "--scale: seeded runs per size")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--cap", o->cap_seconds, "--scale: seconds before a run counts as not converging")->capture_default_str();
+  app.add_option("--csv", o->csv, "--scale: write one row per run to FILE ('-': stdout)");
+  app.add_option("--plot", o->plot, "--scale: plot time and table memory against parts into FILE.svg or FILE.png");
+  return [o](Io& io) { return run_bench(*o, io); };
+}
+
+}  // namespace heed::cli

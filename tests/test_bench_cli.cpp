@@ -1,0 +1,90 @@
+// heed bench (issue 7): the JSON figures are there and positive; no timed assertions.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "support/test_support.hpp"
+
+namespace heed {
+namespace {
+
+using test::run_heed;
+
+nlohmann::json only_json(const test::RunResult& r) {
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << r.out;  // one line
+  return nlohmann::json::parse(r.out);
+}
+
+TEST(BenchCli, JsonFiguresOnCranfield) {
+  const auto j = only_json(run_heed({"bench", "--json", "--seconds", "0.02", "--repetitions", "1"}));
+  for (const char* key : {"episodes_per_second", "ns_per_step", "advice_latency_ms", "peak_rss_mib",
+                          "trainer_episodes_per_second", "episodes_per_second_wall"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_GT(j[key].get<double>(), 0.0) << key;
+  }
+  EXPECT_EQ(j["assembly"], "cranfield");
+  EXPECT_EQ(j["method"], "improved");
+  EXPECT_EQ(j["dialogues"], nlohmann::json::array({"participant 2", "participant 5"}));
+  // 3 + 8 sentences, one run each; with the improved method every one reaches a valid plan
+  EXPECT_EQ(j["advice_steps"], 11);
+  EXPECT_EQ(j["advice_steps_valid"], 11);
+  ASSERT_TRUE(j["methods"].contains("irl-pbrs"));
+  EXPECT_GT(j["methods"]["irl-pbrs"]["episodes_per_second"].get<double>(), 0.0);
+  // exact: the seeded learners converge at the same episode every time
+  EXPECT_EQ(j["methods"]["improved"]["converged_after_episodes"], 20);
+}
+
+TEST(BenchCli, GeneratedAssemblyUsesGeneratedAdvice) {
+  test::TempDir dir;
+  const std::string file = dir.file("g.toml");
+  auto g = run_heed({"generate", "--parts", "12", "--kinds", "4", "--seed", "3"});
+  ASSERT_EQ(g.status, 0) << g.err;
+  {
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(g.out.c_str(), f);
+    std::fclose(f);
+  }
+  const auto j = only_json(run_heed({"bench", "--json", "--assembly", file, "--seconds", "0.02", "--repetitions", "1"}));
+  EXPECT_EQ(j["dialogues"], nlohmann::json::array({"generated advice"}));
+  EXPECT_EQ(j["advice_steps"], 18);  // round(1.5 x 12) constraints, one per step
+  EXPECT_EQ(j["advice_steps_valid"], 18);
+  EXPECT_GT(j["episodes_per_second"].get<double>(), 0.0);
+}
+
+TEST(BenchCli, ScaleJsonAndCsv) {
+  const auto j = only_json(run_heed({"bench", "--scale", "--json", "--sizes", "6,14", "--runs", "2", "--cap", "20"}));
+  ASSERT_EQ(j["sizes"].size(), 2u);
+  EXPECT_EQ(j["sizes"][0]["parts"], 6);
+  EXPECT_EQ(j["sizes"][1]["parts"], 14);
+  for (const auto& s : j["sizes"]) {
+    EXPECT_EQ(s["method"], "improved");
+    EXPECT_EQ(s["valid_runs"], 2);
+    EXPECT_GT(s["table_mib"].get<double>(), 0.0);
+    EXPECT_GT(s["top_states"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(j["sizes"][0]["constraints"], 9.0);
+  EXPECT_EQ(j["sizes"][1]["constraints"], 21.0);
+  auto csv = run_heed({"bench", "--scale", "--sizes", "6", "--runs", "1", "--csv", "-"});
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  EXPECT_EQ(csv.out.substr(0, csv.out.find('\n')),
+            "parts,method,run,constraints,valid,episodes_to_valid,ms_to_valid,stable,episodes_to_stable,ms_to_stable,"
+            "top_states,table_mib,us_per_episode,count,count_ms");
+  EXPECT_EQ(csv.out.rfind("6,improved,0,9,1,", csv.out.find('\n') + 1), csv.out.find('\n') + 1) << csv.out;
+}
+
+TEST(BenchCli, BadArguments) {
+  auto r = run_heed({"bench", "--scale", "--sizes", "1,x"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--sizes"), std::string::npos) << r.err;
+  r = run_heed({"bench", "--scale", "--methods", "irl-fb"});
+  EXPECT_EQ(r.status, 2);
+  r = run_heed({"bench", "--seconds", "0"});
+  EXPECT_EQ(r.status, 2);
+}
+
+}  // namespace
+}  // namespace heed
