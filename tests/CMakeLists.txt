@@ -43,6 +43,7 @@ endif()
 heed_add_test(test_translator LIBS heed_grammar)
 heed_add_test(test_translate_cli)
 heed_add_test(test_bench_cli LIBS nlohmann_json::nlohmann_json)
+heed_add_test(test_learner_cache LIBS heed_learn)
 heed_add_test(test_grammar LIBS heed_grammar)
 
 # Sessions that last (issue 6)

@@ -551,6 +551,16 @@ PlanSummary Learner::greedy_summary() const {
   });
 }
 
+PlanSummary Learner::greedy_rollout() const {
+  return visit(*impl_, [](const auto& a) {
+    struct {
+      void part(PartIndex) {}
+      void action(PartIndex, Action) {}
+    } none;
+    return a.rollout(none);
+  });
+}
+
 Plan Learner::greedy_plan() const {
   return visit(*impl_, [](const auto& a) {
     struct Sink {

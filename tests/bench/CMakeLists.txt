@@ -6,3 +6,6 @@ target_link_libraries(bench_learn PRIVATE heed_learn benchmark::benchmark heed_w
 
 add_executable(bench_translate bench_translate.cpp)
 target_link_libraries(bench_translate PRIVATE heed_grammar benchmark::benchmark heed_warnings)
+
+add_executable(bench_core bench_core.cpp)
+target_link_libraries(bench_core PRIVATE heed_learn benchmark::benchmark heed_warnings)

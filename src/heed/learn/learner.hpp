@@ -92,7 +92,11 @@ class Learner {
   EpisodeStats train_episode();
   /// The greedy plan (epsilon = 0, no learning) from the current values.
   Plan greedy_plan() const;
+  /// The summary of greedy_plan(); when no value has changed since the last training
+  /// episode's own rollout, that rollout's result (O(1)).
   PlanSummary greedy_summary() const;
+  /// greedy_summary() always computed by a rollout (benchmarks, tests).
+  PlanSummary greedy_rollout() const;
 
   std::uint64_t episodes() const;
   /// True when the greedy plan has been the same, complete and violation-free after each of
