@@ -6,7 +6,7 @@ target_include_directories(heed_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(heed_test_support PUBLIC
   HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HEED_BINARY="$<TARGET_FILE:heed>")
-target_link_libraries(heed_test_support PUBLIC heed_core GTest::gtest GTest::gmock PRIVATE heed_warnings)
+target_link_libraries(heed_test_support PUBLIC heed_core GTest::gtest GTest::gmock nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 
 # heed_add_test(NAME [LIBS lib...]): tests/NAME.cpp becomes one GoogleTest executable.
 function(heed_add_test name)

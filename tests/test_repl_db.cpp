@@ -14,18 +14,7 @@ using nlohmann::json;
 using test::run_heed;
 using test::TempDir;
 
-std::vector<json> json_lines(const std::string& out) {
-  std::vector<json> v;
-  std::size_t start = 0;
-  while (start < out.size()) {
-    const auto nl = out.find('\n', start);
-    const std::string line = out.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
-    if (!line.empty()) v.push_back(json::parse(line));
-    if (nl == std::string::npos) break;
-    start = nl + 1;
-  }
-  return v;
-}
+using test::json_lines;
 
 std::vector<std::string> sentences(const json& advice_reply) {
   std::vector<std::string> v;

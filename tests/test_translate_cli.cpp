@@ -13,13 +13,7 @@ namespace {
 
 using test::run_heed;
 
-std::vector<nlohmann::json> json_lines(const std::string& out) {
-  std::vector<nlohmann::json> v;
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) v.push_back(nlohmann::json::parse(line));
-  return v;
-}
+using test::json_lines;
 
 TEST(TranslateCli, Participant2Json) {
   auto r = run_heed({"translate", "--json"},

@@ -46,6 +46,29 @@ Assembly builtin(const std::string& name) {
   return std::move(a).value();
 }
 
+std::vector<nlohmann::json> json_lines(const std::string& out) {
+  std::vector<nlohmann::json> v;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) v.push_back(nlohmann::json::parse(line));
+  return v;
+}
+
+namespace {
+/// In a forked child: replaces it with the heed binary and `args`.
+[[noreturn]] void exec_heed(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  std::string bin = HEED_BINARY;
+  argv.push_back(bin.data());
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(bin.c_str(), argv.data());
+  _exit(127);
+}
+}  // namespace
+
 TempDir::TempDir() {
   std::string tmpl = (std::filesystem::temp_directory_path() / "heed-test-XXXXXX").string();
   if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
@@ -71,14 +94,7 @@ RunResult run_heed(const std::vector<std::string>& args, const std::string& inpu
     dup2(in, 0);
     dup2(out, 1);
     dup2(err, 2);
-    std::vector<char*> argv;
-    std::string bin = HEED_BINARY;
-    argv.push_back(bin.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(bin.c_str(), argv.data());
-    _exit(127);
+    exec_heed(args);
   }
   int status = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
@@ -130,14 +146,7 @@ HeedProcess::HeedProcess(const std::vector<std::string>& args) {
     dup2(err, 2);
     close(to_child[1]);
     close(from_child[0]);
-    std::vector<char*> argv;
-    std::string bin = HEED_BINARY;
-    argv.push_back(bin.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(bin.c_str(), argv.data());
-    _exit(127);
+    exec_heed(args);
   }
   close(to_child[0]);
   close(from_child[1]);

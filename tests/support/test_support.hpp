@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by every test: the source tree, golden files, and running the binary.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
@@ -22,6 +23,9 @@ void expect_golden(const std::string& name, const std::string& actual);
 
 /// A built-in assembly, loaded or failing the test.
 Assembly builtin(const std::string& name);
+
+/// One JSON object per non-empty line of `out` (the REPL's and translate's --json output).
+std::vector<nlohmann::json> json_lines(const std::string& out);
 
 struct RunResult {
   int status = -1;  ///< exit status, or 128+signal
