@@ -3,7 +3,9 @@ find_package(GTest REQUIRED)
 # Shared helpers for every test: paths to the source tree, golden-file comparison.
 add_library(heed_test_support STATIC support/test_support.cpp)
 target_include_directories(heed_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(heed_test_support PUBLIC
+# Private: only test_support.cpp sees the absolute paths, so the other test sources compile
+# the same in any checkout (and ccache can reuse them across clones).
+target_compile_definitions(heed_test_support PRIVATE
   HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HEED_BINARY="$<TARGET_FILE:heed>")
 target_link_libraries(heed_test_support PUBLIC heed_core GTest::gtest GTest::gmock nlohmann_json::nlohmann_json PRIVATE heed_warnings)

@@ -24,7 +24,8 @@ class Pty {
     if (pid_ == 0) {
       setenv("XDG_STATE_HOME", state_dir.c_str(), 1);
       setenv("TERM", "xterm", 1);
-      execl(HEED_BINARY, HEED_BINARY, "--seed", "5", static_cast<char*>(nullptr));
+      const std::string bin = test::heed_binary();
+      execl(bin.c_str(), bin.c_str(), "--seed", "5", static_cast<char*>(nullptr));
       _exit(127);
     }
   }

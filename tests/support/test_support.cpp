@@ -14,6 +14,8 @@
 
 namespace heed::test {
 
+std::string heed_binary() { return HEED_BINARY; }
+
 std::string source_path(const std::string& relative) { return std::string(HEED_SOURCE_DIR) + "/" + relative; }
 
 std::string read_file(const std::string& path) {

@@ -16,6 +16,8 @@ class TempDir;
 /// Absolute path of a file in the source tree, e.g. source_path("assemblies/cranfield.toml").
 std::string source_path(const std::string& relative);
 std::string read_file(const std::string& path);
+/// Absolute path of the heed binary under test.
+std::string heed_binary();
 
 /// Compares `actual` with tests/golden/NAME. With HEED_UPDATE_GOLDEN=1 in the environment
 /// the golden file is (re)written instead, so that a reviewed change updates it in one step.
