@@ -16,6 +16,14 @@
 namespace heed::store {
 namespace {
 
+/// Changes a database behind the store's back, as another program (or damage) would.
+void run_sql(const std::string& path, const char* sql) {
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(raw, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+  sqlite3_close(raw);
+}
+
 namespace fs = std::filesystem;
 using test::TempDir;
 
@@ -237,11 +245,7 @@ TEST(Store, DamagedCheckpointIsCaughtByItsChecksum) {
   Fixture f;
   f.build(path);
   ASSERT_FALSE(HasFatalFailure());
-  sqlite3* raw = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(raw, "UPDATE checkpoints SET top_values = zeroblob(length(top_values))", nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(raw);
+  ASSERT_NO_FATAL_FAILURE(run_sql(path, "UPDATE checkpoints SET top_values = zeroblob(length(top_values))"));
   auto db = Database::open(path, Mode::ReadOnly);
   ASSERT_TRUE(db) << message(db.error());
   auto ck = db->checkpoint();
@@ -283,12 +287,7 @@ TEST(Store, ReadOnlyFileAndDirectory) {
 TEST(Store, ForeignSqliteDatabase) {
   TempDir dir;
   const auto path = dir.file("other.db");
-  sqlite3* raw = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(raw, "CREATE TABLE customers(id INTEGER PRIMARY KEY, name TEXT); INSERT INTO customers(name) VALUES ('x')",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(raw);
+  ASSERT_NO_FATAL_FAILURE(run_sql(path, "CREATE TABLE customers(id INTEGER PRIMARY KEY, name TEXT); INSERT INTO customers(name) VALUES ('x')"));
   const Assembly a = test::builtin("cranfield");
   for (Mode m : {Mode::ReadOnly, Mode::ReadWrite, Mode::OpenOrCreate, Mode::Create})
     expect_refused(path, m, m == Mode::Create ? "never overwrites" : "another program", &a);
@@ -312,12 +311,7 @@ TEST(Store, FutureSchemaVersionIsRefused) {
   Fixture f;
   f.build(path);
   ASSERT_FALSE(HasFatalFailure());
-  sqlite3* raw = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA user_version = 99; UPDATE meta SET value = '99' WHERE key = 'schema_version'", nullptr,
-                         nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(raw);
+  ASSERT_NO_FATAL_FAILURE(run_sql(path, "PRAGMA user_version = 99; UPDATE meta SET value = '99' WHERE key = 'schema_version'"));
   expect_refused(path, Mode::ReadOnly, "schema version 99, newer than this heed");
   expect_refused(path, Mode::ReadWrite, "schema version 99, newer than this heed");
 }
@@ -327,10 +321,7 @@ TEST(Store, AnInterruptedCreationIsCompletedNotRefused) {
   // nothing: OpenOrCreate initialises it, ReadOnly says it holds no session.
   TempDir dir;
   const auto path = dir.file("s.heed");
-  sqlite3* raw = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA journal_mode = WAL", nullptr, nullptr, nullptr), SQLITE_OK);
-  sqlite3_close(raw);
+  ASSERT_NO_FATAL_FAILURE(run_sql(path, "PRAGMA journal_mode = WAL"));
   ASSERT_GT(fs::file_size(path), 0U);
   expect_refused(path, Mode::ReadOnly, "holds no heed session");
   const Assembly a = test::builtin("cranfield");
