@@ -64,6 +64,17 @@ TEST(Assembly, TomlRoundTrips) {
   EXPECT_EQ(again->physical, a.physical);
 }
 
+TEST(Assembly, ControlCharactersInStringsRoundTrip) {
+  // found by fuzz_assembly: a \r in a description was written back unescaped
+  auto a = parse_assembly("description = \"a\\rb\\u007f \\\"q\\\" \\\\\"\n" + std::string(kTwoParts).substr(1), "cr.toml");
+  ASSERT_TRUE(a) << format_as(a.error());
+  EXPECT_EQ(a->description, "a\rb\x7f \"q\" \\");
+  auto again = parse_assembly(to_toml(*a), "again");
+  ASSERT_TRUE(again) << format_as(again.error()) << "\n" << to_toml(*a);
+  EXPECT_EQ(again->description, a->description);
+  EXPECT_NE(to_toml(*a).find("a\\u000Db\\u007F"), std::string::npos) << to_toml(*a);
+}
+
 TEST(Assembly, DefaultPluralsFollowEnglish) {
   auto a = parse_assembly(kTwoParts, "two.toml");
   ASSERT_TRUE(a) << format_as(a.error());

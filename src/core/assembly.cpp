@@ -336,11 +336,20 @@ Expected<Assembly> load_assembly(const std::string& spec) {
 }
 
 namespace {
+/// A TOML basic string: quotes and backslashes escaped, and every control character (which
+/// TOML forbids in strings, all but tab) written as \uXXXX.
 std::string toml_quote(std::string_view s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if ((u < 0x20 && c != '\t') || u == 0x7f) {
+      out += fmt::format("\\u{:04X}", static_cast<unsigned>(u));
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }
