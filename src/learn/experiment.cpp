@@ -114,6 +114,16 @@ std::string experiment_gnuplot(const ExperimentResult& r, const std::string& out
                        s.greedy_mean[e], s.valid_share[e]);
     g += "EOD\n";
   }
+  // One line per method from data column `column` (Figures 5 and the valid share).
+  auto method_lines = [&](int column) {
+    std::string p;
+    for (std::size_t i = 0; i < r.series.size(); ++i) {
+      p += fmt::format("$m{0} using 1:{3} with lines lw 2 lc rgb '{1}' title '{2}'", i, colour(r.series[i].method),
+                       to_string(r.series[i].method), column);
+      p += i + 1 < r.series.size() ? ", " : "\n";
+    }
+    return p;
+  };
   g += "set multiplot layout 3,1\n";
   g += "set grid\nset key top right\nset xlabel 'episode'\nset style fill transparent solid 0.18 noborder\n";
   g += fmt::format("set xrange [1:{}]\n", r.episodes);
@@ -130,22 +140,10 @@ std::string experiment_gnuplot(const ExperimentResult& r, const std::string& out
   g += plot;
   g += fmt::format("set title 'Figure 5: constraint violations of the Greedy Action Selector (epsilon = 0), mean over {} runs'\n", r.runs);
   g += "set ylabel 'greedy violations'\n";
-  plot = "plot ";
-  for (std::size_t i = 0; i < r.series.size(); ++i) {
-    plot += fmt::format("$m{0} using 1:4 with lines lw 2 lc rgb '{1}' title '{2}'", i, colour(r.series[i].method),
-                        to_string(r.series[i].method));
-    plot += i + 1 < r.series.size() ? ", " : "\n";
-  }
-  g += plot;
+  g += "plot " + method_lines(4);
   g += "set title 'Share of runs whose greedy plan is complete and violation-free (convergence: >= 0.9 to the end)'\n";
   g += "set ylabel 'valid share'\nset yrange [0:1.05]\nset key bottom right\n";
-  plot = "plot 0.9 with lines dt 2 lc rgb '#888888' title '90%', ";
-  for (std::size_t i = 0; i < r.series.size(); ++i) {
-    plot += fmt::format("$m{0} using 1:5 with lines lw 2 lc rgb '{1}' title '{2}'", i, colour(r.series[i].method),
-                        to_string(r.series[i].method));
-    plot += i + 1 < r.series.size() ? ", " : "\n";
-  }
-  g += plot;
+  g += "plot 0.9 with lines dt 2 lc rgb '#888888' title '90%', " + method_lines(5);
   g += "unset multiplot\n";
   return g;
 }
