@@ -4,6 +4,9 @@
 add_library(heed_grammar
   advice.cpp
   front.cpp
+  normalise.cpp
+  paraphrase.cpp
+  resolver.cpp
   translator.cpp)
 target_include_directories(heed_grammar PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(heed_grammar PUBLIC heed_core PRIVATE Boost::headers heed_warnings)

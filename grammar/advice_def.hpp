@@ -107,8 +107,6 @@ x3::symbols<unsigned> const number_table = table(lexicon::kNumbers);
 x3::symbols<ast::Rel> const rel_table = table(lexicon::kRelations);
 x3::symbols<Action> const action_verb_table = table(lexicon::kActionVerbs);
 x3::symbols<Action> const gerund_table = table(lexicon::kActionGerunds);
-x3::symbols<int> const aux_table = table(lexicon::kAuxiliaries);
-x3::symbols<int> const verb_table = table(lexicon::kPlacingVerbs);
 x3::symbols<int> const neg_table = table(lexicon::kNegations);
 x3::symbols<int> const filler_table = table(lexicon::kFillers);
 x3::symbols<int> const then_table = table(lexicon::kThen);
@@ -118,8 +116,6 @@ auto const number = x3::lexeme[number_table >> !wc] | x3::lexeme[x3::uint_ >> !w
 auto const rel = x3::lexeme[rel_table >> !wc];
 auto const action_verb = x3::lexeme[action_verb_table >> !wc];
 auto const gerund = x3::lexeme[gerund_table >> !wc];
-auto const aux = omit[x3::lexeme[aux_table >> !wc]];
-auto const verb = omit[x3::lexeme[verb_table >> !wc]];
 auto const neg = omit[x3::lexeme[neg_table >> !wc]];
 auto const filler = omit[x3::lexeme[filler_table >> !wc]];
 auto const end_filler = kw("please") | kw("thanks") | (kw("thank") >> kw("you")) | kw("always");
@@ -128,6 +124,8 @@ auto const then_word = omit[x3::lexeme[then_table >> !wc]];
 // ---- rules ----------------------------------------------------------------------------
 
 struct ref_class;
+struct plain_ref_class;
+struct pronoun_ref_class;
 struct lhs_class;
 struct rhs_class;
 struct precedence_class;
@@ -136,13 +134,16 @@ struct edge_class;
 struct chain_class;
 struct any_order_class;
 struct action_class;
+struct between_class;
+struct same_class;
+struct follow_up_class;
 struct clause_class;
-struct matter_class;
-struct with_class;
 struct order_class;
 struct anchor_class;
 
-x3::rule<ref_class, ast::Ref, true> const ref = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<ref_class, ast::Ref> const ref = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<plain_ref_class, ast::Ref, true> const plain_ref = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<pronoun_ref_class, ast::Ref> const pronoun_ref = "a part (such as 'the red peg' or 'yellow')";
 x3::rule<lhs_class, ast::RefList> const lhs_list = "a part (such as 'the red peg' or 'yellow')";
 x3::rule<rhs_class, ast::RefList> const rhs_list = "a part (such as 'the red peg' or 'yellow')";
 x3::rule<anchor_class, ast::RefList> const anchor_list = "a part (such as 'the red peg' or 'yellow')";
@@ -152,38 +153,75 @@ x3::rule<edge_class, ast::Edge> const edge = "first or last";
 x3::rule<chain_class, ast::Chain> const chain = "chain";
 x3::rule<any_order_class, ast::AnyOrder> const any_order = "any order";
 x3::rule<action_class, ast::ActionOrder> const action_order = "action order";
+x3::rule<between_class, ast::Between> const between = "between";
+x3::rule<same_class, ast::Same> const same = "the same for";
+x3::rule<follow_up_class, ast::FollowUp> const follow_up = "a follow-up";
 x3::rule<clause_class, ast::Clause> const clause =
     "advice (such as 'X before Y', 'start with X', 'X then Y' or 'X last')";
-x3::rule<matter_class> const matter = "'does not matter'";
-x3::rule<with_class> const with_ = "'with'";
 x3::rule<order_class> const order_ = "'order'";
 sentence_type const sentence = "advice (such as 'X before Y', 'start with X', 'X then Y' or 'X last')";
 
 auto const list_sep = (lit(',') >> -kw("and")) | kw("and") | kw("or");
 /// What may follow a subject: a reference list ends before it.
-auto const stop = rel | aux | neg | kw("first") | kw("last") | kw("in") | kw("at") | then_word;
+auto const stop = rel | neg | kw("first") | kw("last") | kw("in") | kw("at") | then_word | kw("until") |
+                  kw("anyorder") | kw("between") | kw("except");
 auto const colour_list = colour >> *(list_sep >> colour >> !stop);
+/// "^top": an instance adjective, marked by normalisation.
+auto const adjective = x3::lexeme[lit('^') >> +wc];
 
 auto const check_ref = [](auto& ctx) {
   ast::Ref const& r = x3::_attr(ctx);
   x3::_pass(ctx) = !r.colours.empty() || r.noun.kind != ast::kNone || r.det == ast::Det::Other ||
-                  r.det == ast::Det::AllOther;
+                  r.det == ast::Det::AllOther || (!r.adjective.empty() && r.noun.kind != ast::kNone);
+  if (x3::_pass(ctx)) x3::_val(ctx) = r;
 };
-auto const ref_def = (begin_offset >> (det | x3::attr(ast::Det::None)) >> (number | x3::attr(0u)) >>
-                      (colour_list | x3::attr(std::vector<int>())) >> (noun | x3::attr(ast::Noun{})) >>
-                      end_offset)[check_ref];
-auto const lhs_list_def = ref % list_sep;
-auto const rhs_list_def = ref >> *(list_sep >> ref >> !stop);
+auto const plain_ref_def = (begin_offset >> (det | x3::attr(ast::Det::None)) >> (number | x3::attr(0u)) >>
+                            (adjective | x3::attr(std::string())) >> (colour_list | x3::attr(std::vector<int>())) >>
+                            (noun | x3::attr(ast::Noun{})) >> end_offset)[check_ref];
+auto const singular_pronoun = kw("it") | kw("that") | kw("this") | kw("itself");
+auto const plural_pronoun = kw("them") | kw("both") | kw("each");
+auto const make_pronoun = [](int which) {
+  return [which](auto& ctx) {
+    auto& a = x3::_attr(ctx);
+    ast::Ref r;
+    r.begin = at_c<0>(a);
+    r.end = at_c<1>(a);
+    r.pronoun = which;
+    x3::_val(ctx) = r;
+  };
+};
+auto const pronoun_ref_def = (begin_offset >> omit[singular_pronoun] >> end_offset)[make_pronoun(1)] |
+                             (begin_offset >> omit[plural_pronoun] >> end_offset)[make_pronoun(2)];
+auto const ref_def = plain_ref | pronoun_ref;
+auto const mark_excluded = [](auto& ctx) {
+  for (auto r : x3::_attr(ctx)) {
+    r.excluded = true;
+    x3::_val(ctx).push_back(r);
+  }
+};
+auto const append_refs = [](auto& ctx) {
+  for (auto const& r : x3::_attr(ctx)) x3::_val(ctx).push_back(r);
+};
+struct lhs_refs_class;
+struct rhs_refs_class;
+struct except_refs_class;
+x3::rule<lhs_refs_class, ast::RefList> const lhs_refs = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<rhs_refs_class, ast::RefList> const rhs_refs = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<except_refs_class, ast::RefList> const except_refs = "a part (such as 'the red peg' or 'yellow')";
+auto const lhs_refs_def = ref % list_sep;
+auto const rhs_refs_def = ref >> *(list_sep >> ref >> !stop);
+auto const except_refs_def = kw("except") > (ref % list_sep);
+auto const lhs_list_def = lhs_refs[append_refs] >> *(except_refs[mark_excluded]);
+auto const rhs_list_def = rhs_refs[append_refs] >> *(except_refs[mark_excluded]);
 
-auto const mid = omit[*aux] >> x3::matches[neg] >> omit[*aux];
-auto const precedence_def = (x3::matches[neg] >> omit[-verb] >> lhs_list >> mid >> rel) > rhs_list;
+auto const mid = x3::matches[neg] >> omit[*kw("anyorder")];
+auto const precedence_def = (x3::matches[neg] >> lhs_list >> mid >> rel) > rhs_list;
 /// The anchor of a fronted clause ends at its comma: "After the shaft, (place) the lever".
 auto const anchor_list_def = ref % (kw("and") | kw("or"));
-auto const fronted_def = ((rel > anchor_list) >> -lit(',') >> omit[-verb]) > lhs_list;
+auto const fronted_def = ((x3::matches[neg] >> rel >> anchor_list) >> -lit(',') >> omit[*kw("anyorder")]) > lhs_list;
 
 auto const start_word = kw("start") | kw("begin") | kw("starting") | kw("beginning") | kw("starts") | kw("begins");
 auto const end_word = kw("end") | kw("finish") | kw("ending") | kw("finishing") | kw("ends") | kw("finishes");
-auto const with__def = kw("with");
 auto const order__def = kw("order");
 auto const at_start = kw("first") | (kw("at") >> kw("the") >> (kw("start") | kw("beginning")));
 auto const at_end = kw("last") | (kw("at") >> kw("the") >> -kw("very") >> kw("end"));
@@ -194,18 +232,18 @@ auto const make_edge = [](bool last) {
     x3::_val(ctx).refs = x3::_attr(ctx);
   };
 };
-auto const edge_def =
-    ((start_word >> with_) > rhs_list)[make_edge(false)] |
-    ((end_word >> with_) > rhs_list)[make_edge(true)] |
-    ((kw("the") >> kw("first") >> omit[-noun] >> omit[+aux]) > rhs_list)[make_edge(false)] |
-    ((kw("the") >> kw("last") >> omit[-noun] >> omit[+aux]) > rhs_list)[make_edge(true)] |
-    (omit[-verb] >> lhs_list >> omit[*aux] >> at_start)[make_edge(false)] |
-    (omit[-verb] >> lhs_list >> omit[*aux] >> at_end)[make_edge(true)] |
-    (kw("first") >> omit[-verb] >> lhs_list)[make_edge(false)] |
-    (kw("last") >> omit[-verb] >> lhs_list)[make_edge(true)];
-
 auto const clause_end = &(lit(',') | lit(';') | kw("and") | kw("but") | kw("then") | end_filler | x3::eoi);
-auto const then_sep = -lit(',') >> -kw("and") >> then_word >> omit[-verb];
+auto const edge_def =
+    ((start_word >> -kw("with")) > rhs_list)[make_edge(false)] |
+    ((end_word >> -kw("with")) > rhs_list)[make_edge(true)] |
+    (kw("the") >> kw("first") >> omit[-noun] >> rhs_list >> clause_end)[make_edge(false)] |
+    (kw("the") >> kw("last") >> omit[-noun] >> rhs_list >> clause_end)[make_edge(true)] |
+    (lhs_list >> at_start)[make_edge(false)] |
+    (lhs_list >> at_end)[make_edge(true)] |
+    (kw("first") >> lhs_list)[make_edge(false)] |
+    (kw("last") >> lhs_list)[make_edge(true)];
+
+auto const then_sep = -lit(',') >> -kw("and") >> then_word;
 auto const make_chain = [](bool pinned) {
   return [pinned](auto& ctx) {
     auto& a = x3::_attr(ctx);
@@ -224,20 +262,41 @@ auto const make_listed = [](auto& ctx) {
 };
 auto const in_that_order = (kw("in") >> (kw("that") | kw("this") | (kw("the") >> (kw("given") | kw("same"))))) > order_;
 auto const chain_def =
-    (start_word >> with_ >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(true)] |
-    (kw("first") >> omit[-verb] >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
-    (omit[-verb] >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
-    (omit[-verb] >> lhs_list >> omit[*aux] >> in_that_order)[make_listed];
+    (start_word >> -kw("with") >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(true)] |
+    (kw("first") >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
+    (lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
+    (lhs_list >> in_that_order)[make_listed];
 
-auto const matter_def = omit[*aux] >> ((neg >> (kw("matter") | kw("matters") | kw("important"))) | kw("irrelevant"));
 auto const make_any = [](auto& ctx) { x3::_val(ctx).refs = x3::_attr(ctx); };
 auto const any_order_def =
-    ((omit[-verb] >> lhs_list >> omit[*aux] >> kw("in") >> kw("any")) > order_)[make_any] |
-    (((kw("the") >> order_ >> (kw("of") | kw("between"))) > lhs_list) > matter)[make_any];
+    (lhs_list >> -lit(',') >> kw("anyorder") >> omit[*(kw("anyorder") | lit(',') | kw("first") | kw("last"))] >>
+     omit[-lhs_list] >> omit[*(kw("anyorder") | kw("first") | kw("last"))])[make_any] |
+    (kw("anyorder") >> omit[*(kw("anyorder") | lit(','))] >> lhs_list >> omit[*(kw("anyorder") | kw("first") | kw("last"))])[make_any];
 
 auto const pronoun = kw("it") | kw("them") | kw("each") >> -noun | kw("every") >> noun;
 auto const action_order_def = x3::matches[neg] >> action_verb >> (lhs_list | x3::attr(ast::RefList())) >> rel >>
                               (gerund | action_verb) >> omit[-pronoun];
+
+auto const make_between = [](auto& ctx) {
+  auto& a = x3::_attr(ctx);
+  ast::Between& b = x3::_val(ctx);
+  b.subject = at_c<0>(a);
+  b.after = {at_c<1>(a)};
+  b.before = {at_c<2>(a)};
+};
+auto const make_between_fronted = [](auto& ctx) {
+  auto& a = x3::_attr(ctx);
+  ast::Between& b = x3::_val(ctx);
+  b.after = {at_c<0>(a)};
+  b.before = {at_c<1>(a)};
+  b.subject = at_c<2>(a);
+};
+auto const between_def = (lhs_list >> kw("between") >> ref >> kw("and") >> ref)[make_between] |
+                         (kw("between") >> ref >> kw("and") >> ref >> -lit(',') >> lhs_list)[make_between_fronted];
+auto const make_refs = [](auto& ctx) { x3::_val(ctx).refs = x3::_attr(ctx); };
+auto const same_def = (kw("same") >> -lit(',') >> lhs_list)[make_refs] | (lhs_list >> kw("same"))[make_refs];
+auto const follow_up_def = (then_word >> -lit(',') >> lhs_list >> clause_end)[make_refs] |
+                           (lhs_list >> then_word >> clause_end)[make_refs];
 
 /// Wraps a clause alternative: parses its body and records where the clause is.
 template <class T, class Subject>
@@ -269,19 +328,20 @@ body_parser<T, Subject> body(Subject const& s) {
   return {s};
 }
 
-auto const clause_def = body<ast::ActionOrder>(action_order) | body<ast::Chain>(chain) |
-                        body<ast::AnyOrder>(any_order) | body<ast::Edge>(edge) | body<ast::Fronted>(fronted) |
-                        body<ast::Precedence>(precedence);
+auto const clause_def = body<ast::ActionOrder>(action_order) | body<ast::Between>(between) |
+                        body<ast::Chain>(chain) | body<ast::AnyOrder>(any_order) | body<ast::Same>(same) |
+                        body<ast::Edge>(edge) | body<ast::Fronted>(fronted) | body<ast::Precedence>(precedence);
+auto const first_clause = body<ast::FollowUp>(follow_up) | (omit[-(then_word >> -lit(','))] >> clause);
 
 auto const clause_sep = lit(';') >> -kw("and") >> -kw("then") |
                         lit(',') >> -kw("and") >> -kw("then") >> -kw("also") |
                         kw("and") >> -kw("then") >> -kw("also") | kw("but") >> -kw("also") | kw("then");
 auto const trailing = omit[*(end_filler | lit(','))] >> x3::eoi;
-auto const sentence_def = omit[*(filler | lit(','))] >> clause >> *((clause_sep >> !trailing) > clause) >>
+auto const sentence_def = omit[*(filler | lit(','))] >> first_clause >> *((clause_sep >> !trailing) > clause) >>
                           omit[*(end_filler | lit(','))];
 
-BOOST_SPIRIT_DEFINE(ref, lhs_list, rhs_list, anchor_list, precedence, fronted, edge, chain, any_order, action_order, clause, matter,
-                    with_, order_, sentence)
+BOOST_SPIRIT_DEFINE(ref, plain_ref, pronoun_ref, lhs_refs, rhs_refs, except_refs, lhs_list, rhs_list, anchor_list, precedence, fronted, edge, chain,
+                    any_order, action_order, between, same, follow_up, clause, order_, sentence)
 
 /// The outermost rule records the first expectation failure instead of printing it.
 struct sentence_class {

@@ -5,6 +5,7 @@
 // messages can point at them.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -38,9 +39,12 @@ struct Ref {
   std::size_t begin = 0;  ///< offset of its first word in the normalised text
   Det det = Det::None;
   unsigned number = 0;    ///< a numeral ("two", "3"), 0 when none
+  std::string adjective;  ///< an instance adjective ("top" in "the top plate"), empty when none
   std::vector<int> colours;  ///< indices into the vocabulary's colours
   Noun noun;
   std::size_t end = 0;    ///< offset just past its last word
+  int pronoun = 0;        ///< 1: it, that, this; 2: them, both (resolved against the context)
+  bool excluded = false;  ///< after "except": parts taken out of the rest of its side
 };
 using RefList = std::vector<Ref>;
 
@@ -57,6 +61,7 @@ struct Precedence {
 
 /// "Before Y, (place) X" and "After X, (place) Y": rel applies to subject relative to anchor.
 struct Fronted {
+  bool negated = false;  ///< "not before the lever (do) the round pegs"
   Rel rel = Rel::Before;
   RefList anchor;
   RefList subject;
@@ -92,8 +97,27 @@ struct ActionOrder {
   Action q = Action::Grasp;
 };
 
+/// "the spacer between the blue pegs and the shaft": after < subject < before.
+struct Between {
+  RefList subject;
+  RefList after;
+  RefList before;
+};
+
+/// "the same goes for the square pegs": the previous line's relation with these parts as its
+/// subject.
+struct Same {
+  RefList refs;
+};
+
+/// "next, the shaft", "then the two blue pegs", "bearings next": these parts after the end of
+/// the previous line.
+struct FollowUp {
+  RefList refs;
+};
+
 /// Where a clause starts (offset in the normalised text) and what it says.
-using ClauseBody = std::variant<Precedence, Fronted, Edge, Chain, AnyOrder, ActionOrder>;
+using ClauseBody = std::variant<Precedence, Fronted, Edge, Chain, AnyOrder, ActionOrder, Between, Same, FollowUp>;
 struct Clause {
   std::size_t begin = 0;
   std::size_t end = 0;

@@ -8,6 +8,7 @@
 #include <array>
 
 #include "grammar/lexicon.hpp"
+#include "grammar/phrases.hpp"
 
 namespace heed::grammar {
 
@@ -69,6 +70,8 @@ void sort_unique(std::vector<std::string>& v) {
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
+}  // namespace
+
 /// Optimal string alignment distance (edits and adjacent transpositions).
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   const std::size_t n = a.size(), m = b.size();
@@ -84,12 +87,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return d[n][m];
 }
 
-struct CodePoint {
-  std::size_t offset = 0;  ///< byte offset in the input
-  std::size_t length = 1;  ///< bytes
-  char32_t value = 0;
-  bool valid = true;
-};
+
+namespace detail {
 
 /// Decodes UTF-8; an invalid byte becomes one invalid code point of one byte.
 std::vector<CodePoint> decode(std::string_view s) {
@@ -141,31 +140,7 @@ std::vector<CodePoint> decode(std::string_view s) {
   return out;
 }
 
-bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == 0xA0; }
-bool is_control(char32_t c) { return c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0); }
-bool is_apostrophe(char32_t c) { return c == '\'' || c == 0x2018 || c == 0x2019; }
-bool is_ascii_word(char32_t c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
-}
-
-struct Token {
-  std::string text;
-  std::vector<int> columns;  ///< per byte of text
-  int end_column = 0;        ///< column just past it
-  bool word = true;
-  std::vector<std::size_t> bytes;  ///< per byte of text: offset in the original
-};
-
-std::string join_words(const std::vector<std::string>& v, std::string_view last_sep) {
-  std::string out;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i > 0) out += i + 1 == v.size() ? last_sep : std::string_view(", ");
-    out += v[i];
-  }
-  return out;
-}
-
-}  // namespace
+}  // namespace detail
 
 Vocabulary make_vocabulary(const Assembly& a) {
   Vocabulary v;
@@ -251,7 +226,70 @@ Vocabulary make_vocabulary(const Assembly& a) {
   add_table(v.known_words, lexicon::kActionVerbs);
   add_table(v.known_words, lexicon::kActionGerunds);
   add_table(v.known_words, lexicon::kOtherWords);
+  // Verb forms: placing, placed, places -> place; fitted -> fit.
+  auto regular_forms = [](const std::string& b) {
+    std::vector<std::string> f;
+    auto vowel = [](char c) { return std::string_view("aeiou").find(c) != std::string_view::npos; };
+    const std::size_t n = b.size();
+    const bool ends_y = n >= 2 && b[n - 1] == 'y' && !vowel(b[n - 2]);
+    const bool ends_e = n >= 2 && b[n - 1] == 'e' && b[n - 2] != 'e';
+    std::size_t vowel_groups = 0;
+    for (std::size_t i = 0; i < n; ++i) vowel_groups += vowel(b[i]) && (i == 0 || !vowel(b[i - 1]));
+    const bool cvc = n >= 3 && !vowel(b[n - 1]) && vowel(b[n - 2]) && !vowel(b[n - 3]) && vowel_groups == 1 &&
+                     std::string_view("wxy").find(b[n - 1]) == std::string_view::npos;
+    const std::string stem = cvc ? b + b[n - 1] : b;
+    const bool sibilant = b.ends_with("s") || b.ends_with("x") || b.ends_with("z") || b.ends_with("ch") || b.ends_with("sh");
+    f.push_back(ends_y ? b.substr(0, n - 1) + "ies" : sibilant ? b + "es" : b + "s");
+    f.push_back(ends_y ? b.substr(0, n - 1) + "ied" : ends_e ? b + "d" : stem + "ed");
+    f.push_back(ends_e ? b.substr(0, n - 1) + "ing" : stem + "ing");
+    if (cvc) {
+      f.push_back(b + "ed");
+      f.push_back(b + "ing");
+    }
+    return f;
+  };
+  for (std::string_view base : phrases::kVerbs)
+    for (const auto& form : regular_forms(std::string(base))) v.forms.emplace(form, std::string(base));
+  for (const auto& [form, base] : phrases::kIrregular) v.forms[std::string(form)] = std::string(base);
+  for (const auto& [form, base] : v.forms) {
+    (void)base;
+    v.known_words.push_back(form);
+  }
+  for (std::string_view base : phrases::kVerbs) v.known_words.emplace_back(base);
+  for (const auto& [british, american] : phrases::kSpellings) {
+    v.known_words.emplace_back(british);
+    v.known_words.emplace_back(american);
+  }
+  for (const auto& [from, to] : phrases::kContractions) {
+    v.known_words.emplace_back(from);
+    add_words(v.known_words, to);
+  }
+  add_table(v.known_words, phrases::kIsHosts);
+  add_table(v.known_words, phrases::kInstanceAdjectives);
+  add_table(v.known_words, phrases::kQuietWords);
+  add_table(v.known_words, phrases::kReportedWords);
+  for (const auto& [pattern, replacement] : phrases::kRewrites) {
+    std::vector<std::string> p, r;
+    add_words(p, pattern);
+    add_words(r, replacement);
+    v.known_words.insert(v.known_words.end(), p.begin(), p.end());
+    v.rewrites.emplace_back(std::move(p), std::move(r));
+  }
+  std::stable_sort(v.rewrites.begin(), v.rewrites.end(),
+                   [](const auto& x, const auto& y) { return x.first.size() > y.first.size(); });
+  for (std::string_view q : phrases::kQuietWords) v.quiet.emplace(q);
+  for (std::string_view q : phrases::kReportedWords) v.quiet.emplace(q);
+  // The assembly's own words are never dropped or rewritten.
+  for (const auto& w : v.assembly_words) v.quiet.erase(w);
+  std::erase_if(v.rewrites, [&](const auto& rw) {
+    return std::any_of(rw.first.begin(), rw.first.end(), [&](const std::string& x) {
+      return std::binary_search(v.assembly_words.begin(), v.assembly_words.end(), x) && rw.first.size() == 1;
+    });
+  });
   sort_unique(v.known_words);
+  v.known_words.erase(std::remove_if(v.known_words.begin(), v.known_words.end(),
+                                     [](const std::string& x) { return x.empty() || x[0] == '@' || x == ","; }),
+                      v.known_words.end());
   v.symbols = compile_symbols(v);
   return v;
 }
@@ -282,6 +320,7 @@ std::vector<std::string> suggestions(std::string_view word, const Vocabulary& v)
 }
 
 Diagnostic point_at(std::string_view original, int column, int width, std::string message) {
+  using namespace detail;
   // Display cells, one per code point (invalid bytes and control characters as '?').
   std::vector<std::string> cells;
   for (const auto& cp : decode(original)) {
@@ -309,136 +348,6 @@ Diagnostic point_at(std::string_view original, int column, int width, std::strin
                  std::string(static_cast<std::size_t>(std::max(1, width)), '^');
   }
   return d;
-}
-
-Expected<Normalised> normalise(std::string_view s, const Vocabulary& v) {
-  if (s.size() > kMaxSentenceBytes) {
-    Diagnostic d;
-    d.message = fmt::format("the sentence is too long ({} bytes; at most {}): give one piece of advice at a time",
-                            s.size(), kMaxSentenceBytes);
-    return d;
-  }
-  const auto cps = decode(s);
-  std::vector<Token> tokens;
-  bool in_word = false;
-  bool trailing_end_mark = false;
-  for (std::size_t i = 0; i < cps.size(); ++i) {
-    const CodePoint& cp = cps[i];
-    const int col = static_cast<int>(i) + 1;
-    if (!cp.valid)
-      return point_at(s, col, 1, fmt::format("invalid UTF-8 at column {} (byte 0x{:02X})", col, static_cast<unsigned>(cp.value)));
-    if (is_control(cp.value) && !is_space(cp.value))
-      return point_at(s, col, 1, fmt::format("control character U+{:04X} at column {}", static_cast<unsigned>(cp.value), col));
-    const char32_t c = cp.value;
-    const bool word_char = is_ascii_word(c) || is_apostrophe(c) || (c >= 0x80 && !is_space(c) && c != 0x201C && c != 0x201D);
-    if (word_char) {
-      if (!in_word) {
-        tokens.push_back({});
-        in_word = true;
-      }
-      Token& t = tokens.back();
-      if (is_apostrophe(c)) {
-        t.text += '\'';
-        t.columns.push_back(col);
-        t.bytes.push_back(cp.offset + cp.length - 1);
-      } else if (c < 0x80) {
-        t.text += lower_ascii(std::string(1, static_cast<char>(c)));
-        t.columns.push_back(col);
-        t.bytes.push_back(cp.offset);
-      } else {
-        t.text.append(s.substr(cp.offset, cp.length));
-        t.columns.insert(t.columns.end(), cp.length, col);
-        for (std::size_t k = 0; k < cp.length; ++k) t.bytes.push_back(cp.offset + k);
-      }
-      t.end_column = col + 1;
-      trailing_end_mark = false;
-      continue;
-    }
-    in_word = false;
-    if (is_space(c) || c == '-') continue;
-    if (c == ',' || c == ';' || c == ':') {
-      tokens.push_back({c == ';' ? ";" : ",", {col}, col + 1, false, {cp.offset}});
-      continue;
-    }
-    if (c == '.' || c == '!' || c == '?') {
-      // Final punctuation is optional; inside the line it separates clauses like ';'.
-      if (!trailing_end_mark) tokens.push_back({";", {col}, col + 1, false, {cp.offset}});
-      trailing_end_mark = true;
-      continue;
-    }
-    const std::string shown = c < 0x80 ? std::string(1, static_cast<char>(c)) : std::string(s.substr(cp.offset, cp.length));
-    return point_at(s, col, 1, fmt::format("unexpected character '{}' at column {}", shown, col));
-  }
-  // Drop final punctuation (and separators) at the end.
-  while (!tokens.empty() && !tokens.back().word) tokens.pop_back();
-  if (tokens.empty()) {
-    Diagnostic d;
-    d.message = "empty sentence: give advice such as 'the red pegs before the shaft' or 'start with a yellow block'";
-    return d;
-  }
-
-  Normalised n;
-  n.original = std::string(s);
-  // Soft markers, anywhere.
-  for (std::size_t i = 0; i < tokens.size();) {
-    bool removed = false;
-    for (std::string_view marker : lexicon::kSoftMarkers) {
-      std::vector<std::string> words;
-      add_words(words, marker);
-      if (i + words.size() > tokens.size()) continue;
-      bool match = true;
-      for (std::size_t k = 0; k < words.size() && match; ++k)
-        match = tokens[i + k].word && tokens[i + k].text == words[k];
-      if (!match) continue;
-      n.soft = true;
-      n.soft_words.emplace_back(marker);
-      tokens.erase(tokens.begin() + static_cast<std::ptrdiff_t>(i),
-                   tokens.begin() + static_cast<std::ptrdiff_t>(i + words.size()));
-      removed = true;
-      break;
-    }
-    if (!removed) ++i;
-  }
-  while (!tokens.empty() && !tokens.back().word) tokens.pop_back();
-  if (tokens.empty()) {
-    Diagnostic d;
-    d.message = fmt::format("'{}' on its own is not advice: say what should come before what", n.soft_words.front());
-    return d;
-  }
-  // Every word must be known.
-  for (const Token& t : tokens) {
-    if (!t.word) continue;
-    if (std::all_of(t.text.begin(), t.text.end(), [](char c) { return c >= '0' && c <= '9'; })) continue;
-    if (std::binary_search(v.known_words.begin(), v.known_words.end(), t.text)) continue;
-    const int col = t.columns.front();
-    const int width = t.end_column - col;
-    const auto sugg = suggestions(t.text, v);
-    std::string msg = fmt::format("unknown word '{}' at column {}", t.text, col);
-    if (!sugg.empty()) {
-      std::vector<std::string> quoted;
-      for (const auto& w : sugg) quoted.push_back("'" + w + "'");
-      msg += fmt::format(": did you mean {}?", join_words(quoted, " or "));
-    } else {
-      std::vector<std::string> kinds;
-      for (const auto& k : v.kinds) kinds.push_back(k.singular);
-      msg += fmt::format(": the colours here are {}, and the parts are {}", join_words(v.colours, " and "),
-                         join_words(kinds, " and "));
-    }
-    return point_at(s, col, width, std::move(msg));
-  }
-  for (const Token& t : tokens) {
-    if (!n.text.empty()) {
-      n.text += ' ';
-      n.column.push_back(t.columns.front());
-      n.source.push_back(t.bytes.front());
-    }
-    n.text += t.text;
-    n.column.insert(n.column.end(), t.columns.begin(), t.columns.end());
-    n.source.insert(n.source.end(), t.bytes.begin(), t.bytes.end());
-  }
-  n.column.push_back(tokens.back().end_column);
-  n.source.push_back(s.size());
-  return n;
 }
 
 }  // namespace heed::grammar

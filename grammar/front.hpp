@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "grammar/ast.hpp"
@@ -36,6 +38,11 @@ struct Vocabulary {
   std::vector<std::string> known_words;
   /// The assembly's own words (colours, names): preferred in suggestions.
   std::vector<std::string> assembly_words;
+  /// Every lexicon word and inflected form (kVerbs, kIrregular) -> the word the rules read.
+  std::unordered_map<std::string, std::string> forms;
+  /// The phrase rewrites, longest first: pattern words -> replacement words.
+  std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> rewrites;
+  std::unordered_set<std::string> quiet;  ///< words dropped without comment
   std::size_t part_count = 0;
   std::shared_ptr<const CompiledSymbols> symbols;
 };
@@ -44,20 +51,49 @@ Vocabulary make_vocabulary(const Assembly& assembly);
 /// Builds the x3::symbols tables of a vocabulary (advice.cpp).
 std::shared_ptr<const CompiledSymbols> compile_symbols(const Vocabulary& vocabulary);
 
+/// One word (or ',' ';') of a sentence after lexing: lower case, contractions expanded,
+/// verb forms reduced to their base, spelling variants and typos read as known words. Keeps
+/// where it came from in the original sentence.
+struct Word {
+  std::string text;
+  std::size_t begin = 0, end = 0;  ///< bytes of the original it stands for
+  int column = 1, end_column = 2;  ///< 1-based columns (code points) of the original
+  bool word = true;                ///< false for ',' and ';'
+  bool known = true;               ///< a word of the lexicon or the assembly (after correction)
+  bool canonical = false;          ///< produced by a phrase rewrite: never dropped
+  bool adjective = false;          ///< an instance adjective before a part ("the top plate")
+};
+
+/// A lexed sentence: its words, and what lexing read differently ("read 'purpel' as 'purple'").
+struct Lexed {
+  std::string original;
+  std::vector<Word> words;
+  std::vector<std::string> readings;
+  bool question_mark = false;  ///< the sentence ended with '?'
+};
+
+/// Splits, lower-cases and reads every word: rejects over-long, invalid UTF-8 or
+/// control-character input and a typo that is as close to two different known words.
+Expected<Lexed> lex(std::string_view sentence, const Vocabulary& vocabulary);
+
 /// A sentence made ready for the parser.
 struct Normalised {
   std::string original;
-  std::string text;          ///< lower case, words and ',' ';' separated by single spaces
+  std::string text;          ///< canonical words and ',' ';' separated by single spaces
   std::vector<int> column;   ///< per byte of text, plus one: 1-based column (code points) in original
-  std::vector<std::size_t> source;  ///< per byte of text, plus one: byte offset in original
-  bool soft = false;         ///< a soft marker ("preferably", "if possible") was removed
+  std::vector<std::size_t> source;      ///< per byte of text, plus one: first original byte of its word
+  std::vector<std::size_t> source_end;  ///< per byte of text, plus one: just past the original word
+  bool soft = false;         ///< a preference ("preferably", "I'd prefer", "if possible")
   std::vector<std::string> soft_words;
+  std::vector<std::string> ignored;   ///< original words dropped as carrying no ordering meaning
+  std::vector<std::string> readings;  ///< words read as another known word
+  std::vector<Word> unknown;          ///< words neither the lexicon nor the assembly knows
 
   /// The original words behind text[begin, end).
   std::string original_slice(std::size_t begin, std::size_t end) const {
     if (source.empty() || end <= begin) return {};
     const std::size_t b = source[std::min(begin, source.size() - 1)];
-    const std::size_t e = end >= source.size() ? original.size() : source[end - 1] + 1;
+    const std::size_t e = source_end[std::min(end - 1, source_end.size() - 1)];
     return e > b ? original.substr(b, e - b) : std::string();
   }
   int column_at(std::size_t offset) const {
@@ -65,9 +101,17 @@ struct Normalised {
   }
 };
 
-/// Lower-cases and tokenises, removes soft markers, and rejects empty, over-long, invalid
-/// UTF-8 or control-character input and unknown words (with suggestions).
+/// Rewrites words [first, last) of a lexed sentence into the grammar's canonical words:
+/// phrase rewrites (kRewrites), then the words without ordering meaning are dropped and
+/// listed. Fails only when nothing is left.
+Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::size_t last,
+                                  const Vocabulary& vocabulary);
+
+/// lex() then canonicalise() of every word.
 Expected<Normalised> normalise(std::string_view sentence, const Vocabulary& vocabulary);
+
+/// The diagnostic for the first unknown word of a sentence, with suggestions.
+Diagnostic unknown_word(const Normalised& n, const Word& w, const Vocabulary& vocabulary);
 
 /// Parses a normalised sentence into its syntax tree, or says where and what was expected.
 Expected<ast::Sentence> parse_advice(const Normalised& sentence, const Vocabulary& vocabulary);
@@ -75,6 +119,26 @@ Expected<ast::Sentence> parse_advice(const Normalised& sentence, const Vocabular
 /// A message about columns [column, column + width) of the original sentence, with the
 /// sentence and a caret line under it.
 Diagnostic point_at(std::string_view original, int column, int width, std::string message);
+
+namespace detail {
+struct CodePoint {
+  std::size_t offset = 0;  ///< byte offset in the input
+  std::size_t length = 1;  ///< bytes
+  char32_t value = 0;
+  bool valid = true;
+};
+/// Decodes UTF-8; an invalid byte becomes one invalid code point of one byte.
+std::vector<CodePoint> decode(std::string_view s);
+inline bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == 0xA0 || c == 0xFEFF; }
+inline bool is_control(char32_t c) { return c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0); }
+inline bool is_apostrophe(char32_t c) { return c == '\'' || c == 0x2018 || c == 0x2019; }
+inline bool is_ascii_word(char32_t c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+}  // namespace detail
+
+/// Optimal string alignment distance (edits and adjacent transpositions).
+std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// The closest known words to `word` by edit distance (at most 3), best first.
 std::vector<std::string> suggestions(std::string_view word, const Vocabulary& vocabulary);

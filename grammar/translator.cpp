@@ -1,6 +1,6 @@
-// The reference semantics: resolves the syntax tree of a sentence against the knowledge
-// base (which parts "a yellow block", "the other red peg", "yellow" mean now) and produces
-// the predicates. Plain C++; the grammar is behind parse_advice().
+// The Translator: what a sentence is (advice, a question, a correction, or talk), and what it
+// means. Lexing and normalisation are in normalise.cpp, the grammar behind parse_advice(),
+// the reference semantics in resolver.cpp. docs/grammar.md describes the whole pipeline.
 #include "grammar/translator.hpp"
 
 #include <fmt/format.h>
@@ -11,374 +11,302 @@
 #include <utility>
 
 #include "grammar/front.hpp"
+#include "grammar/resolver.hpp"
 
 namespace heed {
 
 namespace grammar {
 namespace {
 
-/// A semantic error: where (offsets in the normalised text) and what.
-struct Failure {
-  std::size_t begin = 0, end = 0;
-  std::string message;
-  std::optional<Conflict> conflict;
-};
-
-struct Meaning {
-  const ast::Ref* ref = nullptr;
-  std::string text;
-  PartSet kind;                     ///< every part the words name
-  PartSet parts;                    ///< a set reference: the parts it stands for
-  bool single = false;              ///< one part, chosen among `kind`
-  std::optional<PartIndex> chosen;  ///< the part a single reference stands for, once chosen
-  bool complement = false;          ///< "every other part": every part not on the other side
-};
-using Side = std::vector<Meaning>;
-
-class Resolver {
- public:
-  Resolver(const Vocabulary& v, const Normalised& n, const KnowledgeBase& kb, const PartSet* earlier_singled)
-      : v_(v), n_(n), kb_(kb), scratch_(kb), all_(kb.assembly().all()), given_singled_(earlier_singled) {
-    weight_ = n.soft ? kSoftWeight : kDefaultWeight;
-  }
-
-  void run(const ast::Sentence& s) {
-    for (const auto& clause : s.clauses) {
-      clause_ = &clause;
-      std::vector<Predicate> preds;
-      std::visit([&](const auto& body) { this->clause(body, preds); }, clause.body);
-      if (preds.empty()) continue;
-      AddResult r = scratch_.add(n_.original, preds, weight_, n_.soft);
-      if (!r.ok) {
-        // Explain against the real knowledge base, with the whole sentence as one advice.
-        std::vector<Predicate> whole = predicates;
-        whole.insert(whole.end(), preds.begin(), preds.end());
-        AddResult real = kb_.check(whole, weight_, n_.soft);
-        Failure f{clause.begin, clause.end, {}, real.conflict ? real.conflict : r.conflict};
-        f.message = fmt::format("this contradicts accepted advice, so nothing was added: {}",
-                                f.conflict ? f.conflict->message : std::string("a cycle"));
-        throw f;
-      }
-      predicates.insert(predicates.end(), preds.begin(), preds.end());
-    }
-  }
-
-  std::vector<Predicate> predicates;
-  PartSet left_out;
-  std::vector<std::string> notes;
-  PartSet singled;  ///< parts a single reference of this sentence bound
-  double weight_ = kDefaultWeight;
-
- private:
-  const Assembly& as() const { return kb_.assembly(); }
-
-  [[noreturn]] void fail(const ast::Ref& r, std::string message) const { throw Failure{r.begin, r.end, std::move(message), {}}; }
-  [[noreturn]] void fail_clause(std::string message) const {
-    throw Failure{clause_->begin, clause_->end, std::move(message), {}};
-  }
-
-  std::string ids(const PartSet& s) const {
-    std::vector<std::string_view> out;
-    s.for_each([&](std::size_t i) { out.push_back(as().parts[i].id); });
-    return fmt::format("{}", fmt::join(out, ", "));
-  }
-
-  bool contradicts(std::size_t a, std::size_t b) const {
-    return a != b && scratch_.implies_before(static_cast<PartIndex>(b), static_cast<PartIndex>(a), true);
-  }
-
-  PartSet earlier_singled() {
-    if (given_singled_) return *given_singled_;
-    if (!earlier_cache_) {
-      // Replays the accepted advice in order to see which parts its single references bound.
-      KnowledgeBase replay(as());
-      PartSet acc;
-      for (const Advice* adv : kb_.active()) {
-        auto norm = normalise(adv->text, v_);
-        if (norm) {
-          auto tree = parse_advice(*norm, v_);
-          if (tree) {
-            Resolver r(v_, *norm, replay, &acc);
-            try {
-              r.run(*tree);
-              acc = acc | r.singled;
-            } catch (const Failure&) {
-            }
-          }
-        }
-        replay.add(adv->text, adv->predicates, adv->weight, adv->soft);
-      }
-      earlier_cache_ = acc;
-    }
-    return *earlier_cache_;
-  }
-
-  Meaning meaning(const ast::Ref& r, bool edge) {
-    Meaning m;
-    m.ref = &r;
-    m.text = n_.original_slice(r.begin, r.end);
-    const bool plural = r.noun.plural || r.colours.size() > 1;
-    PartSet nouns = r.noun.kind >= 0 ? v_.kinds[static_cast<std::size_t>(r.noun.kind)].parts : all_;
-    PartSet kind;
-    bool names_kind = true;
-    if (!r.colours.empty()) {
-      for (int c : r.colours) kind = kind | (v_.colour_parts[static_cast<std::size_t>(c)] & nouns);
-    } else if (r.noun.kind >= 0) {
-      kind = nouns;
-    } else if ((r.det == ast::Det::Other || r.det == ast::Det::AllOther) && r.noun.kind != ast::kGeneric &&
-               antecedent_) {
-      kind = *antecedent_;
-      names_kind = false;
-    } else if (r.det == ast::Det::Other || r.det == ast::Det::AllOther) {
-      m.complement = true;
-      m.kind = all_;
-      return m;
-    } else {
-      kind = all_;
-    }
-    if (kind.empty()) fail(r, fmt::format("'{}' names no part of {}", m.text, as().name));
-    if (r.det == ast::Det::Both && kind.size() != 2)
-      fail(r, fmt::format("'{}': 'both' means two parts, but there are {} ({})", m.text, kind.size(), ids(kind)));
-    if (r.number >= 2 && r.number != kind.size())
-      fail(r, fmt::format("'{}': there {} {} such part{} ({}), not {}", m.text, kind.size() == 1 ? "is" : "are",
-                          kind.size(), kind.size() == 1 ? "" : "s", ids(kind), r.number));
-    if (r.det == ast::Det::Other || r.det == ast::Det::AllOther) {
-      const PartSet taken = kind & (singled | earlier_singled());
-      if (taken.empty() && r.det == ast::Det::Other && !plural)
-        fail(r, fmt::format("'{}': no such part has been singled out yet, so there is no other one", m.text));
-      const PartSet rest = kind - taken;
-      if (rest.empty())
-        fail(r, fmt::format("'{}': every such part has already been singled out ({})", m.text, ids(taken)));
-      kind = rest;
-    }
-    if (names_kind) antecedent_ = kind;
-    switch (r.det) {
-      case ast::Det::A: m.single = true; break;
-      case ast::Det::The: m.single = !plural && kind.size() > 1 && r.number == 0; break;
-      case ast::Det::Other: m.single = !plural; break;
-      case ast::Det::None: m.single = edge && !plural && kind.size() > 1 && r.number == 0; break;
-      case ast::Det::All:
-      case ast::Det::Both:
-      case ast::Det::AllOther: m.single = false; break;
-    }
-    m.kind = kind;
-    if (!m.single) m.parts = kind;
-    return m;
-  }
-
-  Side side(const ast::RefList& refs, bool edge) {
-    Side s;
-    for (const auto& r : refs) s.push_back(meaning(r, edge));
-    return s;
-  }
-
-  static PartSet known(const Side& s) {
-    PartSet out;
-    for (const auto& m : s) {
-      if (m.single) {
-        if (m.chosen) out.insert(*m.chosen);
-      } else if (!m.complement) {
-        out = out | m.parts;
-      }
-    }
-    return out;
-  }
-
-  /// The lowest-numbered candidate that can go before (`before`) or after every part of `other`.
-  void choose(Meaning& m, const PartSet& other, bool before) {
-    if (m.chosen) return;
-    std::optional<PartIndex> pick;
-    m.kind.for_each([&](std::size_t c) {
-      if (pick) return;
-      bool ok = true;
-      other.for_each([&](std::size_t o) {
-        if (ok && o != c && (before ? contradicts(c, o) : contradicts(o, c))) ok = false;
-      });
-      if (ok) pick = static_cast<PartIndex>(c);
-    });
-    if (!pick) {  // none fits: take the first and let the knowledge base explain the conflict
-      m.kind.for_each([&](std::size_t c) {
-        if (!pick) pick = static_cast<PartIndex>(c);
-      });
-    }
-    m.chosen = pick;
-    singled.insert(*pick);
-  }
-
-  /// Leaves out of a set reference the parts that accepted advice already orders the other way
-  /// round with every part of `other`.
-  void leave_out(Meaning& m, const PartSet& other, bool before) {
-    if (m.single) return;
-    PartSet out;
-    bool by_advice = false;
-    m.parts.for_each([&](std::size_t x) {
-      const PartSet rest = other - PartSet{}.with(x);
-      if (rest.empty()) return;
-      bool all = true;
-      rest.for_each([&](std::size_t o) {
-        if (all && !(before ? contradicts(x, o) : contradicts(o, x))) all = false;
-      });
-      if (!all) return;
-      out.insert(x);
-      rest.for_each([&](std::size_t o) {
-        const auto a = static_cast<PartIndex>(before ? o : x), b = static_cast<PartIndex>(before ? x : o);
-        if (scratch_.implies_before(a, b, false)) by_advice = true;
-      });
-    });
-    // Leaving out every part would leave nothing: keep them, and let the knowledge base
-    // refuse the sentence, naming the advice it contradicts.
-    if (out.empty() || out == m.parts) return;
-    m.parts = m.parts - out;
-    left_out = left_out | out;
-    notes.push_back(fmt::format("left out {} from '{}': {} already puts {} {} {}", ids(out), m.text,
-                                by_advice ? "accepted advice" : "the physical precedence",
-                                out.size() == 1 ? "it" : "them", before ? "after" : "before", ids(other)));
-  }
-
-  /// Every part of `a` before every part of `b`, resolving single and kind references.
-  void order(Side& a, Side& b, std::vector<Predicate>& out) {
-    const PartSet a0 = known(a), b0 = known(b);
-    for (auto& m : a)
-      if (m.single) choose(m, b0, true);
-    PartSet sa = known(a);
-    for (auto& m : b)
-      if (m.single) choose(m, sa, false);
-    PartSet sb = known(b);
-    const bool ca = std::any_of(a.begin(), a.end(), [](const Meaning& m) { return m.complement; });
-    const bool cb = std::any_of(b.begin(), b.end(), [](const Meaning& m) { return m.complement; });
-    if (ca && cb) fail_clause("'other' on both sides: say which parts you mean on one side");
-    for (auto& m : a)
-      if (m.complement) m.parts = all_ - sb;
-    for (auto& m : b)
-      if (m.complement) m.parts = all_ - known(a);
-    sa = known(a) | (ca ? all_ - sb : PartSet{});
-    sb = known(b) | (cb ? all_ - sa : PartSet{});
-    for (auto& m : a) leave_out(m, sb, true);
-    for (auto& m : b) leave_out(m, sa, false);
-    sa = PartSet{};
-    sb = PartSet{};
-    for (const auto& m : a) sa = sa | (m.single ? PartSet{}.with(*m.chosen) : m.parts);
-    for (const auto& m : b) sb = sb | (m.single ? PartSet{}.with(*m.chosen) : m.parts);
-    (void)a0;
-    if (sa.empty() || sb.empty()) fail_clause("this names no part on one side");
-    if (a.size() == 1 && b.size() == 1 && a[0].single && b[0].single)
-      out.push_back(Before{*a[0].chosen, *b[0].chosen});
-    else
-      out.push_back(SetBefore{sa, sb});
-  }
-
-  /// The parts of `s` first (last == false) or last.
-  void edge_order(Side& s, bool last, std::vector<Predicate>& out) {
-    for (const auto& m : s)
-      if (m.complement) fail(*m.ref, fmt::format("'{}': other than what?", m.text));
-    const PartSet s0 = known(s);
-    for (auto& m : s)
-      if (m.single) choose(m, all_ - s0, !last);
-    if (s.size() == 1 && s[0].single) {
-      if (last) out.push_back(Last{*s[0].chosen});
-      else out.push_back(First{*s[0].chosen});
-      return;
-    }
-    const PartSet rest0 = all_ - known(s);
-    for (auto& m : s) leave_out(m, rest0, !last);
-    const PartSet set = known(s);
-    const PartSet rest = all_ - set;
-    if (rest.empty()) fail_clause("this names every part, so nothing can come " + std::string(last ? "before" : "after") + " it");
-    if (last) out.push_back(SetBefore{rest, set});
-    else out.push_back(SetBefore{set, rest});
-  }
-
-  void clause(const ast::Precedence& p, std::vector<Predicate>& out) {
-    Side lhs = side(p.lhs, false);
-    Side rhs = side(p.rhs, false);
-    bool after = p.rel == ast::Rel::After;
-    if (p.negated_front != p.negated_mid) after = !after;
-    if (after) order(rhs, lhs, out);
-    else order(lhs, rhs, out);
-  }
-
-  void clause(const ast::Fronted& f, std::vector<Predicate>& out) {
-    Side anchor = side(f.anchor, false);
-    Side subject = side(f.subject, false);
-    if (f.rel == ast::Rel::Before) order(subject, anchor, out);
-    else order(anchor, subject, out);
-  }
-
-  void clause(const ast::Edge& e, std::vector<Predicate>& out) {
-    Side s = side(e.refs, true);
-    edge_order(s, e.last, out);
-  }
-
-  void clause(const ast::Chain& c, std::vector<Predicate>& out) {
-    std::vector<Side> items;
-    if (c.listed) {
-      Side flat;
-      for (const auto& item : c.items)
-        for (const auto& r : item) {
-          if (r.colours.size() <= 1) {
-            flat.push_back(meaning(r, false));
-            continue;
-          }
-          for (int col : r.colours) {
-            ast::Ref one = r;
-            one.colours = {col};
-            one.noun.plural = r.noun.plural;
-            flat_refs_.push_back(std::make_unique<ast::Ref>(std::move(one)));
-            flat.push_back(meaning(*flat_refs_.back(), false));
-          }
-        }
-      if (flat.size() < 2) fail_clause("'in that order' needs at least two parts to order");
-      for (auto& m : flat) items.push_back({std::move(m)});
-    } else {
-      for (const auto& item : c.items) items.push_back(side(item, c.pinned_start && items.empty()));
-    }
-    if (c.pinned_start) edge_order(items.front(), false, out);
-    for (std::size_t i = 0; i + 1 < items.size(); ++i) order(items[i], items[i + 1], out);
-  }
-
-  void clause(const ast::AnyOrder& a, std::vector<Predicate>&) {
-    Side s = side(a.refs, false);
-    std::vector<std::string> texts;
-    PartSet parts;
-    for (const auto& m : s) {
-      texts.push_back("'" + m.text + "'");
-      parts = parts | m.kind;
-    }
-    std::string ordered;
-    parts.for_each([&](std::size_t x) {
-      parts.for_each([&](std::size_t y) {
-        if (ordered.empty() && scratch_.implies_before(static_cast<PartIndex>(x), static_cast<PartIndex>(y), true))
-          ordered = fmt::format(" (but {} already comes before {})", as().parts[x].id, as().parts[y].id);
-      });
-    });
-    notes.push_back(fmt::format("adds nothing: the order of {} is left free{}", fmt::join(texts, " and "), ordered));
-  }
-
-  void clause(const ast::ActionOrder& a, std::vector<Predicate>& out) {
-    PartSet parts;
-    if (a.refs.empty()) parts = all_;
-    for (const auto& r : a.refs) parts = parts | meaning(r, false).kind;
-    Action p = a.p, q = a.q;
-    if ((a.rel == ast::Rel::After) != a.negated) std::swap(p, q);
-    if (p == q) fail_clause(fmt::format("this orders '{}' with itself", to_string(p)));
-    out.push_back(ActionBefore{parts, p, q});
-  }
-
-  const Vocabulary& v_;
-  const Normalised& n_;
-  const KnowledgeBase& kb_;
-  KnowledgeBase scratch_;
-  PartSet all_;
-  const PartSet* given_singled_;
-  std::optional<PartSet> earlier_cache_;
-  std::optional<PartSet> antecedent_;
-  const ast::Clause* clause_ = nullptr;
-  std::vector<std::unique_ptr<ast::Ref>> flat_refs_;
-};
-
 int width_of(const Normalised& n, std::size_t begin, std::size_t end) {
   if (end <= begin) return 1;
   return std::max(1, n.column_at(end) - n.column_at(begin));
+}
+
+bool one_of(std::string_view w, std::initializer_list<std::string_view> set) {
+  return std::find(set.begin(), set.end(), w) != set.end();
+}
+
+/// Words that open a line without changing what it is: "ok, so", "wait,", "hmm".
+bool discourse(std::string_view w) {
+  return one_of(w, {",", ";", "ok", "okay", "so", "well", "right", "hmm", "um", "and", "then", "oh", "now", "alright",
+                    "also", "but", "good", "great", "fine", "cool", "lovely", "understood", "perfect", "thanks",
+                    "please"});
+}
+
+/// The canonical words of a normalised text, one per token.
+std::vector<std::string> tokens(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t j = text.find(' ', i);
+    if (j == std::string::npos) j = text.size();
+    if (j > i) out.push_back(text.substr(i, j - i));
+    i = j + 1;
+  }
+  return out;
+}
+
+/// The groups of parts a fragment names ("about the lever and the pegs": {lever}, {pegs}).
+std::vector<PartSet> groups_named(const Normalised& n, const Vocabulary& v, const DialogueContext& ctx) {
+  const auto words = tokens(n.text);
+  std::vector<PartSet> out;
+  std::optional<PartSet> colour;
+  std::string adjective;
+  for (std::size_t i = 0; i < words.size();) {
+    std::size_t best = 0;
+    std::optional<PartSet> noun;
+    std::optional<PartSet> col;
+    if (words[i].starts_with("^")) {
+      adjective = words[i].substr(1);
+      ++i;
+      continue;
+    }
+    for (const auto& [phrase, nn] : v.nouns) {
+      const auto pw = tokens(phrase);
+      if (pw.size() <= best || i + pw.size() > words.size()) continue;
+      if (!std::equal(pw.begin(), pw.end(), words.begin() + static_cast<std::ptrdiff_t>(i))) continue;
+      best = pw.size();
+      noun = nn.kind >= 0 ? std::optional<PartSet>(v.kinds[static_cast<std::size_t>(nn.kind)].parts) : std::nullopt;
+      if (nn.kind < 0) noun = PartSet{};
+    }
+    for (std::size_t c = 0; c < v.colours.size(); ++c) {
+      const auto pw = tokens(v.colours[c]);
+      if (pw.size() < best || i + pw.size() > words.size()) continue;
+      if (!std::equal(pw.begin(), pw.end(), words.begin() + static_cast<std::ptrdiff_t>(i))) continue;
+      best = pw.size();
+      col = v.colour_parts[c];
+      noun.reset();
+    }
+    if (best == 0) {
+      if (colour) out.push_back(*colour);
+      colour.reset();
+      adjective.clear();
+      ++i;
+      continue;
+    }
+    if (col) {
+      colour = colour ? *colour | *col : *col;
+    } else if (noun) {
+      PartSet g = noun->empty() ? (colour ? *colour : PartSet{}) : (colour ? *noun & *colour : *noun);
+      if (!adjective.empty())
+        for (const auto& b : ctx.adjectives)
+          if (b.adjective == adjective && g.contains(b.part)) g = PartSet{}.with(b.part);
+      if (!g.empty()) out.push_back(g);
+      colour.reset();
+      adjective.clear();
+    }
+    i += best;
+  }
+  if (colour) out.push_back(*colour);
+  return out;
+}
+
+PartSet parts_of(const Advice& a) {
+  PartSet s;
+  for (const auto& c : a.constraints) {
+    if (c.level == Constraint::Level::Part) {
+      s.insert(c.before);
+      s.insert(c.after);
+    } else {
+      s.insert(c.part);
+    }
+  }
+  return s;
+}
+
+/// What the line does before it gives any advice.
+struct Frame {
+  Intent intent = Intent::Advice;
+  enum class Target : std::uint8_t { None, Last, About, Number } target = Target::None;
+  std::size_t spec_begin = 0, spec_end = 0;  ///< words naming what to take back
+  std::size_t body = 0;                       ///< first word of the advice part
+  bool replace = false;                       ///< "no, I meant ...", "actually ...": retract and say anew
+  AdviceId number = 0;
+};
+
+constexpr std::string_view kRetractVerbs[] = {"cancel", "undo", "scratch", "scrap", "forget", "delete", "remove",
+                                              "drop", "disregard", "ignore", "revoke", "retract", "strike", "erase"};
+
+unsigned number_word(std::string_view w) {
+  static constexpr std::pair<std::string_view, unsigned> kWords[] = {
+      {"one", 1}, {"two", 2}, {"three", 3}, {"four", 4}, {"five", 5}, {"six", 6}, {"seven", 7},
+      {"eight", 8}, {"nine", 9}, {"ten", 10}, {"eleven", 11}, {"twelve", 12}};
+  for (const auto& [word, n] : kWords)
+    if (w == word) return n;
+  if (!w.empty() && w.size() < 6 && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return static_cast<unsigned>(std::stoul(std::string(w)));
+  return 0;
+}
+
+Frame frame_of(const Lexed& lx) {
+  Frame f;
+  const auto& w = lx.words;
+  auto at = [&](std::size_t i) -> std::string_view { return i < w.size() ? std::string_view(w[i].text) : std::string_view(); };
+  // Markers of a correction at the start: "no", "actually", "sorry", "wait,", "correction:".
+  std::size_t i = 0;
+  bool marker = false;
+  for (;;) {
+    const auto t = at(i);
+    if (t.empty()) break;
+    if (one_of(t, {"no", "actually", "sorry", "oops", "correction", "apologies", "instead"}) ||
+        (t == "wait" && one_of(at(i + 1), {",", ";", "no", "go"})) ||
+        ((t == "hang" || t == "hold") && at(i + 1) == "on") || (t == "go" && at(i + 1) == "back") ||
+        (t == "i" && one_of(at(i + 1), {"am", "have"}) && one_of(at(i + 2), {"sorry", "wrong", "change"})) ||
+        (t == "my" && one_of(at(i + 1), {"bad", "mistake"}))) {
+      marker = true;
+      i += (t == "hang" || t == "hold" || t == "go" || t == "my") ? 2 : t == "i" ? 3 : 1;
+      continue;
+    }
+    if (discourse(t)) {
+      ++i;
+      continue;
+    }
+    break;
+  }
+  // Questions.
+  {
+    std::size_t q = 0;
+    while (q < w.size() && (discourse(w[q].text) || w[q].text == "wait")) ++q;
+    const auto t = at(q);
+    bool question = one_of(t, {"how", "why", "what", "count", "cardinality"}) ||
+                    (t == "when" && lx.question_mark) || (t == "which" && lx.question_mark);
+    if (!question && lx.question_mark && one_of(t, {"is", "are", "do", "did", "have", "should", "am", "was", "were",
+                                                    "where", "who", "shall"}))
+      question = !(t == "is" && at(q + 1) == "possible");
+    if (!question && lx.question_mark && one_of(t, {"can", "could", "would", "will", "may"}))
+      question = at(q + 1) == "i" || (at(q + 1) == "you" && one_of(at(q + 2), {"tell", "remind", "show", "say", "explain"}));
+    for (std::size_t k = 0; k + 1 < w.size() && !question; ++k)
+      question = (one_of(w[k].text, {"tell", "remind", "show"}) && w[k + 1].text == "me") ||
+                 (w[k].text == "may" && w[k + 1].text == "i" && at(k + 2) == "ask") ||
+                 (w[k].text == "i" && w[k + 1].text == "wonder");
+    if (!question && lx.question_mark && !w.empty() && w.back().text == "right") question = true;
+    if (question) {
+      f.intent = Intent::Question;
+      return f;
+    }
+  }
+  // Retractions: "cancel that", "forget what I said about the shaft", "delete constraint five".
+  for (std::size_t k = i; k < w.size() && k < i + 4; ++k) {
+    const auto t = at(k);
+    const bool verb = std::find(std::begin(kRetractVerbs), std::end(kRetractVerbs), t) != std::end(kRetractVerbs) ||
+                      (t == "take" && (at(k + 1) == "back" || at(k + 2) == "back")) ||
+                      (t == "never" && at(k + 1) == "mind");
+    if (!verb) continue;
+    if (t == "drop" && k == i && marker == false && at(k + 1) != "that" && at(k + 1) != "the" && at(k + 1) != "what" &&
+        at(k + 1) != "my" && at(k + 1) != "it")
+      break;  // "drop the pegs in first" is advice
+    f.intent = Intent::Correction;
+    std::size_t s = k + 1;
+    if (t == "take") s = at(k + 1) == "back" ? k + 2 : k + 3;
+    if (t == "never") s = k + 2;
+    std::size_t e = s;
+    while (e < w.size() && w[e].text != ";") ++e;
+    f.spec_begin = s;
+    f.spec_end = e;
+    f.body = e < w.size() ? e + 1 : e;
+    // What it names: a number, parts, or nothing (the last advice).
+    f.target = Frame::Target::Last;
+    for (std::size_t j = s; j < e; ++j) {
+      if (one_of(w[j].text, {"constraint", "advice", "rule", "line", "number", "sentence", "item"}) && j + 1 < e) {
+        if (unsigned n = number_word(w[j + 1].text)) {
+          f.target = Frame::Target::Number;
+          f.number = n;
+        }
+      }
+    }
+    if (f.target == Frame::Target::Last) {
+      for (std::size_t j = s; j < e; ++j)
+        if (w[j].text != "last" && w[j].text != "one" && w[j].text != "that" && w[j].text != "it" &&
+            w[j].text != "this" && w[j].text != ",")
+          f.target = Frame::Target::About;
+    }
+    return f;
+  }
+  if (marker) {
+    // "no, I meant the square pegs", "actually, the lever last": the rest is new advice.
+    std::size_t b = i;
+    for (;;) {
+      const auto t = at(b);
+      if (t == "i" && one_of(at(b + 1), {"meant", "mean", "misspeak", "say"})) {
+        b += at(b + 1) == "misspeak" ? 2 : 2;
+        if (at(b) == "wrong") ++b;
+        if (at(b) == "about") {  // "I misspoke about the oil plug; it should go ..."
+          f.spec_begin = b + 1;
+          while (b < w.size() && w[b].text != ";") ++b;
+          f.spec_end = b;
+          f.target = Frame::Target::About;
+        }
+        continue;
+      }
+      if (t == "i" && at(b + 1) == "want" && at(b + 2) == "to" && at(b + 3) == "say") {
+        b += 4;
+        continue;
+      }
+      if (t == "to" && at(b + 1) == "say") {
+        b += 2;
+        continue;
+      }
+      if (discourse(t) || one_of(t, {"no", "actually", "sorry", "instead", "rather"})) {
+        ++b;
+        continue;
+      }
+      break;
+    }
+    f.intent = Intent::Correction;
+    f.replace = true;
+    f.body = b;
+    if (f.target == Frame::Target::None) f.target = Frame::Target::None;
+  }
+  return f;
+}
+
+/// The diagnostic for a failed resolution.
+Diagnostic failure_at(const Normalised& n, Failure& f) {
+  return point_at(n.original, n.column_at(f.begin), width_of(n, f.begin, f.end), std::move(f.message));
+}
+
+/// An unknown word inside or next to a reference could be a part: refuse rather than guess.
+const Word* unknown_in_reference(const Normalised& n, const Vocabulary& v) {
+  if (n.unknown.empty()) return nullptr;
+  const auto words = tokens(n.text);
+  std::vector<std::size_t> starts;  // byte in the original where each canonical token starts
+  std::size_t off = 0;
+  for (const auto& t : words) {
+    starts.push_back(n.source[off]);
+    off += t.size() + 1;
+  }
+  auto is_ref_word = [&](const std::string& t) {
+    if (t.starts_with("^")) return true;
+    for (const auto& c : v.colours)
+      if (c == t || c.starts_with(t + " ") || c.ends_with(" " + t)) return true;
+    for (const auto& [noun, nn] : v.nouns)
+      if (noun == t || noun.starts_with(t + " ") || noun.ends_with(" " + t)) return true;
+    return one_of(t, {"the", "a", "an", "one", "all", "every", "each", "both", "other", "remaining", "another",
+                      "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"});
+  };
+  for (const Word& u : n.unknown) {
+    std::size_t k = 0;
+    while (k < starts.size() && starts[k] < u.begin) ++k;
+    const bool next_ref = k < words.size() && is_ref_word(words[k]) && words[k] != "the" && words[k] != "a";
+    const bool prev_ref = k > 0 && is_ref_word(words[k - 1]);
+    if (next_ref || prev_ref) return &u;
+  }
+  return nullptr;
+}
+
+bool has_content(const Normalised& n, const Vocabulary& v) {
+  for (const auto& t : tokens(n.text)) {
+    if (t == "," || t == ";" || one_of(t, {"the", "a", "an", "and", "or", "but", "not", "never"})) continue;
+    for (const auto& c : v.colours)
+      if (c == t || c.starts_with(t + " ")) return true;
+    for (const auto& [noun, nn] : v.nouns)
+      if ((noun == t || noun.starts_with(t + " ")) && nn.kind >= 0) return true;
+    if (one_of(t, {"before", "after", "first", "last", "start", "begin", "end", "finish", "then", "next", "it", "them",
+                   "that", "this", "both", "anyorder", "same", "between", "except", "every", "all"}))
+      return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -390,27 +318,66 @@ Translator::~Translator() = default;
 Translator::Translator(const Translator&) = default;
 Translator& Translator::operator=(const Translator&) = default;
 
-Translation Translator::translate(std::string_view sentence, const KnowledgeBase& kb) const {
+namespace {
+
+/// Translates words [first, last) of a lexed sentence as advice.
+Translation translate_advice(const grammar::Vocabulary& v, const grammar::Lexed& lx, std::size_t first,
+                             std::size_t last, const KnowledgeBase& kb, const DialogueContext& ctx) {
+  using namespace grammar;
   Translation t;
+  auto norm = canonicalise(lx, first, last, v);
+  if (!norm) {
+    t.intent = Intent::Chat;
+    t.error = norm.error();
+    return t;
+  }
+  t.ignored = norm->ignored;
+  t.readings = norm->readings;
+  if (!has_content(*norm, v)) {
+    if (!norm->unknown.empty()) {
+      t.error = unknown_word(*norm, norm->unknown.front(), v);
+      return t;
+    }
+    t.intent = Intent::Chat;
+    t.error = Diagnostic{"", 0, 0, "nothing in this says what should come before what"};
+    return t;
+  }
+  auto tree = parse_advice(*norm, v);
+  if (!tree) {
+    t.error = norm->unknown.empty() ? tree.error() : unknown_word(*norm, norm->unknown.front(), v);
+    return t;
+  }
+  if (const Word* u = unknown_in_reference(*norm, v)) {
+    t.error = unknown_word(*norm, *u, v);
+    return t;
+  }
+  for (const Word& u : norm->unknown)
+    t.ignored.push_back(lx.original.substr(u.begin, u.end - u.begin) + " (a word Heed does not know)");
   try {
-    auto norm = grammar::normalise(sentence, *vocabulary_);
-    if (!norm) {
-      t.error = norm.error();
-      return t;
-    }
-    auto tree = grammar::parse_advice(*norm, *vocabulary_);
-    if (!tree) {
-      t.error = tree.error();
-      return t;
-    }
-    grammar::Resolver r(*vocabulary_, *norm, kb, nullptr);
-    try {
-      r.run(*tree);
-    } catch (grammar::Failure& f) {
-      t.error = grammar::point_at(norm->original, norm->column_at(f.begin), grammar::width_of(*norm, f.begin, f.end),
-                                  std::move(f.message));
-      t.conflict = std::move(f.conflict);
-      return t;
+    Resolution r = resolve(v, *norm, *tree, kb, ctx, 0);
+    if (r.ambiguous_pronoun) {
+      Resolution other = resolve(v, *norm, *tree, kb, ctx, 1);
+      std::vector<std::string> a, b;
+      for (const auto& p : r.predicates) a.push_back(describe(kb.assembly(), p));
+      for (const auto& p : other.predicates) b.push_back(describe(kb.assembly(), p));
+      if (a != b) {
+        for (Resolution* x : {&r, &other}) {
+          Translation alt;
+          alt.ok = true;
+          alt.predicates = x->predicates;
+          alt.soft = norm->soft;
+          alt.weight = norm->soft ? kSoftWeight : kDefaultWeight;
+          alt.notes = x->notes;
+          alt.resolved = x->resolved;
+          alt.context = x->context;
+          alt.echo = paraphrase(kb.assembly(), alt.predicates, alt.soft);
+          t.readings_to_pick.push_back(std::move(alt));
+        }
+        t.error = Diagnostic{"", 0, 0,
+                             fmt::format("this can be read two ways; say which part you mean:\n  1) {}\n  2) {}",
+                                         t.readings_to_pick[0].echo, t.readings_to_pick[1].echo)};
+        return t;
+      }
     }
     t.ok = true;
     t.predicates = std::move(r.predicates);
@@ -418,9 +385,321 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
     t.weight = norm->soft ? kSoftWeight : kDefaultWeight;
     r.left_out.for_each([&](std::size_t i) { t.left_out.push_back(static_cast<PartIndex>(i)); });
     t.notes = std::move(r.notes);
+    t.resolved = std::move(r.resolved);
+    t.context = std::move(r.context);
+    t.echo = paraphrase(kb.assembly(), t.predicates, t.soft);
     if (t.soft)
       t.notes.push_back(fmt::format("soft advice ('{}'): weight {}, never a contradiction",
                                     fmt::join(norm->soft_words, "', '"), kSoftWeight));
+  } catch (grammar::Failure& f) {
+    t.error = failure_at(*norm, f);
+    t.conflict = std::move(f.conflict);
+  }
+  return t;
+}
+
+const Advice* latest_about(const KnowledgeBase& kb, const std::vector<PartSet>& groups) {
+  const auto active = kb.active();
+  for (int pass = 0; pass < 2; ++pass)
+    for (auto it = active.rbegin(); it != active.rend(); ++it) {
+      const PartSet p = grammar::parts_of(**it);
+      const bool all = std::all_of(groups.begin(), groups.end(), [&](const PartSet& g) { return !(g & p).empty(); });
+      const bool any = std::any_of(groups.begin(), groups.end(), [&](const PartSet& g) { return !(g & p).empty(); });
+      if (pass == 0 ? all : any) return *it;
+    }
+  return nullptr;
+}
+
+}  // namespace
+
+Translation Translator::translate(std::string_view sentence, const KnowledgeBase& kb) const {
+  return translate(sentence, kb, DialogueContext{});
+}
+
+Translation Translator::translate(std::string_view sentence, const KnowledgeBase& kb, const DialogueContext& ctx) const {
+  using namespace grammar;
+  const Vocabulary& v = *vocabulary_;
+  Translation t;
+  try {
+    auto lexed = lex(sentence, v);
+    if (!lexed) {
+      t.error = lexed.error();
+      return t;
+    }
+    const Lexed& lx = *lexed;
+    const Frame f = frame_of(lx);
+    if (f.intent == Intent::Question) {
+      t.intent = Intent::Question;
+      t.readings = lx.readings;
+      // What it asks about: the kind of question and the parts it names.
+      auto has = [&](std::initializer_list<std::string_view> ws) {
+        return std::any_of(lx.words.begin(), lx.words.end(), [&](const Word& w) {
+          return std::find(ws.begin(), ws.end(), w.text) != ws.end();
+        });
+      };
+      auto norm = canonicalise(lx, 0, lx.words.size(), v);
+      std::vector<PartSet> groups = norm ? groups_named(*norm, v, ctx) : std::vector<PartSet>{};
+      auto add = [&](std::vector<PartIndex>& to, const PartSet& g) {
+        g.for_each([&](std::size_t i) { to.push_back(static_cast<PartIndex>(i)); });
+      };
+      if (!groups.empty()) add(t.question.a, groups[0]);
+      if (groups.size() > 1) add(t.question.b, groups[1]);
+      using K = Question::Kind;
+      if (has({"why"})) t.question.kind = K::Why;
+      else if (has({"many", "much", "count", "cardinality", "possibilities", "ways", "options"})) t.question.kind = K::Count;
+      else if (has({"free", "open", "undecided", "unordered", "decide", "unconstrained", "undetermined"})) t.question.kind = K::Free;
+      else if (has({"strict", "enough", "cycle", "pin", "over", "under", "constrain", "correct", "everything", "right", "happen"}))
+        t.question.kind = K::Judge;
+      else if (has({"plan", "sequence", "order"}) && groups.empty()) t.question.kind = K::Plan;
+      else if (has({"after"}) && !groups.empty()) t.question.kind = K::After;
+      else if (has({"before"}) && !groups.empty()) t.question.kind = K::Before;
+      else if (has({"first", "start", "begin"})) t.question.kind = K::First;
+      else if (has({"last", "end", "finish"})) t.question.kind = K::Last;
+      else if (has({"plan", "sequence", "order"})) t.question.kind = K::Plan;
+      t.context = ctx;
+      return t;
+    }
+    if (f.intent == Intent::Correction && !f.replace) {
+      // Take back earlier advice, then (after ';') maybe say something new.
+      t.intent = Intent::Correction;
+      t.readings = lx.readings;
+      const Advice* target = nullptr;
+      const auto active = kb.active();
+      if (active.empty()) {
+        t.error = Diagnostic{"", 0, 0, "there is no advice to take back yet"};
+        return t;
+      }
+      std::string about;
+      if (f.target == Frame::Target::Number) {
+        target = kb.find(f.number);
+        if (!target || target->retracted) {
+          t.error = Diagnostic{"", 0, 0, fmt::format("there is no advice {} to take back (see :advice)", f.number)};
+          return t;
+        }
+      } else if (f.target == Frame::Target::About) {
+        auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
+        std::vector<PartSet> groups = spec ? groups_named(*spec, v, ctx) : std::vector<PartSet>{};
+        if (groups.empty()) {
+          target = active.back();
+        } else {
+          target = latest_about(kb, groups);
+          std::vector<std::string> names;
+          for (const auto& g : groups) names.push_back(name_parts(kb.assembly(), g));
+          about = fmt::format("{}", fmt::join(names, " and "));
+          if (!target) {
+            t.error = Diagnostic{"", 0, 0, fmt::format("no advice in force mentions {}, so nothing was taken back", about)};
+            return t;
+          }
+        }
+      } else {
+        target = active.back();
+      }
+      t.retract.push_back(target->id);
+      KnowledgeBase scratch = kb;
+      scratch.retract(target->id);
+      if (f.body < lx.words.size()) {
+        Translation body = translate_advice(v, lx, f.body, lx.words.size(), scratch, ctx);
+        if (!body.ok && body.intent != Intent::Chat) {
+          body.intent = Intent::Correction;
+          body.retract.clear();
+          return body;
+        }
+        if (body.ok) {
+          body.intent = Intent::Correction;
+          body.retract = t.retract;
+          body.readings = lx.readings;
+          return body;
+        }
+      }
+      t.ok = true;
+      t.context = ctx;
+      t.echo = fmt::format("take back advice {} (\"{}\")", target->id, target->text);
+      return t;
+    }
+    if (f.intent == Intent::Correction && f.replace) {
+      // "no, I meant X": X said anew in place of the advice it corrects.
+      const auto active = kb.active();
+      Translation body = translate_advice(v, lx, f.body, lx.words.size(), kb, ctx);
+      const Advice* target = nullptr;
+      if (!active.empty()) {
+        if (f.target == Frame::Target::About) {
+          auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
+          if (spec) target = latest_about(kb, groups_named(*spec, v, ctx));
+        }
+        if (!target && body.conflict) {
+          // The advice it contradicts, latest first.
+          AdviceId latest = 0;
+          for (const auto& link : body.conflict->path)
+            if (link.advice && *link.advice > latest) latest = *link.advice;
+          if (latest != 0) target = kb.find(latest);
+        }
+        if (!target && body.ok) {
+          PartSet mine;
+          for (const auto& p : body.predicates) {
+            const auto cs = expand(kb.assembly(), {p}, kDefaultWeight, false);
+            for (const auto& c : cs) {
+              mine.insert(c.before);
+              mine.insert(c.after);
+            }
+          }
+          for (auto it = active.rbegin(); it != active.rend() && !target; ++it)
+            if (!(grammar::parts_of(**it) & mine).empty()) target = *it;
+        }
+        if (!target && !body.ok) {
+          // "no, I meant the square pegs": the parts said instead, in the last advice.
+          auto frag = canonicalise(lx, f.body, lx.words.size(), v);
+          if (frag) {
+            const auto words = grammar::tokens(frag->text);
+            // "X, not Y" or "not Y, X": Y is what to replace.
+            std::size_t not_at = words.size();
+            for (std::size_t k = 0; k < words.size(); ++k)
+              if (words[k] == "not" || words[k] == "except") not_at = k;
+            const Advice* last = active.back();
+            std::string old_text = last->text;
+            auto old_norm = normalise(old_text, v);
+            auto old_tree = old_norm ? parse_advice(*old_norm, v) : Expected<ast::Sentence>(Diagnostic{});
+            if (old_tree) {
+              std::vector<const ast::Ref*> refs;
+              for (const auto& c : old_tree->clauses)
+                std::visit(
+                    [&](const auto& body_) {
+                      using T = std::decay_t<decltype(body_)>;
+                      if constexpr (std::is_same_v<T, ast::Precedence>) {
+                        for (const auto& r : body_.lhs) refs.push_back(&r);
+                        for (const auto& r : body_.rhs) refs.push_back(&r);
+                      } else if constexpr (std::is_same_v<T, ast::Fronted>) {
+                        for (const auto& r : body_.subject) refs.push_back(&r);
+                        for (const auto& r : body_.anchor) refs.push_back(&r);
+                      } else if constexpr (std::is_same_v<T, ast::Edge> || std::is_same_v<T, ast::AnyOrder> ||
+                                           std::is_same_v<T, ast::Same> || std::is_same_v<T, ast::FollowUp>) {
+                        for (const auto& r : body_.refs) refs.push_back(&r);
+                      } else if constexpr (std::is_same_v<T, ast::Chain>) {
+                        for (const auto& item : body_.items)
+                          for (const auto& r : item) refs.push_back(&r);
+                      }
+                    },
+                    c.body);
+              // The new words and the words they replace.
+              std::size_t new_first = 0, new_last = words.size();
+              std::optional<std::vector<PartSet>> old_groups;
+              if (not_at < words.size()) {
+                // Which side of "not" is the new part: the side that is not a pronoun-like "ones".
+                Normalised before_not = *frag, after_not = *frag;
+                std::size_t off = 0;
+                for (std::size_t k = 0; k < not_at; ++k) off += words[k].size() + 1;
+                before_not.text = frag->text.substr(0, off > 0 ? off - 1 : 0);
+                after_not.text = frag->text.substr(off + words[not_at].size() + 1 > frag->text.size()
+                                                       ? frag->text.size()
+                                                       : off + words[not_at].size() + 1);
+                auto gb = groups_named(before_not, v, ctx), ga = groups_named(after_not, v, ctx);
+                if (not_at == 0 || gb.empty()) {
+                  // "not the shaft, (I want to say) the lever": the words after the next ',' are new.
+                  old_groups = ga;
+                  std::size_t comma = not_at;
+                  while (comma < words.size() && words[comma] != ",") ++comma;
+                  new_first = comma + 1;
+                  if (new_first < words.size()) {
+                    Normalised rest = *frag;
+                    std::size_t o2 = 0;
+                    for (std::size_t k = 0; k < new_first; ++k) o2 += words[k].size() + 1;
+                    rest.text = frag->text.substr(std::min(o2, frag->text.size()));
+                    old_groups = groups_named(*frag, v, ctx);
+                    auto gnew = groups_named(rest, v, ctx);
+                    if (!gnew.empty()) old_groups->erase(std::remove(old_groups->begin(), old_groups->end(), gnew.front()),
+                                                         old_groups->end());
+                  }
+                } else {
+                  old_groups = ga;
+                  new_last = not_at;
+                }
+              }
+              // The byte range of the new words in the original sentence.
+              std::size_t off = 0, b = std::string::npos, e = 0;
+              for (std::size_t k = 0; k < words.size(); ++k) {
+                if (k >= new_first && k < new_last && words[k] != ",") {
+                  b = std::min(b, frag->source[off]);
+                  e = std::max(e, frag->source_end[off]);
+                }
+                off += words[k].size() + 1;
+              }
+              std::string new_words = b == std::string::npos ? std::string() : std::string(sentence.substr(b, e - b));
+              // Which old reference to replace: the one naming the replaced parts, else the
+              // one with the same noun as the new words, else the first.
+              const ast::Ref* victim = nullptr;
+              auto kind_of = [&](const ast::Ref& r) {
+                PartSet nouns = r.noun.kind >= 0 ? v.kinds[static_cast<std::size_t>(r.noun.kind)].parts : kb.assembly().all();
+                PartSet k;
+                if (r.colours.empty()) return nouns;
+                for (int c : r.colours) k = k | (v.colour_parts[static_cast<std::size_t>(c)] & nouns);
+                return k;
+              };
+              if (old_groups && !old_groups->empty())
+                for (const auto* r : refs)
+                  if (!victim && r->pronoun == 0 && !(kind_of(*r) & old_groups->front()).empty()) victim = r;
+              auto new_norm = normalise(new_words, v);
+              auto new_groups = new_norm ? groups_named(*new_norm, v, ctx) : std::vector<PartSet>{};
+              if (!victim && !new_groups.empty()) {
+                auto nt = new_norm ? parse_advice(*new_norm, v) : Expected<ast::Sentence>(Diagnostic{});
+                (void)nt;
+                for (const auto* r : refs) {
+                  const std::string old_words = old_norm->original_slice(r->begin, r->end);
+                  auto on = normalise(old_words, v);
+                  // Same head noun: compare the last canonical word.
+                  if (!victim && on && new_norm) {
+                    const auto ow = grammar::tokens(on->text), nw = grammar::tokens(new_norm->text);
+                    if (!ow.empty() && !nw.empty()) {
+                      std::string oh = ow.back(), nh = nw.back();
+                      for (const auto& [noun, nn] : v.nouns) {
+                        if (noun == oh && nn.kind >= 0) oh = v.kinds[static_cast<std::size_t>(nn.kind)].singular;
+                        if (noun == nh && nn.kind >= 0) nh = v.kinds[static_cast<std::size_t>(nn.kind)].singular;
+                      }
+                      auto head = [](const std::string& s) {
+                        const auto sp = s.rfind(' ');
+                        return sp == std::string::npos ? s : s.substr(sp + 1);
+                      };
+                      if (head(oh) == head(nh)) victim = r;
+                    }
+                  }
+                }
+              }
+              if (!victim && !refs.empty() && !new_groups.empty()) victim = refs.front();
+              if (victim && !new_words.empty()) {
+                const std::size_t vb = old_norm->source[victim->begin];
+                const std::size_t ve = old_norm->source_end[std::max(victim->begin, victim->end) - 1];
+                std::string text = old_text.substr(0, vb) + new_words + old_text.substr(ve);
+                KnowledgeBase scratch = kb;
+                scratch.retract(last->id);
+                Translation again = Translator(*this).translate(text, scratch, DialogueContext{});
+                if (again.ok && again.intent == Intent::Advice) {
+                  again.intent = Intent::Correction;
+                  again.retract = {last->id};
+                  again.readings = lx.readings;
+                  again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", last->id, text));
+                  return again;
+                }
+              }
+            }
+          }
+        }
+      }
+      if (target) {
+        KnowledgeBase scratch = kb;
+        scratch.retract(target->id);
+        Translation again = translate_advice(v, lx, f.body, lx.words.size(), scratch, ctx);
+        if (again.ok) {
+          again.intent = Intent::Correction;
+          again.retract = {target->id};
+          again.readings = lx.readings;
+          again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", target->id, target->text));
+          return again;
+        }
+        return again;
+      }
+      body.readings = lx.readings;
+      return body;
+    }
+    t = translate_advice(v, lx, 0, lx.words.size(), kb, ctx);
+    t.readings = lx.readings;
   } catch (const std::bad_alloc&) {
     t = Translation{};
     t.error = Diagnostic{"", 0, 0, "out of memory while reading the sentence"};
@@ -435,21 +714,26 @@ Translation translate(std::string_view sentence, const KnowledgeBase& kb) {
   return Translator(kb.assembly()).translate(sentence, kb);
 }
 
-AdviceOutcome give_advice(const Translator& translator, KnowledgeBase& kb, std::string_view sentence,
-                          std::int64_t episode) {
+AdviceOutcome carry_out(const Translation& tr, KnowledgeBase& kb, std::string_view sentence, std::int64_t episode) {
   AdviceOutcome o;
-  o.translation = translator.translate(sentence, kb);
+  o.translation = tr;
   Translation& t = o.translation;
   const Assembly& as = kb.assembly();
   if (t.ok) {
+    // Retract first (a correction), on a copy, so that a refused addition changes nothing.
+    KnowledgeBase next = kb;
+    for (AdviceId id : t.retract) next.retract(id);
     if (t.predicates.empty()) o.added.ok = true;
-    else o.added = kb.add(std::string(sentence), t.predicates, t.weight, t.soft, episode);
+    else o.added = next.add(std::string(sentence), t.predicates, t.weight, t.soft, episode);
     if (!o.added.ok) {  // the translation checked this; kept for safety
       t.ok = false;
       t.conflict = o.added.conflict;
       t.error = Diagnostic{"", 0, 0,
                            fmt::format("this contradicts accepted advice, so nothing was added: {}",
                                        o.added.conflict ? o.added.conflict->message : std::string("a cycle"))};
+    } else {
+      kb = std::move(next);
+      o.retracted = t.retract;
     }
   } else {
     o.added.ok = false;
@@ -459,17 +743,37 @@ AdviceOutcome give_advice(const Translator& translator, KnowledgeBase& kb, std::
   for (auto i : t.left_out) o.left_out_ids.push_back(as.parts[i].id);
 
   std::string text;
+  auto extras = [&] {
+    std::string s;
+    for (const auto& r : t.readings) s += "\n  " + r;
+    for (const auto& r : t.resolved) s += "\n  " + r;
+    if (!t.ignored.empty()) {
+      std::vector<std::string> q;
+      for (const auto& w : t.ignored) q.push_back("'" + w + "'");
+      s += fmt::format("\n  ignored: {}", fmt::join(q, ", "));
+    }
+    return s;
+  };
   if (!o.ok()) {
     text = t.error ? t.error->message : "not understood";
-  } else if (t.predicates.empty()) {
-    text = "accepted, but adds nothing";
-    for (const auto& n : t.notes) text += "\n  " + n;
   } else {
-    text = fmt::format("accepted as advice {}: {}", o.added.id, fmt::join(o.predicates_text, "; "));
-    std::size_t parts = 0, actions = 0;
-    for (const auto& c : o.added.added) (c.level == Constraint::Level::Part ? parts : actions) += 1;
-    text += fmt::format("\n  {} new pairwise constraint{}", parts + actions, parts + actions == 1 ? "" : "s");
-    if (!o.added.duplicates.empty()) text += fmt::format(" ({} already known)", o.added.duplicates.size());
+    if (!o.retracted.empty()) {
+      std::vector<std::string> ids;
+      for (auto id : o.retracted) ids.push_back(std::to_string(id));
+      text = fmt::format("took back advice {}", fmt::join(ids, ", "));
+      if (!t.predicates.empty()) text += "\n";
+    }
+    if (t.predicates.empty()) {
+      if (o.retracted.empty()) text = "accepted, but adds nothing";
+    } else {
+      text += fmt::format("understood: {}\n  accepted as advice {}: {}", t.echo, o.added.id,
+                          fmt::join(o.predicates_text, "; "));
+      std::size_t parts = 0, actions = 0;
+      for (const auto& c : o.added.added) (c.level == Constraint::Level::Part ? parts : actions) += 1;
+      text += fmt::format("\n  {} new pairwise constraint{}", parts + actions, parts + actions == 1 ? "" : "s");
+      if (!o.added.duplicates.empty()) text += fmt::format(" ({} already known)", o.added.duplicates.size());
+    }
+    text += extras();
     for (const auto& n : t.notes) text += "\n  " + n;
     for (const auto& c : o.added.unsatisfiable)
       text += fmt::format("\n  kept, but impossible to meet under hard advice: {}", describe(as, c));
@@ -478,8 +782,26 @@ AdviceOutcome give_advice(const Translator& translator, KnowledgeBase& kb, std::
   return o;
 }
 
+AdviceOutcome give_advice(const Translator& translator, KnowledgeBase& kb, std::string_view sentence,
+                          std::int64_t episode) {
+  return carry_out(translator.translate(sentence, kb), kb, sentence, episode);
+}
+
 AdviceOutcome give_advice(KnowledgeBase& kb, std::string_view sentence, std::int64_t episode) {
   return give_advice(Translator(kb.assembly()), kb, sentence, episode);
+}
+
+AdviceOutcome give_advice(Dialogue& dialogue, KnowledgeBase& kb, std::string_view sentence, std::int64_t episode) {
+  Translation t = dialogue.understand(sentence, kb);
+  if (t.intent == Intent::Question || t.intent == Intent::Chat) {
+    AdviceOutcome o;
+    o.translation = std::move(t);
+    o.text = o.translation.error ? o.translation.error->message : "a question";
+    return o;
+  }
+  AdviceOutcome o = carry_out(t, kb, sentence, episode);
+  if (o.ok()) dialogue.accepted(o.translation);
+  return o;
 }
 
 }  // namespace heed

@@ -20,8 +20,43 @@ namespace grammar {
 struct Vocabulary;
 }
 
+/// What the Translator remembers of a dialogue between sentences (one per session): the
+/// parts and relation of the previous accepted line, for "it", "them", "the same goes for X"
+/// and "next, X", and the instance adjectives bound so far ("the top plate" is plate2).
+struct DialogueContext {
+  struct Mention {
+    PartSet parts;
+    bool subject = false;  ///< the part being placed, not the one it is placed relative to
+    std::string words;     ///< as the worker said it
+  };
+  enum class Shape : std::uint8_t { None, Before, After, First, Last };
+  std::vector<Mention> mentions;  ///< in the order they were said
+  bool has_tail = false;
+  PartSet tail;  ///< what the line ends with: "next, X" puts X after it
+  Shape shape = Shape::None;  ///< the line's relation: subject before/after `other`, first, last
+  PartSet subject, other;
+  struct Binding {
+    std::string adjective;
+    PartSet kind;
+    PartIndex part = 0;
+  };
+  std::vector<Binding> adjectives;
+};
+
+/// A question about the advice so far ("how many sequences are left?", "why is the spacer
+/// before the lever?"): answered, never taken as advice (heed/questions.hpp answers it).
+struct Question {
+  enum class Kind : std::uint8_t { Count, Plan, First, Last, After, Before, Why, Free, Judge, General };
+  Kind kind = Kind::General;
+  std::vector<PartIndex> a, b;  ///< the parts it asks about
+};
+
+/// What a sentence is: advice, a question, a correction of earlier advice, or talk.
+enum class Intent : std::uint8_t { Advice, Question, Correction, Chat };
+
 /// What a sentence means, or why it means nothing.
 struct Translation {
+  Intent intent = Intent::Advice;
   bool ok = false;
   std::vector<Predicate> predicates;  ///< all clauses, in order
   double weight = kDefaultWeight;     ///< kSoftWeight for soft advice
@@ -34,6 +69,15 @@ struct Translation {
   /// When the sentence contradicts accepted advice (or the physics): the knowledge base's
   /// explanation, naming the earlier advice.
   std::optional<Conflict> conflict;
+  std::vector<std::string> ignored;   ///< words skipped as carrying no ordering meaning
+  std::vector<std::string> readings;  ///< "read 'purpel' as 'purple'"
+  std::vector<std::string> resolved;  ///< "'it' = the white shaft"
+  std::string echo;                   ///< what was understood, in plain English
+  Question question;                  ///< when intent == Question
+  std::vector<AdviceId> retract;      ///< when intent == Correction: advice it takes back (then adds predicates)
+  /// Two readings that mean different things: the caller lets the user pick, or refuses.
+  std::vector<Translation> readings_to_pick;
+  DialogueContext context;            ///< the dialogue after this sentence, if it is accepted
 };
 
 /// Reuses the vocabulary of one assembly across sentences.
@@ -45,6 +89,10 @@ class Translator {
   Translator& operator=(const Translator&);
   /// Never throws for any input bytes; `kb` must be over the same assembly.
   Translation translate(std::string_view sentence, const KnowledgeBase& kb) const;
+  /// The same in a dialogue: pronouns and follow-ups resolve against `context`, and
+  /// questions and corrections are recognised.
+  Translation translate(std::string_view sentence, const KnowledgeBase& kb, const DialogueContext& context) const;
+  const grammar::Vocabulary& vocabulary() const { return *vocabulary_; }
 
  private:
   std::shared_ptr<const grammar::Vocabulary> vocabulary_;
@@ -53,15 +101,39 @@ class Translator {
 /// Translates a sentence against the current knowledge base without changing it.
 Translation translate(std::string_view sentence, const KnowledgeBase& kb);
 
+/// The Translator and the context of one dialogue: what heed translate and the REPL hold.
+class Dialogue {
+ public:
+  explicit Dialogue(const Assembly& assembly) : translator_(assembly) {}
+  /// Reads a sentence against the knowledge base and the dialogue so far (changes nothing).
+  Translation understand(std::string_view sentence, const KnowledgeBase& kb) const {
+    return translator_.translate(sentence, kb, context_);
+  }
+  /// The caller applied `t` (advice recorded, correction carried out): remember it.
+  void accepted(const Translation& t) { context_ = t.context; }
+  const Translator& translator() const { return translator_; }
+  const DialogueContext& context() const { return context_; }
+  void reset() { context_ = {}; }
+
+ private:
+  Translator translator_;
+  DialogueContext context_;
+};
+
 /// A sentence translated and (when it means something consistent) added to the knowledge base.
 struct AdviceOutcome {
   Translation translation;
   AddResult added;  ///< what the knowledge base did; added.id == 0 when nothing was recorded
+  std::vector<AdviceId> retracted;  ///< advice a correction took back
   std::vector<std::string> predicates_text;  ///< describe() of each predicate
   std::vector<std::string> left_out_ids;     ///< part ids of translation.left_out
   std::string text;                          ///< see message()
   /// The sentence was understood and accepted (possibly adding nothing, e.g. "in any order").
   bool ok() const { return translation.ok && added.ok; }
+  /// A question or talk: answered, but neither accepted as advice nor an error.
+  bool informational() const {
+    return translation.intent == Intent::Question || translation.intent == Intent::Chat;
+  }
   /// The readable result: the predicates (describe()), how many pairwise constraints are new,
   /// left-out parts, notes, soft advice that cannot be met; or the error with its caret line,
   /// or the contradiction with the earlier advice it conflicts with.
@@ -73,5 +145,16 @@ struct AdviceOutcome {
 AdviceOutcome give_advice(KnowledgeBase& kb, std::string_view sentence, std::int64_t episode = -1);
 AdviceOutcome give_advice(const Translator& translator, KnowledgeBase& kb, std::string_view sentence,
                           std::int64_t episode = -1);
+/// In a dialogue: also carries out corrections ("cancel that", "no, I meant the square pegs")
+/// on `kb`, and remembers the line for the next one. Questions and talk change nothing.
+AdviceOutcome give_advice(Dialogue& dialogue, KnowledgeBase& kb, std::string_view sentence, std::int64_t episode = -1);
+/// Applies an understood sentence to `kb`: retracts what a correction takes back, then adds
+/// the predicates as one advice; all or nothing.
+AdviceOutcome carry_out(const Translation& t, KnowledgeBase& kb, std::string_view sentence, std::int64_t episode = -1);
+
+/// Plain English for predicates: "both blue square pegs before the green spacer".
+std::string paraphrase(const Assembly& assembly, const std::vector<Predicate>& predicates, bool soft = false);
+/// Plain English for a set of parts: "the white shaft", "both red round pegs", "plate1".
+std::string name_parts(const Assembly& assembly, const PartSet& parts);
 
 }  // namespace heed

@@ -25,8 +25,17 @@ struct TranslateOptions {
 nlohmann::json outcome_json(const Assembly& a, const std::string& sentence, const AdviceOutcome& o,
                             const SequenceCount& count) {
   nlohmann::json j;
+  const Translation& t = o.translation;
   j["sentence"] = sentence;
   j["ok"] = o.ok();
+  j["intent"] = t.intent == Intent::Advice       ? "advice"
+                : t.intent == Intent::Question   ? "question"
+                : t.intent == Intent::Correction ? "correction"
+                                                 : "chat";
+  if (t.intent == Intent::Question) {
+    j["question"] = true;
+    j["answer"] = o.text;
+  }
   j["added"] = nlohmann::json::array();
   j["added_actions"] = nlohmann::json::array();
   if (o.ok()) {
@@ -44,6 +53,15 @@ nlohmann::json outcome_json(const Assembly& a, const std::string& sentence, cons
   j["soft"] = o.translation.soft;
   j["weight"] = o.translation.weight;
   if (o.ok() && o.added.id != 0) j["advice"] = o.added.id;
+  j["retracted"] = o.retracted;
+  if (o.ok() && !t.echo.empty()) j["understood"] = t.echo;
+  j["ignored"] = t.ignored;
+  j["readings"] = t.readings;
+  j["resolved"] = t.resolved;
+  if (!t.readings_to_pick.empty()) {
+    j["ambiguous"] = nlohmann::json::array();
+    for (const auto& r : t.readings_to_pick) j["ambiguous"].push_back(r.echo);
+  }
   j["sequences"] = count_json(count);
   if (!o.ok()) {
     const Diagnostic* d = o.translation.error ? &*o.translation.error : nullptr;
@@ -59,11 +77,11 @@ int run_translate(const TranslateOptions& opt, Io& io) {
   if (!loaded) return 2;
   const Assembly& a = *loaded;
   KnowledgeBase kb(a);
-  const Translator translator(a);
+  Dialogue dialogue(a);
   std::string line;
   while (std::getline(io.in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const AdviceOutcome o = give_advice(translator, kb, line);
+    const AdviceOutcome o = give_advice(dialogue, kb, line);
     const SequenceCount count = count_sequences(kb, /*with_physical=*/false);
     if (opt.json) {
       // Invalid UTF-8 in the sentence is replaced in the JSON text, never an exception.

@@ -1,0 +1,501 @@
+// Normalisation, the stage before the grammar (docs/grammar.md, "Normalisation"):
+//   lex():          words and columns; contractions ("don't", "dont"); verb forms (placing,
+//                   fitted); British and American spellings; typos read as the one known word
+//                   they are close to ("purpel" -> "purple"), refused when two are as close;
+//   canonicalise(): phrase rewrites from grammar/phrases.hpp ("would you mind" -> nothing,
+//                   "in front of" -> "before", "whenever you like" -> anyorder), "until" and
+//                   "wait for", instance adjectives ("the top plate"), then the words without
+//                   ordering meaning are dropped and listed.
+// Plain C++: the grammar reads the result.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+
+#include "grammar/front.hpp"
+#include "grammar/lexicon.hpp"
+#include "grammar/phrases.hpp"
+
+namespace heed::grammar {
+
+using namespace detail;
+
+namespace {
+
+std::string lower_ascii(std::string_view s) {
+  std::string out(s);
+  for (auto& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+bool is_digits(std::string_view w) {
+  return !w.empty() && std::all_of(w.begin(), w.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+template <class Range>
+bool contains(const Range& r, std::string_view w) {
+  for (const auto& x : r) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::string_view>) {
+      if (x == w) return true;
+    } else if (x.first == w) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool is_assembly_word(const Vocabulary& v, std::string_view w) {
+  return std::binary_search(v.assembly_words.begin(), v.assembly_words.end(), w);
+}
+bool is_known(const Vocabulary& v, std::string_view w) {
+  return is_digits(w) || std::binary_search(v.known_words.begin(), v.known_words.end(), w);
+}
+
+/// Words that change what a sentence means: never dropped, and preferred when a typo is as
+/// close to one of them as to a word without meaning.
+bool is_meaningful(const Vocabulary& v, std::string_view w) {
+  if (is_assembly_word(v, w)) return true;
+  static constexpr std::string_view kMeaning[] = {
+      "before", "after", "until", "first", "last", "then", "next", "not", "never", "no", "except", "between",
+      "start", "begin", "end", "finish", "both", "all", "every", "each", "other", "remaining", "rest", "same",
+      "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "and", "or", "but",
+      "it", "them", "precede", "follow", "ahead", "earlier", "later", "lastly", "finally", "prior", "cancel",
+      "undo", "forget", "scratch", "meant", "mean", "actually", "order", "any"};
+  return contains(kMeaning, w);
+}
+
+/// The word a spelling variant stands for in this vocabulary, if any.
+std::optional<std::string> spelling(const Vocabulary& v, std::string_view w) {
+  for (const auto& [british, american] : phrases::kSpellings) {
+    if (w == british && is_assembly_word(v, american)) return std::string(american);
+    if (w == american && is_assembly_word(v, british)) return std::string(british);
+    if (w == american) return std::string(british);
+  }
+  return std::nullopt;
+}
+
+struct Raw {
+  std::string text;
+  std::size_t begin, end;
+  int column, end_column;
+  bool word;
+};
+
+/// Splits the sentence into words and separators.
+Expected<std::vector<Raw>> split(std::string_view s, bool& question_mark) {
+  const auto cps = decode(s);
+  std::vector<Raw> out;
+  bool in_word = false;
+  bool trailing_end_mark = false;
+  question_mark = false;
+  for (std::size_t i = 0; i < cps.size(); ++i) {
+    const CodePoint& cp = cps[i];
+    const int col = static_cast<int>(i) + 1;
+    if (!cp.valid)
+      return point_at(s, col, 1, fmt::format("invalid UTF-8 at column {} (byte 0x{:02X})", col, static_cast<unsigned>(cp.value)));
+    if (is_control(cp.value) && !is_space(cp.value))
+      return point_at(s, col, 1, fmt::format("control character U+{:04X} at column {}", static_cast<unsigned>(cp.value), col));
+    const char32_t c = cp.value;
+    const bool word_char = is_ascii_word(c) || is_apostrophe(c) ||
+                           (c >= 0x80 && !is_space(c) && c != 0x201C && c != 0x201D && c != 0x2026 && c != 0x2013 &&
+                            c != 0x2014);
+    if (word_char) {
+      if (!in_word) {
+        out.push_back({"", cp.offset, cp.offset, col, col, true});
+        in_word = true;
+      }
+      Raw& t = out.back();
+      if (is_apostrophe(c)) t.text += '\'';
+      else if (c < 0x80) t.text += lower_ascii(std::string(1, static_cast<char>(c)));
+      else t.text.append(s.substr(cp.offset, cp.length));
+      t.end = cp.offset + cp.length;
+      t.end_column = col + 1;
+      trailing_end_mark = false;
+      question_mark = false;
+      continue;
+    }
+    in_word = false;
+    if (is_space(c) || c == '-' || c == '(' || c == ')' || c == '"' || c == '/' || c == '*' || c == 0x201C ||
+        c == 0x201D || c == 0x2013 || c == 0x2014)
+      continue;
+    if (c == '&' || c == '+') {
+      out.push_back({"and", cp.offset, cp.offset + 1, col, col + 1, true});
+      continue;
+    }
+    if (c == ',' || c == ';' || c == ':') {
+      out.push_back({c == ';' ? ";" : ",", cp.offset, cp.offset + 1, col, col + 1, false});
+      continue;
+    }
+    if (c == '.' || c == '!' || c == '?' || c == 0x2026) {
+      // Final punctuation is optional; inside the line it separates clauses like ';'.
+      if (!trailing_end_mark) out.push_back({";", cp.offset, cp.offset + cp.length, col, col + 1, false});
+      trailing_end_mark = true;
+      if (c == '?') question_mark = true;
+      continue;
+    }
+    const std::string shown = c < 0x80 ? std::string(1, static_cast<char>(c)) : std::string(s.substr(cp.offset, cp.length));
+    return point_at(s, col, 1, fmt::format("unexpected character '{}' at column {}", shown, col));
+  }
+  while (!out.empty() && !out.back().word) out.pop_back();
+  return out;
+}
+
+/// "don't" -> "do not", "it's" -> "it is", "shaft's" -> "shaft", "dont" -> "do not".
+std::vector<std::string> expand(const std::string& w) {
+  auto words = [](std::string_view s) {
+    std::vector<std::string> out;
+    std::size_t i = 0;
+    while (i < s.size()) {
+      std::size_t j = s.find(' ', i);
+      if (j == std::string_view::npos) j = s.size();
+      if (j > i) out.emplace_back(s.substr(i, j - i));
+      i = j + 1;
+    }
+    return out;
+  };
+  if (w.size() > 3 && w.compare(w.size() - 3, 3, "n't") == 0) {
+    std::string base = w.substr(0, w.size() - 3);
+    if (base == "ca") base = "can";
+    else if (base == "wo") base = "will";
+    else if (base == "sha") base = "shall";
+    else if (base == "ai") base = "is";
+    return {base, "not"};
+  }
+  const auto apos = w.rfind('\'');
+  if (apos != std::string::npos) {
+    const std::string stem = w.substr(0, apos), suffix = w.substr(apos + 1);
+    std::vector<std::string> out;
+    if (!stem.empty()) {
+      auto inner = expand(stem);
+      out.insert(out.end(), inner.begin(), inner.end());
+    }
+    if (suffix == "d") out.emplace_back("would");
+    else if (suffix == "ll") out.emplace_back("will");
+    else if (suffix == "re") out.emplace_back("are");
+    else if (suffix == "ve") out.emplace_back("have");
+    else if (suffix == "m") out.emplace_back("am");
+    else if (suffix == "s" && stem == "let") out.emplace_back("us");
+    else if (suffix == "s" && contains(phrases::kIsHosts, stem)) out.emplace_back("is");
+    else if (suffix != "s" && !suffix.empty()) out.push_back(suffix);
+    return out;
+  }
+  for (const auto& [from, to] : phrases::kContractions)
+    if (w == from) return words(to);
+  return {w};
+}
+
+std::string join_quoted(const std::vector<std::string>& v, std::string_view last_sep) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) out += i + 1 == v.size() ? last_sep : std::string_view(", ");
+    out += "'" + v[i] + "'";
+  }
+  return out;
+}
+
+std::size_t typo_limit(std::size_t length) { return length <= 3 ? 0 : length <= 5 ? 1 : 2; }
+
+}  // namespace
+
+Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
+  if (s.size() > kMaxSentenceBytes) {
+    Diagnostic d;
+    d.message = fmt::format("the sentence is too long ({} bytes; at most {}): give one piece of advice at a time",
+                            s.size(), kMaxSentenceBytes);
+    return d;
+  }
+  Lexed out;
+  out.original = std::string(s);
+  auto raw = split(s, out.question_mark);
+  if (!raw) return raw.error();
+  for (const Raw& r : *raw) {
+    if (!r.word) {
+      out.words.push_back({r.text, r.begin, r.end, r.column, r.end_column, false, true, false, false});
+      continue;
+    }
+    for (std::string w : expand(r.text)) {
+      Word word{w, r.begin, r.end, r.column, r.end_column, true, true, false, false};
+      auto read = [&](std::string& x) {
+        if (is_digits(x) || is_assembly_word(v, x)) return true;
+        if (auto sp = spelling(v, x)) {
+          x = *sp;
+          if (is_assembly_word(v, x)) return true;
+        }
+        if (auto f = v.forms.find(x); f != v.forms.end()) {
+          x = f->second;
+          return true;
+        }
+        return is_known(v, x);
+      };
+      if (!read(word.text)) {
+        // A typo: the one known word it is close to, preferring words with meaning.
+        const std::size_t limit = typo_limit(word.text.size());
+        std::size_t best = limit + 1;
+        std::vector<std::string> candidates;
+        if (limit > 0) {
+          for (const auto& k : v.known_words) {
+            if (k.size() < 3 || k.size() + limit < word.text.size() || word.text.size() + limit < k.size()) continue;
+            const std::size_t d = edit_distance(word.text, k);
+            if (d > limit || d > best) continue;
+            if (d < best) candidates.clear();
+            best = d;
+            candidates.push_back(k);
+          }
+        }
+        std::vector<std::string> meaningful;
+        for (const auto& c : candidates) {
+          std::string base = c;
+          if (auto f = v.forms.find(c); f != v.forms.end()) base = f->second;
+          if (is_meaningful(v, base) && std::find(meaningful.begin(), meaningful.end(), base) == meaningful.end())
+            meaningful.push_back(base);
+        }
+        if (meaningful.size() > 1) {
+          return point_at(s, r.column, r.end_column - r.column,
+                          fmt::format("unknown word '{}' at column {}: did you mean {}?", w, r.column,
+                                      join_quoted(meaningful, " or ")));
+        }
+        std::string chosen = meaningful.empty() ? (candidates.empty() ? std::string() : candidates.front()) : meaningful[0];
+        if (chosen.empty()) {
+          word.known = false;
+        } else {
+          out.readings.push_back(fmt::format("read '{}' as '{}'", w, chosen));
+          word.text = chosen;
+          read(word.text);
+        }
+      }
+      out.words.push_back(std::move(word));
+    }
+  }
+  if (out.words.empty()) {
+    Diagnostic d;
+    d.message = "empty sentence: give advice such as 'the red pegs before the shaft' or 'start with a yellow block'";
+    return d;
+  }
+  return out;
+}
+
+Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::size_t last, const Vocabulary& v) {
+  std::vector<Word> w(lexed.words.begin() + static_cast<std::ptrdiff_t>(first),
+                      lexed.words.begin() + static_cast<std::ptrdiff_t>(std::min(last, lexed.words.size())));
+  Normalised n;
+  n.original = lexed.original;
+  n.readings = lexed.readings;
+  auto slice = [&](std::size_t b, std::size_t e) {  // original text of words [b, e)
+    if (b >= e) return std::string();
+    return lexed.original.substr(w[b].begin, w[e - 1].end - w[b].begin);
+  };
+  auto is_noun_start = [&](std::size_t i) {
+    // A colour or a noun of the assembly (or "one") starts at word i.
+    if (i >= w.size() || !w[i].word) return false;
+    const std::string& t = w[i].text;
+    for (const auto& c : v.colours)
+      if (c == t || c.rfind(t + " ", 0) == 0) return true;
+    for (const auto& [noun, nn] : v.nouns)
+      if (noun == t || noun.rfind(t + " ", 0) == 0) return nn.kind >= 0 || t == "one" || t == "ones" || t == "block";
+    return false;
+  };
+
+  // Instance adjectives: "the top plate", "the second faceplate", "the left red block".
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const std::string& t = w[i].text;
+    const bool ordinal = t == "first" || t == "last";
+    if (!contains(phrases::kInstanceAdjectives, t) && !ordinal && t != "close" && t != "other") continue;
+    if (t == "other") continue;
+    if (ordinal && (i == 0 || (w[i - 1].text != "the" && w[i - 1].text != "one"))) continue;
+    if (ordinal && i + 1 < w.size() && (w[i + 1].text == "part" || w[i + 1].text == "one" || w[i + 1].text == "thing" ||
+                                        w[i + 1].text == "piece" || w[i + 1].text == "parts"))
+      continue;
+    if (!is_noun_start(i + 1)) continue;
+    if (is_assembly_word(v, t)) continue;
+    w[i].adjective = true;
+    w[i].canonical = true;
+  }
+
+  // Action level ("grasp the block before transporting it"): keep the action verbs there.
+  bool action_mode = false;
+  for (std::size_t r = 1; r + 1 < w.size() && !action_mode; ++r) {
+    if (w[r].text != "before" && w[r].text != "after") continue;
+    const bool next = contains(lexicon::kActionVerbs, w[r + 1].text);
+    bool earlier = false;
+    for (std::size_t i = 0; i < r; ++i) earlier = earlier || contains(lexicon::kActionVerbs, w[i].text);
+    action_mode = next && earlier;
+  }
+  if (action_mode)
+    for (auto& x : w)
+      if (contains(lexicon::kActionVerbs, x.text) || x.text == "it" || x.text == "them") x.canonical = true;
+
+  // Phrase rewrites, longest first.
+  std::vector<Word> out;
+  for (std::size_t i = 0; i < w.size();) {
+    bool matched = false;
+    if (!w[i].canonical) {
+      for (const auto& [pattern, replacement] : v.rewrites) {
+        if (i + pattern.size() > w.size()) continue;
+        bool ok = true;
+        for (std::size_t k = 0; k < pattern.size() && ok; ++k) ok = !w[i + k].canonical && w[i + k].text == pattern[k];
+        if (!ok) continue;
+        const std::size_t e = i + pattern.size();
+        Word span = w[i];
+        span.end = w[e - 1].end;
+        span.end_column = w[e - 1].end_column;
+        span.canonical = true;
+        span.word = true;
+        span.known = true;
+        if (replacement.empty()) {
+          n.ignored.push_back(slice(i, e));
+        } else if (replacement.front() == "@soft") {
+          n.soft = true;
+          n.soft_words.push_back(slice(i, e));
+        } else {
+          for (const auto& r : replacement) {
+            Word x = span;
+            x.text = r;
+            x.word = r != "," && r != ";";
+            out.push_back(std::move(x));
+          }
+        }
+        i = e;
+        matched = true;
+        break;
+      }
+    }
+    if (!matched) out.push_back(w[i++]);
+  }
+
+  // "until": "don't put the lever on until the shaft is in" is "the lever after the shaft",
+  // whatever the negation; "wait for X before Y" at the start of a clause is "X before Y",
+  // "the lever has to wait for the shaft" is "the lever after the shaft".
+  std::size_t clause_start = 0;
+  for (std::size_t i = 0; i <= out.size(); ++i) {
+    if (i < out.size() && out[i].text != ";") continue;
+    bool until = false;
+    for (std::size_t k = clause_start; k < i; ++k) until = until || out[k].text == "until";
+    if (until) {
+      for (std::size_t k = clause_start; k < i; ++k) {
+        if (out[k].text == "until") {
+          out[k].text = "after";
+          out[k].canonical = true;
+          if (k + 1 < i && out[k + 1].text == "after") out[k + 1].text = "";
+        } else if (out[k].text == "not" || out[k].text == "never") {
+          out[k].text = "";
+        }
+      }
+    }
+    for (std::size_t k = clause_start; k < i; ++k) {
+      if (out[k].text != "wait" || out[k].canonical) continue;
+      bool first_content = true;
+      for (std::size_t j = clause_start; j < k; ++j)
+        first_content = first_content && (v.quiet.count(out[j].text) > 0 || out[j].text == "," || out[j].text.empty());
+      const bool with_for = k + 1 < i && (out[k + 1].text == "for" || out[k + 1].text == "on");
+      if (first_content) {
+        out[k].text = "";
+        if (with_for) out[k + 1].text = "";
+      } else {
+        out[k].text = "after";
+        out[k].canonical = true;
+        if (with_for) out[k + 1].text = "";
+      }
+    }
+    clause_start = i + 1;
+  }
+  // Freedom: "whether you do the shaft or the spacer first is up to you".
+  if (std::any_of(out.begin(), out.end(), [](const Word& x) { return x.text == "anyorder"; })) {
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const std::string& t = out[k].text;
+      if (t != "which" && t != "who" && t != "whether" && t != "what") continue;
+      out[k].text = "";
+      for (std::size_t j = k + 1; j < out.size() && j < k + 6; ++j)
+        if (out[j].text == "first" || out[j].text == "last") out[j].text = "";
+    }
+  }
+
+  // Drop what carries no ordering meaning.
+  std::vector<Word> kept;
+  std::string run;  // consecutive ignored words, reported as one phrase
+  auto flush = [&] {
+    if (!run.empty()) n.ignored.push_back(run);
+    run.clear();
+  };
+  for (const Word& x : out) {
+    if (x.text.empty()) continue;
+    if (x.canonical || !x.word) {
+      if (x.word || x.text != ",") flush();
+      kept.push_back(x);
+      continue;
+    }
+    if (!x.known) {
+      n.unknown.push_back(x);
+      flush();
+      continue;
+    }
+    if (v.quiet.count(x.text)) {
+      if (contains(phrases::kReportedWords, x.text)) {
+        run += run.empty() ? "" : " ";
+        run += lexed.original.substr(x.begin, x.end - x.begin);
+      }
+      continue;
+    }
+    flush();
+    kept.push_back(x);
+  }
+  flush();
+  // Separators at the ends, and doubled, carry nothing.
+  std::vector<Word> tidy;
+  for (const Word& x : kept) {
+    if (!x.word && (tidy.empty() || !tidy.back().word)) {
+      if (!tidy.empty() && x.text == ";") tidy.back().text = ";";
+      continue;
+    }
+    tidy.push_back(x);
+  }
+  while (!tidy.empty() && !tidy.back().word) tidy.pop_back();
+  if (tidy.empty()) {
+    Diagnostic d;
+    d.message = "nothing in this says what should come before what";
+    return d;
+  }
+  for (const Word& x : tidy) {
+    if (!n.text.empty()) {
+      n.text += ' ';
+      n.column.push_back(x.column);
+      n.source.push_back(x.begin);
+      n.source_end.push_back(x.begin);
+    }
+    const std::string shown = x.adjective ? "^" + x.text : x.text;
+    n.text += shown;
+    n.column.insert(n.column.end(), shown.size(), x.column);
+    n.source.insert(n.source.end(), shown.size(), x.begin);
+    n.source_end.insert(n.source_end.end(), shown.size(), x.end);
+  }
+  n.column.push_back(tidy.back().end_column);
+  n.source.push_back(tidy.back().end);
+  n.source_end.push_back(tidy.back().end);
+  return n;
+}
+
+Expected<Normalised> normalise(std::string_view sentence, const Vocabulary& vocabulary) {
+  auto lexed = lex(sentence, vocabulary);
+  if (!lexed) return lexed.error();
+  return canonicalise(*lexed, 0, lexed->words.size(), vocabulary);
+}
+
+Diagnostic unknown_word(const Normalised& n, const Word& w, const Vocabulary& v) {
+  const auto sugg = suggestions(w.text, v);
+  std::string msg = fmt::format("unknown word '{}' at column {}", w.text, w.column);
+  if (!sugg.empty()) {
+    msg += fmt::format(": did you mean {}?", join_quoted(sugg, " or "));
+  } else {
+    std::vector<std::string> kinds;
+    for (const auto& k : v.kinds) kinds.push_back(k.singular);
+    std::string colours, names;
+    for (std::size_t i = 0; i < v.colours.size(); ++i)
+      colours += (i == 0 ? "" : i + 1 == v.colours.size() ? " and " : ", ") + v.colours[i];
+    for (std::size_t i = 0; i < kinds.size(); ++i)
+      names += (i == 0 ? "" : i + 1 == kinds.size() ? " and " : ", ") + kinds[i];
+    msg += fmt::format(": the colours here are {}, and the parts are {}", colours, names);
+  }
+  return point_at(n.original, w.column, w.end_column - w.column, std::move(msg));
+}
+
+}  // namespace heed::grammar

@@ -1,0 +1,211 @@
+#pragma once
+// The data of normalisation (grammar/normalise.cpp): contractions, verb forms, spelling
+// variants, and the phrase rewrites that turn the way workers talk into the few canonical
+// words the advice grammar reads. Data only, no code and no Spirit: to teach Heed a new way
+// of saying something, add a line here and a sentence to tests/corpus/dev. docs/grammar.md
+// explains each table.
+#include <string_view>
+#include <utility>
+
+namespace heed::grammar::phrases {
+
+/// Words with an apostrophe-less contraction that is not itself an English word in this
+/// domain: "dont" is "do not", "thats" is "that is".
+inline constexpr std::pair<std::string_view, std::string_view> kContractions[] = {
+    {"dont", "do not"},     {"cant", "can not"},      {"wont", "will not"},     {"isnt", "is not"},
+    {"arent", "are not"},   {"doesnt", "does not"},   {"didnt", "did not"},     {"shouldnt", "should not"},
+    {"mustnt", "must not"}, {"wouldnt", "would not"}, {"couldnt", "could not"}, {"hasnt", "has not"},
+    {"havent", "have not"}, {"wasnt", "was not"},     {"werent", "were not"},   {"aint", "is not"},
+    {"cannot", "can not"},  {"im", "i am"},           {"ive", "i have"},        {"id", "i would"},
+    {"youre", "you are"},   {"theyre", "they are"},   {"thats", "that is"},     {"whats", "what is"},
+    {"hows", "how is"},     {"its", "it is"},         {"lets", "let us"},       {"theres", "there is"},
+    {"wheres", "where is"}, {"whos", "who is"},       {"itll", "it will"},      {"youll", "you will"},
+    {"shant", "shall not"}, {"b4", "before"},         {"thx", "thanks"},        {"pls", "please"},
+    {"plz", "please"},      {"obvs", "obviously"},    {"k", "ok"},              {"ta", "thanks"},
+};
+
+/// Hosts of "'s" that make it "is" (otherwise "'s" is a possessive and is dropped).
+inline constexpr std::string_view kIsHosts[] = {"it", "that", "what", "there", "here", "where", "who", "how",
+                                                 "he", "she", "this", "everything", "nothing", "which"};
+
+/// Base forms of the verbs that are inflected regularly (placing, placed, places, fitted).
+inline constexpr std::string_view kVerbs[] = {
+    "place",    "fit",     "mount",  "insert", "install", "add",     "attach",  "assemble", "slide",  "push",
+    "press",    "seat",    "stack",  "load",   "torque",  "tighten", "screw",   "fasten",   "fix",    "join",
+    "mate",     "position", "hold",  "keep",   "leave",   "save",    "move",    "carry",    "grab",   "grasp",
+    "pick",     "drop",    "release", "handle", "use",    "need",    "want",    "like",     "finish", "start",
+    "begin",    "end",     "close",  "open",   "precede", "follow",  "wait",    "matter",   "prefer", "mind",
+    "remember", "forget",  "cancel", "undo",   "scratch", "scrap",   "delete",  "remove",   "ignore", "disregard",
+    "revoke",   "retract", "transport", "align", "orient", "release", "complete", "work",   "help",   "show",
+    "tell",     "remind",  "count",  "decide", "depend",  "require", "lock",    "pass",     "rest",   "sit",
+    "clip",     "snap",    "plug",   "settle", "touch",   "deal",    "order",   "sequence", "stay",   "happen",
+    "fancy",    "suit",    "care",   "ask",    "mean",    "misspeak", "change", "correct",  "check",  "insist",
+    "explain",  "walk",    "define", "specify", "let",     "enter",   "stand",    "try",    "thank",
+};
+
+/// Irregular forms and the base form they stand for.
+inline constexpr std::pair<std::string_view, std::string_view> kIrregular[] = {
+    {"goes", "go"},     {"went", "go"},       {"gone", "go"},      {"going", "go"},     {"came", "come"},
+    {"comes", "come"},  {"coming", "come"},   {"puts", "put"},     {"putting", "put"},  {"sets", "set"},
+    {"setting", "set"}, {"built", "build"},   {"builds", "build"}, {"building", "build"}, {"did", "do"},
+    {"does", "do"},     {"done", "do"},       {"doing", "do"},     {"had", "have"},     {"has", "have"},
+    {"having", "have"}, {"got", "get"},       {"gotten", "get"},   {"gets", "get"},     {"getting", "get"},
+    {"took", "take"},   {"taken", "take"},    {"takes", "take"},   {"taking", "take"},  {"made", "make"},
+    {"makes", "make"},  {"making", "make"},   {"laid", "lay"},     {"lays", "lay"},     {"laying", "lay"},
+    {"held", "hold"},   {"brought", "bring"}, {"brings", "bring"}, {"bringing", "bring"}, {"stuck", "stick"},
+    {"sat", "sit"},     {"sitting", "sit"},   {"sits", "sit"},        {"meant", "mean"},
+    {"said", "say"},    {"says", "say"},      {"saying", "say"},   {"forgot", "forget"}, {"forgotten", "forget"},
+    {"misspoke", "misspeak"}, {"lets", "let"}, {"letting", "let"}, {"stood", "stand"},  {"fits", "fit"},
+    {"fitted", "fit"},  {"fitting", "fit"},   {"began", "begin"},  {"begun", "begin"},  {"beginning", "beginning"},
+    {"drops", "drop"},  {"dropped", "drop"},  {"dropping", "drop"}, {"plugged", "plug"}, {"snapped", "snap"},
+    {"clipped", "clip"}, {"scrapped", "scrap"}, {"tries", "try"},  {"tried", "try"},    {"is", "is"},
+};
+
+/// British and American spellings: either form is read as the one the assembly uses.
+inline constexpr std::pair<std::string_view, std::string_view> kSpellings[] = {
+    {"colour", "color"},     {"grey", "gray"},       {"centre", "center"},   {"aluminium", "aluminum"},
+    {"metre", "meter"},      {"fibre", "fiber"},     {"favourite", "favorite"}, {"organise", "organize"},
+    {"prioritise", "prioritize"}, {"behaviour", "behavior"}, {"mould", "mold"}, {"tyre", "tire"},
+};
+
+/// Words that take a part's place as an instance adjective: "the top plate", "the left red
+/// block", "the second faceplate". Each picks one part of the kind, and the same adjective
+/// names the same part for the rest of the dialogue.
+inline constexpr std::string_view kInstanceAdjectives[] = {
+    "left", "right", "centre", "center", "middle", "top", "bottom", "upper", "lower", "base", "closing",
+    "opening", "front", "back", "inner", "outer", "second", "third", "fourth", "1st", "2nd", "3rd", "4th",
+    "righthand", "lefthand", "final", "initial",
+};
+
+/// Phrase rewrites, applied after contractions, verb forms and typo correction, longest
+/// pattern first, left to right. The right side is what the grammar reads instead; an empty
+/// right side drops the words and the answer reports them as ignored. Markers: "@soft" makes
+/// the sentence soft advice; "anyorder" is a statement of freedom.
+inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
+    // preferences: the whole sentence is soft advice
+    {"if possible", "@soft"}, {"if at all possible", "@soft"}, {"where possible", "@soft"},
+    {"when possible", "@soft"}, {"if you can", "@soft"}, {"if you could", "@soft"}, {"if feasible", "@soft"},
+    {"where feasible", "@soft"}, {"ideally", "@soft"}, {"preferably", "@soft"}, {"optionally", "@soft"},
+    {"i would prefer", "@soft"}, {"i prefer", "@soft"}, {"prefer", "@soft"}, {"i would rather have", "@soft"},
+    {"i would rather", "@soft"}, {"rather", "@soft"}, {"it would be nice if", "@soft"},
+    {"it would be nicer if", "@soft"}, {"it would be lovely if", "@soft"}, {"it would be good if", "@soft"},
+    {"it would be better if", "@soft"}, {"would be nice", "@soft"}, {"would be nicer", "@soft"},
+    {"would be good", "@soft"}, {"would be lovely", "@soft"}, {"if it is easy", "@soft"},
+    {"if it is not too much trouble", "@soft"}, {"if it is not too much bother", "@soft"},
+    {"if not too much trouble", "@soft"}, {"but it is not a must", "@soft"}, {"it is not a must", "@soft"},
+    {"not a must", "@soft"}, {"but it is not critical", "@soft"}, {"it is not critical", "@soft"},
+    {"not critical", "@soft"}, {"not essential", "@soft"}, {"nice to have", "@soft"},
+    {"soft constraint", "@soft"}, {"if is possible", "@soft"}, {"is possible", "@soft"}, {"i prefer so", "@soft"},
+    {"i like", "@soft"}, {"i would like it if", "@soft"}, {"a wish", "@soft"}, {"my wish", "@soft"},
+    // emphasis and request frames: no ordering meaning
+    {"that is a must", ""}, {"that one is a must", ""}, {"is a must", ""}, {"a must", ""},
+    {"no exceptions", ""}, {"that is not negotiable", ""}, {"not negotiable", ""}, {"of course", ""},
+    {"for sure", ""}, {"at all", ""}, {"would you mind", ""}, {"would you be so kind as to", ""},
+    {"would you be so kind", ""}, {"could you please", ""}, {"could you", ""}, {"can you please", ""},
+    {"can you", ""}, {"will you", ""}, {"would you", ""}, {"please make sure", ""}, {"make sure that", ""},
+    {"make sure", ""}, {"be sure to", ""}, {"ensure that", ""}, {"ensure", ""}, {"i need the robot to", ""},
+    {"i need you to", ""}, {"i want the robot to", ""}, {"i want you to", ""}, {"i would like you to", ""},
+    {"i would be grateful if you could", ""}, {"i would be grateful if", ""}, {"remember that", ""},
+    {"remember to", ""}, {"keep in mind that", ""}, {"note that", ""}, {"do not forget that", ""},
+    {"do not forget to", ""}, {"do not forget", ""}, {"it matters that", ""}, {"it is important that", ""},
+    {"by the way", ""}, {"as well", ""}, {"thank you", ""}, {"if you do not mind", ""},
+    {"i think that", ""}, {"i think", ""}, {"i believe that", ""}, {"i believe", ""}, {"i guess", ""},
+    {"you know", ""}, {"let us", ""}, {"it is best to", ""}, {"try to", ""}, {"the robot", ""},
+    {"i would like", ""}, {"i want", ""}, {"i need", ""}, {"you need", ""}, {"we need", ""},
+    {"straight away", ""}, {"in place", ""}, {"into place", ""}, {"at once", ""}, {"in turn", ""},
+    {"so that is", ""}, {"that is", ""}, {"is fine", ""}, {"i would say", ""}, {"i mean it", ""},
+    // relations
+    {"in front of", "before"}, {"before than", "before"}, {"before of", "before"}, {"after of", "after"},
+    {"after than", "after"}, {"on top of", "after"}, {"right before", "before"}, {"just before", "before"},
+    {"directly before", "before"}, {"immediately before", "before"}, {"straight after", "after"},
+    {"right after", "after"}, {"just after", "after"}, {"directly after", "after"},
+    {"immediately after", "after"}, {"depend on", "after"}, {"underneath", "before"}, {"beneath", "before"},
+    {"below", "before"}, {"under", "before"}, {"above", "after"}, {"follow by", "then"},
+    {"after which", "then"}, {"then after that", "then"}, {"and after that", "then"}, {"after this", "after that"},
+    {"before this", "before that"}, {"till", "until"}, {"til", "until"}, {"untill", "until"},
+    {"not until", "until"}, {"as soon as", "after"}, {"only when", "after"}, {"only once", "after"},
+    {"only after", "after"}, {"once", "after"}, {"when", "after"}, {"ahead", "before"},
+    // the start and the end
+    {"to start with", "first"}, {"to begin with", "first"}, {"to start", "first"}, {"to begin", "first"},
+    {"for starters", "first"}, {"in the beginning", "first"}, {"for the beginning", "first"},
+    {"at the very beginning", "first"}, {"at the very start", "first"}, {"right at the start", "first"},
+    {"at the begin", "first"}, {"as the first part", "first"}, {"as the first one", "first"}, {"as first", "first"},
+    {"in the end", "last"}, {"in the last", "last"}, {"for the end", "last"}, {"for last", "last"},
+    {"until the end", "last"}, {"to the end", "last"}, {"as the last part", "last"}, {"as the last one", "last"},
+    {"as last", "last"}, {"at the very top", "last"}, {"at the top", "last"}, {"finish it off", "last"},
+    {"finish off", "last"}, {"close it up with", "end with"}, {"close with", "end with"},
+    {"close everything", "last"}, {"close it up", "last"}, {"close it", "last"}, {"close the stack", "last"},
+    {"close the assembly", "last"}, {"open with", "start with"}, {"start from", "start with"},
+    {"the very last", "the last"}, {"the very first", "the first"}, {"at the very end", "at the end"},
+    {"first of all ,", ""},
+    // groups
+    {"everything else", "every other part"}, {"anything else", "every other part"},
+    {"all the others", "all other parts"}, {"all the rest", "all other parts"}, {"the others", "the other parts"},
+    {"the rest of them", "all other parts"}, {"the rest of the", "the remaining"}, {"the rest", "all other parts"},
+    {"whatever is left", "every other part"}, {"whatever remains", "every other part"},
+    {"all that is left", "every other part"}, {"what is left", "every other part"},
+    {"everything but", "every other part except"}, {"anything but", "every other part except"},
+    {"all but", "every other part except"}, {"everything", "every other part"}, {"anything", "every other part"},
+    {"nothing", "every other part"}, {"all parts", "every other part"}, {"all the parts", "every other part"},
+    {"every part", "every other part"}, {"all the pieces", "every other part"},
+    {"start every other part", "every other part"}, {"except for", "except"}, {"apart from", "except"},
+    {"other than", "except"}, {"besides", "except"}, {"excluding", "except"}, {"but not", "except"},
+    {"in between", "between"}, {"in the middle ,", ""}, {"in the middle", ""},
+    {"one of the", "one"}, {"either of the", "one"}, {"one of", "one"}, {"either of", "one"},
+    {"any of the", "all the"}, {"both of them", "them"}, {"both of those", "them"}, {"all of them", "them"},
+    {"the two of them", "them"}, {"those two", "them"}, {"these two", "them"}, {"those", "them"},
+    {"these", "them"}, {"they", "them"}, {"between them", "them"},
+    // follow-ups that repeat the previous line with other parts
+    {"the same go for", "same"}, {"the same for", "same"}, {"same go for", "same"}, {"same for", "same"},
+    {"the same with", "same"}, {"same with", "same"}, {"likewise", "same"}, {"same thing for", "same"},
+    {"the same apply to", "same"}, {"same apply to", "same"},
+    // statements of freedom
+    {"in any order", "anyorder"}, {"any order", "anyorder"}, {"in any sequence", "anyorder"},
+    {"any sequence", "anyorder"}, {"in whatever order", "anyorder"}, {"whatever order", "anyorder"},
+    {"in whichever order", "anyorder"}, {"whichever order", "anyorder"}, {"in either order", "anyorder"},
+    {"either order", "anyorder"}, {"either way round", "anyorder"}, {"either way", "anyorder"},
+    {"in no particular order", "anyorder"}, {"no particular order", "anyorder"}, {"whenever you want", "anyorder"},
+    {"whenever you like", "anyorder"}, {"whenever", "anyorder"}, {"at any point", "anyorder"},
+    {"at any time", "anyorder"}, {"any time", "anyorder"}, {"anytime", "anyorder"}, {"wherever", "anyorder"},
+    {"anywhere", "anyorder"}, {"it do not matter", "anyorder"}, {"do not matter", "anyorder"},
+    {"do not really matter", "anyorder"}, {"not matter", "anyorder"}, {"no matter", "anyorder"},
+    {"it make no difference", "anyorder"}, {"make no difference", "anyorder"}, {"no difference", "anyorder"},
+    {"it is up to you", "anyorder"}, {"up to you", "anyorder"}, {"your choice", "anyorder"},
+    {"your call", "anyorder"}, {"free", "anyorder"}, {"freely", "anyorder"}, {"unconstrained", "anyorder"},
+    {"is not important", "anyorder"}, {"not important", "anyorder"}, {"irrelevant", "anyorder"},
+    {"do not care", "anyorder"}, {"not care", "anyorder"}, {"as you please", "anyorder"},
+    {"as you like", "anyorder"}, {"however you like", "anyorder"}, {"whichever suit you", "anyorder"},
+    {"whatever suit you", "anyorder"}, {"whatever you fancy", "anyorder"}, {"you fancy", "anyorder"},
+    {"i do not mind", "anyorder"}, {"do not mind", "anyorder"}, {"either one first", "anyorder"},
+    {"either one", "anyorder"}, {"both ways", "anyorder"}, {"whichever", "anyorder"},
+};
+
+/// Words dropped without comment: verbs of placing, auxiliaries and modals, particles and
+/// subject pronouns. The construction around them carries the meaning.
+inline constexpr std::string_view kQuietWords[] = {
+    "be", "is", "are", "am", "was", "were", "been", "being", "will", "would", "shall", "should", "must",
+    "may", "might", "can", "could", "ought", "to", "have", "do", "go", "come", "get", "put", "place",
+    "fit", "mount", "insert", "install", "add", "attach", "assemble", "slide", "push", "press", "set", "lay",
+    "seat", "sit", "stack", "build", "load", "torque", "tighten", "screw", "fasten", "fix", "join", "mate",
+    "position", "hold", "keep", "leave", "save", "take", "bring", "move", "carry", "grab", "grasp", "pick",
+    "release", "handle", "use", "need", "want", "in", "on", "into", "onto", "down", "up", "off", "back", "out",
+    "through", "inside", "over", "there", "here", "ready", "you", "i", "we", "let", "wait", "for", "with",
+    "order", "sequence", "step", "stage", "always", "only", "just", "really", "still", "already", "again",
+    "also", "too", "lock", "pass", "clip", "snap", "settle", "enter", "stand", "happen",
+    "deal", "complete", "so", "very", "whole", "entire", "entirely", "stay",
+    "transport", "align", "orient", "drop", "touch", "try", "make", "fine", "good", "ok", "okay", "well",
+    "now", "right", "alright", "please", "kindly", "thanks", "cheers", "though", "anyway", "obviously",
+    "naturally", "definitely", "honestly", "basically", "simply", "course", "sure", "which", "where", "hmm", "um", "uh", "mate", "guys", "buddy", "robot", "cobot", "arm",
+    "machine", "as", "like", "if", "of", "by", "job", "my", "your", "our", "its",
+    "their", "his", "her", "own", "bench", "table", "fixture", "jig", "hole", "bore", "side", "hand", "operation", "done", "finished", "installed", "seated",
+};
+
+/// Dropped words that the answer lists as ignored: politeness, fillers, discourse markers.
+inline constexpr std::string_view kReportedWords[] = {
+    "please", "kindly", "thanks", "cheers", "though", "anyway", "obviously", "naturally", "definitely",
+    "honestly", "basically", "simply", "hmm", "um", "uh", "mate", "guys", "buddy", "robot", "cobot",
+    "also", "too", "really", "ok", "okay", "well", "now", "right", "alright", "so", "fine", "good", "if",
+    "always", "just", "only", "still", "already", "again", "course", "sure",
+};
+
+}  // namespace heed::grammar::phrases
