@@ -215,7 +215,7 @@ auto const lhs_list_def = lhs_refs[append_refs] >> *(except_refs[mark_excluded])
 auto const rhs_list_def = rhs_refs[append_refs] >> *(except_refs[mark_excluded]);
 
 auto const mid = x3::matches[neg] >> omit[*kw("anyorder")];
-auto const precedence_def = (x3::matches[neg] >> lhs_list >> mid >> rel) > rhs_list;
+auto const precedence_def = (x3::matches[neg] >> lhs_list >> -lit(',') >> mid >> rel) > rhs_list;
 /// The anchor of a fronted clause ends at its comma: "After the shaft, (place) the lever".
 auto const anchor_list_def = ref % (kw("and") | kw("or"));
 auto const fronted_def = ((x3::matches[neg] >> rel >> anchor_list) >> -lit(',') >> omit[*kw("anyorder")]) > lhs_list;
@@ -233,17 +233,21 @@ auto const make_edge = [](bool last) {
   };
 };
 auto const clause_end = &(lit(',') | lit(';') | kw("and") | kw("but") | kw("then") | end_filler | x3::eoi);
+auto const the_first = kw("the") >> kw("first") >> omit[-noun];
+auto const the_last = kw("the") >> kw("last") >> omit[-noun];
 auto const edge_def =
     ((start_word >> -kw("with")) > rhs_list)[make_edge(false)] |
     ((end_word >> -kw("with")) > rhs_list)[make_edge(true)] |
-    (kw("the") >> kw("first") >> omit[-noun] >> rhs_list >> clause_end)[make_edge(false)] |
-    (kw("the") >> kw("last") >> omit[-noun] >> rhs_list >> clause_end)[make_edge(true)] |
+    (the_first >> rhs_list >> clause_end)[make_edge(false)] |
+    (the_last >> rhs_list >> clause_end)[make_edge(true)] |
+    (lhs_list >> the_first >> clause_end)[make_edge(false)] |
+    (lhs_list >> the_last >> clause_end)[make_edge(true)] |
     (lhs_list >> at_start)[make_edge(false)] |
     (lhs_list >> at_end)[make_edge(true)] |
-    (kw("first") >> lhs_list)[make_edge(false)] |
-    (kw("last") >> lhs_list)[make_edge(true)];
+    (kw("first") >> -lit(',') >> lhs_list)[make_edge(false)] |
+    (kw("last") >> -lit(',') >> lhs_list)[make_edge(true)];
 
-auto const then_sep = -lit(',') >> -kw("and") >> then_word;
+auto const then_sep = (-lit(',') >> -kw("and") >> then_word) | (-lit(',') >> kw("and") >> kw("after") >> &ref);
 auto const make_chain = [](bool pinned) {
   return [pinned](auto& ctx) {
     auto& a = x3::_attr(ctx);
@@ -264,6 +268,7 @@ auto const in_that_order = (kw("in") >> (kw("that") | kw("this") | (kw("the") >>
 auto const chain_def =
     (start_word >> -kw("with") >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(true)] |
     (kw("first") >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
+    (lhs_list >> kw("first") >> +(then_sep > rhs_list) >> clause_end)[make_chain(true)] |
     (lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
     (lhs_list >> in_that_order)[make_listed];
 
@@ -271,7 +276,8 @@ auto const make_any = [](auto& ctx) { x3::_val(ctx).refs = x3::_attr(ctx); };
 auto const any_order_def =
     (lhs_list >> -lit(',') >> kw("anyorder") >> omit[*(kw("anyorder") | lit(',') | kw("first") | kw("last"))] >>
      omit[-lhs_list] >> omit[*(kw("anyorder") | kw("first") | kw("last"))])[make_any] |
-    (kw("anyorder") >> omit[*(kw("anyorder") | lit(','))] >> lhs_list >> omit[*(kw("anyorder") | kw("first") | kw("last"))])[make_any];
+    (kw("anyorder") >> omit[*(kw("anyorder") | lit(','))] >> lhs_list >> omit[*(kw("anyorder") | kw("first") | kw("last"))])[make_any] |
+    (omit[rel] >> lhs_list >> -lit(',') >> kw("anyorder"))[make_any];
 
 auto const pronoun = kw("it") | kw("them") | kw("each") >> -noun | kw("every") >> noun;
 auto const action_order_def = x3::matches[neg] >> action_verb >> (lhs_list | x3::attr(ast::RefList())) >> rel >>
@@ -294,8 +300,8 @@ auto const make_between_fronted = [](auto& ctx) {
 auto const between_def = (lhs_list >> kw("between") >> ref >> kw("and") >> ref)[make_between] |
                          (kw("between") >> ref >> kw("and") >> ref >> -lit(',') >> lhs_list)[make_between_fronted];
 auto const make_refs = [](auto& ctx) { x3::_val(ctx).refs = x3::_attr(ctx); };
-auto const same_def = (kw("same") >> -lit(',') >> lhs_list)[make_refs] | (lhs_list >> kw("same"))[make_refs];
-auto const follow_up_def = (then_word >> -lit(',') >> lhs_list >> clause_end)[make_refs] |
+auto const same_def = (kw("same") >> -lit(',') >> rhs_list)[make_refs] | (lhs_list >> kw("same"))[make_refs];
+auto const follow_up_def = (then_word >> -lit(',') >> rhs_list >> clause_end)[make_refs] |
                            (lhs_list >> then_word >> clause_end)[make_refs];
 
 /// Wraps a clause alternative: parses its body and records where the clause is.
@@ -328,16 +334,17 @@ body_parser<T, Subject> body(Subject const& s) {
   return {s};
 }
 
-auto const clause_def = body<ast::ActionOrder>(action_order) | body<ast::Between>(between) |
-                        body<ast::Chain>(chain) | body<ast::AnyOrder>(any_order) | body<ast::Same>(same) |
-                        body<ast::Edge>(edge) | body<ast::Fronted>(fronted) | body<ast::Precedence>(precedence);
-auto const first_clause = body<ast::FollowUp>(follow_up) | (omit[-(then_word >> -lit(','))] >> clause);
+auto const clause_core = body<ast::ActionOrder>(action_order) | body<ast::Between>(between) | body<ast::Chain>(chain) |
+                         body<ast::AnyOrder>(any_order) | body<ast::Same>(same) | body<ast::Edge>(edge) |
+                         body<ast::Fronted>(fronted) | body<ast::Precedence>(precedence);
+/// "then the lever" alone follows on from what came before; "then" before a whole clause
+/// only separates it.
+auto const clause_def = body<ast::FollowUp>(follow_up) | (omit[-(then_word >> -lit(','))] >> clause_core);
 
-auto const clause_sep = lit(';') >> -kw("and") >> -kw("then") |
-                        lit(',') >> -kw("and") >> -kw("then") >> -kw("also") |
-                        kw("and") >> -kw("then") >> -kw("also") | kw("but") >> -kw("also") | kw("then");
+auto const clause_sep = lit(';') >> -kw("and") | lit(',') >> -kw("and") >> -kw("also") | kw("and") >> -kw("also") |
+                        kw("but") >> -kw("also") | &then_word;
 auto const trailing = omit[*(end_filler | lit(','))] >> x3::eoi;
-auto const sentence_def = omit[*(filler | lit(','))] >> first_clause >> *((clause_sep >> !trailing) > clause) >>
+auto const sentence_def = omit[*(filler | lit(','))] >> clause >> *((clause_sep >> !trailing) > clause) >>
                           omit[*(end_filler | lit(','))];
 
 BOOST_SPIRIT_DEFINE(ref, plain_ref, pronoun_ref, lhs_refs, rhs_refs, except_refs, lhs_list, rhs_list, anchor_list, precedence, fronted, edge, chain,

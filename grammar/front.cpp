@@ -203,6 +203,31 @@ Vocabulary make_vocabulary(const Assembly& a) {
     add_noun(v.kinds[k].singular, {static_cast<int>(k), false});
     add_noun(v.kinds[k].plural, {static_cast<int>(k), true});
   }
+  // "the small one", "the round ones", "the big": the first word of a two-word name, when it
+  // is no colour and names one kind only.
+  const std::size_t with_heads = v.kinds.size();
+  for (std::size_t k = 0; k < with_heads; ++k) {
+    const auto sp = v.kinds[k].singular.find(' ');
+    if (sp == std::string::npos) continue;
+    const std::string m = v.kinds[k].singular.substr(0, sp);
+    const bool colour = std::find(v.colours.begin(), v.colours.end(), m) != v.colours.end();
+    std::size_t uses = 0;
+    for (std::size_t o = 0; o < with_heads; ++o)
+      uses += v.kinds[o].singular.rfind(m + " ", 0) == 0 && v.kinds[o].parts != v.kinds[k].parts;
+    const bool noun = std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) { return x.first == m; });
+    if (colour || uses > 0 || noun) continue;
+    add_noun(m, {static_cast<int>(k), false});
+    add_noun(m + " one", {static_cast<int>(k), false});
+    add_noun(m + " ones", {static_cast<int>(k), true});
+  }
+  // An engineer's names: every part id names that one part ("bearing1", "bolt3").
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string id = a.parts[i].id;
+    if (std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) { return x.first == id; })) continue;
+    if (id.find('_') != std::string::npos) continue;  // "round_peg1" is not a word anyone types
+    v.kinds.push_back({id, id, PartSet{}.with(i)});
+    add_noun(id, {static_cast<int>(v.kinds.size() - 1), false});
+  }
   for (const auto& [w, plural] : lexicon::kGenericNouns)
     add_noun(std::string(w), {w == "one" || w == "ones" ? ast::kOne : ast::kGeneric, plural});
 

@@ -61,7 +61,7 @@ bool is_meaningful(const Vocabulary& v, std::string_view w) {
       "start", "begin", "end", "finish", "both", "all", "every", "each", "other", "remaining", "rest", "same",
       "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "and", "or", "but",
       "it", "them", "precede", "follow", "ahead", "earlier", "later", "lastly", "finally", "prior", "cancel",
-      "undo", "forget", "scratch", "meant", "mean", "actually", "order", "any"};
+      "undo", "forget", "scratch", "meant", "mean", "actually", "order", "any", "matter", "mind", "care"};
   return contains(kMeaning, w);
 }
 
@@ -194,7 +194,7 @@ std::string join_quoted(const std::vector<std::string>& v, std::string_view last
   return out;
 }
 
-std::size_t typo_limit(std::size_t length) { return length <= 3 ? 0 : length <= 5 ? 1 : 2; }
+std::size_t typo_limit(std::size_t length) { return length <= 2 ? 0 : length <= 5 ? 1 : 2; }
 
 }  // namespace
 
@@ -214,7 +214,13 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
       out.words.push_back({r.text, r.begin, r.end, r.column, r.end_column, false, true, false, false});
       continue;
     }
-    for (std::string w : expand(r.text)) {
+    std::vector<std::string> parts = expand(r.text);
+    // "the reds": a colour used as a plural noun.
+    if (parts.size() == 1 && parts[0].size() > 3 && parts[0].back() == 's' && !is_known(v, parts[0])) {
+      const std::string stem = parts[0].substr(0, parts[0].size() - 1);
+      if (std::find(v.colours.begin(), v.colours.end(), stem) != v.colours.end()) parts = {stem, "ones"};
+    }
+    for (std::string w : parts) {
       Word word{w, r.begin, r.end, r.column, r.end_column, true, true, false, false};
       auto read = [&](std::string& x) {
         if (is_digits(x) || is_assembly_word(v, x)) return true;
@@ -229,7 +235,8 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
         return is_known(v, x);
       };
       if (!read(word.text)) {
-        // A typo: the one known word it is close to, preferring words with meaning.
+        // A typo: the one known word it is close to, preferring words with meaning, and a
+        // swap of two neighbouring letters ("teh", "frist") over other edits.
         const std::size_t limit = typo_limit(word.text.size());
         std::size_t best = limit + 1;
         std::vector<std::string> candidates;
@@ -243,12 +250,33 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
             candidates.push_back(k);
           }
         }
+        auto swap_of = [&](const std::string& k) {
+          if (k.size() != word.text.size()) return false;
+          std::size_t diff = 0, at = 0;
+          for (std::size_t c = 0; c < k.size(); ++c)
+            if (k[c] != word.text[c]) {
+              if (diff == 0) at = c;
+              ++diff;
+            }
+          return diff == 2 && at + 1 < k.size() && k[at] == word.text[at + 1] && k[at + 1] == word.text[at];
+        };
+        if (candidates.size() > 1 && std::count_if(candidates.begin(), candidates.end(), swap_of) == 1)
+          candidates.erase(std::remove_if(candidates.begin(), candidates.end(), [&](const std::string& k) { return !swap_of(k); }),
+                           candidates.end());
         std::vector<std::string> meaningful;
         for (const auto& c : candidates) {
           std::string base = c;
           if (auto f = v.forms.find(c); f != v.forms.end()) base = f->second;
           if (is_meaningful(v, base) && std::find(meaningful.begin(), meaningful.end(), base) == meaningful.end())
             meaningful.push_back(base);
+        }
+        // A noun and its plural ("bolst": "bolt", "bolts") are one candidate: take the plural
+        // only when the typo ends in 's'.
+        if (meaningful.size() == 2 && (meaningful[1] == meaningful[0] + "s" || meaningful[0] == meaningful[1] + "s")) {
+          const bool plural = word.text.back() == 's';
+          const std::string& longer = meaningful[0].size() > meaningful[1].size() ? meaningful[0] : meaningful[1];
+          const std::string& shorter = meaningful[0].size() > meaningful[1].size() ? meaningful[1] : meaningful[0];
+          meaningful = {plural ? longer : shorter};
         }
         if (meaningful.size() > 1) {
           return point_at(s, r.column, r.end_column - r.column,
@@ -325,6 +353,41 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     for (auto& x : w)
       if (contains(lexicon::kActionVerbs, x.text) || x.text == "it" || x.text == "them") x.canonical = true;
 
+  // "those two red ones" is a reference, "those two" alone a pronoun; "the others bolts" is
+  // "the other bolts"; "the plug of oil" is "the oil plug"; "reverse the gear order" says
+  // nothing the rest of the line does not.
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    std::string& t = w[i].text;
+    if (w[i].canonical) continue;
+    if (t == "those" || t == "these") {
+      std::size_t j = i + 1;
+      if (j < w.size() && (w[j].text == "two" || w[j].text == "three" || w[j].text == "four")) ++j;
+      t = is_noun_start(j) ? "the" : "them";
+      if (t == "them" && j > i + 1) w[i + 1].text = "";
+    } else if (t == "others" && is_noun_start(i + 1)) {
+      t = "other";
+    } else if ((t == "reverse" || t == "swap" || t == "flip") && !action_mode) {
+      std::size_t j = i;
+      while (j < w.size() && j < i + 6 && w[j].text != "order" && w[j].text != "," && w[j].text != ";") ++j;
+      if (j < w.size() && w[j].text == "order") {
+        n.ignored.push_back(slice(i, j + 1));
+        for (std::size_t k = i; k <= j; ++k) w[k].text = "";
+      }
+    } else if (t == "of" && i > 0 && i + 1 < w.size()) {
+      // "plug of oil" -> "oil plug", when that is a name of the assembly
+      std::size_t j = i + 1;
+      if (w[j].text == "the" && j + 1 < w.size()) ++j;
+      const std::string joined = w[j].text + " " + w[i - 1].text;
+      const bool name = std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) { return x.first == joined; });
+      if (name) {
+        w[i].text = w[i - 1].text;  // "plug of the oil" -> "oil plug"
+        w[i - 1].text = w[j].text;
+        for (std::size_t k = i + 1; k <= j; ++k) w[k].text = "";
+      }
+    }
+  }
+  std::erase_if(w, [](const Word& x) { return x.text.empty(); });
+
   // Phrase rewrites, longest first.
   std::vector<Word> out;
   for (std::size_t i = 0; i < w.size();) {
@@ -344,6 +407,8 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
         span.known = true;
         if (replacement.empty()) {
           n.ignored.push_back(slice(i, e));
+        } else if (replacement.front() == "~") {
+          // dropped without comment
         } else if (replacement.front() == "@soft") {
           n.soft = true;
           n.soft_words.push_back(slice(i, e));
@@ -410,6 +475,116 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     }
   }
 
+  // Clause by clause (',' and ';' segments): freedom words beside an order say nothing ("the
+  // spacer can go on at any point after the square pegs, up to you"); ", not after" and
+  // ", not the blue ones" only restate; a reason ("so it passes through the bore") is not advice.
+  auto is_rel = [](const std::string& t) {
+    return t == "before" || t == "after" || t == "first" || t == "last" || t == "then" || t == "between" ||
+           t == "start" || t == "begin" || t == "end" || t == "finish" || t == "next";
+  };
+  auto is_separator = [](const Word& x) { return !x.word; };
+  for (std::size_t b = 0; b < out.size();) {
+    std::size_t e = b;
+    while (e < out.size() && !is_separator(out[e])) ++e;
+    bool rel = false, free = false, other = false;
+    for (std::size_t k = b; k < e; ++k) {
+      if (out[k].text.empty()) continue;
+      if (is_rel(out[k].text)) rel = true;
+      else if (out[k].text == "anyorder") free = true;
+      else if (!v.quiet.count(out[k].text) || out[k].canonical) other = true;
+    }
+    if (free && (rel || !other)) {
+      for (std::size_t k = b; k < e; ++k)
+        if (out[k].text == "anyorder") {
+          n.ignored.push_back(lexed.original.substr(out[k].begin, out[k].end - out[k].begin));
+          out[k].text = "";
+        }
+    }
+    // ", not after" / ", not the blue ones" after something was said
+    std::size_t first_word = b;
+    while (first_word < e && (out[first_word].text.empty() || (v.quiet.count(out[first_word].text) && !out[first_word].canonical)))
+      ++first_word;
+    const bool restates = b > 0 && first_word < e && (out[first_word].text == "not" || out[first_word].text == "never") &&
+                          (e - first_word <= 2 || !std::any_of(out.begin() + static_cast<std::ptrdiff_t>(first_word),
+                                                               out.begin() + static_cast<std::ptrdiff_t>(e),
+                                                               [&](const Word& x) { return is_rel(x.text); }));
+    if (restates) {
+      n.ignored.push_back(lexed.original.substr(out[first_word].begin, out[e - 1].end - out[first_word].begin));
+      for (std::size_t k = b; k < e; ++k) out[k].text = "";
+    }
+    b = e + 1;
+  }
+  for (std::size_t k = 1; k < out.size(); ++k) {
+    static constexpr std::string_view kReasons[] = {"because", "since", "otherwise", "cos", "cause"};
+    const std::string& t = out[k].text;
+    const bool reason = contains(kReasons, t) || (t == "so" && k + 1 < out.size() && (out[k + 1].text == "that" ||
+                                                   out[k + 1].text == "it" || out[k + 1].text == "them")) ||
+                        (t == "to" && k + 1 < out.size() &&
+                         (out[k + 1].text == "lock" || out[k + 1].text == "secure" || out[k + 1].text == "keep" ||
+                          out[k + 1].text == "hold" || out[k + 1].text == "stop" || out[k + 1].text == "make"));
+    if (!reason || out[k].canonical) continue;
+    std::size_t e = k;
+    while (e < out.size() && out[e].text != ";") ++e;
+    n.ignored.push_back(lexed.original.substr(out[k].begin, out[e - 1].end - out[k].begin));
+    for (std::size_t j = k; j < e; ++j) out[j].text = "";
+    k = e;
+  }
+  // "the lever goes onto it": onto and into a part put it after that part.
+  for (std::size_t k = 0; k + 1 < out.size(); ++k) {
+    if (out[k].text != "onto" && out[k].text != "into") continue;
+    std::size_t j = k + 1;
+    while (j < out.size() && out[j].text.empty()) ++j;
+    const bool ref = j < out.size() && (out[j].text == "it" || out[j].text == "them" || out[j].text == "the" ||
+                                        is_noun_start(j));
+    bool other_rel = false;
+    for (std::size_t c = 0; c < out.size() && out[c].text != ";"; ++c) other_rel = other_rel || (c != k && is_rel(out[c].text));
+    if (ref && !other_rel) {
+      out[k].text = "after";
+      out[k].canonical = true;
+    } else if (ref && (out[j].text == "it" || out[j].text == "them")) {
+      out[j].text = "";
+    }
+  }
+  // A pronoun right after the part it repeats ("the shaft it goes before"), and a floating
+  // quantifier ("the reds all have to", "those two both go") add nothing.
+  auto is_noun_word = [&](const Word& x) {
+    if (x.text == "ones" || x.text == "one") return true;
+    return std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& nn) {
+      return nn.second.kind >= 0 && (nn.first == x.text || nn.first.ends_with(" " + x.text));
+    });
+  };
+  for (std::size_t k = 1; k < out.size(); ++k) {
+    std::size_t p = k - 1;
+    while (p > 0 && out[p].text.empty()) --p;
+    const bool after_noun = is_noun_word(out[p]) || out[p].text == "them";
+    if (!after_noun) continue;
+    if ((out[k].text == "it" || out[k].text == "them") && out[p].text != "them" && !out[k].canonical) {
+      std::size_t nx = k + 1;
+      while (nx < out.size() && out[nx].text.empty()) ++nx;
+      if (nx < out.size() && (is_rel(out[nx].text) || v.quiet.count(out[nx].text))) out[k].text = "";
+    } else if ((out[k].text == "all" || out[k].text == "both" || out[k].text == "each")) {
+      std::size_t nx = k + 1;
+      while (nx < out.size() && (out[nx].text.empty() || (v.quiet.count(out[nx].text) && !out[nx].canonical))) ++nx;
+      if (nx >= out.size() || is_rel(out[nx].text) || !out[nx].word) out[k].text = "";
+    }
+  }
+  // "the same goes for the round pegs: after the shaft" is "the round pegs after the shaft".
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (out[k].text != "same") continue;
+    bool rel = false;
+    for (std::size_t j = k + 1; j < out.size() && out[j].text != ";"; ++j) {
+      if (out[j].text == "," && j + 1 < out.size() && (out[j + 1].text == "it" || out[j + 1].text == "them")) break;
+      rel = rel || is_rel(out[j].text);
+    }
+    if (!rel) continue;
+    out[k].text = "";
+    for (std::size_t j = k + 1; j < out.size() && out[j].text != ";"; ++j)
+      if (out[j].text == ",") {
+        out[j].text = "";
+        break;
+      }
+  }
+
   // Drop what carries no ordering meaning.
   std::vector<Word> kept;
   std::string run;  // consecutive ignored words, reported as one phrase
@@ -443,6 +618,10 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   // Separators at the ends, and doubled, carry nothing.
   std::vector<Word> tidy;
   for (const Word& x : kept) {
+    if (!tidy.empty() && x.text == tidy.back().text && (x.text == "first" || x.text == "last")) {
+      tidy.back().end = x.end;  // "last ... at the very end"
+      continue;
+    }
     if (!x.word && (tidy.empty() || !tidy.back().word)) {
       if (!tidy.empty() && x.text == ";") tidy.back().text = ";";
       continue;

@@ -26,7 +26,8 @@ inline constexpr std::pair<std::string_view, std::string_view> kContractions[] =
 
 /// Hosts of "'s" that make it "is" (otherwise "'s" is a possessive and is dropped).
 inline constexpr std::string_view kIsHosts[] = {"it", "that", "what", "there", "here", "where", "who", "how",
-                                                 "he", "she", "this", "everything", "nothing", "which"};
+                                                 "he", "she", "this", "everything", "nothing", "which", "one",
+                                                 "whatever", "order", "sequence", "plan"};
 
 /// Base forms of the verbs that are inflected regularly (placing, placed, places, fitted).
 inline constexpr std::string_view kVerbs[] = {
@@ -98,7 +99,7 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"soft constraint", "@soft"}, {"if is possible", "@soft"}, {"is possible", "@soft"}, {"i prefer so", "@soft"},
     {"i like", "@soft"}, {"i would like it if", "@soft"}, {"a wish", "@soft"}, {"my wish", "@soft"},
     // emphasis and request frames: no ordering meaning
-    {"that is a must", ""}, {"that one is a must", ""}, {"is a must", ""}, {"a must", ""},
+    {"that is a must", ""}, {"that one is a must", ""}, {"this one is a must", ""}, {"is a must", ""}, {"a must", ""},
     {"no exceptions", ""}, {"that is not negotiable", ""}, {"not negotiable", ""}, {"of course", ""},
     {"for sure", ""}, {"at all", ""}, {"would you mind", ""}, {"would you be so kind as to", ""},
     {"would you be so kind", ""}, {"could you please", ""}, {"could you", ""}, {"can you please", ""},
@@ -113,7 +114,17 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"you know", ""}, {"let us", ""}, {"it is best to", ""}, {"try to", ""}, {"the robot", ""},
     {"i would like", ""}, {"i want", ""}, {"i need", ""}, {"you need", ""}, {"we need", ""},
     {"straight away", ""}, {"in place", ""}, {"into place", ""}, {"at once", ""}, {"in turn", ""},
-    {"so that is", ""}, {"that is", ""}, {"is fine", ""}, {"i would say", ""}, {"i mean it", ""},
+    {"is fine", ""}, {"i would say", ""}, {"i mean it", ""},
+    {"the order of", "~"}, {"the order between", "~"}, {"the order for", "~"}, {"the order in which", "~"},
+    {"the sequence of", "~"}, {"the order", "~"}, {"to me", "~"}, {"for me", "~"}, {"on the bench", "~"},
+    {"on the table", "~"}, {"in the fixture", "~"}, {"on the fixture", "~"}, {"in the jig", "~"},
+    {"go anywhere", "~"}, {"start on", "~"}, {"next to it", "~"}, {"next to them", "~"}, {"next to each other", "~"},
+    {"next to", "~"}, {"for to close", "~"}, {"to close", "~"}, {"on top", "~"}, {"versus", "and"}, {"vs", "and"},
+    {"after all of that", "after that"}, {"after all that", "after that"}, {"after all of this", "after that"},
+    {"start the whole thing off", "first"}, {"start the whole thing", "first"}, {"start it all off", "first"},
+    {"start everything off", "first"}, {"start it off", "first"}, {"either of the", "one"}, {"either of", "one"},
+    {"either", "all"}, {"not matter when", "anyorder"}, {"matter when", "anyorder"}, {"not care when", "anyorder"},
+    {"at the end", "last"}, {"at the start", "first"}, {"at the beginning", "first"},
     // relations
     {"in front of", "before"}, {"before than", "before"}, {"before of", "before"}, {"after of", "after"},
     {"after than", "after"}, {"on top of", "after"}, {"right before", "before"}, {"just before", "before"},
@@ -140,7 +151,8 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"first of all ,", ""},
     // groups
     {"everything else", "every other part"}, {"anything else", "every other part"},
-    {"all the others", "all other parts"}, {"all the rest", "all other parts"}, {"the others", "the other parts"},
+    {"all the others", "all other parts"}, {"all the rest", "all other parts"}, {"all others", "all other parts"},
+    {"the others", "the other ones"},
     {"the rest of them", "all other parts"}, {"the rest of the", "the remaining"}, {"the rest", "all other parts"},
     {"whatever is left", "every other part"}, {"whatever remains", "every other part"},
     {"all that is left", "every other part"}, {"what is left", "every other part"},
@@ -151,10 +163,9 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"start every other part", "every other part"}, {"except for", "except"}, {"apart from", "except"},
     {"other than", "except"}, {"besides", "except"}, {"excluding", "except"}, {"but not", "except"},
     {"in between", "between"}, {"in the middle ,", ""}, {"in the middle", ""},
-    {"one of the", "one"}, {"either of the", "one"}, {"one of", "one"}, {"either of", "one"},
+    {"one of the", "one"}, {"one of", "one"},
     {"any of the", "all the"}, {"both of them", "them"}, {"both of those", "them"}, {"all of them", "them"},
-    {"the two of them", "them"}, {"those two", "them"}, {"these two", "them"}, {"those", "them"},
-    {"these", "them"}, {"they", "them"}, {"between them", "them"},
+    {"the two of them", "them"}, {"they", "them"}, {"between them", "them"},
     // follow-ups that repeat the previous line with other parts
     {"the same go for", "same"}, {"the same for", "same"}, {"same go for", "same"}, {"same for", "same"},
     {"the same with", "same"}, {"same with", "same"}, {"likewise", "same"}, {"same thing for", "same"},
@@ -197,7 +208,7 @@ inline constexpr std::string_view kQuietWords[] = {
     "now", "right", "alright", "please", "kindly", "thanks", "cheers", "though", "anyway", "obviously",
     "naturally", "definitely", "honestly", "basically", "simply", "course", "sure", "which", "where", "hmm", "um", "uh", "mate", "guys", "buddy", "robot", "cobot", "arm",
     "machine", "as", "like", "if", "of", "by", "job", "my", "your", "our", "its",
-    "their", "his", "her", "own", "bench", "table", "fixture", "jig", "hole", "bore", "side", "hand", "operation", "done", "finished", "installed", "seated",
+    "their", "his", "her", "own", "say", "suit", "whether", "instead", "me", "us", "bench", "table", "fixture", "jig", "hole", "bore", "side", "hand", "operation", "done", "finished", "installed", "seated",
 };
 
 /// Dropped words that the answer lists as ignored: politeness, fillers, discourse markers.
@@ -205,7 +216,9 @@ inline constexpr std::string_view kReportedWords[] = {
     "please", "kindly", "thanks", "cheers", "though", "anyway", "obviously", "naturally", "definitely",
     "honestly", "basically", "simply", "hmm", "um", "uh", "mate", "guys", "buddy", "robot", "cobot",
     "also", "too", "really", "ok", "okay", "well", "now", "right", "alright", "so", "fine", "good", "if",
-    "always", "just", "only", "still", "already", "again", "course", "sure",
+    "always", "just", "only", "still", "already", "again", "course", "sure", "lovely", "great", "perfect",
+    "cool", "understood", "hello", "hi", "hey", "morning", "afternoon", "evening", "actually", "correction",
+    "sorry", "oops", "apologies", "wrong", "meant", "mean", "instead", "yes", "yeah", "yep", "nope", "wow",
 };
 
 }  // namespace heed::grammar::phrases

@@ -40,8 +40,10 @@ class Resolver {
       clause_ = &clause;
       std::vector<Predicate> preds;
       clause_mentions_.clear();
+      clause_named_ = PartSet{};
       std::visit([&](const auto& body) { this->clause(body, preds); }, clause.body);
       sentence_mentions_.insert(sentence_mentions_.end(), clause_mentions_.begin(), clause_mentions_.end());
+      ++clause_index_;
       if (preds.empty()) continue;
       AddResult r = scratch_.add(n_.original, preds, weight_, n_.soft);
       if (!r.ok) {
@@ -120,24 +122,34 @@ class Resolver {
     Meaning m;
     m.ref = &r;
     m.text = n_.original_slice(r.begin, r.end);
-    const std::vector<DialogueContext::Mention>& here = sentence_mentions_;
-    const std::vector<DialogueContext::Mention>& before = ctx_.mentions;
-    const std::vector<DialogueContext::Mention>& pool = !here.empty() ? here : before;
-    if (pool.empty())
-      fail(r, fmt::format("'{}': there is nothing earlier for it to refer to; name the part", m.text));
     const bool plural = r.pronoun == 2;
     auto agrees = [&](const DialogueContext::Mention& x) { return plural ? x.parts.size() >= 2 : x.parts.size() == 1; };
+    // Not what this clause already names: "so that comes before it".
+    auto usable = [&](const DialogueContext::Mention& x) { return (x.parts & clause_named_).empty() || clause_named_.empty(); };
     std::vector<const DialogueContext::Mention*> best;
+    const std::vector<DialogueContext::Mention>* pools[] = {&sentence_mentions_, &ctx_.mentions};
+    const std::vector<DialogueContext::Mention>* pool = nullptr;
     for (int pass = 0; pass < 3 && best.empty(); ++pass) {
-      for (const auto& x : pool) {
-        const bool ok = pass == 0 ? agrees(x) && x.subject : pass == 1 ? agrees(x) : x.subject;
-        if (!ok) continue;
-        // The same parts said twice are one candidate.
-        if (std::none_of(best.begin(), best.end(), [&](const auto* y) { return y->parts == x.parts; }))
-          best.push_back(&x);
+      for (const auto* p : pools) {
+        if (!best.empty()) break;
+        for (const auto& x : *p) {
+          if (!usable(x)) continue;
+          const bool ok = pass == 0 ? agrees(x) && x.subject : pass == 1 ? agrees(x) : x.subject;
+          if (!ok) continue;
+          // The same parts said twice are one candidate.
+          if (std::none_of(best.begin(), best.end(), [&](const auto* y) { return y->parts == x.parts; }))
+            best.push_back(&x);
+        }
+        if (!best.empty()) pool = p;
       }
     }
-    if (best.empty()) best.push_back(&pool.back());
+    if (best.empty()) {
+      for (const auto* p : pools)
+        if (!p->empty() && !pool) pool = p;
+      if (!pool)
+        fail(r, fmt::format("'{}': there is nothing earlier for it to refer to; name the part", m.text));
+      best.push_back(&pool->back());
+    }
     // Two different candidates that are equally good: an ambiguity the user resolves. The
     // latest is the default reading.
     const DialogueContext::Mention* chosen = best.back();
@@ -171,8 +183,8 @@ class Resolver {
     } else if (r.noun.kind >= 0) {
       kind = nouns;
     } else if ((r.det == ast::Det::Other || r.det == ast::Det::AllOther) && r.noun.kind != ast::kGeneric &&
-               antecedent_) {
-      kind = *antecedent_;
+               (single_antecedent_ || antecedent_)) {
+      kind = single_antecedent_ ? *single_antecedent_ : *antecedent_;
       names_kind = false;
     } else if (r.det == ast::Det::Other || r.det == ast::Det::AllOther ||
                (r.det == ast::Det::All && r.noun.kind == ast::kGeneric && r.noun.plural)) {
@@ -182,6 +194,9 @@ class Resolver {
     } else {
       kind = all_;
     }
+    if (r.noun.kind == ast::kOne && r.colours.empty() && antecedent_) kind = *antecedent_;
+    if (r.noun.kind == ast::kOne && !r.colours.empty() && antecedent_ && !(kind & *antecedent_).empty())
+      kind = kind & *antecedent_;
     if (kind.empty()) fail(r, fmt::format("'{}' names no part of {}", m.text, as().name));
     if (!r.adjective.empty()) {
       // "the top plate": the part this adjective was bound to, or one not bound to another.
@@ -196,6 +211,7 @@ class Resolver {
       }
       const PartSet free = kind - bound_elsewhere(r.adjective, kind) - singled_;
       if (!free.empty()) kind = free;
+      if (names_kind) single_antecedent_ = kind | bound_elsewhere(r.adjective, kind);
       m.single = true;
       m.kind = kind;
       adjective_ = &r.adjective;
@@ -211,6 +227,7 @@ class Resolver {
       // Parts named elsewhere in the sentence are not "the other" ones either.
       for (const auto& x : sentence_mentions_) taken = taken | (kind & x.parts);
       for (const auto& x : clause_mentions_) taken = taken | (kind & x.parts);
+      taken = taken | (kind & clause_named_);
       if (taken.empty() && r.det == ast::Det::Other && !plural && kind.size() != 2)
         fail(r, fmt::format("'{}': no such part has been singled out yet, so there is no other one", m.text));
       PartSet rest = kind - taken;
@@ -221,7 +238,7 @@ class Resolver {
                             rest.size(), rest.size() == 1 ? "" : "s", ids(rest), r.number));
       kind = rest;
     }
-    if (names_kind) antecedent_ = kind;
+    if (names_kind && !single_antecedent_) antecedent_ = kind;
     switch (r.det) {
       case ast::Det::A: m.single = true; break;
       case ast::Det::The: m.single = !plural && kind.size() > 1 && r.number == 0; break;
@@ -233,6 +250,10 @@ class Resolver {
     }
     m.kind = kind;
     if (!m.single) m.parts = kind;
+    if (m.single && names_kind) {
+      single_antecedent_ = kind;
+      antecedent_ = kind;
+    }
     return m;
   }
 
@@ -242,6 +263,9 @@ class Resolver {
       adjective_ = nullptr;
       s.push_back(meaning(r, edge));
       adjectives_.push_back(adjective_);
+      const Meaning& m = s.back();
+      if (!m.complement && !m.excluded && (!m.single || m.kind.size() == 1)) clause_named_ = clause_named_ | m.kind;
+      if (m.single && m.chosen) clause_named_.insert(*m.chosen);
     }
     return s;
   }
@@ -271,7 +295,7 @@ class Resolver {
     std::optional<PartIndex> pick;
     m.kind.for_each([&](std::size_t c) {
       if (pick) return;
-      bool ok = true;
+      bool ok = !singled_.contains(c) || m.kind.size() == 1;
       other.for_each([&](std::size_t o) {
         if (ok && o != c && (before ? contradicts(c, o) : contradicts(o, c))) ok = false;
       });
@@ -336,14 +360,15 @@ class Resolver {
   /// Every part of `a` before every part of `b`, resolving single and kind references.
   void order(Side& a, Side& b, std::vector<Predicate>& out) {
     const PartSet xa = excluded(a), xb = excluded(b);
-    for (auto& m : a)
-      if (m.single) choose(m, known(b), true);
-    PartSet sa = known(a);
-    for (auto& m : b)
-      if (m.single) choose(m, sa, false);
-    PartSet sb = known(b);
     const bool ca = std::any_of(a.begin(), a.end(), [](const Meaning& m) { return m.complement; });
     const bool cb = std::any_of(b.begin(), b.end(), [](const Meaning& m) { return m.complement; });
+    // A single part beside "every other part" is chosen against every part of another kind.
+    for (auto& m : a)
+      if (m.single) choose(m, cb ? all_ - m.kind : known(b), true);
+    PartSet sa = known(a);
+    for (auto& m : b)
+      if (m.single) choose(m, ca ? all_ - m.kind : sa, false);
+    PartSet sb = known(b);
     if (ca && cb) fail_clause("'other' on both sides: say which parts you mean on one side");
     PartSet named;  // parts named elsewhere in the sentence are not "every other part"
     for (const auto& x : sentence_mentions_) named = named | x.parts;
@@ -509,6 +534,14 @@ class Resolver {
     });
     out_.notes.push_back(fmt::format("adds nothing: the order of {} is left free{}", fmt::join(texts, " and "), ordered));
     mention(s, true);
+    // A freedom orders nothing: "next, X" still follows what was ordered before it.
+    if (out_.predicates.empty()) {
+      out_.context.shape = ctx_.shape;
+      out_.context.subject = ctx_.subject;
+      out_.context.other = ctx_.other;
+      out_.context.has_tail = ctx_.has_tail;
+      out_.context.tail = ctx_.tail;
+    }
   }
 
   void clause(const ast::ActionOrder& a, std::vector<Predicate>& out) {
@@ -578,15 +611,18 @@ class Resolver {
   }
 
   void clause(const ast::FollowUp& f, std::vector<Predicate>& out) {
-    if (!ctx_.has_tail || ctx_.tail.empty())
+    // After the previous clause of this sentence, or else after the previous line.
+    const bool here = out_.context.has_tail && !out_.context.tail.empty() && clause_index_ > 0;
+    const PartSet after = here ? out_.context.tail : ctx_.tail;
+    if (!here && (!ctx_.has_tail || ctx_.tail.empty()))
       fail_clause("'then' after what? The previous line gives nothing for this to follow; say what it comes after");
     const std::size_t first = adjectives_.size();
-    Side tail = side_of(ctx_.tail);
+    Side tail = side_of(after);
     Side refs = side(f.refs, false);
     order(tail, refs, out);
     bind_adjectives(refs, first);
     mention(refs, true);
-    out_.resolved.push_back(fmt::format("'then' = after {}", name_parts(as(), ctx_.tail)));
+    out_.resolved.push_back(fmt::format("'then' = after {}", name_parts(as(), after)));
     remember(Shape::After, last_after_, last_before_);
   }
 
@@ -600,9 +636,12 @@ class Resolver {
   const PartSet* given_singled_;
   std::optional<PartSet> earlier_cache_;
   std::optional<PartSet> antecedent_;
+  std::optional<PartSet> single_antecedent_;  ///< the kind of the last single reference ("one red peg")
   const ast::Clause* clause_ = nullptr;
+  std::size_t clause_index_ = 0;
   std::vector<std::unique_ptr<ast::Ref>> flat_refs_;
   std::vector<DialogueContext::Mention> sentence_mentions_, clause_mentions_;
+  PartSet clause_named_;  ///< parts the references of the current clause name so far
   std::vector<const std::string*> adjectives_;  ///< per resolved reference, its instance adjective
   const std::string* adjective_ = nullptr;
   PartSet singled_;
