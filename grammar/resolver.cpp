@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <deque>
 #include <memory>
 #include <utility>
 
@@ -128,28 +129,41 @@ class Resolver {
     auto usable = [&](const DialogueContext::Mention& x) { return (x.parts & clause_named_).empty() || clause_named_.empty(); };
     std::vector<const DialogueContext::Mention*> best;
     const std::vector<DialogueContext::Mention>* pools[] = {&sentence_mentions_, &ctx_.mentions};
-    const std::vector<DialogueContext::Mention>* pool = nullptr;
-    for (int pass = 0; pass < 3 && best.empty(); ++pass) {
+    for (int pass = 0; pass < 2 && best.empty(); ++pass) {
       for (const auto* p : pools) {
         if (!best.empty()) break;
         for (const auto& x : *p) {
           if (!usable(x)) continue;
-          const bool ok = pass == 0 ? agrees(x) && x.subject : pass == 1 ? agrees(x) : x.subject;
+          const bool ok = pass == 0 ? agrees(x) && x.subject : agrees(x);
           if (!ok) continue;
           // The same parts said twice are one candidate.
           if (std::none_of(best.begin(), best.end(), [&](const auto* y) { return y->parts == x.parts; }))
             best.push_back(&x);
         }
-        if (!best.empty()) pool = p;
       }
     }
-    if (best.empty()) {
-      for (const auto* p : pools)
-        if (!p->empty() && !pool) pool = p;
-      if (!pool)
-        fail(r, fmt::format("'{}': there is nothing earlier for it to refer to; name the part", m.text));
-      best.push_back(&pool->back());
+    if (best.empty() && plural) {
+      // "those two", "both": the single parts the previous clause or line placed.
+      for (const auto* p : pools) {
+        PartSet u;
+        std::size_t n = 0;
+        std::string words;
+        for (const auto& x : *p)
+          if (x.subject && x.parts.size() == 1 && usable(x)) {
+            u = u | x.parts;
+            ++n;
+            words += (words.empty() ? "" : " and ") + x.words;
+          }
+        if (n >= 2) {
+          union_.push_back({u, true, words});
+          best.push_back(&union_.back());
+          break;
+        }
+      }
     }
+    if (best.empty())
+      fail(r, fmt::format("'{}': nothing {} was mentioned just before, so I cannot tell what it means; name the part{}",
+                          m.text, plural ? "plural" : "single", plural ? "s" : ""));
     // Two different candidates that are equally good: an ambiguity the user resolves. The
     // latest is the default reading.
     const DialogueContext::Mention* chosen = best.back();
@@ -209,7 +223,20 @@ class Resolver {
           return m;
         }
       }
-      const PartSet free = kind - bound_elsewhere(r.adjective, kind) - singled_;
+      PartSet free = kind - bound_elsewhere(r.adjective, kind) - singled_;
+      // The part whose id has the adjective in it ("centre_block" for "the centre red block").
+      PartSet named;
+      free.for_each([&](std::size_t i) {
+        const std::string& id = as().parts[i].id;
+        std::size_t at = 0;
+        while ((at = id.find(r.adjective, at)) != std::string::npos) {
+          const bool starts = at == 0 || id[at - 1] == '_';
+          const bool ends = at + r.adjective.size() == id.size() || id[at + r.adjective.size()] == '_';
+          if (starts && ends) named.insert(i);
+          at += 1;
+        }
+      });
+      if (named.size() == 1) free = named;
       if (!free.empty()) kind = free;
       if (names_kind) single_antecedent_ = kind | bound_elsewhere(r.adjective, kind);
       m.single = true;
@@ -313,7 +340,7 @@ class Resolver {
   /// Leaves out of a set reference the parts that accepted advice already orders the other way
   /// round with every part of `other`.
   void leave_out(Meaning& m, const PartSet& other, bool before) {
-    if (m.single || m.excluded) return;
+    if (m.single || m.excluded || m.complement) return;
     PartSet out;
     bool by_advice = false;
     m.parts.for_each([&](std::size_t x) {
@@ -502,7 +529,13 @@ class Resolver {
       if (flat.size() < 2) fail_clause("'in that order' needs at least two parts to order");
       for (auto& m : flat) items.push_back({std::move(m)});
     } else {
-      for (const auto& item : c.items) items.push_back(side(item, c.pinned_start && items.empty()));
+      for (const auto& item : c.items) {
+        items.push_back(side(item, c.pinned_start && items.empty()));
+        // "one bolt, then the other three": the head is chosen before "the other" is read.
+        if (items.size() == 1 && !c.pinned_start)
+          for (auto& m : items.front())
+            if (m.single) choose(m, all_ - m.kind, true);
+      }
     }
     if (c.pinned_start) edge_order(items.front(), false, out);
     for (std::size_t i = 0; i + 1 < items.size(); ++i) order(items[i], items[i + 1], out);
@@ -535,12 +568,11 @@ class Resolver {
     out_.notes.push_back(fmt::format("adds nothing: the order of {} is left free{}", fmt::join(texts, " and "), ordered));
     mention(s, true);
     // A freedom orders nothing: "next, X" still follows what was ordered before it.
+    // "next, X" after a freedom follows the parts it left free.
     if (out_.predicates.empty()) {
-      out_.context.shape = ctx_.shape;
-      out_.context.subject = ctx_.subject;
-      out_.context.other = ctx_.other;
-      out_.context.has_tail = ctx_.has_tail;
-      out_.context.tail = ctx_.tail;
+      out_.context.shape = Shape::None;
+      out_.context.has_tail = !parts.empty();
+      out_.context.tail = parts;
     }
   }
 
@@ -642,6 +674,7 @@ class Resolver {
   std::vector<std::unique_ptr<ast::Ref>> flat_refs_;
   std::vector<DialogueContext::Mention> sentence_mentions_, clause_mentions_;
   PartSet clause_named_;  ///< parts the references of the current clause name so far
+  std::deque<DialogueContext::Mention> union_;  ///< "those two": mentions made of several
   std::vector<const std::string*> adjectives_;  ///< per resolved reference, its instance adjective
   const std::string* adjective_ = nullptr;
   PartSet singled_;

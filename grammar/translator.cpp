@@ -662,7 +662,6 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
                   }
                 }
               }
-              if (!victim && !refs.empty() && !new_groups.empty()) victim = refs.front();
               if (victim && !new_words.empty()) {
                 const std::size_t vb = old_norm->source[victim->begin];
                 const std::size_t ve = old_norm->source_end[std::max(victim->begin, victim->end) - 1];
