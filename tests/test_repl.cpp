@@ -134,6 +134,20 @@ TEST(Repl, BadOptionsAreUnusable) {
   EXPECT_NE(r.err.find("--pace"), std::string::npos);
 }
 
+TEST(Repl, AByteOrderMarkBeforeTheFirstLineIsDropped) {
+  // Issue 12, item 5: a file saved by an editor that writes a BOM.
+  auto r = run_heed({"--json"}, "\xEF\xBB\xBFStart with one yellow block\nthe spacer before the shaft\n");
+  EXPECT_EQ(r.status, 0) << r.err;
+  auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_TRUE(lines[0]["ok"].get<bool>()) << lines[0].dump();
+  EXPECT_EQ(lines[0]["added"].size(), 8u);
+  // Only where the input starts: later the same bytes are an unknown word, at column 1.
+  auto later = run_heed({}, "Start with one yellow block\n\xEF\xBB\xBFthe spacer before the shaft\n");
+  EXPECT_EQ(later.status, 1);
+  EXPECT_EQ(later.err.rfind("<stdin>:2:1: ", 0), 0u) << later.err;
+}
+
 TEST(Repl, BinaryGarbageIsAnErrorLineNotACrash) {
   std::string junk = "\xff\xfe\x01\x02 before \x80\n";
   junk += std::string(100000, 'a') + "\n";

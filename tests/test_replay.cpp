@@ -28,6 +28,17 @@ TEST(Transcript, FormatCommentsAndBlankLines) {
   EXPECT_EQ((*r)[1].column, 9);
 }
 
+TEST(Transcript, AByteOrderMarkAtTheStartIsDropped) {
+  // Issue 12, item 5: columns count from after the mark, as an editor shows them.
+  auto r = parse_transcript("\xEF\xBB\xBF" "0: Start with yellow\n", "t.txt");
+  ASSERT_TRUE(r) << format_as(r.error());
+  ASSERT_EQ(r->size(), 1u);
+  EXPECT_EQ((*r)[0].episode, 0u);
+  EXPECT_EQ((*r)[0].sentence, "Start with yellow");
+  EXPECT_EQ((*r)[0].column, 4);
+  EXPECT_EQ(error_of("\xEF\xBB\xBF" "12 Start\n"), "t.txt:1:4: expected ':' after the episode number");
+}
+
 TEST(Transcript, ErrorsSayWhereAndWhat) {
   EXPECT_EQ(error_of("Start with yellow\n"),
             "t.txt:1:1: expected an episode number at the start of the line, e.g. '155: Start with the shaft'");

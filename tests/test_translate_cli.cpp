@@ -75,6 +75,17 @@ TEST(TranslateCli, FailuresAreReportedAndChangeNothing) {
   EXPECT_EQ(j[4]["sequences"], 181440);
 }
 
+TEST(TranslateCli, AByteOrderMarkAtTheStartIsDropped) {
+  // Issue 12, item 5.
+  auto r = run_heed({"translate", "--json"}, "\xEF\xBB\xBFStart with one yellow block\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = json_lines(r.out);
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0]["ok"], true) << j[0].dump();
+  EXPECT_EQ(j[0]["sentence"], "Start with one yellow block");
+  EXPECT_EQ(j[0]["added"].size(), 8u);
+}
+
 TEST(TranslateCli, TextModeGolden) {
   auto r = run_heed({"translate"},
                     "Start with yellow\nYellow after red\nthe shaft before the lever and the spacer before the lever\n"

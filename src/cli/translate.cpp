@@ -10,6 +10,7 @@
 
 #include "common.hpp"
 #include "grammar/translator.hpp"
+#include "heed/bom.hpp"
 #include "heed/constraints.hpp"
 #include "heed/counting.hpp"
 
@@ -61,7 +62,8 @@ int run_translate(const TranslateOptions& opt, Io& io) {
   KnowledgeBase kb(a);
   const Translator translator(a);
   std::string line;
-  while (std::getline(io.in, line)) {
+  for (bool first = true; std::getline(io.in, line); first = false) {
+    if (first) strip_bom_in_place(line);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const AdviceOutcome o = give_advice(translator, kb, line);
     const SequenceCount count = count_sequences(kb, /*with_physical=*/false);

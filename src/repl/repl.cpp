@@ -9,6 +9,7 @@
 #include <istream>
 #include <ostream>
 
+#include "heed/bom.hpp"
 #include "heed/counting.hpp"
 #include "repl/line_editor.hpp"
 #include "repl/session.hpp"
@@ -65,6 +66,7 @@ int run_batch(Session& s, Streams& io) {
   int failures = 0;
   while (std::getline(io.in, line)) {
     ++line_no;
+    if (line_no == 1) strip_bom_in_place(line);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     // Every answer starts from a settled trainer, so that the output depends on the seed only.
     s.settle();
@@ -116,12 +118,13 @@ int run_terminal(const ReplOptions& options, Streams& io) {
   }
   {
     LineEditor editor(LineEditor::default_history_file(), completion_words(s.assembly));
-    for (;;) {
+    for (bool first = true;; first = false) {
       auto line = editor.read_line([&] { return s.prompt(); }, wake[0], [&] { pending.store(false); });
       if (!line) {
         io.out << '\n';
         break;
       }
+      if (first) strip_bom_in_place(*line);  // a pasted file's byte-order mark
       Reply r = s.handle_line(*line);
       if (!r.ok) {
         fmt::print(io.out, "error: {}\n", r.error ? r.error->message : r.text);

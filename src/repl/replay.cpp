@@ -5,11 +5,14 @@
 #include <charconv>
 
 #include "grammar/translator.hpp"
+#include "heed/bom.hpp"
 #include "heed/counting.hpp"
 
 namespace heed::repl {
 
-Expected<std::vector<TranscriptLine>> parse_transcript(std::string_view text, const std::string& source) {
+Expected<std::vector<TranscriptLine>> parse_transcript(std::string_view whole, const std::string& source) {
+  // Columns count from after a byte-order mark, as an editor shows them.
+  const std::string_view text = strip_bom(whole);
   std::vector<TranscriptLine> out;
   int line_no = 0;
   std::size_t pos = 0;
