@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <sstream>
+#include <utility>
 
 #include "support/test_support.hpp"
 
@@ -67,10 +69,82 @@ TEST(Cli, BadArgumentsExitTwoWithAMessage) {
   EXPECT_NE(r.err.find("--no-such-flag"), std::string::npos);
   auto g = run_heed({"generate", "--parts", "many"});
   EXPECT_EQ(g.status, 2);
-  EXPECT_NE(g.err.find("many"), std::string::npos);
+  EXPECT_EQ(g.err, "heed: --parts must be a whole number between 1 and 128, not 'many'\n"
+                   "Run 'heed generate --help' for the usage.\n");
   auto k = run_heed({"generate", "--parts", "3", "--kinds", "9"});
   EXPECT_EQ(k.status, 2);
-  EXPECT_EQ(k.err, "heed generate: --kinds: must be between 1 and 3 (the number of parts, at most 192), not 9\n");
+  // Issue 12, item 12: the limit is the number of parts (never the 192 kinds the generator could name).
+  EXPECT_EQ(k.err, "heed generate: --kinds must be between 1 and 3 (no more kinds than the 3 parts), not 9\n");
+  auto many = run_heed({"generate", "--parts", "10", "--kinds", "30"});
+  EXPECT_EQ(many.status, 2);
+  EXPECT_EQ(many.err, "heed generate: --kinds must be between 1 and 10 (no more kinds than the 10 parts), not 30\n");
+}
+
+/// The first line of standard error of `heed ARGS` (the refusal), with its exit status.
+std::pair<int, std::string> refusal(const std::vector<std::string>& args) {
+  auto r = run_heed(args, "");
+  return {r.status, r.err.substr(0, r.err.find('\n'))};
+}
+
+TEST(Cli, NumericOptionsStateTheirRangeInWords) {
+  // Issue 12, item 9: not "Value 0 not in range 0.000000 to 1797693134862315708145...".
+  using R = std::pair<int, std::string>;
+  EXPECT_EQ(refusal({"experiment", "--runs", "0"}), R(2, "heed: --runs must be between 1 and 100000, not 0"));
+  EXPECT_EQ(refusal({"experiment", "--episodes", "0"}), R(2, "heed: --episodes must be between 1 and 100000000, not 0"));
+  EXPECT_EQ(refusal({"experiment", "--epsilon", "2"}), R(2, "heed: --epsilon must be between 0 and 1, not 2"));
+  EXPECT_EQ(refusal({"experiment", "--omega", "0.4"}), R(2, "heed: --omega must be between 0.5 and 1, not 0.4"));
+  EXPECT_EQ(refusal({"experiment", "--omega", "half"}), R(2, "heed: --omega must be a number between 0.5 and 1, not 'half'"));
+  EXPECT_EQ(refusal({"experiment", "--weight", "inf"}),
+            R(2, "heed: --weight must be a number between 0.001 and 1000000, not 'inf'"));
+  EXPECT_EQ(refusal({"replay", "t.txt", "--runs", "100001"}), R(2, "heed: --runs must be between 1 and 100000, not 100001"));
+  EXPECT_EQ(refusal({"replay", "t.txt", "--threads", "2000"}), R(2, "heed: --threads must be between 0 and 1024, not 2000"));
+  EXPECT_EQ(refusal({"generate", "--relations", "17"}), R(2, "heed: --relations must be between 0 and 16, not 17"));
+  EXPECT_EQ(refusal({"bench", "--repetitions", "0"}), R(2, "heed: --repetitions must be between 1 and 1000, not 0"));
+  EXPECT_EQ(refusal({"bench", "--advice", "65"}), R(2, "heed: --advice must be between 0 and 64, not 65"));
+  EXPECT_EQ(refusal({"--pace", "1e10"}), R(2, "heed: --pace must be between 0 and 1000000000, not 1e10"));
+  EXPECT_EQ(refusal({"--seed", "18446744073709551616"}),
+            R(2, "heed: --seed must be between 0 and 18446744073709551615, not 18446744073709551616"));
+  // The largest seed is a seed.
+  EXPECT_EQ(run_heed({"--seed", "18446744073709551615", "--json"}, ":status\n").status, 0);
+}
+
+TEST(Cli, NegativeNumbersAreRefusedNotWrappedAround) {
+  // Issue 12, item 10: -1 became 18446744073709551615.
+  using R = std::pair<int, std::string>;
+  EXPECT_EQ(refusal({"--seed", "-1"}), R(2, "heed: --seed must be between 0 and 18446744073709551615, not -1"));
+  EXPECT_EQ(refusal({"--budget", "-1"}), R(2, "heed: --budget must be between 0 and 1000000000, not -1"));
+  EXPECT_EQ(refusal({"generate", "--parts", "-1"}), R(2, "heed: --parts must be between 1 and 128, not -1"));
+  EXPECT_EQ(refusal({"generate", "--seed", "-3"}), R(2, "heed: --seed must be between 0 and 18446744073709551615, not -3"));
+  EXPECT_EQ(refusal({"experiment", "--threads", "-2"}), R(2, "heed: --threads must be between 0 and 1024, not -2"));
+  EXPECT_EQ(refusal({"replay", "t.txt", "--episodes", "-5"}),
+            R(2, "heed: --episodes must be between 1 and 100000000, not -5"));
+  EXPECT_EQ(refusal({"bench", "--seconds", "-1"}), R(2, "heed: --seconds must be between 0.01 and 3600, not -1"));
+  EXPECT_EQ(refusal({"--pace", "-3"}), R(2, "heed: --pace must be between 0 and 1000000000, not -3"));
+}
+
+TEST(Cli, HelpStatesTheRangeOfEveryNumericOption) {
+  // Issue 12, item 9: every option that takes a number says which numbers, in words.
+  for (const std::string cmd : {"", "generate", "replay", "experiment", "bench"}) {
+    std::vector<std::string> args;
+    if (!cmd.empty()) args.push_back(cmd);
+    args.emplace_back("--help");
+    auto r = run_heed(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    test::expect_golden("help_" + (cmd.empty() ? std::string("heed") : cmd) + ".txt", r.out);
+    // Each option line whose value is a number (UINT, FLOAT) names its range; a long help
+    // text wraps onto the next line, so look at the option line and the one after it.
+    std::istringstream lines(r.out);
+    std::vector<std::string> all;
+    for (std::string l; std::getline(lines, l);) all.push_back(l);
+    std::size_t numeric = 0;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (all[i].find(" UINT") == std::string::npos && all[i].find(" FLOAT") == std::string::npos) continue;
+      ++numeric;
+      const std::string text = all[i] + (i + 1 < all.size() ? all[i + 1] : "");
+      EXPECT_NE(text.find("(between "), std::string::npos) << "heed " << cmd << " --help: " << all[i];
+    }
+    EXPECT_GE(numeric, 3u) << cmd;
+  }
 }
 
 }  // namespace

@@ -43,9 +43,9 @@ TEST(Generate, SeveralPartsPerKind) {
 }
 
 TEST(Generate, RejectsBadSizes) {
-  EXPECT_EQ(format_as(generate_assembly({.parts = 0}).error()), "--parts: must be between 1 and 128, not 0");
+  EXPECT_EQ(format_as(generate_assembly({.parts = 0}).error()), "--parts must be between 1 and 128, not 0");
   EXPECT_EQ(format_as(generate_assembly({.parts = 5, .kinds = 6}).error()),
-            "--kinds: must be between 1 and 5 (the number of parts, at most 192), not 6");
+            "--kinds must be between 1 and 5 (no more kinds than the 5 parts), not 6");
   EXPECT_FALSE(generate_assembly({.parts = 500}));
 }
 

@@ -46,6 +46,35 @@ TEST(ReplDb, ResumesAdviceAndTraining) {
   EXPECT_EQ(b[1]["plan"], a[2]["plan"]);
 }
 
+TEST(ReplDb, ADifferentSeedOnAResumedSessionIsRefused) {
+  // Issue 12, item 10: --seed was silently ignored on a resumed session.
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  ASSERT_EQ(run_heed({"--db", db, "--json", "-s", "5"}, "The lever goes after the shaft.\n").status, 0);
+  const std::string before = test::read_file(db);
+  auto other = run_heed({"--db", db, "--json", "--seed", "6"}, ":status\n");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_EQ(other.err, "heed: " + db + ": the session was started with seed 5, not 6: leave out --seed, or use another file\n");
+  EXPECT_TRUE(other.out.empty());
+  EXPECT_EQ(test::read_file(db), before);
+  // The same seed, or none, resumes it.
+  auto same = run_heed({"--db", db, "--json", "-s", "5"}, ":status\n");
+  ASSERT_EQ(same.status, 0) << same.err;
+  auto none = run_heed({"--db", db}, ":status\n");
+  ASSERT_EQ(none.status, 0) << none.err;
+  EXPECT_EQ(none.out.rfind("method improved, seed 5;", 0), 0u) << none.out;
+}
+
+TEST(ReplDb, AMissingDirectoryIsNotCalledReadOnly) {
+  // Issue 12, item 12.
+  TempDir dir;
+  const auto db = dir.file("missing/s.heed");
+  auto r = run_heed({"--db", db}, "The lever goes after the shaft.\n");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "heed: " + db + ": the directory " + dir.file("missing") +
+                       " does not exist: heed cannot create the session there\n");
+}
+
 TEST(ReplDb, SaveNeverOverwritesAndLoadReplaces) {
   TempDir dir;
   const auto a = dir.file("a.heed"), b = dir.file("b.heed"), copy = dir.file("copy.heed");

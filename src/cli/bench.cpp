@@ -418,7 +418,8 @@ std::string scale_gnuplot(const std::string& csv, const std::string& output, con
 int run_scale(const BenchOptions& o, Io& io) {
   auto sizes = parse_sizes(o.sizes);
   if (!sizes) {
-    fmt::print(io.err, "heed: --sizes: a comma-separated list of part counts between 2 and {}\n", kMaxParts);
+    fmt::print(io.err, "heed: --sizes must be a comma-separated list of part counts between 2 and {}, not '{}'\n", kMaxParts,
+               o.sizes);
     return 2;
   }
   auto methods = learn::parse_methods(o.methods);
@@ -621,19 +622,24 @@ Runner register_bench(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   add_assembly_option(app, o->assembly);
   app.add_flag("--json", o->json, "Print one JSON object");
-  app.add_option("--seconds", o->seconds, "CPU seconds per method for the throughput measurement")->capture_default_str();
-  app.add_option("--repetitions", o->repetitions, "Repetitions (throughput) and runs per dialogue (latency); medians")
+  add_number(app, "--seconds", o->seconds, "CPU seconds per method for the throughput measurement", 0.01, 3600.0)
       ->capture_default_str();
-  app.add_option("--seed", o->seed, "Seed of the learners and of generated advice")->capture_default_str();
+  add_number(app, "--repetitions", o->repetitions, "Repetitions (throughput) and runs per dialogue (latency); medians",
+             1U, 1000U)
+      ->capture_default_str();
+  add_number(app, "--seed", o->seed, "Seed of the learners and of generated advice", std::uint64_t{0}, UINT64_MAX)
+      ->capture_default_str();
   app.add_option("--transcript", o->transcripts,
                  "Advice latency over this transcript's sentences (repeatable; default on Cranfield: the paper's "
                  "participants 2 and 5; elsewhere: generated advice, one constraint per step)");
-  app.add_option("--advice", o->advice, "Generated advice constraints per part")->capture_default_str();
+  add_number(app, "--advice", o->advice, "Generated advice constraints per part", 0.0, 64.0)->capture_default_str();
   app.add_flag("--scale", o->scale, "Scaling study on generated assemblies (--sizes, --runs, --csv, --plot)");
-  app.add_option("--sizes", o->sizes, "--scale: part counts")->capture_default_str();
+  app.add_option("--sizes", o->sizes, fmt::format("--scale: part counts, each between 2 and {}", kMaxParts))
+      ->capture_default_str();
   app.add_option("--methods", o->methods, "--scale: irl-pbrs and/or improved")->capture_default_str();
-  app.add_option("--runs", o->runs, "--scale: seeded runs per size")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--cap", o->cap_seconds, "--scale: seconds before a run counts as not converging")->capture_default_str();
+  add_number(app, "--runs", o->runs, "--scale: seeded runs per size", 1U, 100'000U)->capture_default_str();
+  add_number(app, "--cap", o->cap_seconds, "--scale: seconds before a run counts as not converging", 0.01, 86400.0)
+      ->capture_default_str();
   app.add_option("--csv", o->csv, "--scale: write one row per run to FILE ('-': stdout)");
   app.add_option("--plot", o->plot, "--scale: plot time and table memory against parts into FILE.svg or FILE.png");
   return [o](Io& io) { return run_bench(*o, io); };

@@ -4,11 +4,63 @@
 #include <fmt/ostream.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <cerrno>
+
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
 namespace heed::cli {
+
+namespace detail {
+
+namespace {
+std::string number_words(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1e18) return fmt::format("{:.0f}", v);
+  return fmt::format("{}", v);
+}
+}  // namespace
+
+std::string range_words(double lo, double hi) {
+  return fmt::format("between {} and {}", number_words(lo), number_words(hi));
+}
+
+std::string range_words(std::uint64_t lo, std::uint64_t hi) { return fmt::format("between {} and {}", lo, hi); }
+
+std::string check_whole(const std::string& name, const std::string& text, std::uint64_t lo, std::uint64_t hi) {
+  const std::string range = range_words(lo, hi);
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) {
+    const bool negative = text.size() > 1 && text.front() == '-' &&
+                          text.find_first_not_of("0123456789", 1) == std::string::npos;
+    if (negative) return fmt::format("{} must be {}, not {}", name, range, text);
+    return fmt::format("{} must be a whole number {}, not '{}'", name, range, text);
+  }
+  const auto first = text.find_first_not_of('0');
+  const std::string v = first == std::string::npos ? "0" : text.substr(first);
+  const std::string top = std::to_string(hi), bottom = std::to_string(lo);
+  // Compared as digit strings: no conversion can overflow.
+  auto less = [](const std::string& a, const std::string& b) { return a.size() != b.size() ? a.size() < b.size() : a < b; };
+  if (less(v, bottom) || less(top, v)) return fmt::format("{} must be {}, not {}", name, range, text);
+  return {};
+}
+
+std::string check_real(const std::string& name, const std::string& text, double lo, double hi) {
+  const std::string range = range_words(lo, hi);
+  errno = 0;
+  char* end = nullptr;
+  const double v = text.empty() ? 0.0 : std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || std::isspace(static_cast<unsigned char>(text.front())) ||
+      !std::isfinite(v))
+    return fmt::format("{} must be a number {}, not '{}'", name, range, text);
+  if (!(v >= lo && v <= hi)) return fmt::format("{} must be {}, not {}", name, range, text);
+  return {};
+}
+
+}  // namespace detail
 
 void add_assembly_option(CLI::App& app, std::string& spec) {
   spec = kDefaultAssembly;

@@ -75,15 +75,18 @@ Runner register_experiment(CLI::App& app) {
   auto o = std::make_shared<ExperimentOptions>();
   add_assembly_option(app, o->assembly);
   app.add_option("--methods", o->methods, "Comma-separated: irl-pbrs, irl-fb, irl-fbws, improved")->capture_default_str();
-  app.add_option("--runs", o->runs, "Independent seeded runs per method")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--episodes", o->episodes, "Training episodes per run")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--seed", o->seed, "Seed; run i uses an engine seeded from (seed, i)")->capture_default_str();
-  app.add_option("--threads", o->threads, "Worker threads (default: all cores); results do not depend on it");
+  add_number(app, "--runs", o->runs, "Independent seeded runs per method", 1U, 100'000U)->capture_default_str();
+  add_number(app, "--episodes", o->episodes, "Training episodes per run", 1U, 100'000'000U)->capture_default_str();
+  add_number(app, "--seed", o->seed, "Seed; run i uses an engine seeded from (seed, i)", std::uint64_t{0}, UINT64_MAX)
+      ->capture_default_str();
+  add_number(app, "--threads", o->threads, "Worker threads (0, the default: all cores); results do not depend on it", 0U,
+             1024U);
   app.add_option("--csv", o->csv, "Write one row per method and episode to FILE ('-': stdout)");
   app.add_option("--plot", o->plot, "Draw Figures 4 and 5 with gnuplot into FILE.svg or FILE.png");
-  app.add_option("--omega", o->omega, "Learning-rate exponent, alpha = 1/n^omega, in [0.5, 1]")->capture_default_str();
-  app.add_option("--epsilon", o->epsilon, "Exploration probability, in [0, 1]")->capture_default_str();
-  app.add_option("--weight", o->weight, "Weight w of a violated constraint in the potential")->capture_default_str();
+  add_number(app, "--omega", o->omega, "Learning-rate exponent, alpha = 1/n^omega", 0.5, 1.0)->capture_default_str();
+  add_number(app, "--epsilon", o->epsilon, "Exploration probability", 0.0, 1.0)->capture_default_str();
+  add_number(app, "--weight", o->weight, "Weight w of a violated constraint in the potential", 0.001, 1e6)
+      ->capture_default_str();
   app.add_flag("--finished-only-potential", o->finished_only,
                "Evaluate the potential on the finished set only (paper-literal; telescopes away, see docs/learning.md)");
   return [o](Io& io) { return run_experiment_cmd(*o, io); };

@@ -51,10 +51,12 @@ int run_generate(const GenerateCliOptions& o, Io& io) {
 
 Runner register_generate(CLI::App& app) {
   auto o = std::make_shared<GenerateCliOptions>();
-  app.add_option("-n,--parts", o->gen.parts, "Number of parts")->capture_default_str();
-  app.add_option("-k,--kinds", o->gen.kinds, "Number of kinds (colour and part name)")->capture_default_str();
-  app.add_option("-s,--seed", o->gen.seed, "Random seed")->capture_default_str();
-  app.add_option("--relations", o->gen.relations_per_part, "Physical precedence relations per part")
+  add_number(app, "-n,--parts", o->gen.parts, "Number of parts", std::size_t{1}, kMaxParts)->capture_default_str();
+  add_number(app, "-k,--kinds", o->gen.kinds, "Number of kinds (colour and part name), at most one per part",
+             std::size_t{1}, kMaxParts)
+      ->capture_default_str();
+  add_number(app, "-s,--seed", o->gen.seed, "Random seed", std::uint64_t{0}, UINT64_MAX)->capture_default_str();
+  add_number(app, "--relations", o->gen.relations_per_part, "Physical precedence relations per part", 0.0, 16.0)
       ->capture_default_str();
   app.add_option("-o,--output", o->output, "Write to this file instead of standard output");
   app.add_flag("--force", o->force, "Overwrite an existing output file");

@@ -167,11 +167,12 @@ Runner register_replay(CLI::App& app) {
   app.add_option("transcript", o->file, "Transcript: lines 'EPISODE: sentence' (# comments)")->required();
   add_assembly_option(app, o->assembly);
   app.add_option("-m,--method", o->method, "irl-pbrs, irl-fb, irl-fbws or improved")->capture_default_str();
-  app.add_option("--runs", o->runs, "Independent seeded runs")->capture_default_str()->check(CLI::Range(1u, 100000u));
-  app.add_option("--episodes", o->episodes, "Training episodes per run (default: last sentence + 100)")
-      ->check(CLI::Range(1u, 100000000u));
-  app.add_option("-s,--seed", o->seed, "Seed of run 0 (run i uses a seed derived from it)")->capture_default_str();
-  app.add_option("--threads", o->threads, "Threads (default: all cores)")->check(CLI::Range(0u, 1024u));
+  add_number(app, "--runs", o->runs, "Independent seeded runs", 1U, 100'000U)->capture_default_str();
+  add_number(app, "--episodes", o->episodes, "Training episodes per run (default: last sentence + 100)", 1U,
+             100'000'000U);
+  add_number(app, "-s,--seed", o->seed, "Seed of run 0 (run i uses a seed derived from it)", std::uint64_t{0}, UINT64_MAX)
+      ->capture_default_str();
+  add_number(app, "--threads", o->threads, "Threads (0, the default: all cores)", 0U, 1024U);
   app.add_option("--csv", o->csv, "Write per-episode statistics to FILE ('-': standard output)");
   app.add_option("--plot", o->plot, "Draw Figure 8 with gnuplot into FILE.svg or FILE.png");
   app.add_flag("--json", o->json, "Print one JSON object");

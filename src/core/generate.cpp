@@ -24,14 +24,15 @@ std::size_t below(std::mt19937_64& rng, std::size_t n) { return static_cast<std:
 
 Expected<Assembly> generate_assembly(const GenerateOptions& opt) {
   if (opt.parts < 1 || opt.parts > kMaxParts)
-    return Diagnostic{"--parts", 0, 0, fmt::format("must be between 1 and {}, not {}", kMaxParts, opt.parts)};
-  const std::size_t max_kinds = kColours.size() * kNames.size();
-  if (opt.kinds < 1 || opt.kinds > std::min(opt.parts, max_kinds))
-    return Diagnostic{"--kinds", 0, 0,
-                      fmt::format("must be between 1 and {} (the number of parts, at most {}), not {}",
-                                  std::min(opt.parts, max_kinds), max_kinds, opt.kinds)};
+    return Diagnostic{"", 0, 0, fmt::format("--parts must be between 1 and {}, not {}", kMaxParts, opt.parts)};
+  // Every part count up to kMaxParts has enough distinct kinds: the number of parts is the limit.
+  static_assert(kColours.size() * kNames.size() >= kMaxParts);
+  if (opt.kinds < 1 || opt.kinds > opt.parts)
+    return Diagnostic{"", 0, 0,
+                      fmt::format("--kinds must be between 1 and {} (no more kinds than the {} part{}), not {}", opt.parts,
+                                  opt.parts, opt.parts == 1 ? "" : "s", opt.kinds)};
   if (!(opt.relations_per_part >= 0.0) || opt.relations_per_part > 16.0)
-    return Diagnostic{"--relations", 0, 0, "must be between 0 and 16"};
+    return Diagnostic{"", 0, 0, fmt::format("--relations must be between 0 and 16, not {}", opt.relations_per_part)};
 
   std::mt19937_64 rng(opt.seed);
   Assembly a;

@@ -19,6 +19,7 @@ struct ReplOptions {
   std::string db;                ///< --db FILE: keep the session in this SQLite database ("" = none)
   bool assembly_given = false;   ///< -a was on the command line (else a stored session's assembly is used)
   bool method_given = false;     ///< -m was on the command line (else a stored session's method is used)
+  bool seed_given = false;       ///< -s was on the command line (a stored session keeps its own seed)
 };
 
 struct Streams {

@@ -126,6 +126,10 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
       return Diagnostic{options.db, 0, 0,
                         fmt::format("the session was trained with method {}, not {}: leave out --method, or use another file",
                                     learn::to_string(db->settings().method), learn::to_string(*m))};
+    if (options.seed_given && db->settings().seed != options.seed)
+      return Diagnostic{options.db, 0, 0,
+                        fmt::format("the session was started with seed {}, not {}: leave out --seed, or use another file",
+                                    db->settings().seed, options.seed)};
     s->assembly = db->assembly();
     s->db = std::make_unique<store::Database>(std::move(db).value());
     s->translator = std::make_unique<Translator>(s->assembly);

@@ -308,6 +308,11 @@ Expected<Database> Database::open(const std::string& path, Mode mode, const Asse
       if (dir.empty()) dir = ".";
       if (state->exists && (no_write_bits(path) || ::access(path.c_str(), W_OK) != 0))
         return diag(path, "the file is read-only: heed cannot record the session in it (heed plan can still read it)");
+      std::error_code dir_ec;
+      if (!fs::exists(dir, dir_ec))
+        return diag(path, fmt::format("the directory {} does not exist: heed cannot create the session there", dir.string()));
+      if (!fs::is_directory(dir, dir_ec))
+        return diag(path, fmt::format("{} is not a directory: heed cannot create the session there", dir.string()));
       if (no_write_bits(dir) || ::access(dir.c_str(), W_OK) != 0)
         return diag(path, fmt::format("the directory {} is read-only: heed cannot {} the session there",
                                       dir.string(), state->exists ? "record" : "create"));
