@@ -63,6 +63,18 @@ TEST(Cli, GenerateWritesWhatInfoReads) {
   EXPECT_NE(clash.err.find("already exists"), std::string::npos);
 }
 
+TEST(Cli, GenerateChecksTheOutputFirst) {
+  // Issue 12, item 11.
+  test::TempDir dir;
+  const std::string missing = dir.file("missing");
+  auto r = run_heed({"generate", "--parts", "12", "--kinds", "4", "-o", missing + "/g.toml"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "heed: --output " + missing + "/g.toml: the directory " + missing + " does not exist\n");
+  auto folder = run_heed({"generate", "--parts", "12", "--kinds", "4", "--force", "-o", dir.path()});
+  EXPECT_EQ(folder.status, 2);
+  EXPECT_EQ(folder.err, "heed: --output " + dir.path() + ": is a directory, not a file\n");
+}
+
 TEST(Cli, BadArgumentsExitTwoWithAMessage) {
   auto r = run_heed({"info", "--no-such-flag"});
   EXPECT_EQ(r.status, 2);

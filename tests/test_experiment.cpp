@@ -1,6 +1,8 @@
 // heed experiment: CSV format, determinism across thread counts, summary, errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "heed/learn/experiment.hpp"
@@ -71,6 +73,36 @@ TEST(Experiment, Errors) {
   auto r = run_experiment(no_ref, ExperimentConfig{});
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("reference sequence"), std::string::npos);
+}
+
+TEST(Experiment, OutputsAreCheckedBeforeTheRun) {
+  // Issue 12, item 11: the whole experiment ran, then exited 1 on an unusable output.
+  test::TempDir dir;
+  const std::vector<std::string> base = {"experiment", "--runs", "2", "--episodes", "5"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return test::run_heed(args);
+  };
+  const std::string missing = dir.file("missing");
+  auto plot = with({"--plot", missing + "/f.svg"});
+  EXPECT_EQ(plot.status, 2);
+  EXPECT_EQ(plot.err, "heed: --plot " + missing + "/f.svg: the directory " + missing + " does not exist\n");
+  EXPECT_TRUE(plot.out.empty()) << plot.out;
+  auto csv = with({"--csv", missing + "/r.csv"});
+  EXPECT_EQ(csv.status, 2);
+  EXPECT_EQ(csv.err, "heed: --csv " + missing + "/r.csv: the directory " + missing + " does not exist\n");
+  EXPECT_TRUE(csv.out.empty()) << csv.out;
+  auto folder = with({"--csv", dir.path()});
+  EXPECT_EQ(folder.status, 2);
+  EXPECT_EQ(folder.err, "heed: --csv " + dir.path() + ": is a directory, not a file\n");
+  const std::string locked = dir.file("locked.csv");
+  std::ofstream(locked) << "keep\n";
+  std::filesystem::permissions(locked, std::filesystem::perms::owner_read);
+  auto ro = with({"--csv", locked});
+  EXPECT_EQ(ro.status, 2);
+  EXPECT_EQ(ro.err, "heed: --csv " + locked + ": the file is read-only\n");
+  EXPECT_EQ(test::read_file(locked), "keep\n");
 }
 
 TEST(Experiment, PlotWithGnuplot) {

@@ -118,6 +118,17 @@ TEST(Replay, CsvAndBadArguments) {
   auto past = test::run_heed({"replay", test::source_path("assemblies/transcripts/cranfield-participant2.txt"), "--episodes", "100"});
   EXPECT_EQ(past.status, 2);
   EXPECT_EQ(past.err, "heed replay: advice at episode 155 is past the last episode (99)\n");
+  // Issue 12, item 11: outputs are checked before the runs.
+  const std::string nodir = dir.file("missing");
+  auto unusable = test::run_heed({"replay", test::source_path("assemblies/transcripts/cranfield-participant2.txt"),
+                                  "--csv", nodir + "/r.csv"});
+  EXPECT_EQ(unusable.status, 2);
+  EXPECT_EQ(unusable.err, "heed: --csv " + nodir + "/r.csv: the directory " + nodir + " does not exist\n");
+  EXPECT_TRUE(unusable.out.empty()) << unusable.out;
+  // Issue 12, item 12: not "the transcript has no sentence".
+  auto folder = test::run_heed({"replay", dir.path()});
+  EXPECT_EQ(folder.status, 2);
+  EXPECT_EQ(folder.err, "heed replay: " + dir.path() + ": is a directory, not a transcript\n");
   auto missing = test::run_heed({"replay", "/nonexistent"});
   EXPECT_EQ(missing.status, 2);
   EXPECT_EQ(missing.err, "heed replay: /nonexistent: cannot open the transcript\n");

@@ -436,6 +436,8 @@ int run_scale(const BenchOptions& o, Io& io) {
     fmt::print(io.err, "heed: --plot needs --csv FILE (the plot reads it)\n");
     return 2;
   }
+  if (!o.csv.empty() && !output_possible("--csv", o.csv, io)) return 2;
+  if (!o.plot.empty() && !output_possible("--plot", o.plot, io)) return 2;
   if (!o.plot.empty() && !plot_possible(o.plot, io)) return 2;
   std::vector<ScaleRow> rows;
   auto progress = progress_bar(io, "runs");

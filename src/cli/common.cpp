@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -9,6 +10,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <fstream>
 #include <sstream>
@@ -87,6 +89,37 @@ bool find_in_path(const std::string& program) {
   while (std::getline(ss, dir, ':'))
     if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
   return false;
+}
+
+bool output_possible(const std::string& option, const std::string& path, Io& io) {
+  if (path == "-") return true;
+  namespace fs = std::filesystem;
+  auto refuse = [&](const std::string& why) {
+    fmt::print(io.err, "heed: {} {}: {}\n", option, path, why);
+    return false;
+  };
+  // Write bits as well as access(2): root may write anywhere, but a file or directory
+  // marked read-only is respected.
+  auto read_only = [](const fs::path& p) {
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0) return false;
+    return (st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || ::access(p.c_str(), W_OK) != 0;
+  };
+  if (path.empty()) return refuse("the file name is empty");
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (fs::exists(st)) {
+    if (fs::is_directory(st)) return refuse("is a directory, not a file");
+    if (read_only(path)) return refuse("the file is read-only");
+    return true;
+  }
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  const auto dst = fs::status(dir, ec);
+  if (!fs::exists(dst)) return refuse(fmt::format("the directory {} does not exist", dir.string()));
+  if (!fs::is_directory(dst)) return refuse(fmt::format("{} is not a directory", dir.string()));
+  if (read_only(dir)) return refuse(fmt::format("the directory {} is read-only", dir.string()));
+  return true;
 }
 
 bool write_text_file(const std::string& path, const std::string& text, Io& io) {

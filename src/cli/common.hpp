@@ -67,6 +67,10 @@ void add_assembly_option(CLI::App& app, std::string& spec);
 std::optional<Assembly> load_or_report(const std::string& spec, Io& io);
 /// Is `program` an executable on PATH?
 bool find_in_path(const std::string& program);
+/// Can `path`, the value of `option`, be written (checked before any work starts)? Says
+/// why not on io.err ("heed: --plot /nonexistent/f.svg: the directory /nonexistent does not
+/// exist") and returns false; the caller exits 2. "-" (standard output) always can.
+bool output_possible(const std::string& option, const std::string& path, Io& io);
 /// Writes a whole file; on failure says so on io.err and returns false.
 bool write_text_file(const std::string& path, const std::string& text, Io& io);
 /// Quotes for /bin/sh.

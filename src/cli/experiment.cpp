@@ -34,6 +34,9 @@ int run_experiment_cmd(const ExperimentOptions& o, Io& io) {
     fmt::print(io.err, "heed: {}\n", methods.error().message);
     return 2;
   }
+  // Every output is checked before the experiment runs, not after.
+  if (!o.csv.empty() && !output_possible("--csv", o.csv, io)) return 2;
+  if (!o.plot.empty() && !output_possible("--plot", o.plot, io)) return 2;
   if (!o.plot.empty() && !plot_possible(o.plot, io)) return 2;
   learn::ExperimentConfig cfg;
   cfg.methods = *methods;

@@ -20,6 +20,13 @@ struct GenerateCliOptions {
 };
 
 int run_generate(const GenerateCliOptions& o, Io& io) {
+  const bool to_file = !o.output.empty() && o.output != "-";
+  std::error_code ec;
+  if (to_file && !o.force && std::filesystem::exists(o.output, ec)) {
+    fmt::print(io.err, "heed generate: {}: already exists (use --force to overwrite)\n", o.output);
+    return 2;
+  }
+  if (to_file && !output_possible("--output", o.output, io)) return 2;
   auto a = generate_assembly(o.gen);
   if (!a) {
     fmt::print(io.err, "heed generate: {}\n", format_as(a.error()));
@@ -28,14 +35,9 @@ int run_generate(const GenerateCliOptions& o, Io& io) {
   const std::string text = fmt::format("# {}\n# Made by: heed generate --parts {} --kinds {} --seed {} --relations {}\n{}",
                                        a->description, o.gen.parts, o.gen.kinds, o.gen.seed,
                                        o.gen.relations_per_part, to_toml(*a));
-  if (o.output.empty() || o.output == "-") {
+  if (!to_file) {
     io.out << text;
     return 0;
-  }
-  std::error_code ec;
-  if (!o.force && std::filesystem::exists(o.output, ec)) {
-    fmt::print(io.err, "heed generate: {}: already exists (use --force to overwrite)\n", o.output);
-    return 2;
   }
   std::ofstream f(o.output, std::ios::binary | std::ios::trunc);
   f << text;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -70,6 +71,11 @@ unset multiplot
 int run_replay(const ReplayOptions& o, Io& io) {
   auto loaded = load_or_report(o.assembly, io);
   if (!loaded) return 2;
+  std::error_code ec;
+  if (std::filesystem::is_directory(o.file, ec)) {
+    fmt::print(io.err, "heed replay: {}: is a directory, not a transcript\n", o.file);
+    return 2;
+  }
   std::ifstream in(o.file, std::ios::binary);
   if (!in) {
     fmt::print(io.err, "heed replay: {}: cannot open the transcript\n", o.file);
@@ -92,6 +98,9 @@ int run_replay(const ReplayOptions& o, Io& io) {
     fmt::print(io.err, "heed replay: unknown method '{}' (expected irl-pbrs, irl-fb, irl-fbws or improved)\n", o.method);
     return 2;
   }
+  // Every output is checked before the runs, not after.
+  if (!o.csv.empty() && !output_possible("--csv", o.csv, io)) return 2;
+  if (!o.plot.empty() && !output_possible("--plot", o.plot, io)) return 2;
   if (!o.plot.empty() && !plot_possible(o.plot, io)) return 2;
   learn::ScheduleConfig cfg;
   cfg.method = *method;
