@@ -1,6 +1,9 @@
 #include "heed/assembly.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include "heed/reserved_words.hpp"
 
 #include "support/test_support.hpp"
 
@@ -111,6 +114,79 @@ TEST(Assembly, ErrorsNameFileLineAndProblem) {
             "bad.toml:1:13: the reference sequence lists 1 of the 2 parts; it must list every part once");
   EXPECT_EQ(error_of("[[part]]\nid = \"A b\"\ncolour = \"red\"\nname = \"x\"\n"),
             "bad.toml:2:6: invalid part id 'A b': use lower-case letters, digits and '_', not starting with a digit");
+}
+
+TEST(Assembly, TheReasonsAreTheRightOnes) {
+  // Issue 12, item 12: the documented field name, and first/last said as such, not as a
+  // cycle through a relation the file never wrote.
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\nname = \"x\"\n"), "bad.toml:1:1: part 'a' is missing the field 'colour'");
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"red\"\ncolor = \"blue\"\nname = \"x\"\n"),
+            "bad.toml:4:9: part 'a' has both 'colour' and 'color': give one of them");
+  EXPECT_EQ(parse_assembly("[[part]]\nid = \"a\"\ncolor = \"Red\"\nname = \"x\"\n", "us.toml")->parts[0].colour, "red");
+  EXPECT_EQ(error_of(std::string(kTwoParts) + "[physical]\nfirst = \"a\"\nlast = [\"a\"]\n"),
+            "bad.toml:13:9: part 'a' is in physical.last and in physical.first (bad.toml:12:9): a part cannot be both "
+            "first and last");
+  EXPECT_EQ(error_of(std::string(kTwoParts) + "[physical]\nfirst = [\"a\", \"b\"]\n"),
+            "bad.toml:12:15: physical.first lists 'b' after 'a' (bad.toml:12:10): only one part can come before every "
+            "other part; use physical.precedence for the rest");
+  EXPECT_EQ(error_of(std::string(kTwoParts) + "[physical]\nlast = [\"b\", \"a\"]\n"),
+            "bad.toml:12:14: physical.last lists 'a' after 'b' (bad.toml:12:9): only one part can come after every "
+            "other part; use physical.precedence for the rest");
+  // A one-part assembly may call its part both.
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"red\"\nname = \"x\"\n[physical]\nfirst = \"a\"\nlast = \"a\"\n"),
+            "loaded");
+}
+
+/// kTwoParts with `extra` lines added to part b (line 12 on).
+std::string two_parts_and(std::string_view extra_b) { return std::string(kTwoParts) + std::string(extra_b); }
+
+TEST(Assembly, AmbiguousVocabularyIsRefusedNamingBothUses) {
+  // Issue 12, item 1: such files loaded, and "the shaft before the peg" became a part before itself.
+  EXPECT_EQ(error_of(two_parts_and("synonyms = [\"crate\", \"peg\"]\n")),
+            "bad.toml:11:22: the synonym 'peg' of part 'b' is also the name of part 'a' (bad.toml:6:8): \"the peg\" "
+            "could mean either; choose another synonym");
+  EXPECT_EQ(error_of(two_parts_and("plural = \"peg\"\n")),
+            "bad.toml:11:10: the plural 'peg' of part 'b' is also the name of part 'a' (bad.toml:6:8): \"the peg\" "
+            "could mean either; choose another plural");
+  EXPECT_EQ(error_of(two_parts_and("[[part]]\nid = \"c\"\ncolour = \"box\"\nname = \"lid\"\n")),
+            "bad.toml:13:10: the colour 'box' of part 'c' is also the name of part 'b' (bad.toml:10:8): \"the box\" "
+            "could mean either; choose another colour");
+  EXPECT_EQ(error_of(two_parts_and("[[part]]\nid = \"c\"\ncolour = \"green\"\nname = \"pegs\"\n")),
+            "bad.toml:14:8: the name 'pegs' of part 'c' is also the plural (made from the name) of part 'a' "
+            "(bad.toml:6:8): \"the pegs\" could mean either; choose another name");
+  // Grammar words, in any of the four places.
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"before\"\nname = \"x\"\n"),
+            "bad.toml:3:10: the colour 'before' of part 'a' uses 'before', a word of the advice grammar (as in \"the red "
+            "pegs before the shaft\" or \"start with the lever\"): a sentence could not tell them apart; choose another "
+            "colour");
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"red\"\nname = \"last plate\"\n"),
+            "bad.toml:4:8: the name 'last plate' of part 'a' uses 'last', a word of the advice grammar (as in \"the red "
+            "pegs before the shaft\" or \"start with the lever\"): a sentence could not tell them apart; choose another "
+            "name");
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"red\"\nname = \"x\"\nsynonyms = [\"y\", \"then\"]\n"),
+            "bad.toml:5:18: the synonym 'then' of part 'a' uses 'then', a word of the advice grammar (as in \"the red "
+            "pegs before the shaft\" or \"start with the lever\"): a sentence could not tell them apart; choose another "
+            "synonym");
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"red\"\nname = \"x\"\nplural = \"xs or ys\"\n"),
+            "bad.toml:5:10: the plural 'xs or ys' of part 'a' uses 'or', a word of the advice grammar (as in \"the red "
+            "pegs before the shaft\" or \"start with the lever\"): a sentence could not tell them apart; choose another "
+            "plural");
+  for (std::string_view w : kReservedWords) {
+    const std::string file = fmt::format("[[part]]\nid = \"a\"\ncolour = \"red\"\nname = \"{} peg\"\n", w);
+    EXPECT_NE(error_of(file).find(fmt::format("uses '{}', a word of the advice grammar", w)), std::string::npos) << w;
+  }
+}
+
+TEST(Assembly, SharedWordsThatAreNotAmbiguousStillLoad) {
+  // Two kinds may share a synonym (it names both, as "peg" names round and square pegs);
+  // parts of one kind share everything; a part may list its own name as a synonym.
+  EXPECT_EQ(error_of(two_parts_and("synonyms = [\"thing\"]\n[[part]]\nid = \"c\"\ncolour = \"red\"\nname = \"lid\"\n"
+                                   "synonyms = [\"thing\", \"lid\"]\n[[part]]\nid = \"d\"\ncolour = \"blue\"\n"
+                                   "name = \"peg\"\n")),
+            "loaded");
+  // Words that only contain a grammar word are fine: "orange" holds "or", "another" holds "not".
+  EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"orange\"\nname = \"another bolt\"\n"), "loaded");
+  for (const auto& name : builtin_assembly_names()) EXPECT_TRUE(load_assembly(name)) << name;
 }
 
 TEST(Assembly, MissingFileAndUnknownBuiltin) {

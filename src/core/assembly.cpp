@@ -13,6 +13,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "heed/reserved_words.hpp"
+
 
 namespace heed {
 namespace detail {
@@ -61,8 +63,78 @@ struct LoadError {
   std::string message;
 };
 
+/// One word or phrase of an assembly's vocabulary, where the file gives it.
+struct Use {
+  enum What { Colour, Name, Plural, MadePlural, Synonym };
+  PartIndex part;
+  What what;
+  std::string phrase;
+  const toml::node* at;
+
+  bool noun() const { return what != Colour; }
+  std::string_view label() const {
+    switch (what) {
+      case Colour: return "colour";
+      case Name: return "name";
+      case Plural: return "plural";
+      case MadePlural: return "plural (made from the name)";
+      case Synonym: return "synonym";
+    }
+    return "word";
+  }
+};
+
 struct Loader {
   std::string source;
+
+  std::string where_text(const toml::node* at) const {
+    if (at == nullptr) return source;
+    return fmt::format("{}:{}:{}", source, at->source().begin.line, at->source().begin.column);
+  }
+
+  /// Refuses a vocabulary that a sentence could not read one way only: a colour, name,
+  /// plural or synonym that uses a word of the grammar ("before", "first", ...), a noun of one
+  /// kind of part that is a name or plural of another kind ("the shaft" would mean both), or
+  /// a colour that is also a noun. Names both uses with file:line:column.
+  void check_vocabulary(const Assembly& a, const std::vector<Use>& uses) const {
+    for (const Use& u : uses) {
+      std::size_t start = 0;
+      while (start < u.phrase.size()) {
+        const std::size_t sp = std::min(u.phrase.find(' ', start), u.phrase.size());
+        const std::string_view word = std::string_view(u.phrase).substr(start, sp - start);
+        if (is_reserved_word(word))
+          fail(u.at, fmt::format("the {} '{}' of part '{}' uses '{}', a word of the advice grammar (as in \"the red pegs "
+                                 "before the shaft\" or \"start with the lever\"): a sentence could not tell them apart; "
+                                 "choose another {}",
+                                 u.label(), u.phrase, a.parts[u.part].id, word,
+                                 u.what == Use::MadePlural ? "name or give a plural" : std::string(u.label())));
+        start = sp + 1;
+      }
+    }
+    for (std::size_t i = 0; i < uses.size(); ++i) {
+      const Use& u = uses[i];
+      for (std::size_t j = 0; j < i; ++j) {
+        const Use& v = uses[j];
+        if (u.phrase != v.phrase) continue;
+        const Part& pu = a.parts[u.part];
+        const Part& pv = a.parts[v.part];
+        bool clash = false;
+        if (u.noun() != v.noun()) {
+          clash = true;  // a colour that is also a noun: "the orange"
+        } else if (u.noun() && pu.name != pv.name) {
+          // Two kinds of part (different names) may share a synonym: it then names both, as
+          // "peg" names round and square pegs. A noun that is one kind's name or plural may
+          // not name another kind too.
+          clash = !(u.what == Use::Synonym && v.what == Use::Synonym);
+        }
+        if (!clash) continue;
+        fail(u.at, fmt::format("the {} '{}' of part '{}' is also the {} of part '{}' ({}): \"the {}\" could mean either; "
+                               "choose another {}",
+                               u.label(), u.phrase, pu.id, v.label(), pv.id, where_text(v.at), u.phrase,
+                               u.what == Use::MadePlural ? "name or give a plural" : std::string(u.label())));
+      }
+    }
+  }
 
   [[noreturn]] void fail(const toml::node* at, std::string message) const {
     int line = 0, col = 0;
@@ -152,6 +224,7 @@ struct Loader {
     if (arr->empty()) fail(parts, "the assembly has no parts");
     if (arr->size() > kMaxParts) fail(parts, fmt::format("too many parts: {} (at most {})", arr->size(), kMaxParts));
     std::map<std::string, int> seen;
+    std::vector<Use> uses;
     for (const auto& node : *arr) {
       const toml::table& t = *node.as_table();
       check_keys(t, {"id", "colour", "color", "name", "plural", "synonyms", "recipe"}, "a [[part]]");
@@ -162,7 +235,10 @@ struct Loader {
       if (!valid_id(p.id)) fail(t.get("id"), fmt::format("invalid part id '{}': use lower-case letters, digits and '_', not starting with a digit", p.id));
       if (auto [it, fresh] = seen.emplace(p.id, p.line); !fresh)
         fail(t.get("id"), fmt::format("duplicate part id '{}' (first declared on line {})", p.id, it->second));
-      const char* colour_key = t.contains("colour") ? "colour" : "color";
+      // `color` is accepted for `colour`; the documented name is the one a missing field gets.
+      if (t.contains("colour") && t.contains("color"))
+        fail(t.get("color"), fmt::format("{} has both 'colour' and 'color': give one of them", where));
+      const char* colour_key = t.contains("color") ? "color" : "colour";
       p.colour = lower(req_string(t, colour_key, where));
       p.name = lower(req_string(t, "name", where));
       for (auto* field : {&p.colour, &p.name})
@@ -174,8 +250,18 @@ struct Loader {
           p.synonyms.push_back(lower(syn));
         }
       p.recipe = t.contains("recipe") ? recipe(*t.get("recipe"), where) : default_r;
+      const PartIndex index = static_cast<PartIndex>(a.parts.size());
+      uses.push_back({index, Use::Colour, p.colour, t.get(colour_key)});
+      uses.push_back({index, Use::Name, p.name, t.get("name")});
+      uses.push_back({index, t.contains("plural") ? Use::Plural : Use::MadePlural, p.plural,
+                      t.contains("plural") ? t.get("plural") : t.get("name")});
+      if (const toml::node* s = t.get("synonyms")) {
+        std::size_t k = 0;
+        for (auto& [syn, at] : string_list(*s, "synonyms")) uses.push_back({index, Use::Synonym, p.synonyms[k++], at});
+      }
       a.parts.push_back(std::move(p));
     }
+    check_vocabulary(a, uses);
 
     auto part_ref = [&](const std::pair<std::string, const toml::node*>& ref, std::string_view what) {
       auto idx = a.find(ref.first);
@@ -196,15 +282,33 @@ struct Loader {
           where_pair.push_back(at);
         }
       };
+      // Only one part can come before (after) every other one; say so, rather than report
+      // a cycle through a relation the file never wrote.
+      std::optional<std::pair<PartIndex, const toml::node*>> first;
       if (const toml::node* f = pt->get("first"))
         for (auto& ref : string_list(*f, "physical.first")) {
           PartIndex x = part_ref(ref, "physical.first");
+          if (first && first->first != x)
+            fail(ref.second, fmt::format("physical.first lists '{}' after '{}' ({}): only one part can come before every "
+                                         "other part; use physical.precedence for the rest",
+                                         ref.first, a.parts[first->first].id, where_text(first->second)));
+          if (!first) first.emplace(x, ref.second);
           for (PartIndex o = 0; o < a.size(); ++o)
             if (o != x) add(x, o, ref.second);
         }
+      std::optional<std::pair<PartIndex, const toml::node*>> last;
       if (const toml::node* l = pt->get("last"))
         for (auto& ref : string_list(*l, "physical.last")) {
           PartIndex x = part_ref(ref, "physical.last");
+          if (first && first->first == x && a.size() > 1)
+            fail(ref.second, fmt::format("part '{}' is in physical.last and in physical.first ({}): a part cannot be both "
+                                         "first and last",
+                                         ref.first, where_text(first->second)));
+          if (last && last->first != x)
+            fail(ref.second, fmt::format("physical.last lists '{}' after '{}' ({}): only one part can come after every "
+                                         "other part; use physical.precedence for the rest",
+                                         ref.first, a.parts[last->first].id, where_text(last->second)));
+          if (!last) last.emplace(x, ref.second);
           for (PartIndex o = 0; o < a.size(); ++o)
             if (o != x) add(o, x, ref.second);
         }
