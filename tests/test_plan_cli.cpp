@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -96,6 +97,35 @@ TEST(PlanCli, ExportHasTheAdviceHistoryAndThePlan) {
   auto no_json = run_heed({"export", "--db", db});
   EXPECT_EQ(no_json.status, 2);
   EXPECT_NE(no_json.err.find("--json"), std::string::npos);
+}
+
+/// The names of the files in `dir`, sorted.
+std::vector<std::string> files_in(const std::string& dir) {
+  std::vector<std::string> v;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) v.push_back(e.path().filename().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+TEST(PlanCli, ReadingCommandsLeaveNoWalOrShmFiles) {
+  // Issue 12, item 14: heed plan and heed export left s.heed-wal and s.heed-shm behind.
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  ASSERT_EQ(run_heed({"--db", db, "--json"}, lines(kSentences)).status, 0);
+  ASSERT_EQ(files_in(dir.path()), std::vector<std::string>{"s.heed"});
+  const std::string stored = test::read_file(db);
+  auto plan = run_heed({"plan", "--db", db, "--json"});
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  EXPECT_EQ(json::parse(plan.out)["plan"].size(), 9u);
+  EXPECT_EQ(files_in(dir.path()), std::vector<std::string>{"s.heed"});
+  auto text = run_heed({"plan", "--db", db});
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_EQ(files_in(dir.path()), std::vector<std::string>{"s.heed"});
+  auto exported = run_heed({"export", "--db", db, "--json"});
+  ASSERT_EQ(exported.status, 0) << exported.err;
+  EXPECT_EQ(json::parse(exported.out)["advice"].size(), kSentences.size());
+  EXPECT_EQ(files_in(dir.path()), std::vector<std::string>{"s.heed"});
+  EXPECT_EQ(test::read_file(db), stored);
 }
 
 TEST(PlanCli, BadFilesAreClearErrors) {

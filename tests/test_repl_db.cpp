@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 
 #include "support/test_support.hpp"
@@ -117,6 +118,21 @@ TEST(ReplDb, LoadChecksTheAssemblyAndTheFile) {
   EXPECT_NE(lines[2]["error"].get<std::string>().find("none.heed: no such file"), std::string::npos);
   EXPECT_TRUE(lines[3]["advice"].empty());
   EXPECT_EQ(test::read_file(junk), "not a session");
+}
+
+TEST(ReplDb, LoadLeavesNoWalOrShmFilesBehind) {
+  // Issue 12, item 14: :load reads the file; reading creates nothing next to it.
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  ASSERT_EQ(run_heed({"--db", db, "--json"}, "The lever goes after the shaft.\n").status, 0);
+  ASSERT_FALSE(std::filesystem::exists(db + "-wal"));
+  auto r = run_heed({"--json"}, ":load " + db + "\n:advice\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 2U);
+  EXPECT_EQ(sentences(lines[1]), std::vector<std::string>{"The lever goes after the shaft."});
+  EXPECT_FALSE(std::filesystem::exists(db + "-wal"));
+  EXPECT_FALSE(std::filesystem::exists(db + "-shm"));
 }
 
 TEST(ReplDb, ResetEmptiesTheStoredSession) {

@@ -107,6 +107,16 @@ Expected<FileState> file_state(const std::string& path) {
   return FileState{true, size};
 }
 
+/// The URI that opens `path` as an immutable database: no locks, no -wal or -shm files.
+std::string immutable_uri(const std::string& path) {
+  std::string uri = "file:";
+  for (char c : fs::absolute(path).string()) {
+    if (c == '%' || c == '?' || c == '#') uri += fmt::format("%{:02X}", static_cast<unsigned char>(c));
+    else uri += c;
+  }
+  return uri + "?immutable=1";
+}
+
 std::uint32_t be(const unsigned char* p, int n) {
   std::uint32_t v = 0;
   for (int i = 0; i < n; ++i) v = (v << 8) | p[i];
@@ -321,10 +331,23 @@ Expected<Database> Database::open(const std::string& path, Mode mode, const Asse
     auto impl = std::make_unique<Impl>();
     impl->path = path;
     impl->read_only = !writing;
-    int flags = writing ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY;
-    if (mode == Mode::Create) flags |= SQLITE_OPEN_CREATE;
+    // A WAL database opened by an ordinary read-only connection makes FILE-wal and FILE-shm
+    // and leaves them behind (a reader cannot checkpoint, so it never deletes them). Without
+    // FILE-wal no writer is connected (a writer keeps it while it runs) and every committed
+    // transaction is in the file itself: read it as immutable, which creates nothing. With
+    // FILE-wal (heed --db running) read through the WAL as usual: its files exist already.
+    std::error_code wal_ec;
+    const bool immutable = !writing && !fs::exists(path + "-wal", wal_ec) && !wal_ec;
     sqlite3* raw = nullptr;
-    int rc = sqlite3_open_v2(path.c_str(), &raw, flags | SQLITE_OPEN_NOFOLLOW, nullptr);
+    int rc = SQLITE_OK;
+    if (immutable) {
+      rc = sqlite3_open_v2(immutable_uri(path).c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOFOLLOW,
+                           nullptr);
+    } else {
+      int flags = writing ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY;
+      if (mode == Mode::Create) flags |= SQLITE_OPEN_CREATE;
+      rc = sqlite3_open_v2(path.c_str(), &raw, flags | SQLITE_OPEN_NOFOLLOW, nullptr);
+    }
     impl->conn = sql::Connection(raw);
     if (rc != SQLITE_OK) return impl->fail(rc, "cannot open the database");
     sqlite3_extended_result_codes(raw, 1);
@@ -335,19 +358,13 @@ Expected<Database> Database::open(const std::string& path, Mode mode, const Asse
     auto app = impl->pragma_int("application_id");
     fs::path dir = fs::path(path).parent_path();
     if (dir.empty()) dir = ".";
-    if (!app && !writing && ::access(dir.c_str(), W_OK) != 0) {
+    if (!app && !writing && !immutable && ::access(dir.c_str(), W_OK) != 0) {
       // A read-only directory holding a WAL database without its -shm file: read it as
       // immutable (nobody can be writing it: a writer would have created FILE-wal there).
       std::error_code ec;
       if (!fs::exists(path + "-wal", ec)) {
-        std::string uri = "file:";
-        for (char c : fs::absolute(path).string()) {
-          if (c == '%' || c == '?' || c == '#') uri += fmt::format("%{:02X}", static_cast<unsigned char>(c));
-          else uri += c;
-        }
-        uri += "?immutable=1";
         raw = nullptr;
-        rc = sqlite3_open_v2(uri.c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+        rc = sqlite3_open_v2(immutable_uri(path).c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
         impl->conn = sql::Connection(raw);
         if (rc != SQLITE_OK) return impl->fail(rc, "cannot open the database");
         sqlite3_extended_result_codes(raw, 1);
