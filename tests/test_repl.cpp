@@ -126,6 +126,21 @@ TEST(Repl, CommandsAnswerInJson) {
   EXPECT_NE(lines[5]["help"].get<std::string>().find(":forget N"), std::string::npos);
 }
 
+TEST(Repl, HelpSpeaksTheLoadedAssemblysWords) {
+  // Issue 12, item 13: :help showed Cranfield's sentences on every assembly.
+  auto r = run_heed({"--json", "--assembly", "pyramid"}, ":help\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 1u);
+  const std::string help = lines[0]["help"].get<std::string>();
+  test::expect_golden("help_examples_pyramid.txt", help);
+  for (const char* cranfield : {"shaft", "peg", "faceplate", "lever", "spacer", "purple"})
+    EXPECT_EQ(help.find(cranfield), std::string::npos) << cranfield;
+  auto c = run_heed({}, ":help\n");
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(c.out, test::read_file(test::source_path("tests/golden/help_examples_cranfield.txt")) + "\n");
+}
+
 TEST(Repl, BadOptionsAreUnusable) {
   EXPECT_EQ(run_heed({"--method", "sarsa"}, "").status, 2);
   EXPECT_EQ(run_heed({"--assembly", "/nonexistent.toml"}, "").status, 2);

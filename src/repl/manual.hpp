@@ -1,22 +1,11 @@
 #pragma once
-// The small advice manual that the paper's GUI showed, and the command list.
+// The command list of :help. The advice part of :help, in the loaded assembly's own words,
+// is built by help_text() (repl/examples.hpp).
 #include <string_view>
 
 namespace heed::repl {
 
-inline constexpr std::string_view kManual = R"(Tell the cobot what you know about the order of the parts, the way you would tell a
-colleague. Refer to parts by colour, by name, or both: "the yellow faceplate", "red pegs",
-"the shaft", "all blue parts", "one yellow block", "the other yellow block".
-
-  Start with one yellow block.            End with the other faceplate.
-  Place the red pegs before the spacer.   The lever goes after the shaft.
-  Blue before green, then purple.         First the shaft, then the lever, and finally the spacer.
-  Place all red, blue and white objects before the green, purple and yellow block.
-  Don't place the lever before the spacer.
-  Preferably put the spacer before the lever.   (soft advice: a lower weight)
-  Always position before assembling.            (advice about the actions on a part)
-
-Commands start with ':'
+inline constexpr std::string_view kCommandHelp = R"(Commands start with ':'
   :help             this text               :plan          the greedy plan, with its actions
   :status           training statistics     :advice        the accepted advice, numbered
   :undo             retract the last advice :forget N      retract advice N

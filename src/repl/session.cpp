@@ -10,7 +10,7 @@
 
 #include "heed/counting.hpp"
 #include "heed/graph.hpp"
-#include "repl/manual.hpp"
+#include "repl/examples.hpp"
 #include "repl/sparkline.hpp"
 
 namespace heed::repl {
@@ -288,7 +288,8 @@ Reply Session::handle_line(const std::string& raw) {
   auto snap = [&] { return settle(); };
 
   if (cmd == "help" || cmd == "h" || cmd == "?") {
-    r.text = std::string(kManual);
+    if (help.empty()) help = help_text(assembly, *translator);  // built once, in this assembly's words
+    r.text = help;
     r.json["help"] = r.text;
     return r;
   }

@@ -45,6 +45,7 @@ struct Session {
   Assembly assembly;
   std::unique_ptr<KnowledgeBase> kb;
   std::unique_ptr<Translator> translator;  ///< the assembly's vocabulary, built once
+  std::string help;                        ///< the :help text, built at the first :help
   learn::Method method = learn::Method::Improved;
   learn::Hyperparameters hyper;
   std::unique_ptr<LearnerTrainer> trainer;
