@@ -20,6 +20,13 @@ struct GenerateCliOptions {
 };
 
 int run_generate(const GenerateCliOptions& o, Io& io) {
+  const bool to_file = !o.output.empty() && o.output != "-";
+  std::error_code ec;
+  if (to_file && !o.force && std::filesystem::exists(o.output, ec)) {
+    fmt::print(io.err, "heed generate: {}: already exists (use --force to overwrite)\n", o.output);
+    return 2;
+  }
+  if (to_file && !output_possible("--output", o.output, io)) return 2;
   auto a = generate_assembly(o.gen);
   if (!a) {
     fmt::print(io.err, "heed generate: {}\n", format_as(a.error()));
@@ -28,14 +35,9 @@ int run_generate(const GenerateCliOptions& o, Io& io) {
   const std::string text = fmt::format("# {}\n# Made by: heed generate --parts {} --kinds {} --seed {} --relations {}\n{}",
                                        a->description, o.gen.parts, o.gen.kinds, o.gen.seed,
                                        o.gen.relations_per_part, to_toml(*a));
-  if (o.output.empty() || o.output == "-") {
+  if (!to_file) {
     io.out << text;
     return 0;
-  }
-  std::error_code ec;
-  if (!o.force && std::filesystem::exists(o.output, ec)) {
-    fmt::print(io.err, "heed generate: {}: already exists (use --force to overwrite)\n", o.output);
-    return 2;
   }
   std::ofstream f(o.output, std::ios::binary | std::ios::trunc);
   f << text;
@@ -51,10 +53,12 @@ int run_generate(const GenerateCliOptions& o, Io& io) {
 
 Runner register_generate(CLI::App& app) {
   auto o = std::make_shared<GenerateCliOptions>();
-  app.add_option("-n,--parts", o->gen.parts, "Number of parts")->capture_default_str();
-  app.add_option("-k,--kinds", o->gen.kinds, "Number of kinds (colour and part name)")->capture_default_str();
-  app.add_option("-s,--seed", o->gen.seed, "Random seed")->capture_default_str();
-  app.add_option("--relations", o->gen.relations_per_part, "Physical precedence relations per part")
+  add_number(app, "-n,--parts", o->gen.parts, "Number of parts", std::size_t{1}, kMaxParts)->capture_default_str();
+  add_number(app, "-k,--kinds", o->gen.kinds, "Number of kinds (colour and part name), at most one per part",
+             std::size_t{1}, kMaxParts)
+      ->capture_default_str();
+  add_number(app, "-s,--seed", o->gen.seed, "Random seed", std::uint64_t{0}, UINT64_MAX)->capture_default_str();
+  add_number(app, "--relations", o->gen.relations_per_part, "Physical precedence relations per part", 0.0, 16.0)
       ->capture_default_str();
   app.add_option("-o,--output", o->output, "Write to this file instead of standard output");
   app.add_flag("--force", o->force, "Overwrite an existing output file");

@@ -10,7 +10,7 @@
 
 #include "heed/counting.hpp"
 #include "heed/graph.hpp"
-#include "repl/manual.hpp"
+#include "repl/examples.hpp"
 #include "repl/sparkline.hpp"
 
 namespace heed::repl {
@@ -126,6 +126,10 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
       return Diagnostic{options.db, 0, 0,
                         fmt::format("the session was trained with method {}, not {}: leave out --method, or use another file",
                                     learn::to_string(db->settings().method), learn::to_string(*m))};
+    if (options.seed_given && db->settings().seed != options.seed)
+      return Diagnostic{options.db, 0, 0,
+                        fmt::format("the session was started with seed {}, not {}: leave out --seed, or use another file",
+                                    db->settings().seed, options.seed)};
     s->assembly = db->assembly();
     s->db = std::make_unique<store::Database>(std::move(db).value());
     s->translator = std::make_unique<Translator>(s->assembly);
@@ -284,7 +288,8 @@ Reply Session::handle_line(const std::string& raw) {
   auto snap = [&] { return settle(); };
 
   if (cmd == "help" || cmd == "h" || cmd == "?") {
-    r.text = std::string(kManual);
+    if (help.empty()) help = help_text(assembly, *translator);  // built once, in this assembly's words
+    r.text = help;
     r.json["help"] = r.text;
     return r;
   }
