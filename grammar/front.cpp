@@ -220,6 +220,7 @@ Vocabulary make_vocabulary(const Assembly& a) {
     add_noun(m + " one", {static_cast<int>(k), false});
     add_noun(m + " ones", {static_cast<int>(k), true});
   }
+  v.named_kinds = v.kinds.size();
   // An engineer's names: every part id names that one part ("bearing1", "bolt3").
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::string id = a.parts[i].id;
@@ -326,9 +327,16 @@ std::vector<std::string> suggestions(std::string_view word, const Vocabulary& v)
     bool generic;
     std::string word;
   };
+  // Only words worth suggesting: the assembly's own, and the words that order parts.
+  static constexpr std::string_view kKey[] = {"before", "after", "until", "first", "last", "then", "next", "not",
+                                              "never", "except", "between", "start", "begin", "end", "finish", "both",
+                                              "all", "every", "each", "other", "remaining", "rest", "same", "order",
+                                              "matter", "precedes", "follows", "ahead", "earlier", "later", "finally"};
   std::vector<Candidate> c;
   for (const auto& w : v.known_words) {
     if (w.size() < 2 && word.size() > 2) continue;
+    const bool assembly = std::binary_search(v.assembly_words.begin(), v.assembly_words.end(), w);
+    if (!assembly && std::find(std::begin(kKey), std::end(kKey), w) == std::end(kKey)) continue;
     const std::size_t d = edit_distance(word, w);
     if (d <= limit)
       c.push_back({d, !std::binary_search(v.assembly_words.begin(), v.assembly_words.end(), w), w});

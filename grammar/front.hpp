@@ -30,7 +30,8 @@ struct Vocabulary {
   };
   std::vector<std::string> colours;
   std::vector<PartSet> colour_parts;
-  std::vector<Kind> kinds;  ///< one per distinct name or synonym
+  std::vector<Kind> kinds;  ///< one per distinct name or synonym, then one per part id
+  std::size_t named_kinds = 0;  ///< kinds[0, named_kinds) are names and synonyms, the rest part ids
   /// Noun words (singular and plural, multi-word allowed) and what they name; generic
   /// nouns ("part", "objects") have kind == ast::kGeneric.
   std::vector<std::pair<std::string, ast::Noun>> nouns;
@@ -129,7 +130,7 @@ struct CodePoint {
 };
 /// Decodes UTF-8; an invalid byte becomes one invalid code point of one byte.
 std::vector<CodePoint> decode(std::string_view s);
-inline bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == 0xA0 || c == 0xFEFF; }
+inline bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == 0xA0; }
 inline bool is_control(char32_t c) { return c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0); }
 inline bool is_apostrophe(char32_t c) { return c == '\'' || c == 0x2018 || c == 0x2019; }
 inline bool is_ascii_word(char32_t c) {

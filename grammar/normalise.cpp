@@ -647,9 +647,11 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     n.source.insert(n.source.end(), shown.size(), x.begin);
     n.source_end.insert(n.source_end.end(), shown.size(), x.end);
   }
-  n.column.push_back(tidy.back().end_column);
-  n.source.push_back(tidy.back().end);
-  n.source_end.push_back(tidy.back().end);
+  // The end of the text is the end of the last word said, dropped or not: "start with" is
+  // missing a part after "with".
+  n.column.push_back(std::max(tidy.back().end_column, w.empty() ? 0 : w.back().end_column));
+  n.source.push_back(std::max(tidy.back().end, w.empty() ? std::size_t{0} : w.back().end));
+  n.source_end.push_back(n.source.back());
   return n;
 }
 
@@ -666,7 +668,7 @@ Diagnostic unknown_word(const Normalised& n, const Word& w, const Vocabulary& v)
     msg += fmt::format(": did you mean {}?", join_quoted(sugg, " or "));
   } else {
     std::vector<std::string> kinds;
-    for (const auto& k : v.kinds) kinds.push_back(k.singular);
+    for (std::size_t k = 0; k < v.named_kinds; ++k) kinds.push_back(v.kinds[k].singular);
     std::string colours, names;
     for (std::size_t i = 0; i < v.colours.size(); ++i)
       colours += (i == 0 ? "" : i + 1 == v.colours.size() ? " and " : ", ") + v.colours[i];

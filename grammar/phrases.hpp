@@ -125,8 +125,11 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"start everything off", "first"}, {"start it off", "first"}, {"either of the", "one"}, {"either of", "one"},
     {"either", "all"}, {"not matter when", "anyorder"}, {"matter when", "anyorder"}, {"not care when", "anyorder"},
     {"at the end", "last"}, {"at the start", "first"}, {"at the beginning", "first"},
+    {"in that order", "in that order"}, {"in this order", "in that order"}, {"in the given order", "in that order"},
+    {"in the same order", "in that order"}, {"in the order given", "in that order"}, {"in order", "in that order"},
     // relations
-    {"in front of", "before"}, {"before than", "before"}, {"before of", "before"}, {"after of", "after"},
+    {"in front of", "before"}, {"prior to", "before"}, {"ahead of", "before"}, {"earlier than", "before"},
+    {"sooner than", "before"}, {"later than", "after"}, {"before than", "before"}, {"before of", "before"}, {"after of", "after"},
     {"after than", "after"}, {"on top of", "after"}, {"right before", "before"}, {"just before", "before"},
     {"directly before", "before"}, {"immediately before", "before"}, {"straight after", "after"},
     {"right after", "after"}, {"just after", "after"}, {"directly after", "after"},

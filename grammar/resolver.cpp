@@ -109,6 +109,26 @@ class Resolver {
     return *earlier_cache_;
   }
 
+  /// Does the physical precedence alone put a before b?
+  bool physically_before(std::size_t a, std::size_t b) {
+    if (!physical_closure_) {
+      const auto pred = kb_.predecessors(false, true);
+      std::vector<PartSet> before(pred.size());  // before[b]: every part physically before b
+      for (std::size_t i = 0; i < pred.size(); ++i) {
+        PartSet seen = pred[i], frontier = pred[i];
+        while (!frontier.empty()) {
+          PartSet next;
+          frontier.for_each([&](std::size_t p) { next = next | pred[p]; });
+          frontier = next - seen;
+          seen = seen | next;
+        }
+        before[i] = seen;
+      }
+      physical_closure_ = std::move(before);
+    }
+    return b < physical_closure_->size() && (*physical_closure_)[b].contains(a);
+  }
+
   /// Parts bound to an instance adjective other than `adjective`, within `kind`.
   PartSet bound_elsewhere(const std::string& adjective, const PartSet& kind) const {
     PartSet out;
@@ -340,7 +360,7 @@ class Resolver {
   /// Leaves out of a set reference the parts that accepted advice already orders the other way
   /// round with every part of `other`.
   void leave_out(Meaning& m, const PartSet& other, bool before) {
-    if (m.single || m.excluded || m.complement) return;
+    if (m.single || m.excluded) return;
     PartSet out;
     bool by_advice = false;
     m.parts.for_each([&](std::size_t x) {
@@ -351,6 +371,15 @@ class Resolver {
         if (all && !(before ? contradicts(x, o) : contradicts(o, x))) all = false;
       });
       if (!all) return;
+      // "every other part" leaves out only what the physics puts elsewhere: if only accepted
+      // advice is in the way, that is a contradiction to report, not a part to drop silently.
+      if (m.complement) {
+        bool physics = true;
+        rest.for_each([&](std::size_t o) {
+          if (physics && !physically_before(before ? o : x, before ? x : o)) physics = false;
+        });
+        if (!physics) return;
+      }
       out.insert(x);
       rest.for_each([&](std::size_t o) {
         const auto a = static_cast<PartIndex>(before ? o : x), b = static_cast<PartIndex>(before ? x : o);
@@ -668,6 +697,7 @@ class Resolver {
   const PartSet* given_singled_;
   std::optional<PartSet> earlier_cache_;
   std::optional<PartSet> antecedent_;
+  std::optional<std::vector<PartSet>> physical_closure_;
   std::optional<PartSet> single_antecedent_;  ///< the kind of the last single reference ("one red peg")
   const ast::Clause* clause_ = nullptr;
   std::size_t clause_index_ = 0;

@@ -56,7 +56,7 @@ TEST(Assembly, BuiltinsAreTheShippedFiles) {
     const Assembly b = test::builtin(name);
     EXPECT_EQ(to_toml(*file), to_toml(b)) << name;
   }
-  EXPECT_EQ(builtin_assembly_names(), (std::vector<std::string>{"cranfield", "pyramid"}));
+  EXPECT_EQ(builtin_assembly_names(), (std::vector<std::string>{"cranfield", "gearbox", "pyramid"}));
 }
 
 TEST(Assembly, TomlRoundTrips) {
@@ -193,7 +193,7 @@ TEST(Assembly, MissingFileAndUnknownBuiltin) {
   auto a = load_assembly("/nonexistent/x.toml");
   ASSERT_FALSE(a);
   EXPECT_EQ(format_as(a.error()),
-            "/nonexistent/x.toml: no such file, and not a built-in assembly (built-ins: cranfield, pyramid)");
+            "/nonexistent/x.toml: no such file, and not a built-in assembly (built-ins: cranfield, gearbox, pyramid)");
   auto d = load_assembly_file("/");
   ASSERT_FALSE(d);
   EXPECT_EQ(format_as(d.error()), "/: is a directory, not an assembly file");

@@ -4,6 +4,8 @@
 #include <string>
 
 #include "grammar/front.hpp"
+#include "grammar/translator.hpp"
+#include "heed/constraints.hpp"
 #include "support/test_support.hpp"
 
 namespace heed::grammar {
@@ -104,18 +106,25 @@ TEST_F(Grammar, ExpectationPointsAfterKeywords) {
 TEST_F(Grammar, UnknownWordsGetSuggestions) {
   EXPECT_EQ(suggestions("purpel", v), std::vector<std::string>{"purple"});
   EXPECT_EQ(suggestions("shfat", v), std::vector<std::string>{"shaft"});
-  auto t = parse("Purpel before yellow");
-  ASSERT_FALSE(t);
-  EXPECT_EQ(t.error().column, 1);
-  EXPECT_EQ(t.error().message,
-            "unknown word 'purpel' at column 1: did you mean 'purple'?\n  Purpel before yellow\n  ^^^^^^");
+  // An unknown word next to a part could name a part: the Translator refuses it, pointing at it.
+  const KnowledgeBase kb(a);
+  const Translation t = Translator(a).translate("Magenta before yellow", kb);
+  ASSERT_FALSE(t.ok);
+  ASSERT_TRUE(t.error);
+  EXPECT_EQ(t.error->column, 1);
+  EXPECT_EQ(t.error->message.rfind("unknown word 'magenta' at column 1: the colours here are yellow, red, blue", 0), 0u)
+      << t.error->message;
+  EXPECT_NE(t.error->message.find("\n  Magenta before yellow\n  ^^^^^^^"), std::string::npos) << t.error->message;
 }
 
 TEST_F(Grammar, CaretCountsCodePoints) {
-  auto t = parse("r\xc3\xa9" "d before blue");
-  ASSERT_FALSE(t);
-  EXPECT_EQ(t.error().column, 1);
-  EXPECT_NE(t.error().message.find("\n  ^^^"), std::string::npos) << t.error().message;
+  const KnowledgeBase kb(a);
+  const Translation t = Translator(a).translate("r\xc3\xa9" "dd before blue", kb);
+  ASSERT_FALSE(t.ok);
+  ASSERT_TRUE(t.error);
+  EXPECT_EQ(t.error->column, 1);
+  EXPECT_NE(t.error->message.find("\n  ^^^^"), std::string::npos) << t.error->message;
+  EXPECT_EQ(t.error->message.find("\n  ^^^^^"), std::string::npos) << "four code points, five bytes";
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ TEST(Repl, SameSeedSameAnswers) {
 }
 
 TEST(Repl, ErrorsGoToStderrWithLineAndColumnAndTheExitStatusReflectsThem) {
-  auto r = run_heed({"--json"}, "Start with one yellow block\nPlace the purpel block last\n:plan\n");
+  auto r = run_heed({"--json"}, "Start with one yellow block\nPlace the magenta block last\n:plan\n");
   EXPECT_EQ(r.status, 1);
   auto lines = json_lines(r.out);
   ASSERT_EQ(lines.size(), 3u);  // one object per input line, also for the failed one

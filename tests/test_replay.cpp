@@ -52,12 +52,12 @@ TEST(Transcript, ErrorsSayWhereAndWhat) {
 
 TEST(Transcript, ASentenceThatFailsPointsIntoTheFile) {
   const Assembly a = test::builtin("cranfield");
-  auto lines = parse_transcript("0: Start with yellow\n10: Place the purpel part last\n", "t.txt");
+  auto lines = parse_transcript("0: Start with yellow\n10: Place the magenta part last\n", "t.txt");
   ASSERT_TRUE(lines);
   auto p = prepare_replay(a, *lines, "t.txt");
   ASSERT_FALSE(p);
   EXPECT_EQ(p.error().line, 2);
-  EXPECT_EQ(p.error().column, 15);  // "10: " + "Place the " puts 'purpel' at column 15
+  EXPECT_EQ(p.error().column, 15);  // "10: " + "Place the " puts 'magenta' at column 15
   EXPECT_NE(p.error().message.find("purple"), std::string::npos) << p.error().message;
 }
 

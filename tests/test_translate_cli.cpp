@@ -52,7 +52,7 @@ TEST(TranslateCli, Participant5Json) {
 
 TEST(TranslateCli, FailuresAreReportedAndChangeNothing) {
   auto r = run_heed({"translate", "--json"},
-                    "the shaft before the spacer\nGreen before purpel\nthe spacer before the shaft\n\n"
+                    "the shaft before the spacer\nGreen before magenta\nthe spacer before the shaft\n\n"
                     "the shaft before\n");
   ASSERT_EQ(r.status, 0) << r.err;
   auto j = json_lines(r.out);
@@ -62,9 +62,11 @@ TEST(TranslateCli, FailuresAreReportedAndChangeNothing) {
   EXPECT_EQ(j[1]["column"], 14);
   EXPECT_EQ(j[1]["added"], nlohmann::json::array());
   EXPECT_EQ(j[1]["sequences"], 181440);
-  EXPECT_EQ(j[1]["error"], "unknown word 'purpel' at column 14: did you mean 'purple'?\n"
-                           "  Green before purpel\n"
-                           "               ^^^^^^");
+  EXPECT_EQ(j[1]["error"], "unknown word 'magenta' at column 14: the colours here are yellow, red, blue, white, "
+                           "green and purple, and the parts are faceplate, side plate, plate, round peg, square peg, "
+                           "shaft, spacer, separator, lever, pendulum and peg\n"
+                           "  Green before magenta\n"
+                           "               ^^^^^^^");
   EXPECT_EQ(j[2]["ok"], false);
   EXPECT_EQ(j[2]["column"], 1);
   EXPECT_NE(j[2]["error"].get<std::string>().find("advice 1: \"the shaft before the spacer\""), std::string::npos);
@@ -98,6 +100,9 @@ TEST(TranslateCli, TextModeGolden) {
 TEST(TranslateCli, ErrorMessagesGolden) {
   auto r = run_heed({"translate"},
                     "Green before purpel\n"
+                    "Green before magenta\n"
+                    "the bleu pegs before the shaft\n"
+                    "Green before mater\n"
                     "the shaft before\n"
                     "start with\n"
                     "the shaft before the lever the spacer\n"

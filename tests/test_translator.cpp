@@ -144,9 +144,16 @@ TEST_F(Translate, TheOtherAndTheRemaining) {
             "before({plate1, round_peg1, round_peg2, square_peg1, square_peg2, shaft, spacer}, {lever})");
 }
 
-TEST_F(Translate, TheOtherNeedsSomethingSingledOut) {
-  EXPECT_NE(refused("the other red peg before the lever").find("no such part has been singled out yet"),
-            std::string::npos);
+TEST_F(Translate, TheOtherOfTwoIdenticalPartsNeedsNothingSingledOut) {
+  // Two identical red pegs make "the other" meaningful on its own: it is one of them.
+  EXPECT_EQ(one("the other red peg before the lever"), "before({round_peg1}, {lever})");
+  // Of three identical red blocks, "the other" needs one singled out first.
+  const Assembly pyramid = test::builtin("pyramid");
+  KnowledgeBase kp(pyramid);
+  const AdviceOutcome o = give_advice(Translator(pyramid), kp, "the other red block before the yellow block");
+  EXPECT_FALSE(o.ok());
+  EXPECT_NE(o.message().find("no such part has been singled out yet"), std::string::npos) << o.message();
+  EXPECT_TRUE(kp.history().empty());
 }
 
 TEST_F(Translate, StartAndEndBindOnePartOrTheWholeSet) {
