@@ -294,6 +294,7 @@ Vocabulary make_vocabulary(const Assembly& a) {
   add_table(v.known_words, phrases::kInstanceAdjectives);
   add_table(v.known_words, phrases::kQuietWords);
   add_table(v.known_words, phrases::kReportedWords);
+  add_table(v.known_words, phrases::kQuestionWords);
   for (const auto& [pattern, replacement] : phrases::kRewrites) {
     std::vector<std::string> p, r;
     add_words(p, pattern);

@@ -224,4 +224,16 @@ inline constexpr std::string_view kReportedWords[] = {
     "sorry", "oops", "apologies", "wrong", "meant", "mean", "instead", "yes", "yeah", "yep", "nope", "wow",
 };
 
+/// Words of questions and corrections: known, so that they are never read as typos of others.
+inline constexpr std::string_view kQuestionWords[] = {
+    "how", "why", "what", "which", "who", "where", "when", "many", "much", "free", "open", "undecided",
+    "unordered", "decide", "decided", "unconstrained", "undetermined", "strict", "enough", "cycle", "pin",
+    "over", "under", "constrain", "constrained", "correct", "right", "happen", "plan", "left", "possible",
+    "possibilities", "ways", "way", "options", "count", "cardinality", "sequences", "orders", "tell", "remind",
+    "show", "explain", "wonder", "ask", "about", "bit", "line", "wish", "advice", "constraint", "rule", "number",
+    "item", "requirement", "last", "cancel", "undo", "scratch", "scrap", "forget", "delete", "remove", "disregard",
+    "revoke", "retract", "strike", "erase", "misspoke", "misspeak", "back", "mind", "changed", "change",
+    "remaining", "count", "solution", "set", "status", "doing", "going", "progress", "too",
+};
+
 }  // namespace heed::grammar::phrases

@@ -638,6 +638,8 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
                   if (!victim && r->pronoun == 0 && !(kind_of(*r) & old_groups->front()).empty()) victim = r;
               auto new_norm = normalise(new_words, v);
               auto new_groups = new_norm ? groups_named(*new_norm, v, ctx) : std::vector<PartSet>{};
+              // An advice with one part named: that is the part meant instead.
+              if (!victim && refs.size() == 1 && refs.front()->pronoun == 0 && !new_groups.empty()) victim = refs.front();
               if (!victim && !new_groups.empty()) {
                 auto nt = new_norm ? parse_advice(*new_norm, v) : Expected<ast::Sentence>(Diagnostic{});
                 (void)nt;
@@ -668,7 +670,8 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
                 std::string text = old_text.substr(0, vb) + new_words + old_text.substr(ve);
                 KnowledgeBase scratch = kb;
                 scratch.retract(last->id);
-                Translation again = Translator(*this).translate(text, scratch, DialogueContext{});
+                Translation again =
+                    Translator(*this).translate(text, scratch, ctx.previous ? *ctx.previous : DialogueContext{});
                 if (again.ok && again.intent == Intent::Advice) {
                   again.intent = Intent::Correction;
                   again.retract = {last->id};

@@ -41,6 +41,8 @@ struct DialogueContext {
     PartIndex part = 0;
   };
   std::vector<Binding> adjectives;
+  /// The context before the previous line: "no, I meant X" says that line again.
+  std::shared_ptr<const DialogueContext> previous;
 };
 
 /// A question about the advice so far ("how many sequences are left?", "why is the spacer
@@ -110,7 +112,12 @@ class Dialogue {
     return translator_.translate(sentence, kb, context_);
   }
   /// The caller applied `t` (advice recorded, correction carried out): remember it.
-  void accepted(const Translation& t) { context_ = t.context; }
+  void accepted(const Translation& t) {
+    auto before = std::make_shared<DialogueContext>(context_);
+    before->previous.reset();  // one line back is enough
+    context_ = t.context;
+    context_.previous = std::move(before);
+  }
   const Translator& translator() const { return translator_; }
   const DialogueContext& context() const { return context_; }
   void reset() { context_ = {}; }

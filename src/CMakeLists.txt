@@ -43,6 +43,7 @@ add_library(heed_repl
   repl/session.cpp
   repl/examples.cpp
   repl/line_editor.cpp
+  repl/questions.cpp
   repl/repl.cpp
   repl/replay.cpp)
 target_include_directories(heed_repl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

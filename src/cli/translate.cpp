@@ -13,6 +13,7 @@
 #include "heed/bom.hpp"
 #include "heed/constraints.hpp"
 #include "heed/counting.hpp"
+#include "repl/questions.hpp"
 
 namespace heed::cli {
 
@@ -24,7 +25,7 @@ struct TranslateOptions {
 };
 
 nlohmann::json outcome_json(const Assembly& a, const std::string& sentence, const AdviceOutcome& o,
-                            const SequenceCount& count) {
+                            const SequenceCount& count, const KnowledgeBase& kb_for_answers) {
   nlohmann::json j;
   const Translation& t = o.translation;
   j["sentence"] = sentence;
@@ -35,7 +36,9 @@ nlohmann::json outcome_json(const Assembly& a, const std::string& sentence, cons
                                                  : "chat";
   if (t.intent == Intent::Question) {
     j["question"] = true;
-    j["answer"] = o.text;
+    const repl::Answer ans = repl::answer(t.question, kb_for_answers);
+    j["answer"] = ans.text;
+    j["answer_facts"] = ans.json;
   }
   j["added"] = nlohmann::json::array();
   j["added_actions"] = nlohmann::json::array();
@@ -64,7 +67,10 @@ nlohmann::json outcome_json(const Assembly& a, const std::string& sentence, cons
     for (const auto& r : t.readings_to_pick) j["ambiguous"].push_back(r.echo);
   }
   j["sequences"] = count_json(count);
-  if (!o.ok()) {
+  if (t.intent == Intent::Chat) {
+    j["chat"] = true;
+    j["note"] = o.text;
+  } else if (!o.ok() && t.intent != Intent::Question) {
     const Diagnostic* d = o.translation.error ? &*o.translation.error : nullptr;
     j["error"] = d ? d->message : o.message();
     if (d && d->column > 0) j["column"] = d->column;
@@ -87,12 +93,14 @@ int run_translate(const TranslateOptions& opt, Io& io) {
     const SequenceCount count = count_sequences(kb, /*with_physical=*/false);
     if (opt.json) {
       // Invalid UTF-8 in the sentence is replaced in the JSON text, never an exception.
-      io.out << outcome_json(a, line, o, count).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+      io.out << outcome_json(a, line, o, count, kb).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     } else {
       std::string shown = line;  // control characters would garble the terminal
       for (auto& c : shown)
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-      fmt::print(io.out, "> {}\n{}\n  sequences (advice only): {}\n", shown, o.message(), count.text());
+      std::string text = o.message();
+      if (o.translation.intent == Intent::Question) text = repl::answer(o.translation.question, kb).text;
+      fmt::print(io.out, "> {}\n{}\n  sequences (advice only): {}\n", shown, text, count.text());
     }
   }
   return 0;

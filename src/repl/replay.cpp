@@ -52,9 +52,10 @@ Expected<PreparedReplay> prepare_replay(const Assembly& assembly, std::vector<Tr
                                         const std::string& source) {
   PreparedReplay r;
   KnowledgeBase kb(assembly);
-  const Translator translator(assembly);
+  Dialogue dialogue(assembly);
   for (const auto& l : lines) {
-    auto outcome = give_advice(translator, kb, l.sentence, l.episode);
+    auto outcome = give_advice(dialogue, kb, l.sentence, l.episode);
+    if (outcome.informational()) continue;  // a question or talk in a transcript changes nothing
     if (!outcome.ok()) {
       int col = l.column;
       if (outcome.translation.error && outcome.translation.error->column > 0)

@@ -1,4 +1,5 @@
 #include "repl/session.hpp"
+#include "repl/questions.hpp"
 
 #include <fmt/format.h>
 
@@ -133,6 +134,7 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
     s->assembly = db->assembly();
     s->db = std::make_unique<store::Database>(std::move(db).value());
     s->translator = std::make_unique<Translator>(s->assembly);
+    s->dialogue = std::make_unique<Dialogue>(s->assembly);
     if (auto e = s->adopt(*s->db)) return *e;
   } else {
     auto a = load_assembly(options.assembly);
@@ -140,6 +142,7 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
     s->assembly = std::move(a).value();
     s->kb = std::make_unique<KnowledgeBase>(s->assembly);
     s->translator = std::make_unique<Translator>(s->assembly);
+    s->dialogue = std::make_unique<Dialogue>(s->assembly);
     auto probe = learn::Learner::create(s->assembly, s->hyper, s->method, options.seed);
     if (!probe) return probe.error();
     if (!options.db.empty()) {
@@ -230,6 +233,112 @@ std::string Session::prompt() const {
   return fmt::format("heed [{}]> ", state);
 }
 
+Reply Session::handle_sentence(const std::string& raw, const std::string& line) {
+  Reply r;
+  const auto before = trainer->snapshot();
+  Translation t;
+  if (pending && (line == "1" || line == "2")) {
+    // The user picked one reading of an ambiguous sentence.
+    t = pending->readings_to_pick[line == "1" ? 0 : 1];
+    t.intent = pending->intent;
+    t.retract = pending->retract;
+    pending.reset();
+  } else {
+    pending.reset();
+    t = dialogue->understand(line, *kb);
+    pending_line = line;
+  }
+  if (t.intent == Intent::Question) {
+    const auto sn = settle();
+    const Answer a = answer(t.question, *kb, &sn->plan.parts);
+    r.text = a.text;
+    r.json = {{"input", raw}, {"ok", true}, {"kind", "question"}, {"question", true}, {"answer", a.text},
+              {"answer_facts", a.json}};
+    add_state(*this, *sn, r.json);
+    return r;
+  }
+  if (t.intent == Intent::Chat) {
+    const auto sn = trainer->snapshot();
+    r.text = fmt::format("(no advice in this: {}; :help shows what I understand)",
+                         t.error ? t.error->message : std::string("nothing to act on"));
+    r.json = {{"input", raw}, {"ok", true}, {"kind", "chat"}, {"note", r.text}};
+    add_state(*this, *sn, r.json);
+    return r;
+  }
+  if (!t.ok && t.readings_to_pick.size() == 2 && interactive) {
+    pending = t;
+    r.text = t.error->message + "\n  type 1 or 2 to choose, or say it again in other words";
+    r.json = {{"input", raw}, {"ok", true}, {"kind", "ambiguous"}};
+    return r;
+  }
+  const KnowledgeBase kept = *kb;  // an operation that cannot be recorded leaves memory as it was
+  const std::string sentence = pending_line;
+  auto outcome = carry_out(t, *kb, sentence, static_cast<std::int64_t>(before->episodes));
+  if (!outcome.ok()) {
+    Diagnostic d;
+    if (outcome.translation.error) d = *outcome.translation.error;
+    else d.message = outcome.message();
+    if (d.column == 0) d.column = 1;
+    Reply f = failure(raw, d);
+    f.json["kind"] = "advice";
+    f.json["sequences"] = count_json(count_sequences(*kb, false));
+    if (!t.readings_to_pick.empty()) {
+      f.json["ambiguous"] = nlohmann::json::array();
+      for (const auto& x : t.readings_to_pick) f.json["ambiguous"].push_back(x.echo);
+    }
+    add_state(*this, *trainer->snapshot(), f.json);
+    return f;
+  }
+  if (db) {
+    // Durability: committed before the answer; what cannot be recorded is not taken.
+    for (AdviceId id : outcome.retracted)
+      if (auto e = db->retract_advice(id, static_cast<std::int64_t>(before->episodes))) {
+        *kb = kept;
+        Reply f = failure(raw, Diagnostic{"", 0, 1, fmt::format("nothing was changed: {}", format_as(*e))});
+        f.json["kind"] = "advice";
+        return f;
+      }
+    if (outcome.added.id != 0)
+      if (auto e = db->add_advice(*kb->find(outcome.added.id))) {
+        kb->retract(outcome.added.id);
+        Reply f = failure(raw, Diagnostic{"", 0, 1, fmt::format("the advice was not taken: {}", format_as(*e))});
+        f.json["kind"] = "advice";
+        if (!outcome.retracted.empty()) {
+          ticket = trainer->advise(kb->constraints());
+          f.json["retracted"] = outcome.retracted;
+        }
+        return f;
+      }
+  }
+  dialogue->accepted(outcome.translation);
+  ticket = trainer->advise(kb->constraints());
+  const auto snap = settle();
+  std::string text = outcome.message();
+  if (!text.empty() && text.back() != '\n') text += '\n';
+  text += sequences_line(*kb) + "\n" + plan_line(*this, *snap);
+  r.text = text;
+  nlohmann::json added = nlohmann::json::array();
+  for (const auto& c : outcome.added.added)
+    if (c.level == Constraint::Level::Part)
+      added.push_back({assembly.parts[c.before].id, assembly.parts[c.after].id});
+  const Translation& tr = outcome.translation;
+  r.json = {{"input", raw},
+            {"ok", true},
+            {"kind", tr.intent == Intent::Correction ? "correction" : "advice"},
+            {"added", added},
+            {"left_out", ids(assembly, tr.left_out)},
+            {"advice_id", outcome.added.id},
+            {"notes", tr.notes},
+            {"understood", tr.echo},
+            {"ignored", tr.ignored},
+            {"readings", tr.readings},
+            {"resolved", tr.resolved},
+            {"retracted", outcome.retracted},
+            {"soft", tr.soft}};
+  add_state(*this, *snap, r.json);
+  return r;
+}
+
 Reply Session::handle_line(const std::string& raw) {
   const std::string line = trim(raw);
   Reply r;
@@ -238,45 +347,7 @@ Reply Session::handle_line(const std::string& raw) {
     return r;
   }
 
-  if (line.front() != ':') {
-    // ---- advice ----
-    const auto before = trainer->snapshot();
-    auto outcome = give_advice(*translator, *kb, line, static_cast<std::int64_t>(before->episodes));
-    if (!outcome.ok()) {
-      Diagnostic d;
-      if (outcome.translation.error) d = *outcome.translation.error;
-      else d.message = outcome.message();
-      if (d.column == 0) d.column = 1;
-      Reply f = failure(raw, d);
-      f.json["kind"] = "advice";
-      f.json["sequences"] = count_json(count_sequences(*kb, false));
-      return f;
-    }
-    if (db && outcome.added.id != 0) {
-      // Durability: committed before the answer; advice that cannot be recorded is not taken.
-      if (auto e = db->add_advice(*kb->find(outcome.added.id))) {
-        kb->retract(outcome.added.id);
-        Reply f = failure(raw, Diagnostic{"", 0, 1, fmt::format("the advice was not taken: {}", format_as(*e))});
-        f.json["kind"] = "advice";
-        return f;
-      }
-    }
-    ticket = trainer->advise(kb->constraints());
-    const auto snap = settle();
-    std::string text = outcome.message();
-    if (!text.empty() && text.back() != '\n') text += '\n';
-    text += sequences_line(*kb) + "\n" + plan_line(*this, *snap);
-    r.text = text;
-    nlohmann::json added = nlohmann::json::array();
-    for (const auto& c : outcome.added.added)
-      if (c.level == Constraint::Level::Part)
-        added.push_back({assembly.parts[c.before].id, assembly.parts[c.after].id});
-    r.json = {{"input", raw}, {"ok", true}, {"kind", "advice"}, {"added", added},
-              {"left_out", ids(assembly, outcome.translation.left_out)},
-              {"advice_id", outcome.added.id}, {"notes", outcome.translation.notes}};
-    add_state(*this, *snap, r.json);
-    return r;
-  }
+  if (line.front() != ':') return handle_sentence(raw, line);
 
   // ---- commands ----
   std::istringstream words(line.substr(1));

@@ -45,6 +45,11 @@ struct Session {
   Assembly assembly;
   std::unique_ptr<KnowledgeBase> kb;
   std::unique_ptr<Translator> translator;  ///< the assembly's vocabulary, built once
+  /// The dialogue so far (pronouns, "the same goes for", follow-ups) over `translator`'s words.
+  std::unique_ptr<Dialogue> dialogue;
+  /// A sentence that can be read two ways, waiting for the user to answer 1 or 2 (terminal).
+  std::optional<Translation> pending;
+  std::string pending_line;
   std::string help;                        ///< the :help text, built at the first :help
   learn::Method method = learn::Method::Improved;
   learn::Hyperparameters hyper;
@@ -79,6 +84,8 @@ struct Session {
   std::shared_ptr<const LearnerTrainer::Snapshot> snapshot() const { return trainer->snapshot(); }
 
   Reply handle_line(const std::string& line);
+  /// Advice, a question, a correction in words, or talk (a line that is not a ':' command).
+  Reply handle_sentence(const std::string& raw, const std::string& line);
   /// The prompt for a terminal: shows whether the agent is adapting or ready.
   std::string prompt() const;
 };
