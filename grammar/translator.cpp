@@ -388,6 +388,9 @@ Translation translate_advice(const grammar::Vocabulary& v, const grammar::Lexed&
     t.resolved = std::move(r.resolved);
     t.context = std::move(r.context);
     t.echo = paraphrase(kb.assembly(), t.predicates, t.soft);
+    if (t.predicates.empty())
+      for (const auto& note : t.notes)
+        if (note.starts_with("adds nothing: ")) t.echo = note.substr(14);
     if (t.soft)
       t.notes.push_back(fmt::format("soft advice ('{}'): weight {}, never a contradiction",
                                     fmt::join(norm->soft_words, "', '"), kSoftWeight));

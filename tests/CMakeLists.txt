@@ -48,6 +48,20 @@ heed_add_test(test_translate_cli)
 heed_add_test(test_bench_cli LIBS nlohmann_json::nlohmann_json)
 heed_add_test(test_learner_cache LIBS heed_learn)
 heed_add_test(test_grammar LIBS heed_grammar)
+heed_add_test(test_normalise LIBS heed_grammar)
+heed_add_test(test_resolver LIBS heed_grammar)
+heed_add_test(test_paraphrase LIBS heed_grammar)
+heed_add_test(test_questions LIBS heed_repl)
+
+# Language understanding measured on the corpora with the shared judge (docs/grammar.md):
+# the development set must stay at its level, and the measuring-only set is reported.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME Language.DevelopmentCorpus
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/dev --need 0.80 --max-wrong 0.01)
+add_test(NAME Language.MeasuringOnlyCorpus
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/measure --max-wrong 0.05)
 
 # Sessions that last (issue 6)
 heed_add_test(test_store LIBS heed_store SQLite::SQLite3)
