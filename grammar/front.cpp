@@ -75,16 +75,20 @@ void sort_unique(std::vector<std::string>& v) {
 /// Optimal string alignment distance (edits and adjacent transpositions).
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= n; ++i)
+  // Three rolling rows: the transposition looks two rows back.
+  std::vector<std::size_t> prev2(m + 1), prev(m + 1), cur(m + 1);
+  for (std::size_t j = 0; j <= m; ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    cur[0] = i;
     for (std::size_t j = 1; j <= m; ++j) {
       const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) cur[j] = std::min(cur[j], prev2[j - 2] + 1);
     }
-  return d[n][m];
+    std::swap(prev2, prev);
+    std::swap(prev, cur);
+  }
+  return prev[m];
 }
 
 
@@ -304,6 +308,7 @@ Vocabulary make_vocabulary(const Assembly& a) {
   }
   std::stable_sort(v.rewrites.begin(), v.rewrites.end(),
                    [](const auto& x, const auto& y) { return x.first.size() > y.first.size(); });
+  for (std::size_t i = 0; i < v.rewrites.size(); ++i) v.rewrites_by_first[v.rewrites[i].first.front()].push_back(i);
   for (std::string_view q : phrases::kQuietWords) v.quiet.emplace(q);
   for (std::string_view q : phrases::kReportedWords) v.quiet.emplace(q);
   // The assembly's own words are never dropped or rewritten.

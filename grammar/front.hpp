@@ -43,6 +43,8 @@ struct Vocabulary {
   std::unordered_map<std::string, std::string> forms;
   /// The phrase rewrites, longest first: pattern words -> replacement words.
   std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> rewrites;
+  /// First word of a pattern -> the rewrites that start with it, longest first.
+  std::unordered_map<std::string, std::vector<std::size_t>> rewrites_by_first;
   std::unordered_set<std::string> quiet;  ///< words dropped without comment
   std::size_t part_count = 0;
   std::shared_ptr<const CompiledSymbols> symbols;

@@ -392,8 +392,10 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   std::vector<Word> out;
   for (std::size_t i = 0; i < w.size();) {
     bool matched = false;
-    if (!w[i].canonical) {
-      for (const auto& [pattern, replacement] : v.rewrites) {
+    const auto candidates = w[i].canonical ? v.rewrites_by_first.end() : v.rewrites_by_first.find(w[i].text);
+    if (candidates != v.rewrites_by_first.end()) {
+      for (std::size_t index : candidates->second) {
+        const auto& [pattern, replacement] = v.rewrites[index];
         if (i + pattern.size() > w.size()) continue;
         bool ok = true;
         for (std::size_t k = 0; k < pattern.size() && ok; ++k) ok = !w[i + k].canonical && w[i + k].text == pattern[k];
