@@ -244,8 +244,8 @@ auto const edge_def =
     (lhs_list >> the_last >> clause_end)[make_edge(true)] |
     (lhs_list >> at_start)[make_edge(false)] |
     (lhs_list >> at_end)[make_edge(true)] |
-    (kw("first") >> -lit(',') >> lhs_list)[make_edge(false)] |
-    (kw("last") >> -lit(',') >> lhs_list)[make_edge(true)];
+    (kw("first") >> -lit(',') >> lhs_list >> omit[-kw("first")])[make_edge(false)] |
+    (kw("last") >> -lit(',') >> lhs_list >> omit[-kw("last")])[make_edge(true)];
 
 auto const then_sep = (-lit(',') >> -kw("and") >> then_word) | (-lit(',') >> kw("and") >> kw("after") >> &ref);
 auto const make_chain = [](bool pinned) {

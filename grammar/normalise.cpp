@@ -386,6 +386,21 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
       }
     }
   }
+  // "Constraint two: ...", "Final constraint: ...", "Rule 3: ...": a label, not advice.
+  {
+    std::size_t k = 0;
+    if (k < w.size() && (w[k].text == "final" || w[k].text == "next" || w[k].text == "soft" || w[k].text == "hard")) ++k;
+    if (k < w.size() && (w[k].text == "constraint" || w[k].text == "rule" || w[k].text == "step" ||
+                         w[k].text == "requirement" || w[k].text == "item" || w[k].text == "point")) {
+      std::size_t c = k + 1;
+      while (c < w.size() && c <= k + 2 && w[c].text != ",") ++c;
+      if (c < w.size() && w[c].text == ",") {
+        if (w[0].text == "soft") n.soft = true;
+        n.ignored.push_back(slice(0, c));
+        for (std::size_t j = 0; j <= c; ++j) w[j].text = "";
+      }
+    }
+  }
   std::erase_if(w, [](const Word& x) { return x.text.empty(); });
 
   // Phrase rewrites, longest first.
@@ -472,7 +487,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
       const std::string& t = out[k].text;
       if (t != "which" && t != "who" && t != "whether" && t != "what") continue;
       out[k].text = "";
-      for (std::size_t j = k + 1; j < out.size() && j < k + 6; ++j)
+      for (std::size_t j = k + 1; j < out.size() && j < k + 12; ++j)
         if (out[j].text == "first" || out[j].text == "last") out[j].text = "";
     }
   }
@@ -495,7 +510,13 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
       else if (out[k].text == "anyorder") free = true;
       else if (!v.quiet.count(out[k].text) || out[k].canonical) other = true;
     }
-    if (free && (rel || !other)) {
+    // The whole clause (up to ';'): does it order anything?
+    std::size_t cb = b, ce = e;
+    while (cb > 0 && out[cb - 1].text != ";") --cb;
+    while (ce < out.size() && out[ce].text != ";") ++ce;
+    bool clause_rel = false;
+    for (std::size_t k = cb; k < ce; ++k) clause_rel = clause_rel || is_rel(out[k].text);
+    if (free && (rel || (!other && clause_rel))) {
       for (std::size_t k = b; k < e; ++k)
         if (out[k].text == "anyorder") {
           n.ignored.push_back(lexed.original.substr(out[k].begin, out[k].end - out[k].begin));
@@ -560,7 +581,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     while (p > 0 && out[p].text.empty()) --p;
     const bool after_noun = is_noun_word(out[p]) || out[p].text == "them";
     if (!after_noun) continue;
-    if ((out[k].text == "it" || out[k].text == "them") && out[p].text != "them" && !out[k].canonical) {
+    if ((out[k].text == "it" || out[k].text == "them") && out[p].text != "them") {
       std::size_t nx = k + 1;
       while (nx < out.size() && out[nx].text.empty()) ++nx;
       if (nx < out.size() && (is_rel(out[nx].text) || v.quiet.count(out[nx].text))) out[k].text = "";

@@ -186,29 +186,46 @@ Frame frame_of(const Lexed& lx) {
       return f;
     }
   }
-  // Retractions: "cancel that", "forget what I said about the shaft", "delete constraint five".
-  for (std::size_t k = i; k < w.size() && k < i + 4; ++k) {
+  // Retractions: "cancel that", "forget what I said about the shaft", "delete constraint five",
+  // "the bit about the centre block, scrap that", "I've changed my mind about the spacer".
+  for (std::size_t k = i; k < w.size(); ++k) {
     const auto t = at(k);
-    const bool verb = std::find(std::begin(kRetractVerbs), std::end(kRetractVerbs), t) != std::end(kRetractVerbs) ||
-                      (t == "take" && (at(k + 1) == "back" || at(k + 2) == "back")) ||
-                      (t == "never" && at(k + 1) == "mind");
-    if (!verb) continue;
-    if (t == "drop" && k == i && marker == false && at(k + 1) != "that" && at(k + 1) != "the" && at(k + 1) != "what" &&
-        at(k + 1) != "my" && at(k + 1) != "it")
-      break;  // "drop the pegs in first" is advice
+    if (t == ";") break;
+    const bool always = std::find(std::begin(kRetractVerbs), std::end(kRetractVerbs), t) != std::end(kRetractVerbs) &&
+                        t != "drop" && t != "ignore" && t != "remove";
+    const bool pointed = (t == "drop" || t == "ignore" || t == "remove") &&
+                         one_of(at(k + 1), {"that", "what", "my", "it", "this", "everything", "advice", "constraint"}) ;
+    const bool pointed_the = (t == "drop" || t == "ignore" || t == "remove") && at(k + 1) == "the" &&
+                             one_of(at(k + 2), {"bit", "one", "last", "line", "part", "advice", "constraint", "wish", "rule"});
+    const bool phrase = (t == "take" && (at(k + 1) == "back" || at(k + 2) == "back")) || (t == "never" && at(k + 1) == "mind") ||
+                        (t == "mind" && k > 0 && at(k - 1) == "my" && at(k + 1) == "about");
+    const bool negated = k > 0 && (at(k - 1) == "not" || at(k - 1) == "never");
+    if (!(always || pointed || pointed_the || phrase) || negated) continue;
     f.intent = Intent::Correction;
     std::size_t s = k + 1;
     if (t == "take") s = at(k + 1) == "back" ? k + 2 : k + 3;
     if (t == "never") s = k + 2;
     std::size_t e = s;
     while (e < w.size() && w[e].text != ";") ++e;
-    f.spec_begin = s;
-    f.spec_end = e;
     f.body = e < w.size() ? e + 1 : e;
+    // "... about X ...": X is what to take back, wherever "about" stands.
+    std::size_t about = w.size();
+    for (std::size_t j = i; j < e; ++j)
+      if (w[j].text == "about" || (w[j].text == "on" && j > 0 && w[j - 1].text == "wait")) {
+        about = j;
+        break;
+      }
+    if (about < e) {
+      f.spec_begin = about + 1;
+      f.spec_end = about < k ? k : e;
+    } else {
+      f.spec_begin = s;
+      f.spec_end = e;
+    }
     // What it names: a number, parts, or nothing (the last advice).
     f.target = Frame::Target::Last;
-    for (std::size_t j = s; j < e; ++j) {
-      if (one_of(w[j].text, {"constraint", "advice", "rule", "line", "number", "sentence", "item"}) && j + 1 < e) {
+    for (std::size_t j = f.spec_begin; j < f.spec_end; ++j) {
+      if (one_of(w[j].text, {"constraint", "advice", "rule", "line", "number", "sentence", "item"}) && j + 1 < f.spec_end) {
         if (unsigned n = number_word(w[j + 1].text)) {
           f.target = Frame::Target::Number;
           f.number = n;
@@ -216,9 +233,9 @@ Frame frame_of(const Lexed& lx) {
       }
     }
     if (f.target == Frame::Target::Last) {
-      for (std::size_t j = s; j < e; ++j)
-        if (w[j].text != "last" && w[j].text != "one" && w[j].text != "that" && w[j].text != "it" &&
-            w[j].text != "this" && w[j].text != ",")
+      for (std::size_t j = f.spec_begin; j < f.spec_end; ++j)
+        if (!one_of(w[j].text, {"last", "one", "that", "it", "this", ",", "the", "please", "what", "i", "just", "say",
+                                "said", "my", "advice", "previous", "sentence", "line", "bit", "too"}))
           f.target = Frame::Target::About;
     }
     return f;
@@ -550,13 +567,33 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
         }
         if (!target && !body.ok) {
           // "no, I meant the square pegs": the parts said instead, in the last advice.
-          auto frag = canonicalise(lx, f.body, lx.words.size(), v);
+          // "X, not Y" or "not Y, X": Y is what X replaces; split on the lexed words.
+          std::size_t not_at = lx.words.size();
+          for (std::size_t k = f.body; k < lx.words.size(); ++k)
+            if (lx.words[k].text == "not") not_at = k;
+          std::size_t new_b = f.body, new_e = lx.words.size(), old_b = 0, old_e = 0;
+          if (not_at < lx.words.size()) {
+            bool leading = true;  // nothing but discourse before "not"
+            for (std::size_t k = f.body; k < not_at; ++k) leading = leading && discourse(lx.words[k].text);
+            if (leading) {
+              old_b = not_at + 1;
+              old_e = old_b;
+              while (old_e < lx.words.size() && lx.words[old_e].text != ",") ++old_e;
+              new_b = old_e;
+            } else {
+              new_e = not_at;
+              old_b = not_at + 1;
+              old_e = lx.words.size();
+            }
+          }
+          auto frag = canonicalise(lx, new_b, new_e, v);
+          std::optional<std::vector<PartSet>> old_groups;
+          if (old_e > old_b) {
+            auto old_frag = canonicalise(lx, old_b, old_e, v);
+            if (old_frag) old_groups = groups_named(*old_frag, v, ctx);
+          }
           if (frag) {
             const auto words = grammar::tokens(frag->text);
-            // "X, not Y" or "not Y, X": Y is what to replace.
-            std::size_t not_at = words.size();
-            for (std::size_t k = 0; k < words.size(); ++k)
-              if (words[k] == "not" || words[k] == "except") not_at = k;
             const Advice* last = active.back();
             std::string old_text = last->text;
             auto old_norm = normalise(old_text, v);
@@ -582,40 +619,7 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
                       }
                     },
                     c.body);
-              // The new words and the words they replace.
-              std::size_t new_first = 0, new_last = words.size();
-              std::optional<std::vector<PartSet>> old_groups;
-              if (not_at < words.size()) {
-                // Which side of "not" is the new part: the side that is not a pronoun-like "ones".
-                Normalised before_not = *frag, after_not = *frag;
-                std::size_t off = 0;
-                for (std::size_t k = 0; k < not_at; ++k) off += words[k].size() + 1;
-                before_not.text = frag->text.substr(0, off > 0 ? off - 1 : 0);
-                after_not.text = frag->text.substr(off + words[not_at].size() + 1 > frag->text.size()
-                                                       ? frag->text.size()
-                                                       : off + words[not_at].size() + 1);
-                auto gb = groups_named(before_not, v, ctx), ga = groups_named(after_not, v, ctx);
-                if (not_at == 0 || gb.empty()) {
-                  // "not the shaft, (I want to say) the lever": the words after the next ',' are new.
-                  old_groups = ga;
-                  std::size_t comma = not_at;
-                  while (comma < words.size() && words[comma] != ",") ++comma;
-                  new_first = comma + 1;
-                  if (new_first < words.size()) {
-                    Normalised rest = *frag;
-                    std::size_t o2 = 0;
-                    for (std::size_t k = 0; k < new_first; ++k) o2 += words[k].size() + 1;
-                    rest.text = frag->text.substr(std::min(o2, frag->text.size()));
-                    old_groups = groups_named(*frag, v, ctx);
-                    auto gnew = groups_named(rest, v, ctx);
-                    if (!gnew.empty()) old_groups->erase(std::remove(old_groups->begin(), old_groups->end(), gnew.front()),
-                                                         old_groups->end());
-                  }
-                } else {
-                  old_groups = ga;
-                  new_last = not_at;
-                }
-              }
+              const std::size_t new_first = 0, new_last = words.size();
               // The byte range of the new words in the original sentence.
               std::size_t off = 0, b = std::string::npos, e = 0;
               for (std::size_t k = 0; k < words.size(); ++k) {
@@ -680,6 +684,7 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
                   again.retract = {last->id};
                   again.readings = lx.readings;
                   again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", last->id, text));
+                  again.restated = text;
                   return again;
                 }
               }
@@ -729,7 +734,7 @@ AdviceOutcome carry_out(const Translation& tr, KnowledgeBase& kb, std::string_vi
     KnowledgeBase next = kb;
     for (AdviceId id : t.retract) next.retract(id);
     if (t.predicates.empty()) o.added.ok = true;
-    else o.added = next.add(std::string(sentence), t.predicates, t.weight, t.soft, episode);
+    else o.added = next.add(t.restated.empty() ? std::string(sentence) : t.restated, t.predicates, t.weight, t.soft, episode);
     if (!o.added.ok) {  // the translation checked this; kept for safety
       t.ok = false;
       t.conflict = o.added.conflict;
@@ -806,6 +811,7 @@ AdviceOutcome give_advice(Dialogue& dialogue, KnowledgeBase& kb, std::string_vie
   }
   AdviceOutcome o = carry_out(t, kb, sentence, episode);
   if (o.ok()) dialogue.accepted(o.translation);
+  else dialogue.refused();
   return o;
 }
 

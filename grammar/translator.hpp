@@ -77,6 +77,9 @@ struct Translation {
   std::string echo;                   ///< what was understood, in plain English
   Question question;                  ///< when intent == Question
   std::vector<AdviceId> retract;      ///< when intent == Correction: advice it takes back (then adds predicates)
+  /// When a correction says earlier advice anew ("no, I meant the square pegs"): that advice
+  /// as it now reads, recorded as the new advice's text.
+  std::string restated;
   /// Two readings that mean different things: the caller lets the user pick, or refuses.
   std::vector<Translation> readings_to_pick;
   DialogueContext context;            ///< the dialogue after this sentence, if it is accepted
@@ -117,6 +120,13 @@ class Dialogue {
     before->previous.reset();  // one line back is enough
     context_ = t.context;
     context_.previous = std::move(before);
+  }
+  /// A line that was not understood: "it" and "next" cannot refer past it, so they refer to
+  /// nothing until a line is accepted again (the instance adjectives stay bound).
+  void refused() {
+    DialogueContext kept;
+    kept.adjectives = context_.adjectives;
+    context_ = std::move(kept);
   }
   const Translator& translator() const { return translator_; }
   const DialogueContext& context() const { return context_; }

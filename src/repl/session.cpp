@@ -279,6 +279,7 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
     if (outcome.translation.error) d = *outcome.translation.error;
     else d.message = outcome.message();
     if (d.column == 0) d.column = 1;
+    dialogue->refused();
     Reply f = failure(raw, d);
     f.json["kind"] = "advice";
     f.json["sequences"] = count_json(count_sequences(*kb, false));
