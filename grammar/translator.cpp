@@ -532,7 +532,8 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
         }
       }
       t.ok = true;
-      t.context = ctx;
+      // What was taken back cannot be referred to: keep only the instance adjectives.
+      t.context.adjectives = ctx.adjectives;
       t.echo = fmt::format("take back advice {} (\"{}\")", target->id, target->text);
       return t;
     }

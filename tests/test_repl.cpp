@@ -178,3 +178,40 @@ TEST(Repl, BinaryGarbageIsAnErrorLineNotACrash) {
 
 }  // namespace
 }  // namespace heed
+
+namespace heed {
+namespace {
+
+TEST(ReplDialogue, QuestionsCorrectionsAndTalkInPipedJson) {
+  auto r = test::run_heed({"--json"},
+                          "hello there\n"
+                          "Would you mind putting the shaft in before the spacer?\n"
+                          "how many sequences are left?\n"
+                          "the same goes for the red pegs\n"
+                          "no, I meant the blue pegs\n"
+                          "why is the shaft before the lever?\n"
+                          "cancel that\n"
+                          "it goes before the lever\n");
+  EXPECT_EQ(r.status, 1) << "the last line refers back past advice that was taken back: refused";
+  auto lines = test::json_lines(r.out);
+  ASSERT_EQ(lines.size(), 8u) << r.out;
+  EXPECT_EQ(lines[0]["kind"], "chat");
+  EXPECT_TRUE(lines[0]["ok"].get<bool>());
+  EXPECT_EQ(lines[1]["understood"], "the white shaft before the green spacer");
+  EXPECT_EQ(lines[1]["ignored"], (nlohmann::json{"Would you mind"}));
+  EXPECT_EQ(lines[2]["kind"], "question");
+  EXPECT_EQ(lines[2]["answer"], "756 sequences meet the advice and the physical precedence (840 physically possible "
+                                "without advice)");
+  EXPECT_EQ(lines[3]["understood"], "both red round pegs before the green spacer");
+  EXPECT_EQ(lines[4]["kind"], "correction");
+  EXPECT_EQ(lines[4]["retracted"], (nlohmann::json{2}));
+  EXPECT_EQ(lines[4]["understood"], "both blue square pegs before the green spacer");
+  EXPECT_EQ(lines[5]["kind"], "question");
+  EXPECT_NE(lines[5]["answer"].get<std::string>().find("the physical precedence"), std::string::npos);
+  EXPECT_EQ(lines[6]["retracted"], (nlohmann::json{3}));
+  EXPECT_FALSE(lines[7]["ok"].get<bool>()) << lines[7].dump();
+  EXPECT_NE(lines[7]["error"].get<std::string>().find("'it': nothing single was mentioned just before"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace heed

@@ -212,6 +212,23 @@ std::string help_text(const Assembly& a, const Translator& t) {
     else text += fmt::format("  {}\n", e);
   }
   if (with_actions) text += fmt::format("  {:<{}}  (advice about the actions on a part)\n", actions, width);
+  // Questions and corrections, in this assembly's words.
+  // Two kinds, single parts first ("the white shaft", "the green spacer").
+  std::vector<const Kind*> pick;
+  for (const auto& k : kinds)
+    if (k.count == 1 && pick.size() < 2) pick.push_back(&k);
+  for (const auto& k : kinds)
+    if (k.count > 1 && pick.size() < 2) pick.push_back(&k);
+  if (pick.size() < 2) pick.push_back(pick.front());
+  const std::string one = pick[0]->colour + " " + pick[0]->name;
+  const std::string other = pick[1]->colour + " " + pick[1]->name;
+  text += fmt::format(
+      "\nAsk, and correct yourself, in words too:\n"
+      "  How many sequences are left?   Why is the {0} before the {1}?   What is still free?\n"
+      "  Is that too strict?            Cancel that.   Forget what I said about the {0}.\n"
+      "  No, I meant the {1}.\n"
+      "\"It\", \"them\", \"the same goes for ...\" and \"next, ...\" refer to the line before.\n",
+      one, other);
   text += "\n";
   text += kCommandHelp;
   return text;
