@@ -20,6 +20,7 @@ function(heed_add_test name)
 endfunction()
 include(GoogleTest)
 
+heed_add_test(test_support)  # the harness itself: waiting for processes and terminals
 heed_add_test(test_partset)
 heed_add_test(test_assembly)
 heed_add_test(test_constraints)

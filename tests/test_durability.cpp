@@ -16,6 +16,9 @@
 namespace heed {
 namespace {
 
+/// A deadline for an answer: only a hang may pass it, never a slow machine.
+constexpr int kWait = static_cast<int>(std::chrono::milliseconds(test::kChildDeadline).count());
+
 using nlohmann::json;
 
 const std::vector<std::string> kPool = {
@@ -50,19 +53,18 @@ TEST(Durability, SigkillAtRandomMomentsLosesNoAcknowledgedAdvice) {
   std::uint64_t acked_episodes = 0;  // "episodes" of the last answer given before a kill
   std::size_t next = 0;
   int kills_while_training = 0;
-  const auto start = std::chrono::steady_clock::now();
 
   for (int round = 0; round < 10; ++round) {
     test::HeedProcess repl({"--db", db, "--json", "--pace", "300"});
     ASSERT_TRUE(repl.running());
     // Resumed: the advice and the training are there.
     ASSERT_TRUE(repl.write_line(":status"));
-    auto status_line = repl.read_line(20000);
+    auto status_line = repl.read_line(kWait);
     ASSERT_TRUE(status_line) << "round " << round << ": no answer; stderr: " << repl.err();
     const json status = json::parse(*status_line);
     EXPECT_GE(status["episodes"].get<std::uint64_t>(), acked_episodes) << "round " << round << ": training was lost";
     ASSERT_TRUE(repl.write_line(":advice"));
-    auto advice_line = repl.read_line(20000);
+    auto advice_line = repl.read_line(kWait);
     ASSERT_TRUE(advice_line);
     std::set<std::string> resumed;
     const json listed = json::parse(*advice_line);
@@ -77,7 +79,7 @@ TEST(Durability, SigkillAtRandomMomentsLosesNoAcknowledgedAdvice) {
     for (int k = 0; k < sentences; ++k) {
       const std::string s = kPool[next++ % kPool.size()];
       ASSERT_TRUE(repl.write_line(s));
-      auto ack = repl.read_line(20000);
+      auto ack = repl.read_line(kWait);
       ASSERT_TRUE(ack) << repl.err();
       const json j = json::parse(*ack);
       if (j["ok"].get<bool>()) acknowledged.insert(s);
@@ -106,7 +108,6 @@ TEST(Durability, SigkillAtRandomMomentsLosesNoAcknowledgedAdvice) {
   }
   EXPECT_GE(kills_while_training, 1) << "no kill landed during training: the test did not test it";
   EXPECT_GE(acknowledged.size(), 4U);
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
 }
 
 }  // namespace

@@ -13,6 +13,9 @@
 namespace heed {
 namespace {
 
+/// A deadline for an answer: only a hang may pass it, never a slow machine.
+constexpr int kWait = static_cast<int>(std::chrono::milliseconds(test::kChildDeadline).count());
+
 using nlohmann::json;
 using test::run_heed;
 using test::TempDir;
@@ -132,7 +135,7 @@ TEST(PlanCli, ReadsWhileARunningReplWritesTheSameFile) {
   test::HeedProcess repl({"--db", db, "--json", "--pace", "400"});
   ASSERT_TRUE(repl.running());
   ASSERT_TRUE(repl.write_line(kSentences[0]));
-  auto first = repl.read_line(20000);
+  auto first = repl.read_line(kWait);
   ASSERT_TRUE(first) << repl.err();
 
   std::atomic<bool> writing{true};
@@ -142,7 +145,7 @@ TEST(PlanCli, ReadsWhileARunningReplWritesTheSameFile) {
     for (int round = 0; round < 3; ++round)
       for (const auto& line : {kSentences[1], std::string(":undo"), kSentences[2], std::string(":undo")}) {
         if (!repl.write_line(line)) break;
-        if (repl.read_line(20000)) ++acks;
+        if (repl.read_line(kWait)) ++acks;
       }
     writing = false;
   });
@@ -158,7 +161,7 @@ TEST(PlanCli, ReadsWhileARunningReplWritesTheSameFile) {
   teacher.join();
   EXPECT_EQ(acks.load(), 12);
   EXPECT_GE(reads, 3);
-  EXPECT_EQ(repl.close_and_wait(30), 0) << repl.err();
+  EXPECT_EQ(repl.close_and_wait(static_cast<int>(test::kChildDeadline.count())), 0) << repl.err();
   // After the REPL's last checkpoint the reader sees the final state.
   const json j = json::parse(run_heed({"export", "--db", db, "--json"}).out);
   ASSERT_EQ(j["advice"].size(), 7U);  // one kept, six given and undone

@@ -1,9 +1,15 @@
 #include "support/test_support.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
 #include <signal.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
 
 #include <chrono>
 #include <cstdlib>
@@ -81,6 +87,118 @@ TempDir::~TempDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
+namespace {
+int decode(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
+}  // namespace
+
+int wait_child(pid_t pid, std::chrono::milliseconds timeout) {
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  // A pidfd becomes readable when the child exits: poll() on it blocks with a real deadline.
+  // (Through syscall(): glibc 2.36's <sys/pidfd.h> lacks extern "C".)
+  const int pidfd = static_cast<int>(syscall(SYS_pidfd_open, pid, 0));
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) {
+      if (pidfd >= 0) close(pidfd);
+      return decode(status);
+    }
+    if (done < 0 && errno != EINTR) {
+      if (pidfd >= 0) close(pidfd);
+      return -1;  // not our child (or already reaped)
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) break;
+    if (pidfd >= 0) {
+      pollfd p{pidfd, POLLIN, 0};
+      poll(&p, 1, static_cast<int>(left.count()));  // wakes on exit, deadline or signal
+    } else {
+      std::this_thread::sleep_for(std::min(left, std::chrono::milliseconds(10)));  // no pidfd: a timed nap
+    }
+  }
+  if (pidfd >= 0) close(pidfd);
+  kill(pid, SIGKILL);
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return -1;
+}
+
+PtyProcess::PtyProcess(const std::vector<std::string>& argv, const std::vector<std::pair<std::string, std::string>>& env) {
+  winsize ws{};
+  ws.ws_row = 40;
+  ws.ws_col = 160;
+  std::vector<std::string> copy = argv;
+  std::vector<char*> args;
+  for (auto& a : copy) args.push_back(a.data());
+  args.push_back(nullptr);
+  pid_ = forkpty(&fd_, nullptr, nullptr, &ws);
+  if (pid_ == 0) {
+    for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+}
+
+PtyProcess::~PtyProcess() {
+  if (pid_ > 0) {
+    kill(pid_, SIGKILL);
+    while (waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+    }
+  }
+  if (fd_ >= 0) close(fd_);
+}
+
+bool PtyProcess::type(const std::string& keys) {
+  std::size_t done = 0;
+  while (done < keys.size()) {
+    const ssize_t n = write(fd_, keys.data() + done, keys.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+bool PtyProcess::read_some(std::chrono::steady_clock::time_point until) {
+  if (eof_ || fd_ < 0) return false;
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
+  pollfd p{fd_, POLLIN, 0};
+  const int r = poll(&p, 1, static_cast<int>(std::max<std::int64_t>(0, left.count())));
+  if (r <= 0) return true;  // nothing yet (timeout or signal): the caller checks its deadline
+  char buf[4096];
+  const ssize_t n = read(fd_, buf, sizeof buf);
+  if (n < 0 && errno == EINTR) return true;
+  if (n <= 0) {  // a pty master reads EIO once every slave end is closed
+    eof_ = true;
+    return false;
+  }
+  screen_.append(buf, static_cast<std::size_t>(n));
+  return true;
+}
+
+bool PtyProcess::wait_after(const std::string& needle, std::size_t from, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (screen_.find(needle, from) == std::string::npos && std::chrono::steady_clock::now() < deadline)
+    if (!read_some(deadline)) break;
+  const std::size_t at = screen_.find(needle, from);
+  if (at == std::string::npos) return false;
+  last_match_ = at + needle.size();
+  return true;
+}
+
+int PtyProcess::wait_exit(std::chrono::milliseconds timeout) {
+  if (pid_ <= 0) return -1;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  // Drain the terminal until end of file, so that a child blocked on a full terminal can
+  // finish; then block in wait_child for whatever is left of the deadline.
+  while (std::chrono::steady_clock::now() < deadline)
+    if (!read_some(deadline)) break;
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+  const int status = wait_child(pid_, std::max(left, std::chrono::milliseconds(0)));
+  pid_ = -1;
+  return status;
+}
+
 RunResult run_heed(const std::vector<std::string>& args, const std::string& input, int timeout_s) {
   TempDir dir;
   const std::string in_path = dir.file("stdin"), out_path = dir.file("stdout"), err_path = dir.file("stderr");
@@ -98,20 +216,11 @@ RunResult run_heed(const std::vector<std::string>& args, const std::string& inpu
     dup2(err, 2);
     exec_heed(args);
   }
-  int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
-  for (;;) {
-    const pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid) break;
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      ADD_FAILURE() << "heed did not finish within " << timeout_s << " s";
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  r.status = wait_child(pid, std::chrono::seconds(timeout_s));
+  if (r.status < 0) {
+    ADD_FAILURE() << "heed did not finish within " << timeout_s << " s";
+    r.status = 128 + SIGKILL;
   }
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   r.out = read_file(out_path);
   r.err = read_file(err_path);
   return r;
@@ -119,12 +228,7 @@ RunResult run_heed(const std::vector<std::string>& args, const std::string& inpu
 
 }  // namespace heed::test
 
-// ---- HeedProcess (issue 6) ------------------------------------------------------------
-#include <poll.h>
-
-#include <cerrno>
-#include <csignal>
-
+// ---- HeedProcess ----------------------------------------------------------------------
 namespace heed::test {
 
 HeedProcess::HeedProcess(const std::vector<std::string>& args) {
@@ -205,25 +309,19 @@ int HeedProcess::kill_and_wait(int sig) {
   if (pid_ <= 0) return -1;
   kill(pid_, sig);
   int status = 0;
-  waitpid(pid_, &status, 0);
+  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
   pid_ = -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return decode(status);
 }
 
 int HeedProcess::close_and_wait(int timeout_s) {
   if (in_ >= 0) close(in_);
   in_ = -1;
   if (pid_ <= 0) return -1;
-  int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
-  for (;;) {
-    const pid_t done = waitpid(pid_, &status, WNOHANG);
-    if (done == pid_) break;
-    if (std::chrono::steady_clock::now() > deadline) return kill_and_wait(SIGKILL);
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  const int status = wait_child(pid_, std::chrono::seconds(timeout_s));
   pid_ = -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return status < 0 ? 128 + SIGKILL : status;
 }
 
 std::string HeedProcess::err() const { return read_file(err_path_); }

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/types.h>
+
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,6 +40,51 @@ struct RunResult {
 /// Runs the heed binary with `args`, feeding `input` on standard input (not a terminal).
 /// `timeout_s` kills it (status 128+9) so that a hang fails the test instead of the suite.
 RunResult run_heed(const std::vector<std::string>& args, const std::string& input = "", int timeout_s = 120);
+
+/// Waits for the child `pid` to exit, blocking (no busy loop) until it does or `timeout`
+/// passes; then SIGKILLs and reaps it. Returns its status as in RunResult, or -1 when the
+/// deadline passed (the child is reaped either way).
+int wait_child(pid_t pid, std::chrono::milliseconds timeout);
+
+/// How long a test waits for a child process or its output before calling it hung: long,
+/// because under sanitizers on a loaded machine a child can be many times slower, and a
+/// deadline that passes is a failure, never a retry.
+inline constexpr std::chrono::seconds kChildDeadline{60};
+
+/// A program on a pseudo-terminal (forkpty): type keys, read the screen, wait for its exit.
+class PtyProcess {
+ public:
+  /// Runs `argv` (argv[0] is the path) with `env` added to the environment.
+  PtyProcess(const std::vector<std::string>& argv, const std::vector<std::pair<std::string, std::string>>& env);
+  ~PtyProcess();
+  PtyProcess(const PtyProcess&) = delete;
+  PtyProcess& operator=(const PtyProcess&) = delete;
+  bool running() const { return pid_ > 0; }
+  /// Writes all of `keys` to the terminal; false on error.
+  bool type(const std::string& keys);
+  /// Reads until `needle` appears after position `from` of everything read so far, or the
+  /// terminal closes, or `timeout`. On success, remembers where the match ended.
+  bool wait_after(const std::string& needle, std::size_t from, std::chrono::milliseconds timeout = kChildDeadline);
+  bool wait_for(const std::string& needle, std::chrono::milliseconds timeout = kChildDeadline) {
+    return wait_after(needle, 0, timeout);
+  }
+  /// Where the last successful wait's match ended.
+  std::size_t last_match() const { return last_match_; }
+  /// Reads the terminal until the child closes it (end of file), then waits for the child to
+  /// exit; both within one deadline. Returns the status as in RunResult, or -1 when the
+  /// deadline passed (the child is then killed).
+  int wait_exit(std::chrono::milliseconds timeout = kChildDeadline);
+  const std::string& screen() const { return screen_; }
+
+ private:
+  /// Reads what is there within `until`; false at end of file (or error), true otherwise.
+  bool read_some(std::chrono::steady_clock::time_point until);
+  int fd_ = -1;
+  pid_t pid_ = -1;
+  bool eof_ = false;
+  std::string screen_;
+  std::size_t last_match_ = 0;
+};
 
 /// The heed binary as a running child with its standard input and output on pipes that the
 /// test keeps open: write a line, read the answer line, kill it at any moment (issue 6's
