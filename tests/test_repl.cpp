@@ -134,6 +134,28 @@ TEST(Repl, BadOptionsAreUnusable) {
   EXPECT_NE(r.err.find("--pace"), std::string::npos);
 }
 
+// A tiny positive pace used to overflow the period's conversion to steady_clock's duration
+// in the trainer (undefined behaviour); it is refused with the range, as is a huge one.
+TEST(Repl, PaceOutsideItsRangeIsRefusedWithTheRange) {
+  for (const char* bad : {"1e-300", "0.0001", "2e9"}) {
+    auto r = run_heed({"--pace", bad}, ":status\n");
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--pace: must be 0 (full speed) or from 0.001 to 1e+09 episodes per second"), std::string::npos)
+        << bad << ": " << r.err;
+  }
+  auto r = run_heed({"--json"}, ":pace 1e-300\n:pace 0.0001\n:pace 0.001\n:pace 0\n");
+  const auto lines = test::json_lines(r.out);
+  ASSERT_EQ(lines.size(), 4U) << r.out;
+  for (int i : {0, 1}) {
+    EXPECT_FALSE(lines[i]["ok"].get<bool>()) << lines[i];
+    EXPECT_NE(lines[i]["error"].get<std::string>().find("from 0.001 to 1e+09"), std::string::npos) << lines[i];
+  }
+  EXPECT_TRUE(lines[2]["ok"].get<bool>()) << lines[2];
+  EXPECT_DOUBLE_EQ(lines[2]["pace"].get<double>(), 0.001);
+  EXPECT_TRUE(lines[3]["ok"].get<bool>()) << lines[3];
+  EXPECT_EQ(r.status, 1);  // two lines failed
+}
+
 TEST(Repl, BinaryGarbageIsAnErrorLineNotACrash) {
   std::string junk = "\xff\xfe\x01\x02 before \x80\n";
   junk += std::string(100000, 'a') + "\n";

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <thread>
 
 #include "heed/learn/learner.hpp"
@@ -79,6 +80,20 @@ TEST(Trainer, PaceThrottlesAndStopIsPrompt) {
   const auto start = std::chrono::steady_clock::now();
   t->stop();
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+TEST(Trainer, PacePeriodFitsTheClockOverTheWholeRange) {
+  EXPECT_TRUE(valid_pace(0.0));
+  EXPECT_TRUE(valid_pace(kMinPace));
+  EXPECT_TRUE(valid_pace(kMaxPace));
+  EXPECT_FALSE(valid_pace(1e-300));  // its period (1e300 s) does not fit any integer duration
+  EXPECT_FALSE(valid_pace(-1.0));
+  EXPECT_FALSE(valid_pace(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(valid_pace(std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_EQ(pace_period(kMinPace), std::chrono::seconds(1000));
+  EXPECT_EQ(pace_period(kMaxPace), std::chrono::nanoseconds(1));
+  EXPECT_EQ(pace_period(20), std::chrono::milliseconds(50));
+  EXPECT_EQ(pace_period(1e-300), pace_period(kMinPace));  // clamped, never undefined
 }
 
 }  // namespace

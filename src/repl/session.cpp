@@ -101,7 +101,8 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
                                                    LearnerTrainer::Notify notify) {
   auto m = learn::parse_method(options.method);
   if (!m) return Diagnostic{"--method", 0, 0, fmt::format("unknown method '{}' (expected irl-pbrs, irl-fb, irl-fbws or improved)", options.method)};
-  if (!(options.pace >= 0.0) || options.pace > 1e9) return Diagnostic{"--pace", 0, 0, "must be a number of episodes per second, 0 or more"};
+  if (!valid_pace(options.pace))
+    return Diagnostic{"--pace", 0, 0, fmt::format("must be 0 (full speed) or from {} to {:g} episodes per second, not {:g}", kMinPace, kMaxPace, options.pace)};
   auto s = std::make_unique<Session>();
   s->options = options;
   s->method = *m;
@@ -553,7 +554,8 @@ Reply Session::handle_line(const std::string& raw) {
       if (used != arg.size()) v = -1;
     } catch (const std::exception&) {
     }
-    if (!(v >= 0) || v > 1e9) return command_error(raw, fmt::format(":pace needs episodes per second (0 for full speed), not '{}'", arg));
+    if (!(v >= 0) || !valid_pace(v))
+      return command_error(raw, fmt::format(":pace needs 0 (full speed) or from {} to {:g} episodes per second, not '{}'", kMinPace, kMaxPace, arg));
     options.pace = v;
     trainer->set_pace(v);
     r.text = v == 0 ? "training at full speed" : fmt::format("training at {} episodes per second", v);

@@ -32,6 +32,19 @@ concept TrainableLearner = requires(L& l, const L& cl, const std::vector<Constra
   { cl.greedy_plan().complete } -> std::convertible_to<bool>;
 };
 
+/// A pace (episodes per second) is 0 (full speed) or within [kMinPace, kMaxPace]: from one
+/// episode in 1000 s to one per nanosecond, so that the period between episodes always fits
+/// steady_clock's integer duration (a tiny positive pace would overflow the conversion).
+inline constexpr double kMinPace = 1e-3;
+inline constexpr double kMaxPace = 1e9;
+constexpr bool valid_pace(double pace) { return pace == 0.0 || (pace >= kMinPace && pace <= kMaxPace); }
+/// The period between paced episodes; a pace outside the range counts as its nearest limit
+/// (callers validate with valid_pace() first and tell the user).
+inline std::chrono::steady_clock::duration pace_period(double pace) {
+  const double p = pace < kMinPace ? kMinPace : pace > kMaxPace ? kMaxPace : pace;
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / p));
+}
+
 struct TrainerSettings {
   /// The greedy plan must be complete, violation-free and unchanged for this many
   /// consecutive episodes before the trainer calls it converged and idles.
@@ -269,7 +282,7 @@ class Trainer {
         last_publish = now;
       }
       if (pace > 0) {
-        next_tick += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / pace));
+        next_tick += pace_period(pace);
         std::unique_lock lock(mutex_);
         cv_.wait_until(lock, next_tick, [&] { return stopping_ || !queue_.empty(); });
       }
