@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <stdexcept>
 #include <thread>
 
 #include "heed/learn/learner.hpp"
@@ -80,6 +81,20 @@ TEST(Trainer, PaceThrottlesAndStopIsPrompt) {
   const auto start = std::chrono::steady_clock::now();
   t->stop();
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+// Building the learner on the trainer thread used to call std::terminate when it threw.
+TEST(Trainer, ALearnerThatCannotBeBuiltIsAFailureNotATermination) {
+  T t([]() -> std::unique_ptr<learn::Learner> { throw std::runtime_error("no room for the fitness tables"); }, {});
+  const auto ticket = t.advise({});
+  const auto s = t.wait_settled(ticket, std::chrono::seconds(60));
+  EXPECT_EQ(s->failure, "no room for the fitness tables");
+  EXPECT_TRUE(s->idle);
+  EXPECT_EQ(s->episodes, 0u);
+  // Nothing waits on a thread that is gone.
+  EXPECT_FALSE(t.with_learner([](const learn::Learner&) {}, std::chrono::seconds(60)));
+  t.set_pace(5);
+  t.stop();
 }
 
 TEST(Trainer, PacePeriodFitsTheClockOverTheWholeRange) {

@@ -228,6 +228,22 @@ std::string Session::prompt() const {
 }
 
 Reply Session::handle_line(const std::string& raw) {
+  Reply r = answer(raw);
+  // A trainer whose thread failed trains no more: every answer says so, until :reset or
+  // :load starts a new one.
+  const auto snap = trainer->snapshot();
+  if (!snap->failure.empty() && !r.quit && r.json.value("kind", "") != "comment") {
+    const std::string message = fmt::format("the trainer stopped: {} (the advice is kept; :reset or :load starts it again)", snap->failure);
+    r.ok = false;
+    r.json["ok"] = false;
+    r.json["error"] = message;
+    r.text = message;
+    r.error = Diagnostic{"", 0, 1, message};
+  }
+  return r;
+}
+
+Reply Session::answer(const std::string& raw) {
   const std::string line = trim(raw);
   Reply r;
   if (line.empty() || line.front() == '#') {

@@ -78,6 +78,8 @@ struct Session {
   std::shared_ptr<const LearnerTrainer::Snapshot> snapshot() const { return trainer->snapshot(); }
 
   Reply handle_line(const std::string& line);
+  /// handle_line() before the trainer's state is checked: the answer to one line.
+  Reply answer(const std::string& line);
   /// The prompt for a terminal: shows whether the agent is adapting or ready.
   std::string prompt() const;
 };

@@ -12,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <variant>
 #include <vector>
@@ -77,6 +78,9 @@ struct TrainerSnapshot {
   std::vector<double> rate_history;   ///< violation rate per block of episodes, oldest first
   double epsilon = 0.0;  ///< exploration rate in use (when the learner reports it)
   double alpha = 0.0;    ///< learning rate of the greedy first decision (when reported)
+  /// Why the trainer thread stopped, when building the learner or training threw: it then
+  /// trains no more (idle) and the REPL reports this as an error. Empty while all is well.
+  std::string failure;
 };
 
 /// Runs `Learner` on a background thread. Learner is built on that thread by `make`.
@@ -94,7 +98,17 @@ class Trainer {
           Checkpoint checkpoint = {})
       : settings_(settings), notify_(std::move(notify)), checkpoint_(std::move(checkpoint)) {
     snapshot_ = std::make_shared<const Snapshot>();
-    thread_ = std::thread([this, make = std::move(make)] { loop(make()); });
+    // An exception on this thread (building the learner, training) must not terminate the
+    // program: it is caught here and published as the snapshot's failure.
+    thread_ = std::thread([this, make = std::move(make)] {
+      try {
+        loop(make());
+      } catch (const std::exception& e) {
+        fail(e.what());
+      } catch (...) {
+        fail("unknown exception");
+      }
+    });
   }
   ~Trainer() { stop(); }
   Trainer(const Trainer&) = delete;
@@ -135,17 +149,19 @@ class Trainer {
     auto fut = done->get_future();
     {
       std::lock_guard lock(mutex_);
-      if (stopping_) return false;
+      if (stopping_ || !snapshot_->failure.empty()) return false;
       queue_.push_back(Visit{std::move(f), done});
       cv_.notify_all();
     }
     return fut.wait_for(timeout) == std::future_status::ready;
   }
 
-  /// Blocks until the trainer has taken up `ticket` and settled (idle), or until `timeout`.
+  /// Blocks until the trainer has taken up `ticket` and settled (idle), or failed, or until
+  /// `timeout`.
   std::shared_ptr<const Snapshot> wait_settled(std::uint64_t ticket, std::chrono::milliseconds timeout) const {
     std::unique_lock lock(mutex_);
-    published_.wait_for(lock, timeout, [&] { return snapshot_->ticket >= ticket && snapshot_->idle; });
+    published_.wait_for(lock, timeout,
+                        [&] { return (snapshot_->ticket >= ticket && snapshot_->idle) || !snapshot_->failure.empty(); });
     return snapshot_;
   }
   /// Blocks until the snapshot satisfies pred or timeout.
@@ -174,6 +190,23 @@ class Trainer {
     {
       std::lock_guard lock(mutex_);
       snapshot_ = std::make_shared<const Snapshot>(s);
+    }
+    published_.notify_all();
+    if (notify_) notify_();
+  }
+
+  /// On the trainer thread, after an exception: publishes an idle snapshot with the failure
+  /// and releases whoever waits for a visit. The thread then ends.
+  void fail(std::string what) {
+    auto s = std::make_shared<Snapshot>(*snapshot());
+    s->failure = what.empty() ? std::string("unknown exception") : std::move(what);
+    s->idle = true;
+    {
+      std::lock_guard lock(mutex_);
+      for (auto& m : queue_)
+        if (auto* v = std::get_if<Visit>(&m)) v->done->set_value();
+      queue_.clear();
+      snapshot_ = std::move(s);
     }
     published_.notify_all();
     if (notify_) notify_();
