@@ -1,6 +1,7 @@
 // heed experiment: CSV format, determinism across thread counts, summary, errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <sstream>
 
 #include "heed/learn/experiment.hpp"
@@ -82,6 +83,18 @@ TEST(Experiment, PlotWithGnuplot) {
   const std::string svg = test::read_file(dir.file("fig.svg"));
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("Figure 4"), std::string::npos);
+}
+
+// A file name with a quote used to end gnuplot's string and run what followed (gnuplot has a
+// `system` command); now the plot goes to exactly that name and nothing else runs.
+TEST(Experiment, PlotFileNameWithQuotesRunsNothing) {
+  test::TempDir dir;
+  const std::string name = dir.file("a'; system('echo PW$((0))NED >&2'); x='.svg");  // the shell would print PW0NED
+  auto r = test::run_heed({"experiment", "--runs", "1", "--episodes", "5", "--methods", "improved", "--plot", name});
+  if (r.status == 2 && r.err.find("gnuplot") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ((r.out + r.err).find("PW0NED"), std::string::npos) << r.out << r.err;
+  EXPECT_NE(test::read_file(name).find("<svg"), std::string::npos);
 }
 
 }  // namespace

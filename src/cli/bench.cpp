@@ -16,6 +16,7 @@
 
 #include "common.hpp"
 #include "grammar/translator.hpp"
+#include "heed/gnuplot.hpp"
 #include "heed/constraints.hpp"
 #include "heed/counting.hpp"
 #include "heed/generate.hpp"
@@ -393,17 +394,17 @@ std::vector<ScaleSummary> summarise(const std::vector<ScaleRow>& rows) {
 std::string scale_gnuplot(const std::string& csv, const std::string& output, const std::vector<learn::Method>& methods) {
   const bool png = output.ends_with(".png");
   std::string s = fmt::format(
-      "# Made by heed bench --scale; run: gnuplot {0}.gp\n"
-      "set terminal {1} size 900,420 {2}\nset output '{0}'\nset datafile separator ','\n"
+      "# Made by heed bench --scale; run: gnuplot {3}.gp\n"
+      "set terminal {1} size 900,420 {2}\nset output {0}\nset datafile separator ','\n"
       "set multiplot layout 1,2 title 'heed: generated assemblies, 1.5 advice constraints per part (one core)'\n"
       "set logscale y\nset key top left\nset xlabel 'parts'\nset grid\n"
       "set ylabel 'ms to a violation-free greedy plan'\n",
-      output, png ? "pngcairo" : "svg", png ? "" : "dynamic background rgb 'white'");
+      gnuplot_string(output), png ? "pngcairo" : "svg", png ? "" : "dynamic background rgb 'white'", gnuplot_comment(output));
   auto plots = [&](int col) {
     std::string p = "plot ";
     for (std::size_t i = 0; i < methods.size(); ++i) {
       if (i) p += ", ";
-      p += fmt::format("'{}' using 1:(strcol(2) eq '{}' && ${} > 0 ? ${} : 1/0) with points pt 7 title '{}'", csv,
+      p += fmt::format("{} using 1:(strcol(2) eq '{}' && ${} > 0 ? ${} : 1/0) with points pt 7 title '{}'", gnuplot_string(csv),
                        to_string(methods[i]), col, col, to_string(methods[i]));
     }
     return p + "\n";

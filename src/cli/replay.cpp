@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "common.hpp"
+#include "heed/gnuplot.hpp"
 #include "heed/learn/learner.hpp"
 #include "heed/learn/schedule.hpp"
 #include "repl/replay.hpp"
@@ -41,14 +42,14 @@ std::string gnuplot_script(const learn::ScheduleResult& r, const std::string& ti
   const bool svg = output.ends_with(".svg");
   std::string s = svg ? "set terminal svg size 900,700 dynamic font 'Helvetica,12' background '#ffffff'\n"
                       : "set terminal pngcairo size 900,700 font 'Helvetica,11'\n";
-  s += fmt::format("set output '{}'\n$data << EOD\n", output);
+  s += fmt::format("set output {}\n$data << EOD\n", gnuplot_string(output));
   for (std::size_t e = 0; e < r.violations_mean.size(); ++e)
     s += fmt::format("{} {:.6g} {:.6g} {:.6g} {:.6g}\n", e, r.violations_mean[e], r.violations_std[e], r.valid_share[e],
                      r.clean_share[e]);
   s += "EOD\n";
   for (const auto& a : r.advice)
     s += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead dashtype 2 linecolor rgb '#2ca02c'\n", a.episode);
-  s += fmt::format(R"(set multiplot layout 2,1 title "{}"
+  s += fmt::format(R"(set multiplot layout 2,1 title {}
 set grid
 set xlabel 'episode'
 set ylabel 'constraint violations per episode'
@@ -63,7 +64,7 @@ plot $data using 1:4 with lines linecolor rgb '#e08a00' linewidth 1.5 title 'gre
      '' using 1:5 with lines linecolor rgb '#1f4fd8' linewidth 1 title 'training episode violation-free', \
      0.9 with lines dashtype 3 linecolor rgb '#888888' title '90%'
 unset multiplot
-)", title);
+)", gnuplot_string(title));
   return s;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 
+#include "heed/gnuplot.hpp"
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
 #include "heed/learn/rng.hpp"
@@ -104,7 +105,7 @@ std::string experiment_gnuplot(const ExperimentResult& r, const std::string& out
   const bool png = output.size() >= 4 && output.compare(output.size() - 4, 4, ".png") == 0;
   std::string g;
   g += png ? "set terminal pngcairo size 1000,1200 font 'sans,11'\n" : "set terminal svg size 1000,1200 dynamic font 'sans,11'\n";
-  g += fmt::format("set output '{}'\n", output);
+  g += fmt::format("set output {}\n", gnuplot_string(output));
   g += "set datafile separator ','\n";
   for (std::size_t i = 0; i < r.series.size(); ++i) {
     const auto& s = r.series[i];
