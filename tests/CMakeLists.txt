@@ -38,7 +38,7 @@ heed_add_test(test_convergence LIBS heed_learn)
 heed_add_test(test_repl)
 heed_add_test(test_terminal)
 heed_add_test(test_trainer LIBS heed_repl)
-heed_add_test(test_session LIBS heed_repl)
+heed_add_test(test_session LIBS heed_repl SQLite::SQLite3)
 heed_add_test(test_replay LIBS heed_repl)
 heed_add_test(test_experiment LIBS heed_learn)
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sqlite3.h>
+
 #include <stdexcept>
 
 #include "support/test_support.hpp"
@@ -10,9 +12,17 @@
 namespace heed::repl {
 namespace {
 
-std::unique_ptr<Session> make_session() {
+void run_sql(const std::string& path, const char* sql) {
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(raw, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sql << ": " << sqlite3_errmsg(raw);
+  sqlite3_close(raw);
+}
+
+std::unique_ptr<Session> make_session(const std::string& db = "") {
   ReplOptions o;
   o.json = true;
+  o.db = db;
   auto s = Session::create(o, /*interactive=*/false);
   EXPECT_TRUE(s) << (s ? "" : format_as(s.error()));
   return s ? std::move(s).value() : nullptr;
@@ -39,6 +49,35 @@ TEST(Session, ATrainerThatFailedToBuildItsLearnerAnswersWithAnError) {
   const Reply reset = s->handle_line(":reset");
   EXPECT_TRUE(reset.ok) << reset.json;
   EXPECT_TRUE(s->handle_line(":plan").ok);
+}
+
+// :reset stopped the trainer, the database refused the reset, and the new trainer started
+// from a fresh learner: the learned values were gone, and the next checkpoint overwrote the
+// stored ones. Now the reset that cannot be recorded goes on with the learner it had.
+TEST(Session, AResetTheDatabaseRefusesKeepsTheLearner) {
+  test::TempDir dir;
+  const std::string db = dir.file("s.heed");
+  auto s = make_session(db);
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(s->handle_line("Start with the yellow faceplate.").ok);
+  const auto trained = s->settle();
+  ASSERT_TRUE(trained->idle);
+  ASSERT_GT(trained->episodes, 0u);
+  ASSERT_NO_FATAL_FAILURE(
+      run_sql(db, "CREATE TRIGGER refuse BEFORE DELETE ON advice BEGIN SELECT RAISE(ABORT, 'the disk is full'); END;"));
+
+  const Reply r = s->handle_line(":reset");
+  EXPECT_FALSE(r.ok);
+  ASSERT_TRUE(r.error);
+  EXPECT_NE(r.error->message.find("nothing was reset"), std::string::npos) << r.error->message;
+  EXPECT_NE(r.error->message.find("the disk is full"), std::string::npos) << r.error->message;
+  EXPECT_EQ(s->kb->active().size(), 1u);
+  // The same learner goes on: its episode count carries on from where it was (a fresh one
+  // would start again from 0 and, with the same seed, settle at the same count as before).
+  const auto after = s->settle();
+  EXPECT_TRUE(after->idle);
+  EXPECT_GT(after->episodes, trained->episodes);
+  EXPECT_EQ(after->plan.parts, trained->plan.parts);
 }
 
 }  // namespace

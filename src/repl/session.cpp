@@ -488,9 +488,12 @@ Reply Session::answer(const std::string& raw) {
     return r;
   }
   if (cmd == "reset") {
-    trainer->stop();  // its last checkpoint goes in before the session is emptied
+    // Stopped first: its last checkpoint goes in before the session is emptied. The learner
+    // is kept until the reset is recorded: a reset that fails goes on training it.
+    auto learner = trainer->take_learner();
     if (db)
       if (auto e = db->replace_session({}, std::nullopt, settings())) {
+        ready = std::move(learner);
         start_trainer();
         return command_error(raw, fmt::format("nothing was reset: {}", format_as(*e)));
       }

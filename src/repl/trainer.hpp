@@ -137,6 +137,13 @@ class Trainer {
     if (thread_.joinable()) thread_.join();
   }
 
+  /// Stops the trainer and hands over the learner it trained (nullptr when its thread
+  /// failed or it was taken already): a new trainer can go on from it.
+  std::unique_ptr<Learner> take_learner() {
+    stop();
+    return std::move(released_);
+  }
+
   std::shared_ptr<const Snapshot> snapshot() const {
     std::lock_guard lock(mutex_);
     return snapshot_;
@@ -242,6 +249,7 @@ class Trainer {
             if (auto* v = std::get_if<Visit>(&m)) v->done->set_value();
           lock.unlock();
           checkpoint();
+          released_ = std::move(learner);  // read by take_learner() after the join
           return;
         }
         inbox.swap(queue_);
@@ -332,6 +340,7 @@ class Trainer {
   std::shared_ptr<const Snapshot> snapshot_;
   std::uint64_t last_ticket_ = 0;
   bool stopping_ = false;
+  std::unique_ptr<Learner> released_;  ///< the learner, once the thread has stopped
   std::thread thread_;
 };
 
