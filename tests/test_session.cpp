@@ -80,5 +80,46 @@ TEST(Session, AResetTheDatabaseRefusesKeepsTheLearner) {
   EXPECT_EQ(after->plan.parts, trained->plan.parts);
 }
 
+// A retraction whose recording failed used to stay applied in memory (and reach the
+// trainer); advice whose recording failed stayed in the history as "retracted", so :advice
+// listed it and :save wrote it. An operation that cannot be recorded changes nothing.
+TEST(Session, AnOperationThatCannotBeRecordedLeavesMemoryAsItWas) {
+  test::TempDir dir;
+  const std::string db = dir.file("s.heed");
+  auto s = make_session(db);
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(s->handle_line("Start with the yellow faceplate.").ok);
+  s->settle();
+  const auto constraints = s->kb->constraints();
+  const auto revision = s->kb->revision();
+  const auto ticket = s->ticket;
+  ASSERT_NO_FATAL_FAILURE(run_sql(db,
+                                  "CREATE TRIGGER no_update BEFORE UPDATE ON advice BEGIN SELECT RAISE(ABORT, 'disk full'); END;"
+                                  "CREATE TRIGGER no_insert BEFORE INSERT ON advice BEGIN SELECT RAISE(ABORT, 'disk full'); END;"));
+
+  const Reply undo = s->handle_line(":undo");
+  EXPECT_FALSE(undo.ok);
+  EXPECT_NE(undo.text.find("nothing was retracted"), std::string::npos) << undo.text;
+  EXPECT_EQ(s->kb->active().size(), 1u);
+  EXPECT_FALSE(s->kb->history().at(0).retracted);
+  EXPECT_EQ(s->kb->constraints().size(), constraints.size());
+  EXPECT_EQ(s->kb->revision(), revision);
+  EXPECT_EQ(s->ticket, ticket);  // the trainer was not told
+  EXPECT_EQ(s->trainer->wait_for([](const auto&) { return true; }, std::chrono::seconds(0))->ticket, ticket);
+
+  const Reply advice = s->handle_line("Place the red pegs before the spacer.");
+  EXPECT_FALSE(advice.ok);
+  EXPECT_NE(advice.text.find("the advice was not taken"), std::string::npos) << advice.text;
+  EXPECT_EQ(s->kb->history().size(), 1u);  // not even as retracted
+  EXPECT_EQ(s->kb->revision(), revision);
+  const Reply listed = s->handle_line(":advice");
+  EXPECT_EQ(listed.json["advice"].size(), 1u) << listed.json;
+
+  // :save writes what memory holds: one piece of advice.
+  const Reply saved = s->handle_line(":save " + dir.file("copy.heed"));
+  ASSERT_TRUE(saved.ok) << saved.text;
+  EXPECT_EQ(saved.json["advice"].get<std::size_t>(), 1u);
+}
+
 }  // namespace
 }  // namespace heed::repl

@@ -254,6 +254,7 @@ Reply Session::answer(const std::string& raw) {
   if (line.front() != ':') {
     // ---- advice ----
     const auto before = trainer->snapshot();
+    const KnowledgeBase kept = *kb;  // memory as it was, should the advice not be recorded
     auto outcome = give_advice(*translator, *kb, line, static_cast<std::int64_t>(before->episodes));
     if (!outcome.ok()) {
       Diagnostic d;
@@ -268,7 +269,7 @@ Reply Session::answer(const std::string& raw) {
     if (db && outcome.added.id != 0) {
       // Durability: committed before the answer; advice that cannot be recorded is not taken.
       if (auto e = db->add_advice(*kb->find(outcome.added.id))) {
-        kb->retract(outcome.added.id);
+        *kb = kept;  // not even as "retracted": :advice and :save must not show it
         Reply f = failure(raw, Diagnostic{"", 0, 1, fmt::format("the advice was not taken: {}", format_as(*e))});
         f.json["kind"] = "advice";
         return f;
@@ -401,13 +402,14 @@ Reply Session::answer(const std::string& raw) {
         return command_error(raw, fmt::format(":forget needs the number of an advice (see :advice), not '{}'", arg));
       }
     }
+    const KnowledgeBase kept = *kb;  // memory as it was, should the retraction not be recorded
     const Advice* adv = kb->find(*id);
     if (adv == nullptr || !kb->retract(*id))
       return command_error(raw, fmt::format("there is no advice {} in force (see :advice)", *id));
     if (db)
       if (auto e = db->retract_advice(*id, static_cast<std::int64_t>(trainer->snapshot()->episodes))) {
-        trainer->advise(kb->constraints());
-        return command_error(raw, fmt::format("retracted for now, but not recorded: {}", format_as(*e)));
+        *kb = kept;  // the trainer never saw the retraction
+        return command_error(raw, fmt::format("nothing was retracted: it could not be recorded: {}", format_as(*e)));
       }
     ticket = trainer->advise(kb->constraints());
     const auto sn = settle();
