@@ -254,6 +254,88 @@ TEST(Store, DamagedCheckpointIsCaughtByItsChecksum) {
       << message(ck.error());
 }
 
+// The checksum used to cover only the blobs: a changed size or count passed, and with
+// low_contexts = 0 and empty low tables the learner read out of bounds. Now every column a
+// restore reads is covered, and the learner refuses a state without a low-level context.
+TEST(Store, TheChecksumCoversEveryColumnARestoreReads) {
+  for (const char* change : {"episodes = episodes + 1", "low_contexts = low_contexts + 1", "low_classes = low_classes + 1",
+                             "parts = parts + 1", "kb_revision = kb_revision + 1", "method = 'irl-pbrs'",
+                             "hyper = replace(hyper, '{', '{ ')"}) {
+    TempDir dir;
+    const auto path = dir.file("s.heed");
+    Fixture f;
+    f.build(path, 20);
+    ASSERT_FALSE(HasFatalFailure());
+    ASSERT_NO_FATAL_FAILURE(run_sql(path, (std::string("UPDATE checkpoints SET ") + change).c_str()));
+    auto db = Database::open(path, Mode::ReadOnly);
+    ASSERT_TRUE(db) << message(db.error());
+    auto ck = db->checkpoint();
+    ASSERT_FALSE(ck) << change;
+    EXPECT_NE(message(ck.error()).find("checkpoint: the tables do not match their checksum"), std::string::npos)
+        << change << ": " << message(ck.error());
+  }
+}
+
+TEST(Store, AStateWithoutALowLevelContextIsRefused) {
+  TempDir dir;
+  Fixture f;
+  f.build(dir.file("s.heed"), 20);
+  ASSERT_FALSE(HasFatalFailure());
+  auto ck = make_checkpoint(*f.learner, f.kb->revision());
+  ck.state.low_contexts = 0;
+  ck.state.low_values.clear();
+  ck.state.low_counts.clear();
+  auto l = restore_learner(f.a, f.settings, ck, f.kb->constraints(), "crafted.heed");
+  ASSERT_FALSE(l);
+  EXPECT_NE(message(l.error()).find("no context to train in"), std::string::npos) << message(l.error());
+}
+
+// quick_check reads the whole file: a read-only open (every poll of heed plan) no longer
+// pays for it. Damage in pages that a read does not touch is found where a session is
+// resumed for writing.
+TEST(Store, OnlyAResumeChecksTheWholeFile) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path, 20);
+  ASSERT_FALSE(HasFatalFailure());
+  ASSERT_NO_FATAL_FAILURE(run_sql(path,
+                                  "CREATE TABLE junk(x); WITH RECURSIVE n(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM n "
+                                  "WHERE i < 20) INSERT INTO junk SELECT randomblob(2000) FROM n; PRAGMA wal_checkpoint(TRUNCATE);"));
+  std::int64_t root = 0, page_size = 0;
+  {
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+    auto one = [&](const char* sql) {
+      sqlite3_stmt* st = nullptr;
+      EXPECT_EQ(sqlite3_prepare_v2(raw, sql, -1, &st, nullptr), SQLITE_OK);
+      EXPECT_EQ(sqlite3_step(st), SQLITE_ROW);
+      const std::int64_t v = sqlite3_column_int64(st, 0);
+      sqlite3_finalize(st);
+      return v;
+    };
+    root = one("SELECT rootpage FROM sqlite_master WHERE name = 'junk'");
+    page_size = one("PRAGMA page_size");
+    sqlite3_close(raw);
+  }
+  ASSERT_GT(root, 1);
+  ASSERT_FALSE(fs::exists(path + "-wal") && fs::file_size(path + "-wal") > 0);
+  {
+    std::fstream file(path, std::ios::binary | std::ios::in | std::ios::out);
+    file.seekp((root - 1) * page_size);
+    const std::string garbage(64, '\xff');
+    file.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  auto ro = Database::open(path, Mode::ReadOnly);
+  ASSERT_TRUE(ro) << message(ro.error());
+  auto ck = ro->checkpoint();
+  ASSERT_TRUE(ck) << message(ck.error());
+  EXPECT_TRUE(ck->has_value());
+  KnowledgeBase kb(f.a);
+  EXPECT_FALSE(ro->restore_into(kb));
+  expect_refused(path, Mode::ReadWrite, "corrupted");
+}
+
 TEST(Store, ReadOnlyFileAndDirectory) {
   TempDir dir;
   const auto sub = dir.file("ro");

@@ -669,6 +669,9 @@ std::optional<Diagnostic> Learner::import_state(const LearnerState& st) {
     const std::size_t slots = st.top_keys.size() / 3;
     if (st.top_keys.size() % 3 != 0 || st.top_values.size() != slots * n || st.top_counts.size() != slots * n)
       return bad("the stored top-level table is malformed");
+    // At least one low-level context (exactly one without feedback): training reads it.
+    if (st.low_contexts == 0 || (!c.feedback() && st.low_contexts != 1))
+      return bad("the stored low-level table has no context to train in");
     if (st.part_class != c.part_class || st.low_classes != c.classes ||
         st.low_values.size() != std::size_t{st.low_contexts} * c.classes * kLowStates * kRow ||
         st.low_counts.size() != st.low_values.size())

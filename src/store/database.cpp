@@ -386,7 +386,10 @@ Expected<Database> Database::open(const std::string& path, Mode mode, const Asse
       if (rc != SQLITE_OK) return impl->fail(rc, "cannot migrate the database");
       impl->version = kSchemaVersion;
     }
-    if (!impl->created) {
+    // The whole file is checked where a session is resumed for writing; a read-only open
+    // (every poll of heed plan) reads only what it needs, and what it reads is checked: the
+    // checkpoint by its checksum, the advice as it is parsed, the pages by SQLite.
+    if (!impl->created && writing) {
       Statement st;
       rc = Statement::prepare(impl->db(), "PRAGMA quick_check", st);
       if (rc != SQLITE_OK) return impl->fail(rc, "cannot check the database");
@@ -508,6 +511,28 @@ std::uint64_t blob_checksum(const std::array<std::string, 7>& blobs) {
   return h;
 }
 
+/// Every column a restore depends on, as they are stored (numbers as decimal text).
+struct CheckpointColumns {
+  std::int64_t episodes = 0;
+  std::string method, hyper;
+  std::int64_t kb_revision = 0;
+  std::string constraints, constraints_hash;
+  std::int64_t parts = 0, low_contexts = 0, low_classes = 0;
+};
+
+/// The checkpoint's checksum: "2:" and FNV-1a 64 over every column that restoring reads
+/// (a checkpoint written before this covered only the blobs: plain hex, see blob_checksum).
+std::string checkpoint_checksum(const CheckpointColumns& c, const std::array<std::string, 7>& blobs) {
+  std::uint64_t h = blob_checksum(blobs);
+  for (const std::string& field : {std::to_string(c.episodes), c.method, c.hyper, std::to_string(c.kb_revision),
+                                   c.constraints, c.constraints_hash, std::to_string(c.parts),
+                                   std::to_string(c.low_contexts), std::to_string(c.low_classes)}) {
+    h = codec::fnv1a(std::to_string(field.size()), h);
+    h = codec::fnv1a(field, h);
+  }
+  return "2:" + codec::hex64(h);
+}
+
 std::optional<Diagnostic> insert_checkpoint(Database::Impl& d, const Checkpoint& c) {
   const auto& s = c.state;
   std::vector<std::uint64_t> rng(s.rng.begin(), s.rng.end());
@@ -515,6 +540,15 @@ std::optional<Diagnostic> insert_checkpoint(Database::Impl& d, const Checkpoint&
                                             codec::encode(s.top_values), codec::encode(s.top_counts),
                                             codec::encode(s.part_class), codec::encode(s.low_values),
                                             codec::encode(s.low_counts)};
+  const CheckpointColumns cols{static_cast<std::int64_t>(s.episodes),
+                              std::string(learn::to_string(s.method)),
+                              codec::hyper_json(s.hyper).dump(),
+                              static_cast<std::int64_t>(c.kb_revision),
+                              codec::constraints_json(d.assembly, c.constraints).dump(),
+                              codec::hex64(constraints_fingerprint(c.constraints)),
+                              std::int64_t{s.parts},
+                              std::int64_t{s.low_contexts},
+                              std::int64_t{s.low_classes}};
   Statement st;
   int rc = Statement::prepare(
       d.db(),
@@ -524,23 +558,23 @@ std::optional<Diagnostic> insert_checkpoint(Database::Impl& d, const Checkpoint&
       st);
   if (rc != SQLITE_OK) return d.fail(rc, "cannot write the checkpoint");
   st.bind(1, c.unix_ms != 0 ? c.unix_ms : now_ms())
-      .bind(2, static_cast<std::int64_t>(s.episodes))
-      .bind(3, learn::to_string(s.method))
-      .bind(4, codec::hyper_json(s.hyper).dump())
+      .bind(2, cols.episodes)
+      .bind(3, cols.method)
+      .bind(4, cols.hyper)
       .bind_blob(5, blobs[0])
-      .bind(6, static_cast<std::int64_t>(c.kb_revision))
-      .bind(7, codec::constraints_json(d.assembly, c.constraints).dump())
-      .bind(8, codec::hex64(constraints_fingerprint(c.constraints)))
-      .bind(9, std::int64_t{s.parts})
+      .bind(6, cols.kb_revision)
+      .bind(7, cols.constraints)
+      .bind(8, cols.constraints_hash)
+      .bind(9, cols.parts)
       .bind_blob(10, blobs[1])
       .bind_blob(11, blobs[2])
       .bind_blob(12, blobs[3])
-      .bind(13, std::int64_t{s.low_contexts})
-      .bind(14, std::int64_t{s.low_classes})
+      .bind(13, cols.low_contexts)
+      .bind(14, cols.low_classes)
       .bind_blob(15, blobs[4])
       .bind_blob(16, blobs[5])
       .bind_blob(17, blobs[6])
-      .bind(18, codec::hex64(blob_checksum(blobs)));
+      .bind(18, checkpoint_checksum(cols, blobs));
   rc = st.step();
   if (rc != SQLITE_DONE) return d.fail(rc, "cannot write the checkpoint");
   // Only the newest checkpoint is kept: the tables are large and the history is the advice.
@@ -611,6 +645,18 @@ Expected<std::optional<Checkpoint>> Database::checkpoint() const {
     if (rc == SQLITE_DONE) return std::optional<Checkpoint>{};
     if (rc != SQLITE_ROW) return impl_->fail(rc, "cannot read the checkpoint");
     auto damaged = [&](std::string what) { return diag(p, fmt::format("the database is damaged: checkpoint: {}", what)); };
+    const std::array<std::string, 7> blobs = {st.blob(5),  st.blob(10), st.blob(11), st.blob(12),
+                                              st.blob(15), st.blob(16), st.blob(17)};
+    // Checked before anything is read: every column a restore depends on.
+    const CheckpointColumns cols{st.int64(2), st.text(3),  st.text(4),  st.int64(6), st.text(7),
+                                 st.text(8),  st.int64(9), st.int64(13), st.int64(14)};
+    const std::string stored = st.text(18);
+    const bool legacy = stored.rfind("2:", 0) != 0;  // written before the checksum covered every column
+    if (legacy ? codec::hex64(blob_checksum(blobs)) != stored : checkpoint_checksum(cols, blobs) != stored)
+      return damaged("the tables do not match their checksum");
+    if (cols.episodes < 0 || cols.parts < 0 || cols.parts > 100000 || cols.low_contexts < 0 ||
+        cols.low_contexts > UINT32_MAX || cols.low_classes < 0 || cols.low_classes > UINT32_MAX)
+      return damaged("a size is out of range");
     Checkpoint c;
     c.id = st.int64(0);
     c.unix_ms = st.int64(1);
@@ -622,9 +668,6 @@ Expected<std::optional<Checkpoint>> Database::checkpoint() const {
     auto h = codec::parse_hyper(st.text(4));
     if (!h) return damaged(h.error().message);
     s.hyper = *h;
-    const std::array<std::string, 7> blobs = {st.blob(5),  st.blob(10), st.blob(11), st.blob(12),
-                                              st.blob(15), st.blob(16), st.blob(17)};
-    if (codec::hex64(blob_checksum(blobs)) != st.text(18)) return damaged("the tables do not match their checksum");
     std::vector<std::uint64_t> rng;
     if (!codec::decode(blobs[0], rng) || rng.size() != 4) return damaged("bad random engine state");
     std::copy(rng.begin(), rng.end(), s.rng.begin());
