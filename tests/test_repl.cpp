@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -154,6 +155,42 @@ TEST(Repl, PaceOutsideItsRangeIsRefusedWithTheRange) {
   EXPECT_DOUBLE_EQ(lines[2]["pace"].get<double>(), 0.001);
   EXPECT_TRUE(lines[3]["ok"].get<bool>()) << lines[3];
   EXPECT_EQ(r.status, 1);  // two lines failed
+}
+
+// Piped answers wait for the trainer to settle (converged or budget spent), however slow
+// the pace: the same input and seed give the same answers at any speed.
+TEST(Repl, PipedAnswersDoNotDependOnThePace) {
+  const std::string script = "Start with the yellow faceplate.\nPlace the red pegs before the spacer.\n:plan\n:status\n";
+  auto fast = run_heed({"--json", "--seed", "3"}, script);
+  auto slow = run_heed({"--json", "--seed", "3", "--pace", "400"}, script);
+  ASSERT_EQ(fast.status, 0) << fast.err;
+  ASSERT_EQ(slow.status, 0) << slow.err;
+  auto a = test::json_lines(fast.out), b = test::json_lines(slow.out);
+  ASSERT_EQ(a.size(), 4U);
+  ASSERT_EQ(b.size(), 4U);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i]["plan"], b[i]["plan"]) << i;
+    EXPECT_EQ(a[i]["episodes"], b[i]["episodes"]) << i;
+    EXPECT_EQ(a[i]["converged"], b[i]["converged"]) << i;
+  }
+  EXPECT_EQ(a[3]["violation_rate"], b[3]["violation_rate"]);
+}
+
+// The wall-clock guard used to fire silently (after 120 s) and the answer came from
+// whatever snapshot there was. Now the answer says so, and the exit status is 1.
+TEST(Repl, APipedAnswerThatTheGuardCutShortSaysSoAndFails) {
+  setenv("HEED_SETTLE_GUARD_SECONDS", "0.2", 1);
+  // At 20 episodes per second, settling takes at least a second (20 stable episodes).
+  auto r = run_heed({"--json", "--pace", "20"}, "Start with the yellow faceplate.\n# a comment\n:count\n");
+  unsetenv("HEED_SETTLE_GUARD_SECONDS");
+  EXPECT_EQ(r.status, 1);
+  const auto lines = test::json_lines(r.out);
+  ASSERT_EQ(lines.size(), 3U) << r.out;
+  EXPECT_FALSE(lines[0]["ok"].get<bool>()) << lines[0];
+  EXPECT_NE(lines[0]["error"].get<std::string>().find("did not settle within the 0.2 s wall-clock guard"), std::string::npos)
+      << lines[0];
+  EXPECT_TRUE(lines[1]["ok"].get<bool>());  // a comment waits for nothing
+  EXPECT_NE(r.err.find("<stdin>:1:1: the trainer did not settle"), std::string::npos) << r.err;
 }
 
 TEST(Repl, BinaryGarbageIsAnErrorLineNotACrash) {

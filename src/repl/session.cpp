@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,6 +41,7 @@ std::string plan_text(const Assembly& a, const learn::Plan& p) {
   if (!p.complete) s += "  (incomplete)";
   return s;
 }
+
 
 nlohmann::json count_json(const SequenceCount& c) {
   if (c.fits_u64()) return static_cast<std::uint64_t>(c.value);
@@ -90,6 +93,19 @@ Reply failure(std::string input, Diagnostic d) {
   return r;
 }
 
+/// The wall-clock guard of a piped answer: ten minutes more than the budget takes at the
+/// pace; HEED_SETTLE_GUARD_SECONDS (a positive number) sets it instead.
+std::chrono::milliseconds piped_guard(const ReplOptions& o) {
+  if (const char* env = std::getenv("HEED_SETTLE_GUARD_SECONDS"); env != nullptr) {
+    char* end = nullptr;
+    const double v = std::strtod(env, &end);
+    if (end != env && *end == 0 && v > 0 && v < 1e9) return std::chrono::milliseconds(static_cast<std::int64_t>(v * 1000));
+  }
+  double seconds = 600;
+  if (o.pace > 0 && o.budget > 0) seconds += static_cast<double>(o.budget) / o.pace;
+  return std::chrono::milliseconds(static_cast<std::int64_t>(std::min(seconds, 1e9) * 1000));
+}
+
 Reply command_error(const std::string& input, const std::string& message) {
   Reply r = failure(input, Diagnostic{"", 0, 1, message});
   return r;
@@ -108,7 +124,7 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
   s->method = *m;
   s->interactive = interactive;
   s->notify = std::move(notify);
-  if (interactive) s->settle_wait = std::chrono::milliseconds(400);
+  s->settle_wait = interactive ? std::chrono::milliseconds(400) : piped_guard(options);
 
   std::error_code ec;
   const bool resume = !options.db.empty() && std::filesystem::exists(options.db, ec) &&
@@ -218,7 +234,10 @@ void Session::start_trainer() {
 }
 
 std::shared_ptr<const LearnerTrainer::Snapshot> Session::settle() const {
-  return trainer->wait_settled(ticket, settle_wait);
+  auto snap = trainer->wait_settled(ticket, settle_wait);
+  const bool settled = (snap->ticket >= ticket && snap->idle) || !snap->failure.empty();
+  if (!settled && !interactive) unsettled = true;
+  return snap;
 }
 
 std::string Session::prompt() const {
@@ -229,17 +248,23 @@ std::string Session::prompt() const {
 
 Reply Session::handle_line(const std::string& raw) {
   Reply r = answer(raw);
+  if (r.json.value("kind", "") == "comment") return r;
   // A trainer whose thread failed trains no more: every answer says so, until :reset or
-  // :load starts a new one.
-  const auto snap = trainer->snapshot();
-  if (!snap->failure.empty() && !r.quit && r.json.value("kind", "") != "comment") {
-    const std::string message = fmt::format("the trainer stopped: {} (the advice is kept; :reset or :load starts it again)", snap->failure);
-    r.ok = false;
-    r.json["ok"] = false;
-    r.json["error"] = message;
-    r.text = message;
-    r.error = Diagnostic{"", 0, 1, message};
-  }
+  // :load starts a new one. A piped answer given before the trainer settled depends on
+  // timing: that answer says so and fails (so does :quit, for the exit status).
+  std::string message;
+  if (const auto snap = trainer->snapshot(); !snap->failure.empty() && !r.quit)
+    message = fmt::format("the trainer stopped: {} (the advice is kept; :reset or :load starts it again)", snap->failure);
+  else if (unsettled)
+    message = fmt::format("the trainer did not settle within the {} s wall-clock guard: this answer depends on timing",
+                          std::chrono::duration<double>(settle_wait).count());
+  unsettled = false;
+  if (message.empty()) return r;
+  r.ok = false;
+  r.json["ok"] = false;
+  r.json["error"] = message;
+  r.text = message;
+  r.error = Diagnostic{"", 0, 1, message};
   return r;
 }
 

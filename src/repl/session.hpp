@@ -50,9 +50,13 @@ struct Session {
   std::unique_ptr<LearnerTrainer> trainer;
   std::uint64_t ticket = 0;  ///< last advice ticket sent to the trainer
   bool interactive = false;
-  /// How long an answer waits for the trainer to adapt: long in batch mode (the answer must
-  /// be deterministic), short on a terminal (the plan is shown as it is then).
-  std::chrono::milliseconds settle_wait{120000};
+  /// How long an answer waits for the trainer to settle (converged, or its budget spent). On
+  /// a terminal briefly: the plan is shown as it is then. Piped, the answer must depend on
+  /// the input and the seed only, so this is merely a guard against a trainer that never
+  /// settles (budget 0): an answer given when it fired says so and fails (`unsettled`).
+  std::chrono::milliseconds settle_wait{0};
+  /// settle() gave up waiting (piped mode); the next reply reports it and resets it.
+  mutable bool unsettled = false;
   LearnerTrainer::Notify notify;  ///< passed to every trainer (wakes the terminal loop)
   /// --db FILE (docs/persistence.md): the REPL thread's connection; advice is committed in it
   /// before the answer is shown. The trainer checkpoints through `sink`.
@@ -73,7 +77,8 @@ struct Session {
   /// Takes the advice, settings and fitness tables of a stored session (the trainer must be
   /// stopped or not started; start_trainer() afterwards).
   std::optional<Diagnostic> adopt(const store::Database& from);
-  /// Waits until the trainer has taken up the last advice and settled, or settle_wait ends.
+  /// Waits until the trainer has taken up the last advice and settled, or settle_wait ends
+  /// (then, piped, sets `unsettled`).
   std::shared_ptr<const LearnerTrainer::Snapshot> settle() const;
   std::shared_ptr<const LearnerTrainer::Snapshot> snapshot() const { return trainer->snapshot(); }
 
