@@ -100,5 +100,30 @@ TEST(ReplDb, ResetEmptiesTheStoredSession) {
   EXPECT_EQ(j["advice"][0]["id"], 1);
 }
 
+// Two REPLs on one file used to overwrite each other's checkpoints. The second is refused
+// with a message naming the file; heed plan and heed export read it meanwhile.
+TEST(ReplDb, ASecondReplOnTheSameFileIsRefused) {
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  for (const bool resumed : {false, true}) {
+    test::HeedProcess first({"--db", db, "--json"});
+    ASSERT_TRUE(first.write_line(resumed ? "Place the red pegs before the spacer." : "Start with the yellow faceplate."));
+    ASSERT_TRUE(first.read_line(static_cast<int>(std::chrono::milliseconds(test::kChildDeadline).count()))) << first.err();
+    auto second = run_heed({"--db", db, "--json"}, "Blue before green.\n");
+    EXPECT_EQ(second.status, 2) << "resumed " << resumed << ": " << second.out;
+    EXPECT_NE(second.err.find(db + ": another heed is already writing this session"), std::string::npos) << second.err;
+    EXPECT_EQ(run_heed({"plan", "--db", db, "--json"}).status, 0);
+    EXPECT_EQ(run_heed({"export", "--db", db, "--json"}).status, 0);
+    EXPECT_EQ(first.close_and_wait(static_cast<int>(test::kChildDeadline.count())), 0) << first.err();
+  }
+  // Once the writer has gone, the file opens again, and holds only the first REPL's advice.
+  auto after = run_heed({"--db", db, "--json"}, ":advice\n");
+  ASSERT_EQ(after.status, 0) << after.err;
+  const auto lines = json_lines(after.out);
+  ASSERT_EQ(lines.size(), 1U);
+  EXPECT_EQ(sentences(lines[0]), (std::vector<std::string>{"Start with the yellow faceplate.", "Place the red pegs before the spacer."}))
+      << lines[0];
+}
+
 }  // namespace
 }  // namespace heed

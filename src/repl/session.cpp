@@ -1,8 +1,12 @@
 #include "repl/session.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -113,6 +117,32 @@ Reply command_error(const std::string& input, const std::string& message) {
 
 }  // namespace
 
+Expected<SessionFileLock> SessionFileLock::acquire(const std::string& path) {
+  SessionFileLock l;
+  l.fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+  if (l.fd_ < 0) return Diagnostic{path, 0, 0, "cannot open the session file to lock it"};
+  if (::flock(l.fd_, LOCK_EX | LOCK_NB) != 0) {
+    if (errno == EWOULDBLOCK)
+      return Diagnostic{path, 0, 0,
+                        "another heed is already writing this session (a REPL with --db on the same file): close it "
+                        "first, or use another file; heed plan and heed export can read it meanwhile"};
+    return Diagnostic{path, 0, 0, "cannot lock the session file"};
+  }
+  return l;
+}
+
+SessionFileLock& SessionFileLock::operator=(SessionFileLock&& o) noexcept {
+  if (this != &o) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = std::exchange(o.fd_, -1);
+  }
+  return *this;
+}
+
+SessionFileLock::~SessionFileLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, bool interactive,
                                                    LearnerTrainer::Notify notify) {
   auto m = learn::parse_method(options.method);
@@ -130,6 +160,9 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
   const bool resume = !options.db.empty() && std::filesystem::exists(options.db, ec) &&
                       std::filesystem::is_regular_file(options.db, ec) && std::filesystem::file_size(options.db, ec) > 0;
   if (resume) {
+    auto locked = SessionFileLock::acquire(options.db);  // before anything is read or written
+    if (!locked) return locked.error();
+    s->file_lock = std::move(locked).value();
     // The stored session decides the assembly and the method; a conflicting -a or -m is an error.
     std::optional<Assembly> given;
     if (options.assembly_given) {
@@ -159,6 +192,9 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
       const auto settings = s->settings();
       auto db = store::Database::open(options.db, store::Mode::OpenOrCreate, &s->assembly, &settings);
       if (!db) return db.error();
+      auto locked = SessionFileLock::acquire(options.db);
+      if (!locked) return locked.error();
+      s->file_lock = std::move(locked).value();
       s->db = std::make_unique<store::Database>(std::move(db).value());
     }
   }

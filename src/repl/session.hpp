@@ -8,6 +8,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "heed/assembly.hpp"
 #include "heed/constraints.hpp"
@@ -40,7 +41,27 @@ struct CheckpointSink {
   void write(const learn::Learner& learner, std::uint64_t ticket);
 };
 
+/// An exclusive advisory lock (flock) on a session file, held while a REPL writes it: a
+/// second REPL on the same file is refused instead of overwriting the first one's
+/// checkpoints. Readers (heed plan, heed export, :load) take no lock. Released on destruction.
+class SessionFileLock {
+ public:
+  /// Locks `path` (which must exist); the error names the file.
+  static Expected<SessionFileLock> acquire(const std::string& path);
+  SessionFileLock() = default;
+  SessionFileLock(SessionFileLock&& o) noexcept : fd_(std::exchange(o.fd_, -1)) {}
+  SessionFileLock& operator=(SessionFileLock&& o) noexcept;
+  ~SessionFileLock();
+  bool held() const { return fd_ >= 0; }
+
+ private:
+  int fd_ = -1;
+};
+
 struct Session {
+  /// First member, so destroyed last: after every connection to the file is closed (closing
+  /// the lock's descriptor earlier would drop SQLite's own POSIX locks of this process).
+  SessionFileLock file_lock;
   ReplOptions options;
   Assembly assembly;
   std::unique_ptr<KnowledgeBase> kb;
