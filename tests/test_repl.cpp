@@ -193,6 +193,19 @@ TEST(Repl, APipedAnswerThatTheGuardCutShortSaysSoAndFails) {
   EXPECT_NE(r.err.find("<stdin>:1:1: the trainer did not settle"), std::string::npos) << r.err;
 }
 
+// Every count in the REPL's JSON has its kind next to it (the rules are in heed/count_json.hpp).
+TEST(Repl, CountsInJsonCarryTheirKind) {
+  auto r = run_heed({"--json"}, ":count\nStart with the shaft.\nxyzzy\n");
+  const auto lines = test::json_lines(r.out);
+  ASSERT_EQ(lines.size(), 3U) << r.out;
+  EXPECT_EQ(lines[0]["sequences"], 362880);
+  EXPECT_EQ(lines[0]["sequences_kind"], "exact");
+  EXPECT_EQ(lines[0]["physical_sequences"], 840);
+  EXPECT_EQ(lines[0]["physical_sequences_kind"], "exact");
+  EXPECT_EQ(lines[1]["sequences_kind"], "exact") << lines[1];
+  EXPECT_EQ(lines[2]["sequences_kind"], "exact") << lines[2];  // a failed line reports the count too
+}
+
 TEST(Repl, BinaryGarbageIsAnErrorLineNotACrash) {
   std::string junk = "\xff\xfe\x01\x02 before \x80\n";
   junk += std::string(100000, 'a') + "\n";

@@ -4,6 +4,7 @@
 
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "support/test_support.hpp"
@@ -112,6 +113,34 @@ TEST(TranslateCli, HugeLineGivesAClearMessage) {
   ASSERT_EQ(j.size(), 1u);
   EXPECT_EQ(j[0]["ok"], false);
   EXPECT_EQ(j[0]["error"], "the sentence is too long (100000 bytes; at most 1000): give one piece of advice at a time");
+}
+
+// Counts in JSON used to drop their kind (an approximation became a bare number) and turn
+// exact counts above 2^64 into doubles. Now each count has its kind next to it, and an exact
+// count above 2^53 is a string of its digits.
+TEST(TranslateCli, CountsCarryTheirKindAndBigExactCountsAllTheirDigits) {
+  test::TempDir dir;
+  for (const auto& [parts, expected, kind] :
+       {std::tuple<std::string, std::string, std::string>{"25", "15511210043330985984000000", "exact"},
+        {"40", "", "approximate"}}) {
+    const auto file = dir.file("a" + parts + ".toml");
+    ASSERT_EQ(run_heed({"generate", "--parts", parts, "--kinds", "4", "--seed", "3", "-o", file}).status, 0);
+    auto r = run_heed({"translate", "--json", "--assembly", file}, "xyzzy\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto j = json_lines(r.out);
+    ASSERT_EQ(j.size(), 1u);
+    EXPECT_EQ(j[0]["sequences_kind"], kind) << j[0];
+    if (kind == "exact") {
+      EXPECT_EQ(j[0]["sequences"], expected) << j[0];  // 25!: exactly, as digits
+    } else {
+      ASSERT_TRUE(j[0]["sequences"].is_number_float()) << j[0];
+      EXPECT_NEAR(j[0]["sequences"].get<double>() / 8.159152832478977e47, 1.0, 1e-9);  // about 40!
+    }
+  }
+  auto small = json_lines(run_heed({"translate", "--json"}, "Start with the yellow faceplate.\n").out);
+  ASSERT_EQ(small.size(), 1u);
+  EXPECT_EQ(small[0]["sequences"], 40320);  // up to 2^53 a JSON integer
+  EXPECT_EQ(small[0]["sequences_kind"], "exact");
 }
 
 TEST(TranslateCli, UnusableArgumentsExit2) {

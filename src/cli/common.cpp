@@ -87,9 +87,5 @@ bool run_gnuplot(const std::string& script, const std::string& output, Io& io) {
   return true;
 }
 
-nlohmann::json count_json(const SequenceCount& c) {
-  if (c.fits_u64()) return static_cast<std::uint64_t>(c.value);
-  return c.approx;
-}
 
 }  // namespace heed::cli

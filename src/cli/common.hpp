@@ -31,7 +31,4 @@ bool plot_possible(const std::string& output, Io& io);
 /// Writes `script` next to `output` (as OUTPUT.gp, kept for editing) and runs gnuplot on it.
 bool run_gnuplot(const std::string& script, const std::string& output, Io& io);
 
-/// A sequence count as JSON: an integer when exact and within 64 bits, else a double.
-nlohmann::json count_json(const SequenceCount& c);
-
 }  // namespace heed::cli

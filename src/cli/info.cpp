@@ -6,6 +6,7 @@
 
 #include "common.hpp"
 #include "heed/constraints.hpp"
+#include "heed/count_json.hpp"
 #include "heed/counting.hpp"
 
 namespace heed::cli {
@@ -16,15 +17,6 @@ struct InfoOptions {
   std::string assembly;
   bool json = false;
 };
-
-std::string kind_text(const SequenceCount& c) {
-  switch (c.kind) {
-    case SequenceCount::Kind::Exact: return "exact";
-    case SequenceCount::Kind::Approximate: return "approximate";
-    case SequenceCount::Kind::UpperBound: return "upper_bound";
-  }
-  return "";
-}
 
 int run_info(const InfoOptions& o, Io& io) {
   auto loaded = load_or_report(o.assembly, io);
@@ -55,8 +47,7 @@ int run_info(const InfoOptions& o, Io& io) {
     for (auto [b, af] : a.physical) j["physical"].push_back({a.parts[b].id, a.parts[af].id});
     j["reference"] = nlohmann::json::array();
     for (auto i : a.reference) j["reference"].push_back(a.parts[i].id);
-    j["sequences"] = count_json(count);
-    j["sequences_kind"] = kind_text(count);
+    put_count(j, "sequences", count);
     io.out << j.dump() << '\n';
     return 0;
   }

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "common.hpp"
+#include "heed/count_json.hpp"
 #include "heed/gnuplot.hpp"
 #include "heed/learn/learner.hpp"
 #include "heed/learn/schedule.hpp"
@@ -132,8 +133,8 @@ int run_replay(const ReplayOptions& o, Io& io) {
     j["sentences"] = nlohmann::json::array();
     for (std::size_t i = 0; i < result->advice.size(); ++i) {
       const auto& a = result->advice[i];
-      nlohmann::json s = {{"episode", a.episode}, {"sentence", prepared->lines[i].sentence},
-                          {"sequences", prepared->sequences[i]}};
+      nlohmann::json s = {{"episode", a.episode}, {"sentence", prepared->lines[i].sentence}};
+      put_count(s, "sequences", prepared->sequences[i]);
       s["converged_after"] = a.converged_after ? nlohmann::json(*a.converged_after) : nlohmann::json(nullptr);
       s["episodes_until_next"] = a.episodes_until_next ? nlohmann::json(*a.episodes_until_next) : nlohmann::json(nullptr);
       j["sentences"].push_back(s);
@@ -150,7 +151,7 @@ int run_replay(const ReplayOptions& o, Io& io) {
              "sentence");
   for (std::size_t i = 0; i < result->advice.size(); ++i) {
     const auto& a = result->advice[i];
-    fmt::print(io.out, "{:>8}  {:>10}  {:>15}  {:>10}  {}\n", a.episode, prepared->sequences[i],
+    fmt::print(io.out, "{:>8}  {:>10}  {:>15}  {:>10}  {}\n", a.episode, prepared->sequences[i].text(),
                a.converged_after ? fmt::format("{}", *a.converged_after) : "never",
                a.episodes_until_next ? fmt::format("{}", *a.episodes_until_next) : "-", prepared->lines[i].sentence);
   }

@@ -10,6 +10,7 @@
 
 #include "common.hpp"
 #include "grammar/translator.hpp"
+#include "heed/count_json.hpp"
 #include "heed/constraints.hpp"
 #include "heed/counting.hpp"
 
@@ -44,7 +45,7 @@ nlohmann::json outcome_json(const Assembly& a, const std::string& sentence, cons
   j["soft"] = o.translation.soft;
   j["weight"] = o.translation.weight;
   if (o.ok() && o.added.id != 0) j["advice"] = o.added.id;
-  j["sequences"] = count_json(count);
+  put_count(j, "sequences", count);
   if (!o.ok()) {
     const Diagnostic* d = o.translation.error ? &*o.translation.error : nullptr;
     j["error"] = d ? d->message : o.message();

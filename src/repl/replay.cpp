@@ -60,8 +60,7 @@ Expected<PreparedReplay> prepare_replay(const Assembly& assembly, std::vector<Tr
     }
     r.schedule.push_back({l.episode, kb.constraints()});
     r.translations.push_back(outcome.message());
-    const auto c = count_sequences(kb, false);
-    r.sequences.push_back(c.fits_u64() ? static_cast<std::size_t>(c.value) : SIZE_MAX);
+    r.sequences.push_back(count_sequences(kb, false));
   }
   r.lines = std::move(lines);
   return r;

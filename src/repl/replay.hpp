@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "heed/assembly.hpp"
+#include "heed/counting.hpp"
 #include "heed/diagnostic.hpp"
 #include "heed/learn/schedule.hpp"
 
@@ -27,7 +28,7 @@ struct PreparedReplay {
   std::vector<TranscriptLine> lines;
   std::vector<learn::ScheduledAdvice> schedule;  ///< one entry per line
   std::vector<std::string> translations;         ///< what each sentence was understood as
-  std::vector<std::size_t> sequences;            ///< advice-only sequence count after each line (capped)
+  std::vector<SequenceCount> sequences;          ///< advice-only sequence count after each line
 };
 
 /// Translates every sentence in order on one knowledge base, as the REPL would. A sentence

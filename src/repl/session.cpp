@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "heed/count_json.hpp"
 #include "heed/counting.hpp"
 #include "heed/graph.hpp"
 #include "repl/manual.hpp"
@@ -47,14 +48,9 @@ std::string plan_text(const Assembly& a, const learn::Plan& p) {
 }
 
 
-nlohmann::json count_json(const SequenceCount& c) {
-  if (c.fits_u64()) return static_cast<std::uint64_t>(c.value);
-  return c.approx;
-}
-
 /// The common fields of every JSON reply.
 void add_state(const Session& s, const Snapshot& snap, nlohmann::json& j) {
-  j["sequences"] = count_json(count_sequences(*s.kb, /*with_physical=*/false));
+  put_count(j, "sequences", count_sequences(*s.kb, /*with_physical=*/false));
   j["plan"] = ids(s.assembly, snap.plan.parts);
   j["plan_violations"] = snap.plan.violations;
   j["plan_complete"] = snap.plan.complete;
@@ -324,7 +320,7 @@ Reply Session::answer(const std::string& raw) {
       if (d.column == 0) d.column = 1;
       Reply f = failure(raw, d);
       f.json["kind"] = "advice";
-      f.json["sequences"] = count_json(count_sequences(*kb, false));
+      put_count(f.json, "sequences", count_sequences(*kb, false));
       return f;
     }
     if (db && outcome.added.id != 0) {
@@ -509,8 +505,8 @@ Reply Session::answer(const std::string& raw) {
   }
   if (cmd == "count") {
     r.text = sequences_line(*kb);
-    r.json["sequences"] = count_json(count_sequences(*kb, false));
-    r.json["physical_sequences"] = count_json(count_sequences(*kb, true));
+    put_count(r.json, "sequences", count_sequences(*kb, false));
+    put_count(r.json, "physical_sequences", count_sequences(*kb, true));
     return r;
   }
   if (cmd == "graph") {
