@@ -70,3 +70,7 @@ target_link_libraries(heed_repl PUBLIC heed_store)
 
 # heed bench: speed and memory figures (issue 7, docs/performance.md).
 target_sources(heed_cli PRIVATE cli/bench.cpp)
+# Every subcommand compiles the header-only CLI11 and nlohmann/json: built as a few unity
+# translation units, they are compiled a few times instead of once per file (in a sanitizer
+# build this was half of the build's CPU time).
+set_target_properties(heed_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)

@@ -1,11 +1,15 @@
 #pragma once
 // The command-line front of heed: one function per subcommand, registered on a CLI11 app.
-#include <CLI/CLI.hpp>
-
 #include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+// Only a reference to CLI::App here: main.cpp and other users of run() do not compile the
+// (header-only, heavy) CLI11.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace heed::cli {
 

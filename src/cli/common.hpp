@@ -1,5 +1,6 @@
 #pragma once
 // Small pieces shared by the subcommands.
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <functional>
