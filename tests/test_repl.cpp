@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -161,6 +162,80 @@ TEST(Repl, AByteOrderMarkBeforeTheFirstLineIsDropped) {
   auto later = run_heed({}, "Start with one yellow block\n\xEF\xBB\xBFthe spacer before the shaft\n");
   EXPECT_EQ(later.status, 1);
   EXPECT_EQ(later.err.rfind("<stdin>:2:1: ", 0), 0u) << later.err;
+}
+
+// A tiny positive pace used to overflow the period's conversion to steady_clock's duration
+// in the trainer (undefined behaviour); it is refused with the range, as is a huge one.
+TEST(Repl, PaceOutsideItsRangeIsRefusedWithTheRange) {
+  for (const char* bad : {"1e-300", "0.0001"}) {
+    auto r = run_heed({"--pace", bad}, ":status\n");
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--pace: must be 0 (full speed) or from 0.001 to 1e+09 episodes per second"), std::string::npos)
+        << bad << ": " << r.err;
+  }
+  auto huge = run_heed({"--pace", "2e9"}, ":status\n");
+  EXPECT_EQ(huge.status, 2);
+  EXPECT_NE(huge.err.find("--pace must be between 0 and 1000000000, not 2e9"), std::string::npos) << huge.err;
+  auto r = run_heed({"--json"}, ":pace 1e-300\n:pace 0.0001\n:pace 0.001\n:pace 0\n");
+  const auto lines = test::json_lines(r.out);
+  ASSERT_EQ(lines.size(), 4U) << r.out;
+  for (int i : {0, 1}) {
+    EXPECT_FALSE(lines[i]["ok"].get<bool>()) << lines[i];
+    EXPECT_NE(lines[i]["error"].get<std::string>().find("from 0.001 to 1e+09"), std::string::npos) << lines[i];
+  }
+  EXPECT_TRUE(lines[2]["ok"].get<bool>()) << lines[2];
+  EXPECT_DOUBLE_EQ(lines[2]["pace"].get<double>(), 0.001);
+  EXPECT_TRUE(lines[3]["ok"].get<bool>()) << lines[3];
+  EXPECT_EQ(r.status, 1);  // two lines failed
+}
+
+// Piped answers wait for the trainer to settle (converged or budget spent), however slow
+// the pace: the same input and seed give the same answers at any speed.
+TEST(Repl, PipedAnswersDoNotDependOnThePace) {
+  const std::string script = "Start with the yellow faceplate.\nPlace the red pegs before the spacer.\n:plan\n:status\n";
+  auto fast = run_heed({"--json", "--seed", "3"}, script);
+  auto slow = run_heed({"--json", "--seed", "3", "--pace", "400"}, script);
+  ASSERT_EQ(fast.status, 0) << fast.err;
+  ASSERT_EQ(slow.status, 0) << slow.err;
+  auto a = test::json_lines(fast.out), b = test::json_lines(slow.out);
+  ASSERT_EQ(a.size(), 4U);
+  ASSERT_EQ(b.size(), 4U);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i]["plan"], b[i]["plan"]) << i;
+    EXPECT_EQ(a[i]["episodes"], b[i]["episodes"]) << i;
+    EXPECT_EQ(a[i]["converged"], b[i]["converged"]) << i;
+  }
+  EXPECT_EQ(a[3]["violation_rate"], b[3]["violation_rate"]);
+}
+
+// The wall-clock guard used to fire silently (after 120 s) and the answer came from
+// whatever snapshot there was. Now the answer says so, and the exit status is 1.
+TEST(Repl, APipedAnswerThatTheGuardCutShortSaysSoAndFails) {
+  setenv("HEED_SETTLE_GUARD_SECONDS", "0.2", 1);
+  // At 20 episodes per second, settling takes at least a second (20 stable episodes).
+  auto r = run_heed({"--json", "--pace", "20"}, "Start with the yellow faceplate.\n# a comment\n:count\n");
+  unsetenv("HEED_SETTLE_GUARD_SECONDS");
+  EXPECT_EQ(r.status, 1);
+  const auto lines = test::json_lines(r.out);
+  ASSERT_EQ(lines.size(), 3U) << r.out;
+  EXPECT_FALSE(lines[0]["ok"].get<bool>()) << lines[0];
+  EXPECT_NE(lines[0]["error"].get<std::string>().find("did not settle within the 0.2 s wall-clock guard"), std::string::npos)
+      << lines[0];
+  EXPECT_TRUE(lines[1]["ok"].get<bool>());  // a comment waits for nothing
+  EXPECT_NE(r.err.find("<stdin>:1:1: the trainer did not settle"), std::string::npos) << r.err;
+}
+
+// Every count in the REPL's JSON has its kind next to it (the rules are in heed/count_json.hpp).
+TEST(Repl, CountsInJsonCarryTheirKind) {
+  auto r = run_heed({"--json"}, ":count\nStart with the shaft.\nxyzzy\n");
+  const auto lines = test::json_lines(r.out);
+  ASSERT_EQ(lines.size(), 3U) << r.out;
+  EXPECT_EQ(lines[0]["sequences"], 362880);
+  EXPECT_EQ(lines[0]["sequences_kind"], "exact");
+  EXPECT_EQ(lines[0]["physical_sequences"], 840);
+  EXPECT_EQ(lines[0]["physical_sequences_kind"], "exact");
+  EXPECT_EQ(lines[1]["sequences_kind"], "exact") << lines[1];
+  EXPECT_EQ(lines[2]["sequences_kind"], "exact") << lines[2];  // a failed line reports the count too
 }
 
 TEST(Repl, BinaryGarbageIsAnErrorLineNotACrash) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <stdexcept>
 #include <thread>
 
 #include "heed/learn/learner.hpp"
@@ -79,6 +81,34 @@ TEST(Trainer, PaceThrottlesAndStopIsPrompt) {
   const auto start = std::chrono::steady_clock::now();
   t->stop();
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+// Building the learner on the trainer thread used to call std::terminate when it threw.
+TEST(Trainer, ALearnerThatCannotBeBuiltIsAFailureNotATermination) {
+  T t([]() -> std::unique_ptr<learn::Learner> { throw std::runtime_error("no room for the fitness tables"); }, {});
+  const auto ticket = t.advise({});
+  const auto s = t.wait_settled(ticket, std::chrono::seconds(60));
+  EXPECT_EQ(s->failure, "no room for the fitness tables");
+  EXPECT_TRUE(s->idle);
+  EXPECT_EQ(s->episodes, 0u);
+  // Nothing waits on a thread that is gone.
+  EXPECT_FALSE(t.with_learner([](const learn::Learner&) {}, std::chrono::seconds(60)));
+  t.set_pace(5);
+  t.stop();
+}
+
+TEST(Trainer, PacePeriodFitsTheClockOverTheWholeRange) {
+  EXPECT_TRUE(valid_pace(0.0));
+  EXPECT_TRUE(valid_pace(kMinPace));
+  EXPECT_TRUE(valid_pace(kMaxPace));
+  EXPECT_FALSE(valid_pace(1e-300));  // its period (1e300 s) does not fit any integer duration
+  EXPECT_FALSE(valid_pace(-1.0));
+  EXPECT_FALSE(valid_pace(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(valid_pace(std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_EQ(pace_period(kMinPace), std::chrono::seconds(1000));
+  EXPECT_EQ(pace_period(kMaxPace), std::chrono::nanoseconds(1));
+  EXPECT_EQ(pace_period(20), std::chrono::milliseconds(50));
+  EXPECT_EQ(pace_period(1e-300), pace_period(kMinPace));  // clamped, never undefined
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // Small pieces shared by the subcommands.
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <concepts>
@@ -81,8 +82,5 @@ std::function<void(std::size_t, std::size_t)> progress_bar(Io& io, const char* u
 bool plot_possible(const std::string& output, Io& io);
 /// Writes `script` next to `output` (as OUTPUT.gp, kept for editing) and runs gnuplot on it.
 bool run_gnuplot(const std::string& script, const std::string& output, Io& io);
-
-/// A sequence count as JSON: an integer when exact and within 64 bits, else a double.
-nlohmann::json count_json(const SequenceCount& c);
 
 }  // namespace heed::cli

@@ -11,6 +11,7 @@
 #include "common.hpp"
 #include "grammar/translator.hpp"
 #include "heed/bom.hpp"
+#include "heed/count_json.hpp"
 #include "heed/constraints.hpp"
 #include "heed/counting.hpp"
 #include "repl/questions.hpp"
@@ -66,7 +67,7 @@ nlohmann::json outcome_json(const Assembly& a, const std::string& sentence, cons
     j["ambiguous"] = nlohmann::json::array();
     for (const auto& r : t.readings_to_pick) j["ambiguous"].push_back(r.echo);
   }
-  j["sequences"] = count_json(count);
+  put_count(j, "sequences", count);
   if (t.intent == Intent::Chat) {
     j["chat"] = true;
     j["note"] = o.text;

@@ -1,14 +1,21 @@
 #include "repl/session.hpp"
 #include "repl/questions.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "heed/count_json.hpp"
 #include "heed/counting.hpp"
 #include "heed/graph.hpp"
 #include "repl/examples.hpp"
@@ -41,14 +48,10 @@ std::string plan_text(const Assembly& a, const learn::Plan& p) {
   return s;
 }
 
-nlohmann::json count_json(const SequenceCount& c) {
-  if (c.fits_u64()) return static_cast<std::uint64_t>(c.value);
-  return c.approx;
-}
 
 /// The common fields of every JSON reply.
 void add_state(const Session& s, const Snapshot& snap, nlohmann::json& j) {
-  j["sequences"] = count_json(count_sequences(*s.kb, /*with_physical=*/false));
+  put_count(j, "sequences", count_sequences(*s.kb, /*with_physical=*/false));
   j["plan"] = ids(s.assembly, snap.plan.parts);
   j["plan_violations"] = snap.plan.violations;
   j["plan_complete"] = snap.plan.complete;
@@ -91,6 +94,19 @@ Reply failure(std::string input, Diagnostic d) {
   return r;
 }
 
+/// The wall-clock guard of a piped answer: ten minutes more than the budget takes at the
+/// pace; HEED_SETTLE_GUARD_SECONDS (a positive number) sets it instead.
+std::chrono::milliseconds piped_guard(const ReplOptions& o) {
+  if (const char* env = std::getenv("HEED_SETTLE_GUARD_SECONDS"); env != nullptr) {
+    char* end = nullptr;
+    const double v = std::strtod(env, &end);
+    if (end != env && *end == 0 && v > 0 && v < 1e9) return std::chrono::milliseconds(static_cast<std::int64_t>(v * 1000));
+  }
+  double seconds = 600;
+  if (o.pace > 0 && o.budget > 0) seconds += static_cast<double>(o.budget) / o.pace;
+  return std::chrono::milliseconds(static_cast<std::int64_t>(std::min(seconds, 1e9) * 1000));
+}
+
 Reply command_error(const std::string& input, const std::string& message) {
   Reply r = failure(input, Diagnostic{"", 0, 1, message});
   return r;
@@ -98,22 +114,52 @@ Reply command_error(const std::string& input, const std::string& message) {
 
 }  // namespace
 
+Expected<SessionFileLock> SessionFileLock::acquire(const std::string& path) {
+  SessionFileLock l;
+  l.fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+  if (l.fd_ < 0) return Diagnostic{path, 0, 0, "cannot open the session file to lock it"};
+  if (::flock(l.fd_, LOCK_EX | LOCK_NB) != 0) {
+    if (errno == EWOULDBLOCK)
+      return Diagnostic{path, 0, 0,
+                        "another heed is already writing this session (a REPL with --db on the same file): close it "
+                        "first, or use another file; heed plan and heed export can read it meanwhile"};
+    return Diagnostic{path, 0, 0, "cannot lock the session file"};
+  }
+  return l;
+}
+
+SessionFileLock& SessionFileLock::operator=(SessionFileLock&& o) noexcept {
+  if (this != &o) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = std::exchange(o.fd_, -1);
+  }
+  return *this;
+}
+
+SessionFileLock::~SessionFileLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, bool interactive,
                                                    LearnerTrainer::Notify notify) {
   auto m = learn::parse_method(options.method);
   if (!m) return Diagnostic{"--method", 0, 0, fmt::format("unknown method '{}' (expected irl-pbrs, irl-fb, irl-fbws or improved)", options.method)};
-  if (!(options.pace >= 0.0) || options.pace > 1e9) return Diagnostic{"--pace", 0, 0, "must be a number of episodes per second, 0 or more"};
+  if (!valid_pace(options.pace))
+    return Diagnostic{"--pace", 0, 0, fmt::format("must be 0 (full speed) or from {} to {:g} episodes per second, not {:g}", kMinPace, kMaxPace, options.pace)};
   auto s = std::make_unique<Session>();
   s->options = options;
   s->method = *m;
   s->interactive = interactive;
   s->notify = std::move(notify);
-  if (interactive) s->settle_wait = std::chrono::milliseconds(400);
+  s->settle_wait = interactive ? std::chrono::milliseconds(400) : piped_guard(options);
 
   std::error_code ec;
   const bool resume = !options.db.empty() && std::filesystem::exists(options.db, ec) &&
                       std::filesystem::is_regular_file(options.db, ec) && std::filesystem::file_size(options.db, ec) > 0;
   if (resume) {
+    auto locked = SessionFileLock::acquire(options.db);  // before anything is read or written
+    if (!locked) return locked.error();
+    s->file_lock = std::move(locked).value();
     // The stored session decides the assembly and the method; a conflicting -a or -m is an error.
     std::optional<Assembly> given;
     if (options.assembly_given) {
@@ -149,6 +195,9 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
       const auto settings = s->settings();
       auto db = store::Database::open(options.db, store::Mode::OpenOrCreate, &s->assembly, &settings);
       if (!db) return db.error();
+      auto locked = SessionFileLock::acquire(options.db);
+      if (!locked) return locked.error();
+      s->file_lock = std::move(locked).value();
       s->db = std::make_unique<store::Database>(std::move(db).value());
     }
   }
@@ -224,7 +273,10 @@ void Session::start_trainer() {
 }
 
 std::shared_ptr<const LearnerTrainer::Snapshot> Session::settle() const {
-  return trainer->wait_settled(ticket, settle_wait);
+  auto snap = trainer->wait_settled(ticket, settle_wait);
+  const bool settled = (snap->ticket >= ticket && snap->idle) || !snap->failure.empty();
+  if (!settled && !interactive) unsettled = true;
+  return snap;
 }
 
 std::string Session::prompt() const {
@@ -250,7 +302,7 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   }
   if (t.intent == Intent::Question) {
     const auto sn = settle();
-    const Answer a = answer(t.question, *kb, &sn->plan.parts);
+    const Answer a = repl::answer(t.question, *kb, &sn->plan.parts);
     r.text = a.text;
     r.json = {{"input", raw}, {"ok", true}, {"kind", "question"}, {"question", true}, {"answer", a.text},
               {"answer_facts", a.json}};
@@ -282,7 +334,7 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
     dialogue->refused();
     Reply f = failure(raw, d);
     f.json["kind"] = "advice";
-    f.json["sequences"] = count_json(count_sequences(*kb, false));
+    put_count(f.json, "sequences", count_sequences(*kb, false));
     if (!t.readings_to_pick.empty()) {
       f.json["ambiguous"] = nlohmann::json::array();
       for (const auto& x : t.readings_to_pick) f.json["ambiguous"].push_back(x.echo);
@@ -301,7 +353,10 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
       }
     if (outcome.added.id != 0)
       if (auto e = db->add_advice(*kb->find(outcome.added.id))) {
-        kb->retract(outcome.added.id);
+        // Not even as "retracted": :advice and :save must not show it. What was taken back
+        // (and recorded) stays taken back, as on disk.
+        *kb = kept;
+        for (AdviceId id : outcome.retracted) kb->retract(id);
         Reply f = failure(raw, Diagnostic{"", 0, 1, fmt::format("the advice was not taken: {}", format_as(*e))});
         f.json["kind"] = "advice";
         if (!outcome.retracted.empty()) {
@@ -341,6 +396,28 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
 }
 
 Reply Session::handle_line(const std::string& raw) {
+  Reply r = answer(raw);
+  if (r.json.value("kind", "") == "comment") return r;
+  // A trainer whose thread failed trains no more: every answer says so, until :reset or
+  // :load starts a new one. A piped answer given before the trainer settled depends on
+  // timing: that answer says so and fails (so does :quit, for the exit status).
+  std::string message;
+  if (const auto snap = trainer->snapshot(); !snap->failure.empty() && !r.quit)
+    message = fmt::format("the trainer stopped: {} (the advice is kept; :reset or :load starts it again)", snap->failure);
+  else if (unsettled)
+    message = fmt::format("the trainer did not settle within the {} s wall-clock guard: this answer depends on timing",
+                          std::chrono::duration<double>(settle_wait).count());
+  unsettled = false;
+  if (message.empty()) return r;
+  r.ok = false;
+  r.json["ok"] = false;
+  r.json["error"] = message;
+  r.text = message;
+  r.error = Diagnostic{"", 0, 1, message};
+  return r;
+}
+
+Reply Session::answer(const std::string& raw) {
   const std::string line = trim(raw);
   Reply r;
   if (line.empty() || line.front() == '#') {
@@ -461,13 +538,14 @@ Reply Session::handle_line(const std::string& raw) {
         return command_error(raw, fmt::format(":forget needs the number of an advice (see :advice), not '{}'", arg));
       }
     }
+    const KnowledgeBase kept = *kb;  // memory as it was, should the retraction not be recorded
     const Advice* adv = kb->find(*id);
     if (adv == nullptr || !kb->retract(*id))
       return command_error(raw, fmt::format("there is no advice {} in force (see :advice)", *id));
     if (db)
       if (auto e = db->retract_advice(*id, static_cast<std::int64_t>(trainer->snapshot()->episodes))) {
-        trainer->advise(kb->constraints());
-        return command_error(raw, fmt::format("retracted for now, but not recorded: {}", format_as(*e)));
+        *kb = kept;  // the trainer never saw the retraction
+        return command_error(raw, fmt::format("nothing was retracted: it could not be recorded: {}", format_as(*e)));
       }
     ticket = trainer->advise(kb->constraints());
     const auto sn = settle();
@@ -506,8 +584,8 @@ Reply Session::handle_line(const std::string& raw) {
   }
   if (cmd == "count") {
     r.text = sequences_line(*kb);
-    r.json["sequences"] = count_json(count_sequences(*kb, false));
-    r.json["physical_sequences"] = count_json(count_sequences(*kb, true));
+    put_count(r.json, "sequences", count_sequences(*kb, false));
+    put_count(r.json, "physical_sequences", count_sequences(*kb, true));
     return r;
   }
   if (cmd == "graph") {
@@ -548,9 +626,12 @@ Reply Session::handle_line(const std::string& raw) {
     return r;
   }
   if (cmd == "reset") {
-    trainer->stop();  // its last checkpoint goes in before the session is emptied
+    // Stopped first: its last checkpoint goes in before the session is emptied. The learner
+    // is kept until the reset is recorded: a reset that fails goes on training it.
+    auto learner = trainer->take_learner();
     if (db)
       if (auto e = db->replace_session({}, std::nullopt, settings())) {
+        ready = std::move(learner);
         start_trainer();
         return command_error(raw, fmt::format("nothing was reset: {}", format_as(*e)));
       }
@@ -630,7 +711,8 @@ Reply Session::handle_line(const std::string& raw) {
       if (used != arg.size()) v = -1;
     } catch (const std::exception&) {
     }
-    if (!(v >= 0) || v > 1e9) return command_error(raw, fmt::format(":pace needs episodes per second (0 for full speed), not '{}'", arg));
+    if (!(v >= 0) || !valid_pace(v))
+      return command_error(raw, fmt::format(":pace needs 0 (full speed) or from {} to {:g} episodes per second, not '{}'", kMinPace, kMaxPace, arg));
     options.pace = v;
     trainer->set_pace(v);
     r.text = v == 0 ? "training at full speed" : fmt::format("training at {} episodes per second", v);

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "heed/assembly.hpp"
 #include "heed/constraints.hpp"
@@ -40,7 +41,27 @@ struct CheckpointSink {
   void write(const learn::Learner& learner, std::uint64_t ticket);
 };
 
+/// An exclusive advisory lock (flock) on a session file, held while a REPL writes it: a
+/// second REPL on the same file is refused instead of overwriting the first one's
+/// checkpoints. Readers (heed plan, heed export, :load) take no lock. Released on destruction.
+class SessionFileLock {
+ public:
+  /// Locks `path` (which must exist); the error names the file.
+  static Expected<SessionFileLock> acquire(const std::string& path);
+  SessionFileLock() = default;
+  SessionFileLock(SessionFileLock&& o) noexcept : fd_(std::exchange(o.fd_, -1)) {}
+  SessionFileLock& operator=(SessionFileLock&& o) noexcept;
+  ~SessionFileLock();
+  bool held() const { return fd_ >= 0; }
+
+ private:
+  int fd_ = -1;
+};
+
 struct Session {
+  /// First member, so destroyed last: after every connection to the file is closed (closing
+  /// the lock's descriptor earlier would drop SQLite's own POSIX locks of this process).
+  SessionFileLock file_lock;
   ReplOptions options;
   Assembly assembly;
   std::unique_ptr<KnowledgeBase> kb;
@@ -56,9 +77,13 @@ struct Session {
   std::unique_ptr<LearnerTrainer> trainer;
   std::uint64_t ticket = 0;  ///< last advice ticket sent to the trainer
   bool interactive = false;
-  /// How long an answer waits for the trainer to adapt: long in batch mode (the answer must
-  /// be deterministic), short on a terminal (the plan is shown as it is then).
-  std::chrono::milliseconds settle_wait{120000};
+  /// How long an answer waits for the trainer to settle (converged, or its budget spent). On
+  /// a terminal briefly: the plan is shown as it is then. Piped, the answer must depend on
+  /// the input and the seed only, so this is merely a guard against a trainer that never
+  /// settles (budget 0): an answer given when it fired says so and fails (`unsettled`).
+  std::chrono::milliseconds settle_wait{0};
+  /// settle() gave up waiting (piped mode); the next reply reports it and resets it.
+  mutable bool unsettled = false;
   LearnerTrainer::Notify notify;  ///< passed to every trainer (wakes the terminal loop)
   /// --db FILE (docs/persistence.md): the REPL thread's connection; advice is committed in it
   /// before the answer is shown. The trainer checkpoints through `sink`.
@@ -79,13 +104,16 @@ struct Session {
   /// Takes the advice, settings and fitness tables of a stored session (the trainer must be
   /// stopped or not started; start_trainer() afterwards).
   std::optional<Diagnostic> adopt(const store::Database& from);
-  /// Waits until the trainer has taken up the last advice and settled, or settle_wait ends.
+  /// Waits until the trainer has taken up the last advice and settled, or settle_wait ends
+  /// (then, piped, sets `unsettled`).
   std::shared_ptr<const LearnerTrainer::Snapshot> settle() const;
   std::shared_ptr<const LearnerTrainer::Snapshot> snapshot() const { return trainer->snapshot(); }
 
   Reply handle_line(const std::string& line);
   /// Advice, a question, a correction in words, or talk (a line that is not a ':' command).
   Reply handle_sentence(const std::string& raw, const std::string& line);
+  /// handle_line() before the trainer's state is checked: the answer to one line.
+  Reply answer(const std::string& line);
   /// The prompt for a terminal: shows whether the agent is adapting or ready.
   std::string prompt() const;
 };

@@ -12,6 +12,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <variant>
 #include <vector>
@@ -31,6 +32,19 @@ concept TrainableLearner = requires(L& l, const L& cl, const std::vector<Constra
   { cl.greedy_plan().violations } -> std::convertible_to<std::size_t>;
   { cl.greedy_plan().complete } -> std::convertible_to<bool>;
 };
+
+/// A pace (episodes per second) is 0 (full speed) or within [kMinPace, kMaxPace]: from one
+/// episode in 1000 s to one per nanosecond, so that the period between episodes always fits
+/// steady_clock's integer duration (a tiny positive pace would overflow the conversion).
+inline constexpr double kMinPace = 1e-3;
+inline constexpr double kMaxPace = 1e9;
+constexpr bool valid_pace(double pace) { return pace == 0.0 || (pace >= kMinPace && pace <= kMaxPace); }
+/// The period between paced episodes; a pace outside the range counts as its nearest limit
+/// (callers validate with valid_pace() first and tell the user).
+inline std::chrono::steady_clock::duration pace_period(double pace) {
+  const double p = pace < kMinPace ? kMinPace : pace > kMaxPace ? kMaxPace : pace;
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / p));
+}
 
 struct TrainerSettings {
   /// The greedy plan must be complete, violation-free and unchanged for this many
@@ -64,6 +78,9 @@ struct TrainerSnapshot {
   std::vector<double> rate_history;   ///< violation rate per block of episodes, oldest first
   double epsilon = 0.0;  ///< exploration rate in use (when the learner reports it)
   double alpha = 0.0;    ///< learning rate of the greedy first decision (when reported)
+  /// Why the trainer thread stopped, when building the learner or training threw: it then
+  /// trains no more (idle) and the REPL reports this as an error. Empty while all is well.
+  std::string failure;
 };
 
 /// Runs `Learner` on a background thread. Learner is built on that thread by `make`.
@@ -81,7 +98,17 @@ class Trainer {
           Checkpoint checkpoint = {})
       : settings_(settings), notify_(std::move(notify)), checkpoint_(std::move(checkpoint)) {
     snapshot_ = std::make_shared<const Snapshot>();
-    thread_ = std::thread([this, make = std::move(make)] { loop(make()); });
+    // An exception on this thread (building the learner, training) must not terminate the
+    // program: it is caught here and published as the snapshot's failure.
+    thread_ = std::thread([this, make = std::move(make)] {
+      try {
+        loop(make());
+      } catch (const std::exception& e) {
+        fail(e.what());
+      } catch (...) {
+        fail("unknown exception");
+      }
+    });
   }
   ~Trainer() { stop(); }
   Trainer(const Trainer&) = delete;
@@ -110,6 +137,13 @@ class Trainer {
     if (thread_.joinable()) thread_.join();
   }
 
+  /// Stops the trainer and hands over the learner it trained (nullptr when its thread
+  /// failed or it was taken already): a new trainer can go on from it.
+  std::unique_ptr<Learner> take_learner() {
+    stop();
+    return std::move(released_);
+  }
+
   std::shared_ptr<const Snapshot> snapshot() const {
     std::lock_guard lock(mutex_);
     return snapshot_;
@@ -122,17 +156,19 @@ class Trainer {
     auto fut = done->get_future();
     {
       std::lock_guard lock(mutex_);
-      if (stopping_) return false;
+      if (stopping_ || !snapshot_->failure.empty()) return false;
       queue_.push_back(Visit{std::move(f), done});
       cv_.notify_all();
     }
     return fut.wait_for(timeout) == std::future_status::ready;
   }
 
-  /// Blocks until the trainer has taken up `ticket` and settled (idle), or until `timeout`.
+  /// Blocks until the trainer has taken up `ticket` and settled (idle), or failed, or until
+  /// `timeout`.
   std::shared_ptr<const Snapshot> wait_settled(std::uint64_t ticket, std::chrono::milliseconds timeout) const {
     std::unique_lock lock(mutex_);
-    published_.wait_for(lock, timeout, [&] { return snapshot_->ticket >= ticket && snapshot_->idle; });
+    published_.wait_for(lock, timeout,
+                        [&] { return (snapshot_->ticket >= ticket && snapshot_->idle) || !snapshot_->failure.empty(); });
     return snapshot_;
   }
   /// Blocks until the snapshot satisfies pred or timeout.
@@ -161,6 +197,23 @@ class Trainer {
     {
       std::lock_guard lock(mutex_);
       snapshot_ = std::make_shared<const Snapshot>(s);
+    }
+    published_.notify_all();
+    if (notify_) notify_();
+  }
+
+  /// On the trainer thread, after an exception: publishes an idle snapshot with the failure
+  /// and releases whoever waits for a visit. The thread then ends.
+  void fail(std::string what) {
+    auto s = std::make_shared<Snapshot>(*snapshot());
+    s->failure = what.empty() ? std::string("unknown exception") : std::move(what);
+    s->idle = true;
+    {
+      std::lock_guard lock(mutex_);
+      for (auto& m : queue_)
+        if (auto* v = std::get_if<Visit>(&m)) v->done->set_value();
+      queue_.clear();
+      snapshot_ = std::move(s);
     }
     published_.notify_all();
     if (notify_) notify_();
@@ -196,6 +249,7 @@ class Trainer {
             if (auto* v = std::get_if<Visit>(&m)) v->done->set_value();
           lock.unlock();
           checkpoint();
+          released_ = std::move(learner);  // read by take_learner() after the join
           return;
         }
         inbox.swap(queue_);
@@ -269,7 +323,7 @@ class Trainer {
         last_publish = now;
       }
       if (pace > 0) {
-        next_tick += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / pace));
+        next_tick += pace_period(pace);
         std::unique_lock lock(mutex_);
         cv_.wait_until(lock, next_tick, [&] { return stopping_ || !queue_.empty(); });
       }
@@ -286,6 +340,7 @@ class Trainer {
   std::shared_ptr<const Snapshot> snapshot_;
   std::uint64_t last_ticket_ = 0;
   bool stopping_ = false;
+  std::unique_ptr<Learner> released_;  ///< the learner, once the thread has stopped
   std::thread thread_;
 };
 
