@@ -340,6 +340,35 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     w[i].canonical = true;
   }
 
+  // After the part, as non-native speakers put it: "the red block of the left", "the red of
+  // the middle", "blue left", "the blue one on the right": the adjective moves before the part.
+  auto is_colour_or_noun = [&](std::size_t i) {
+    if (i >= w.size()) return false;
+    const std::string& t = w[i].text;
+    if (std::find(v.colours.begin(), v.colours.end(), t) != v.colours.end()) return true;
+    return std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) {
+      return x.first == t || x.first.ends_with(" " + t);
+    });
+  };
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const std::string t = w[i].text;
+    if (w[i].adjective || !contains(phrases::kInstanceAdjectives, t) || is_assembly_word(v, t)) continue;
+    if (i + 1 < w.size() && is_noun_start(i + 1)) continue;
+    std::size_t k = i;  // the last word of the part before the adjective
+    if (w[k - 1].text == "the" && k >= 2) --k;
+    if (k >= 1 && (w[k - 1].text == "of" || w[k - 1].text == "on" || w[k - 1].text == "at")) --k;
+    if (k == 0 || !is_colour_or_noun(k - 1)) continue;
+    std::size_t start = k - 1;  // back over the part's colour and noun words
+    while (start > 0 && is_colour_or_noun(start - 1)) --start;
+    Word adj = w[i];
+    adj.adjective = true;
+    adj.canonical = true;
+    for (std::size_t j = k; j <= i; ++j) w[j].text = "";
+    w.insert(w.begin() + static_cast<std::ptrdiff_t>(start), adj);
+    ++i;
+  }
+  std::erase_if(w, [](const Word& x) { return x.text.empty(); });
+
   // Action level ("grasp the block before transporting it"): keep the action verbs there.
   bool action_mode = false;
   for (std::size_t r = 1; r + 1 < w.size() && !action_mode; ++r) {
@@ -553,8 +582,13 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     k = e;
   }
   // "the lever goes onto it": onto and into a part put it after that part.
+  auto ref_word = [&](std::size_t j) {
+    if (j >= out.size()) return false;
+    const std::string& t = out[j].text;
+    return t == "the" || t == "a" || t == "one" || t == "both" || t == "all" || t.starts_with("^") || is_noun_start(j);
+  };
   for (std::size_t k = 0; k + 1 < out.size(); ++k) {
-    if (out[k].text != "onto" && out[k].text != "into") continue;
+    if (out[k].text != "onto" && out[k].text != "into" && out[k].text != "on") continue;
     std::size_t j = k + 1;
     while (j < out.size() && out[j].text.empty()) ++j;
     const bool ref = j < out.size() && (out[j].text == "it" || out[j].text == "them" || out[j].text == "the" ||
@@ -566,6 +600,12 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
       out[k].canonical = true;
     } else if (ref && (out[j].text == "it" || out[j].text == "them")) {
       out[j].text = "";
+    } else if (ref && other_rel && out[k].text == "on") {
+      // "mount the gear wheel on the drive shaft before the pinion": where, not when.
+      std::size_t e = j;
+      while (ref_word(e)) ++e;
+      n.ignored.push_back(lexed.original.substr(out[k].begin, out[e - 1].end - out[k].begin));
+      for (std::size_t x = k; x < e; ++x) out[x].text = "";
     }
   }
   // A pronoun right after the part it repeats ("the shaft it goes before"), and a floating

@@ -35,7 +35,7 @@ inline constexpr std::string_view kVerbs[] = {
     "press",    "seat",    "stack",  "load",   "torque",  "tighten", "screw",   "fasten",   "fix",    "join",
     "mate",     "position", "hold",  "keep",   "leave",   "save",    "move",    "carry",    "grab",   "grasp",
     "pick",     "drop",    "release", "handle", "use",    "need",    "want",    "like",     "finish", "start",
-    "begin",    "end",     "close",  "open",   "precede", "follow",  "wait",    "matter",   "prefer", "mind",
+    "end",     "close",  "open",   "precede", "follow",  "wait",    "matter",   "prefer", "mind",
     "remember", "forget",  "cancel", "undo",   "scratch", "scrap",   "delete",  "remove",   "ignore", "disregard",
     "revoke",   "retract", "transport", "align", "orient", "release", "complete", "work",   "help",   "show",
     "tell",     "remind",  "count",  "decide", "depend",  "require", "lock",    "pass",     "rest",   "sit",
@@ -57,7 +57,7 @@ inline constexpr std::pair<std::string_view, std::string_view> kIrregular[] = {
     {"sat", "sit"},     {"sitting", "sit"},   {"sits", "sit"},        {"meant", "mean"},
     {"said", "say"},    {"says", "say"},      {"saying", "say"},   {"forgot", "forget"}, {"forgotten", "forget"},
     {"misspoke", "misspeak"}, {"lets", "let"}, {"letting", "let"}, {"stood", "stand"},  {"fits", "fit"},
-    {"fitted", "fit"},  {"fitting", "fit"},   {"began", "begin"},  {"begun", "begin"},  {"beginning", "beginning"},
+    {"fitted", "fit"},  {"fitting", "fit"},   {"began", "begin"},  {"begun", "begin"},  {"begins", "begin"},  {"beginning", "beginning"},
     {"drops", "drop"},  {"dropped", "drop"},  {"dropping", "drop"}, {"plugged", "plug"}, {"snapped", "snap"},
     {"clipped", "clip"}, {"scrapped", "scrap"}, {"tries", "try"},  {"tried", "try"},    {"is", "is"},
 };

@@ -561,12 +561,24 @@ class Resolver {
       for (const auto& item : c.items) {
         items.push_back(side(item, c.pinned_start && items.empty()));
         // "one bolt, then the other three": the head is chosen before "the other" is read.
-        if (items.size() == 1 && !c.pinned_start)
+        if (items.size() == 1)
           for (auto& m : items.front())
             if (m.single) choose(m, all_ - m.kind, true);
       }
     }
-    if (c.pinned_start) edge_order(items.front(), false, out);
+    // "one screw first, then the others": first among the screws, not first of all.
+    bool pinned = c.pinned_start;
+    if (pinned && items.size() >= 2 && c.items.size() >= 2) {
+      PartSet head;
+      for (const auto& m : items.front()) head = head | m.kind;
+      const bool among = std::all_of(c.items[1].begin(), c.items[1].end(), [&](const ast::Ref& r) {
+        return r.det == ast::Det::Other || r.det == ast::Det::AllOther;
+      });
+      PartSet rest;
+      for (const auto& m : items[1]) rest = rest | m.kind;
+      if (among && !rest.empty() && (rest - head).empty()) pinned = false;
+    }
+    if (pinned) edge_order(items.front(), false, out);
     for (std::size_t i = 0; i + 1 < items.size(); ++i) order(items[i], items[i + 1], out);
     std::size_t k = first;
     for (const auto& item : items) {
