@@ -313,16 +313,17 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     if (b >= e) return std::string();
     return lexed.original.substr(w[b].begin, w[e - 1].end - w[b].begin);
   };
-  auto is_noun_start = [&](std::size_t i) {
-    // A colour or a noun of the assembly (or "one") starts at word i.
-    if (i >= w.size() || !w[i].word) return false;
-    const std::string& t = w[i].text;
+  // Does a colour or a noun of the assembly (or "one") start at word i of `ws`?
+  auto noun_start_in = [&](const std::vector<Word>& ws, std::size_t i) {
+    if (i >= ws.size() || !ws[i].word) return false;
+    const std::string& t = ws[i].text;
     for (const auto& c : v.colours)
       if (c == t || c.rfind(t + " ", 0) == 0) return true;
     for (const auto& [noun, nn] : v.nouns)
       if (noun == t || noun.rfind(t + " ", 0) == 0) return nn.kind >= 0 || t == "one" || t == "ones" || t == "block";
     return false;
   };
+  auto is_noun_start = [&](std::size_t i) { return noun_start_in(w, i); };
 
   // Instance adjectives: "the top plate", "the second faceplate", "the left red block".
   for (std::size_t i = 0; i + 1 < w.size(); ++i) {
@@ -585,16 +586,17 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   auto ref_word = [&](std::size_t j) {
     if (j >= out.size()) return false;
     const std::string& t = out[j].text;
-    return t == "the" || t == "a" || t == "one" || t == "both" || t == "all" || t.starts_with("^") || is_noun_start(j);
+    return t == "the" || t == "a" || t == "one" || t == "both" || t == "all" || t.starts_with("^") || noun_start_in(out, j);
   };
   for (std::size_t k = 0; k + 1 < out.size(); ++k) {
     if (out[k].text != "onto" && out[k].text != "into" && out[k].text != "on") continue;
     std::size_t j = k + 1;
     while (j < out.size() && out[j].text.empty()) ++j;
     const bool ref = j < out.size() && (out[j].text == "it" || out[j].text == "them" || out[j].text == "the" ||
-                                        is_noun_start(j));
+                                        noun_start_in(out, j));
     bool other_rel = false;
-    for (std::size_t c = 0; c < out.size() && out[c].text != ";"; ++c) other_rel = other_rel || (c != k && is_rel(out[c].text));
+    for (std::size_t c = 0; c < out.size() && out[c].text != ";"; ++c)
+      other_rel = other_rel || (c != k && is_rel(out[c].text) && out[c].text != "then" && out[c].text != "next");
     if (ref && !other_rel) {
       out[k].text = "after";
       out[k].canonical = true;

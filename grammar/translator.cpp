@@ -518,7 +518,16 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
       KnowledgeBase scratch = kb;
       scratch.retract(target->id);
       if (f.body < lx.words.size()) {
-        Translation body = translate_advice(v, lx, f.body, lx.words.size(), scratch, ctx);
+        DialogueContext about_ctx = ctx;
+        if (f.target == Frame::Target::About) {
+          auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
+          if (spec) {
+            about_ctx.mentions.clear();
+            for (const auto& g : groups_named(*spec, v, ctx))
+              about_ctx.mentions.push_back({g, true, name_parts(kb.assembly(), g)});
+          }
+        }
+        Translation body = translate_advice(v, lx, f.body, lx.words.size(), scratch, about_ctx);
         if (!body.ok && body.intent != Intent::Chat) {
           body.intent = Intent::Correction;
           body.retract.clear();
@@ -540,7 +549,16 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
     if (f.intent == Intent::Correction && f.replace) {
       // "no, I meant X": X said anew in place of the advice it corrects.
       const auto active = kb.active();
-      Translation body = translate_advice(v, lx, f.body, lx.words.size(), kb, ctx);
+      // "I misspoke about the oil plug; it should go ...": "it" is what the line is about.
+      DialogueContext about_ctx = ctx;
+      if (f.target == Frame::Target::About) {
+        auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
+        if (spec) {
+          about_ctx.mentions.clear();
+          for (const auto& g : groups_named(*spec, v, ctx)) about_ctx.mentions.push_back({g, true, name_parts(kb.assembly(), g)});
+        }
+      }
+      Translation body = translate_advice(v, lx, f.body, lx.words.size(), kb, about_ctx);
       const Advice* target = nullptr;
       if (!active.empty()) {
         if (f.target == Frame::Target::About) {
@@ -563,8 +581,18 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
               mine.insert(c.after);
             }
           }
-          for (auto it = active.rbegin(); it != active.rend() && !target; ++it)
-            if (!(grammar::parts_of(**it) & mine).empty()) target = *it;
+          // The advice it most resembles: the most parts in common for the parts they name
+          // together; the latest of equals.
+          double best = 0;
+          for (auto it = active.rbegin(); it != active.rend(); ++it) {
+            const PartSet theirs = grammar::parts_of(**it);
+            const double common = static_cast<double>((theirs & mine).size());
+            const double score = common / static_cast<double>(std::max<std::size_t>(1, (theirs | mine).size()));
+            if (common > 0 && score > best + 1e-9) {
+              best = score;
+              target = *it;
+            }
+          }
         }
         if (!target && !body.ok) {
           // "no, I meant the square pegs": the parts said instead, in the last advice.
@@ -696,7 +724,7 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
       if (target) {
         KnowledgeBase scratch = kb;
         scratch.retract(target->id);
-        Translation again = translate_advice(v, lx, f.body, lx.words.size(), scratch, ctx);
+        Translation again = translate_advice(v, lx, f.body, lx.words.size(), scratch, about_ctx);
         if (again.ok) {
           again.intent = Intent::Correction;
           again.retract = {target->id};
