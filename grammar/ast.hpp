@@ -65,6 +65,7 @@ struct Fronted {
   Rel rel = Rel::Before;
   RefList anchor;
   RefList subject;
+  bool then_first = false;  ///< "once the bottom plate is down, the square pegs first"
 };
 
 /// "start with X", "X first", "first X", "the first part is X" (last == false) and the same

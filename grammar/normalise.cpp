@@ -278,6 +278,23 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
           const std::string& shorter = meaningful[0].size() > meaningful[1].size() ? meaningful[1] : meaningful[0];
           meaningful = {plural ? longer : shorter};
         }
+        // Still two: the one that completes a phrase with the word before ("dont mater" is
+        // "do not matter", not "do not later").
+        if (meaningful.size() > 1 && !out.words.empty()) {
+          const std::string& prev = out.words.back().text;
+          std::vector<std::string> fits;
+          for (const auto& c : meaningful)
+            for (const auto& [pattern, replacement] : v.rewrites) {
+              (void)replacement;
+              bool hit = false;
+              for (std::size_t q = 0; q + 1 < pattern.size() && !hit; ++q) hit = pattern[q] == prev && pattern[q + 1] == c;
+              if (hit) {
+                if (std::find(fits.begin(), fits.end(), c) == fits.end()) fits.push_back(c);
+                break;
+              }
+            }
+          if (fits.size() == 1) meaningful = fits;
+        }
         if (meaningful.size() > 1) {
           return point_at(s, r.column, r.end_column - r.column,
                           fmt::format("unknown word '{}' at column {}: did you mean {}?", w, r.column,
@@ -353,7 +370,8 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   };
   for (std::size_t i = 1; i < w.size(); ++i) {
     const std::string t = w[i].text;
-    if (w[i].adjective || !contains(phrases::kInstanceAdjectives, t) || is_assembly_word(v, t)) continue;
+    static constexpr std::string_view kAfterThePart[] = {"left", "right", "middle", "centre", "center", "top", "bottom"};
+    if (w[i].adjective || !contains(kAfterThePart, t) || is_assembly_word(v, t)) continue;
     if (i + 1 < w.size() && is_noun_start(i + 1)) continue;
     std::size_t k = i;  // the last word of the part before the adjective
     if (w[k - 1].text == "the" && k >= 2) --k;
@@ -552,6 +570,14 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
           n.ignored.push_back(lexed.original.substr(out[k].begin, out[k].end - out[k].begin));
           out[k].text = "";
         }
+    }
+    // ", left and right," after "the other two reds": an apposition that names nothing new
+    bool only_adjectives = e > b;
+    for (std::size_t k = b; k < e && only_adjectives; ++k)
+      only_adjectives = out[k].text.empty() || out[k].text == "and" || contains(phrases::kInstanceAdjectives, out[k].text);
+    if (only_adjectives && b > 0 && e > b) {
+      n.ignored.push_back(lexed.original.substr(out[b].begin, out[e - 1].end - out[b].begin));
+      for (std::size_t k = b; k < e; ++k) out[k].text = "";
     }
     // ", not after" / ", not the blue ones" after something was said
     std::size_t first_word = b;

@@ -517,6 +517,15 @@ class Resolver {
     const bool before = (f.rel == ast::Rel::Before) != f.negated;
     if (before) order(subject, anchor, out);
     else order(anchor, subject, out);
+    if (f.then_first && before) fail_clause("'before ... first' says two things at once: say them one at a time");
+    if (f.then_first) {
+      // After the anchor, the subject comes first: before every other part.
+      const PartSet rest = all_ - known(subject) - known(anchor);
+      if (!rest.empty()) {
+        Side others = side_of(rest);
+        order(subject, others, out);
+      }
+    }
     bind_adjectives(anchor, first);
     bind_adjectives(subject, first + anchor.size());
     mention(anchor, false);

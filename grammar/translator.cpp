@@ -491,7 +491,16 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
       }
       std::string about;
       if (f.target == Frame::Target::Number) {
-        target = kb.find(f.number);
+        // "delete constraint five": the advice the worker labelled so, else advice number 5.
+        for (const Advice* a : active) {
+          auto al = lex(a->text, v);
+          if (!al || al->words.size() < 2) continue;
+          const auto& w0 = al->words[0].text;
+          if (one_of(w0, {"constraint", "rule", "step", "requirement", "item", "point"}) &&
+              number_word(al->words[1].text) == f.number)
+            target = a;
+        }
+        if (!target) target = kb.find(f.number);
         if (!target || target->retracted) {
           t.error = Diagnostic{"", 0, 0, fmt::format("there is no advice {} to take back (see :advice)", f.number)};
           return t;
@@ -594,8 +603,9 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
             }
           }
         }
-        if (!target && !body.ok) {
-          // "no, I meant the square pegs": the parts said instead, in the last advice.
+        if (!target && !body.ok && !ctx.after_refusal) {
+          // "no, I meant the square pegs": the parts said instead, in the last advice (not
+          // when the line before was refused: that is the line the worker corrects).
           // "X, not Y" or "not Y, X": Y is what X replaces; split on the lexed words.
           std::size_t not_at = lx.words.size();
           for (std::size_t k = f.body; k < lx.words.size(); ++k)

@@ -43,6 +43,8 @@ struct DialogueContext {
   std::vector<Binding> adjectives;
   /// The context before the previous line: "no, I meant X" says that line again.
   std::shared_ptr<const DialogueContext> previous;
+  /// The line before was refused: "no, I meant X" would correct it, not older advice.
+  bool after_refusal = false;
 };
 
 /// A question about the advice so far ("how many sequences are left?", "why is the spacer
@@ -126,6 +128,7 @@ class Dialogue {
   void refused() {
     DialogueContext kept;
     kept.adjectives = context_.adjectives;
+    kept.after_refusal = true;
     context_ = std::move(kept);
   }
   const Translator& translator() const { return translator_; }
