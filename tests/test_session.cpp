@@ -121,5 +121,29 @@ TEST(Session, AnOperationThatCannotBeRecordedLeavesMemoryAsItWas) {
   EXPECT_EQ(saved.json["advice"].get<std::size_t>(), 1u);
 }
 
+// On a terminal, a sentence with two readings waits for the user to pick one with 1 or 2.
+TEST(Session, AnAmbiguousSentenceWaitsForOneOrTwo) {
+  ReplOptions o;
+  auto created = Session::create(o, /*interactive=*/true);
+  ASSERT_TRUE(created) << format_as(created.error());
+  auto& s = *created.value();
+  ASSERT_TRUE(s.handle_line("the shaft and the spacer before the red pegs").ok);
+  const Reply ask = s.handle_line("it goes before the lever");
+  EXPECT_TRUE(ask.ok);
+  EXPECT_EQ(ask.json["kind"], "ambiguous");
+  EXPECT_NE(ask.text.find("1) the green spacer before the purple lever"), std::string::npos) << ask.text;
+  EXPECT_NE(ask.text.find("2) the white shaft before the purple lever"), std::string::npos) << ask.text;
+  EXPECT_EQ(s.kb->active().size(), 1u) << "nothing is taken before the user picks";
+  const Reply pick = s.handle_line("2");
+  ASSERT_TRUE(pick.ok) << pick.text;
+  EXPECT_EQ(pick.json["understood"], "the white shaft before the purple lever");
+  ASSERT_EQ(s.kb->active().size(), 2u);
+  EXPECT_EQ(s.kb->active().back()->text, "it goes before the lever");
+  // "2" with nothing pending is a line without advice: it changes nothing.
+  const Reply stray = s.handle_line("2");
+  EXPECT_EQ(stray.json["kind"], "chat");
+  EXPECT_EQ(s.kb->active().size(), 2u);
+}
+
 }  // namespace
 }  // namespace heed::repl
