@@ -628,7 +628,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
       out[k].canonical = true;
     } else if (ref && (out[j].text == "it" || out[j].text == "them")) {
       out[j].text = "";
-    } else if (ref && other_rel && out[k].text == "on") {
+    } else if (ref && other_rel) {
       // "mount the gear wheel on the drive shaft before the pinion": where, not when.
       std::size_t e = j;
       while (ref_word(e)) ++e;

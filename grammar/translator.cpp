@@ -302,9 +302,16 @@ const Word* unknown_in_reference(const Normalised& n, const Vocabulary& v) {
     return one_of(t, {"the", "a", "an", "one", "all", "every", "each", "both", "other", "remaining", "another",
                       "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"});
   };
+  // A noun that names one part whatever is said before it ("the pivot shaft").
+  auto names_one_part = [&](const std::string& t) {
+    for (const auto& [noun, nn] : v.nouns)
+      if (noun == t && nn.kind >= 0 && v.kinds[static_cast<std::size_t>(nn.kind)].parts.size() == 1) return true;
+    return false;
+  };
   for (const Word& u : n.unknown) {
     std::size_t k = 0;
     while (k < starts.size() && starts[k] < u.begin) ++k;
+    if (k < words.size() && names_one_part(words[k])) continue;
     const bool next_ref = k < words.size() && is_ref_word(words[k]) && words[k] != "the" && words[k] != "a";
     const bool prev_ref = k > 0 && is_ref_word(words[k - 1]);
     if (next_ref || prev_ref) return &u;
