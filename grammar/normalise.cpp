@@ -97,6 +97,9 @@ Expected<std::vector<Raw>> split(std::string_view s, bool& question_mark) {
     if (is_control(cp.value) && !is_space(cp.value))
       return point_at(s, col, 1, fmt::format("control character U+{:04X} at column {}", static_cast<unsigned>(cp.value), col));
     const char32_t c = cp.value;
+    if (c == 0xFEFF || (c >= 0x200B && c <= 0x200D) || c == 0x2060)
+      return point_at(s, col, 1, fmt::format("invisible character U+{:04X} at column {}: delete it and type the line again",
+                                             static_cast<unsigned>(c), col));
     const bool word_char = is_ascii_word(c) || is_apostrophe(c) ||
                            (c >= 0x80 && !is_space(c) && c != 0x201C && c != 0x201D && c != 0x2026 && c != 0x2013 &&
                             c != 0x2014);
