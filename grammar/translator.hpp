@@ -112,6 +112,8 @@ Translation translate(std::string_view sentence, const KnowledgeBase& kb);
 class Dialogue {
  public:
   explicit Dialogue(const Assembly& assembly) : translator_(assembly) {}
+  /// Shares the translator's vocabulary (built once per assembly).
+  explicit Dialogue(const Translator& translator) : translator_(translator) {}
   /// Reads a sentence against the knowledge base and the dialogue so far (changes nothing).
   Translation understand(std::string_view sentence, const KnowledgeBase& kb) const {
     return translator_.translate(sentence, kb, context_);

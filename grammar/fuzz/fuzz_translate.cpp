@@ -20,9 +20,10 @@ const heed::Assembly& cranfield() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const heed::Translator translator(cranfield());
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   heed::KnowledgeBase kb(cranfield());
-  heed::Dialogue dialogue(cranfield());
+  heed::Dialogue dialogue(translator);
   // Give a first sentence so that "the other", left-out parts, conflicts, pronouns and
   // corrections are reached.
   (void)heed::give_advice(dialogue, kb, "Start with a yellow block");

@@ -180,7 +180,7 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
     s->assembly = db->assembly();
     s->db = std::make_unique<store::Database>(std::move(db).value());
     s->translator = std::make_unique<Translator>(s->assembly);
-    s->dialogue = std::make_unique<Dialogue>(s->assembly);
+    s->dialogue = std::make_unique<Dialogue>(*s->translator);
     if (auto e = s->adopt(*s->db)) return *e;
   } else {
     auto a = load_assembly(options.assembly);
@@ -188,7 +188,7 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
     s->assembly = std::move(a).value();
     s->kb = std::make_unique<KnowledgeBase>(s->assembly);
     s->translator = std::make_unique<Translator>(s->assembly);
-    s->dialogue = std::make_unique<Dialogue>(s->assembly);
+    s->dialogue = std::make_unique<Dialogue>(*s->translator);
     auto probe = learn::Learner::create(s->assembly, s->hyper, s->method, options.seed);
     if (!probe) return probe.error();
     if (!options.db.empty()) {
