@@ -30,7 +30,9 @@ std::string found_text(const Normalised& n, std::size_t offset) {
   std::size_t end = offset;
   if (n.text[end] == ',' || n.text[end] == ';') return fmt::format("'{}'", n.text[end]);
   while (end < n.text.size() && n.text[end] != ' ') ++end;
-  return fmt::format("'{}'", n.text.substr(offset, end - offset));
+  // The worker's own words, not the canonical ones ("close it up with", not "end").
+  const std::string said = n.original_slice(offset, end);
+  return fmt::format("'{}'", said.empty() ? n.text.substr(offset, end - offset) : said);
 }
 
 int word_width(const Normalised& n, std::size_t offset) {

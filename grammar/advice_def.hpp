@@ -218,7 +218,7 @@ auto const mid = x3::matches[neg] >> omit[*kw("anyorder")];
 auto const precedence_def = (x3::matches[neg] >> lhs_list >> -lit(',') >> mid >> rel) > rhs_list;
 /// The anchor of a fronted clause ends at its comma: "After the shaft, (place) the lever".
 auto const anchor_list_def = ref % (kw("and") | kw("or"));
-auto const fronted_def = ((x3::matches[neg] >> rel > anchor_list) >> -lit(',') >> omit[*kw("anyorder")]) > lhs_list >>
+auto const fronted_def = (((x3::matches[neg] >> rel > anchor_list) >> -lit(',') >> omit[*kw("anyorder")]) > lhs_list) >>
                          x3::matches[kw("first")];
 
 auto const start_word = kw("start") | kw("begin") | kw("starting") | kw("beginning") | kw("starts") | kw("begins");

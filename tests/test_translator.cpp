@@ -331,5 +331,17 @@ TEST_F(Translate, WorksForAnotherAssemblyWithoutRecompiling) {
   EXPECT_EQ(o.predicates_text, Strings{"before({middle_left, middle_right}, {top})"});
 }
 
+TEST_F(Translate, ExpectationMessagesNameWhatWasExpectedInWords) {
+  // Every expectation point names a rule, so a message never shows a parser's type.
+  for (const char* s : {"After the round pegs are done, close it up with the other yellow plate.",
+                        "after the shaft", "before the lever,", "start with", "the shaft before",
+                        "between the shaft and", "except the plates before", "first the shaft, then"}) {
+    const AdviceOutcome o = give_advice(tr, kb, s);
+    if (o.ok()) continue;
+    EXPECT_EQ(o.message().find("boost"), std::string::npos) << s << "\n" << o.message();
+    EXPECT_EQ(o.message().find("N5"), std::string::npos) << s << "\n" << o.message();
+  }
+}
+
 }  // namespace
 }  // namespace heed

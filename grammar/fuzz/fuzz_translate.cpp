@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <string_view>
 
 #include "grammar/translator.hpp"
@@ -34,6 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (end == std::string_view::npos) end = text.size();
     const heed::AdviceOutcome o = heed::give_advice(dialogue, kb, text.substr(start, end - start));
     if (!o.ok() && !o.informational() && (!o.translation.error || o.translation.error->message.empty())) std::abort();
+    // Messages are for people: never a parser's type name.
+    if (o.translation.error && o.translation.error->message.find("boost") != std::string::npos) std::abort();
     start = end + 1;
   }
   return 0;
