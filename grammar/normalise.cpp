@@ -248,6 +248,7 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
             if (k.size() < 3 || k.size() + limit < word.text.size() || word.text.size() + limit < k.size()) continue;
             const std::size_t d = edit_distance(word.text, k);
             if (d > limit || d > best) continue;
+            if (d >= 2 && k[0] != word.text[0]) continue;  // two edits and another first letter: another word
             if (d < best) candidates.clear();
             best = d;
             candidates.push_back(k);

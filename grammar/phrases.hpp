@@ -127,7 +127,8 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"start the whole thing off", "first"}, {"start the whole thing", "first"}, {"start it all off", "first"},
     {"start everything off", "first"}, {"start it off", "first"}, {"either of the", "one"}, {"either of", "one"},
     {"either", "all"}, {"not matter when", "anyorder"}, {"do not matter when", "anyorder"}, {"do not care when", "anyorder"},
-    {"start anything", "every other part"}, {"matter when", "anyorder"}, {"not care when", "anyorder"},
+    {"start anything", "every other part"}, {"finish before", "before"}, {"finish after", "after"},
+    {"complete before", "before"}, {"complete after", "after"}, {"matter when", "anyorder"}, {"not care when", "anyorder"},
     {"at the end", "last"}, {"at the start", "first"}, {"at the beginning", "first"},
     {"in that order", "in that order"}, {"in this order", "in that order"}, {"in the given order", "in that order"},
     {"in the same order", "in that order"}, {"in the order given", "in that order"}, {"in order", "in that order"},
@@ -226,6 +227,7 @@ inline constexpr std::string_view kReportedWords[] = {
     "always", "just", "only", "still", "already", "again", "course", "sure", "lovely", "great", "perfect",
     "cool", "understood", "hello", "hi", "hey", "morning", "afternoon", "evening", "actually", "correction",
     "sorry", "oops", "apologies", "wrong", "meant", "mean", "instead", "yes", "yeah", "yep", "nope", "wow",
+    "reverse", "swap", "flip", "pattern", "among", "within",
 };
 
 /// Words of questions and corrections: known, so that they are never read as typos of others.

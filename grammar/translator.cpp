@@ -497,6 +497,7 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
         return t;
       }
       std::string about;
+      std::vector<PartSet> about_groups;  // what the retraction names: "it" in the next line
       if (f.target == Frame::Target::Number) {
         // "delete constraint five": the advice the worker labelled so, else advice number 5.
         for (const Advice* a : active) {
@@ -515,6 +516,7 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
       } else if (f.target == Frame::Target::About) {
         auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
         std::vector<PartSet> groups = spec ? groups_named(*spec, v, ctx) : std::vector<PartSet>{};
+        about_groups = groups;
         if (groups.empty()) {
           target = active.back();
         } else {
@@ -557,8 +559,10 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
         }
       }
       t.ok = true;
-      // What was taken back cannot be referred to: keep only the instance adjectives.
+      // What was taken back cannot be referred to, but the parts the line named can ("take
+      // that back, the plug one" / "it can go in at the very end instead").
       t.context.adjectives = ctx.adjectives;
+      for (const auto& g : about_groups) t.context.mentions.push_back({g, true, name_parts(kb.assembly(), g)});
       t.echo = fmt::format("take back advice {} (\"{}\")", target->id, target->text);
       return t;
     }
