@@ -61,10 +61,10 @@ heed_add_test(test_questions LIBS heed_repl)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME Language.DevelopmentCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
-          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/dev --need 0.80 --max-wrong 0.01)
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/dev --need 0.90 --max-wrong 0.01)
 add_test(NAME Language.MeasuringOnlyCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
-          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/measure --max-wrong 0.05)
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/measure --max-wrong 0.03)
 
 # Sessions that last (issue 6)
 heed_add_test(test_store LIBS heed_store SQLite::SQLite3)
