@@ -61,9 +61,7 @@ Expected<ast::Sentence> parse_advice(const Normalised& n, const Vocabulary& v) {
                                 found_text(n, st.error_offset)));
   }
   if (!ok) {
-    return point_at(n.original, 1, word_width(n, 0),
-                    "could not understand this as advice; say for example 'the red pegs before the shaft', "
-                    "'start with a yellow block', 'the shaft then the lever' or 'the faceplate last'");
+    return point_at(n.original, 1, word_width(n, 0), "could not understand this as advice; " + v.example_hint);
   }
   // End of input after a successful parse.
   x3::skip_over(first, last, x3::unused);

@@ -322,6 +322,29 @@ Vocabulary make_vocabulary(const Assembly& a) {
   v.known_words.erase(std::remove_if(v.known_words.begin(), v.known_words.end(),
                                      [](const std::string& x) { return x.empty() || x[0] == '@' || x == ","; }),
                       v.known_words.end());
+  // Phrasing examples in this assembly's words: a kind of several parts, and single parts.
+  {
+    struct K {
+      std::string colour, name, plural;
+      std::size_t count = 0;
+    };
+    std::vector<K> ks;
+    for (const auto& p : a.parts) {
+      auto it = std::find_if(ks.begin(), ks.end(), [&](const K& k) { return k.colour == p.colour && k.name == p.name; });
+      if (it == ks.end()) ks.push_back({clean_phrase(p.colour), clean_phrase(p.name),
+                                        p.plural.empty() ? pluralise(clean_phrase(p.name)) : clean_phrase(p.plural), 1});
+      else ++it->count;
+    }
+    std::vector<const K*> singles, several;
+    for (const auto& k : ks) (k.count == 1 ? singles : several).push_back(&k);
+    const K* many = several.empty() ? &ks.front() : several.front();
+    const K* one = singles.empty() ? &ks.back() : singles.front();
+    const K* two = singles.size() > 1 ? singles[1] : &ks.back();
+    v.example_hint = fmt::format("say for example 'the {} {} before the {}', 'start with a {} {}', 'the {} then the {}' "
+                                 "or 'the {} last'",
+                                 many->colour, many->plural, one->name, many->colour, many->name, one->name, two->name,
+                                 two->name);
+  }
   v.symbols = compile_symbols(v);
   return v;
 }

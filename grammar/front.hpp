@@ -47,6 +47,8 @@ struct Vocabulary {
   std::unordered_map<std::string, std::vector<std::size_t>> rewrites_by_first;
   std::unordered_set<std::string> quiet;  ///< words dropped without comment
   std::size_t part_count = 0;
+  /// "say for example '...'", in this assembly's own words (for sentences not understood).
+  std::string example_hint;
   std::shared_ptr<const CompiledSymbols> symbols;
 };
 
