@@ -14,18 +14,12 @@ namespace heed::grammar {
 
 namespace {
 
-std::string lower_ascii(std::string_view s) {
-  std::string out(s);
-  for (auto& c : out)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return out;
-}
 
 /// Lower case, one space between words.
 std::string clean_phrase(std::string_view s) {
   std::string out;
   bool space = false;
-  for (char c : lower_ascii(s)) {
+  for (char c : detail::lower_ascii(s)) {
     if (c == ' ' || c == '\t' || c == '-') {
       space = !out.empty();
       continue;

@@ -8,6 +8,8 @@
 #include <memory>
 #include <utility>
 
+#include "heed/closure.hpp"
+
 namespace heed::grammar {
 
 namespace {
@@ -111,21 +113,7 @@ class Resolver {
 
   /// Does the physical precedence alone put a before b?
   bool physically_before(std::size_t a, std::size_t b) {
-    if (!physical_closure_) {
-      const auto pred = kb_.predecessors(false, true);
-      std::vector<PartSet> before(pred.size());  // before[b]: every part physically before b
-      for (std::size_t i = 0; i < pred.size(); ++i) {
-        PartSet seen = pred[i], frontier = pred[i];
-        while (!frontier.empty()) {
-          PartSet next;
-          frontier.for_each([&](std::size_t p) { next = next | pred[p]; });
-          frontier = next - seen;
-          seen = seen | next;
-        }
-        before[i] = seen;
-      }
-      physical_closure_ = std::move(before);
-    }
+    if (!physical_closure_) physical_closure_ = precedence_closure(kb_, /*with_advice=*/false);
     return b < physical_closure_->size() && (*physical_closure_)[b].contains(a);
   }
 

@@ -11,6 +11,7 @@ add_custom_command(
 
 add_library(heed_core
   core/assembly.cpp
+  core/closure.cpp
   core/constraints.cpp
   core/counting.cpp
   core/potential.cpp

@@ -6,27 +6,15 @@
 #include <deque>
 #include <optional>
 
+#include "heed/closure.hpp"
 #include "heed/counting.hpp"
 
 namespace heed::repl {
 
 namespace {
 
-/// before[b]: every part that the hard advice and the physics put before b.
 std::vector<PartSet> closure(const KnowledgeBase& kb, bool with_advice = true) {
-  const auto pred = kb.predecessors(with_advice, true);
-  std::vector<PartSet> out(pred.size());
-  for (std::size_t i = 0; i < pred.size(); ++i) {
-    PartSet seen = pred[i], frontier = pred[i];
-    while (!frontier.empty()) {
-      PartSet next;
-      frontier.for_each([&](std::size_t p) { next = next | pred[p]; });
-      frontier = next - seen;
-      seen = seen | next;
-    }
-    out[i] = seen;
-  }
-  return out;
+  return precedence_closure(kb, with_advice);
 }
 
 std::string ids(const Assembly& a, const std::vector<PartIndex>& parts) {
