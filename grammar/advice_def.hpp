@@ -210,7 +210,7 @@ x3::rule<rhs_refs_class, ast::RefList> const rhs_refs = "a part (such as 'the re
 x3::rule<except_refs_class, ast::RefList> const except_refs = "a part (such as 'the red peg' or 'yellow')";
 auto const lhs_refs_def = ref % list_sep;
 auto const rhs_refs_def = ref >> *(list_sep >> ref >> !stop);
-auto const except_refs_def = kw("except") > (ref % list_sep);
+auto const except_refs_def = kw("except") > lhs_refs;  // a named rule: its name is what the message says
 auto const lhs_list_def = lhs_refs[append_refs] >> *(except_refs[mark_excluded]);
 auto const rhs_list_def = rhs_refs[append_refs] >> *(except_refs[mark_excluded]);
 

@@ -335,7 +335,8 @@ TEST_F(Translate, ExpectationMessagesNameWhatWasExpectedInWords) {
   // Every expectation point names a rule, so a message never shows a parser's type.
   for (const char* s : {"After the round pegs are done, close it up with the other yellow plate.",
                         "after the shaft", "before the lever,", "start with", "the shaft before",
-                        "between the shaft and", "except the plates before", "first the shaft, then"}) {
+                        "between the shaft and", "except the plates before", "first the shaft, then",
+                        "everything except the!plates before the lever"}) {
     const AdviceOutcome o = give_advice(tr, kb, s);
     if (o.ok()) continue;
     EXPECT_EQ(o.message().find("boost"), std::string::npos) << s << "\n" << o.message();

@@ -35,8 +35,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (end == std::string_view::npos) end = text.size();
     const heed::AdviceOutcome o = heed::give_advice(dialogue, kb, text.substr(start, end - start));
     if (!o.ok() && !o.informational() && (!o.translation.error || o.translation.error->message.empty())) std::abort();
-    // Messages are for people: never a parser's type name.
-    if (o.translation.error && o.translation.error->message.find("boost") != std::string::npos) std::abort();
+    // Messages are for people: what was expected is a rule's name, never a parser's type.
+    // An expectation message starts "expected <rule> at column"; the sentence it quotes comes
+    // later, so only the start is checked.
+    if (o.translation.error && o.translation.error->message.rfind("expected N5", 0) == 0) std::abort();
     start = end + 1;
   }
   return 0;
