@@ -290,3 +290,27 @@ TEST(ReplDialogue, QuestionsCorrectionsAndTalkInPipedJson) {
 
 }  // namespace
 }  // namespace heed
+
+namespace heed {
+namespace {
+
+// Issue 12, item 4: ":undo 1" retracted the last advice, and ":reset now" reset.
+TEST(ReplCommands, ExtraArgumentsAreRefusedAndUndoNMeansN) {
+  auto r = test::run_heed({"--json"},
+                          "the shaft before the lever\nthe spacer before the lever\n:undo 1\n:reset now\n:count x\n"
+                          ":advice\n");
+  EXPECT_EQ(r.status, 1);
+  auto lines = test::json_lines(r.out);
+  ASSERT_EQ(lines.size(), 6u) << r.out;
+  EXPECT_EQ(lines[2]["retracted"], 1) << lines[2].dump();
+  EXPECT_FALSE(lines[3]["ok"].get<bool>());
+  EXPECT_EQ(lines[3]["error"], ":reset takes no argument, not 'now'");
+  EXPECT_FALSE(lines[4]["ok"].get<bool>());
+  const auto& advice = lines[5]["advice"];
+  ASSERT_EQ(advice.size(), 2u) << "the refused :reset changed nothing";
+  EXPECT_TRUE(advice[0]["retracted"].get<bool>());
+  EXPECT_FALSE(advice[1]["retracted"].get<bool>());
+}
+
+}  // namespace
+}  // namespace heed

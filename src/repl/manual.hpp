@@ -8,7 +8,7 @@ namespace heed::repl {
 inline constexpr std::string_view kCommandHelp = R"(Commands start with ':'
   :help             this text               :plan          the greedy plan, with its actions
   :status           training statistics     :advice        the accepted advice, numbered
-  :undo             retract the last advice :forget N      retract advice N
+  :undo [N]         retract the last advice :forget N      retract advice N
   :why PART         what places PART there  :graph [FILE]  the precedence graph (FILE: .dot, .svg, .png)
   :count            sequences that remain   :pace N        N training episodes per second (0: full speed)
   :reset            forget all advice       :quit          leave (Ctrl-D too)

@@ -435,6 +435,13 @@ Reply Session::answer(const std::string& raw) {
   arg = trim(arg);
   r.json = {{"input", raw}, {"ok", true}, {"command", cmd}};
   auto snap = [&] { return settle(); };
+  // A command given words it does not take changes nothing: ":reset now" is an error, not a reset.
+  static constexpr std::string_view kNoArgument[] = {"help", "h", "?", "quit", "q", "exit", "plan",
+                                                     "status", "advice", "count", "reset"};
+  if (!arg.empty() && std::find(std::begin(kNoArgument), std::end(kNoArgument), cmd) != std::end(kNoArgument))
+    return command_error(raw, fmt::format(":{} takes no argument, not '{}'", cmd, arg));
+  // ":undo N" means what it says: advice N, as ":forget N".
+  if (cmd == "undo" && !arg.empty()) cmd = "forget";
 
   if (cmd == "help" || cmd == "h" || cmd == "?") {
     if (help.empty()) help = help_text(assembly, *translator);  // built once, in this assembly's words
