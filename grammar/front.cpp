@@ -241,11 +241,8 @@ Vocabulary make_vocabulary(const Assembly& a) {
   add_table(v.known_words, lexicon::kNumbers);
   add_table(v.known_words, lexicon::kGenericNouns);
   add_table(v.known_words, lexicon::kRelations);
-  add_table(v.known_words, lexicon::kAuxiliaries);
-  add_table(v.known_words, lexicon::kPlacingVerbs);
   add_table(v.known_words, lexicon::kNegations);
   add_table(v.known_words, lexicon::kFillers);
-  add_table(v.known_words, lexicon::kSoftMarkers);
   add_table(v.known_words, lexicon::kThen);
   add_table(v.known_words, lexicon::kActionVerbs);
   add_table(v.known_words, lexicon::kActionGerunds);

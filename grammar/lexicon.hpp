@@ -51,19 +51,6 @@ inline constexpr std::pair<std::string_view, Rel> kRelations[] = {
     {"follow", Rel::After},      {"later than", Rel::After},
 };
 
-/// Words between the subject and the relation: "comes", "must be placed", "should go".
-inline constexpr std::string_view kAuxiliaries[] = {
-    "comes", "come", "goes", "go", "is", "are", "be", "must", "should", "needs", "need", "to",
-    "has", "have", "gets", "get", "will", "can", "shall", "always", "only", "just", "please",
-    "placed", "put", "assembled", "mounted", "installed", "inserted", "attached", "fitted", "added",
-    "done",
-};
-
-/// Imperative verbs in front of a subject: "place X before Y".
-inline constexpr std::string_view kPlacingVerbs[] = {
-    "place", "put", "assemble", "mount", "install", "insert", "attach", "fit", "add", "do", "set", "use",
-};
-
 inline constexpr std::string_view kNegations[] = {
     "don't", "dont", "do not", "never", "not", "shouldn't", "should not", "mustn't", "must not",
     "cannot", "can't", "can not", "won't", "doesn't", "does not", "do never",
@@ -76,12 +63,6 @@ inline constexpr std::string_view kFillers[] = {
     "always", "just", "kindly", "ok", "okay", "so", "well", "now", "make sure to", "make sure that",
     "make sure you", "remember to", "try to", "it is best to", "it's best to", "be sure to", "let's",
     "thanks", "thank you", "and", "also",
-};
-
-/// Soft markers: the whole sentence gets the soft weight.
-inline constexpr std::string_view kSoftMarkers[] = {
-    "preferably", "ideally", "if possible", "where possible", "when possible", "if you can",
-    "if you could", "optionally", "if feasible",
 };
 
 inline constexpr std::string_view kThen[] = {

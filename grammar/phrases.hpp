@@ -59,7 +59,7 @@ inline constexpr std::pair<std::string_view, std::string_view> kIrregular[] = {
     {"misspoke", "misspeak"}, {"lets", "let"}, {"letting", "let"}, {"stood", "stand"},  {"fits", "fit"},
     {"fitted", "fit"},  {"fitting", "fit"},   {"began", "begin"},  {"begun", "begin"},  {"begins", "begin"},  {"beginning", "beginning"},
     {"drops", "drop"},  {"dropped", "drop"},  {"dropping", "drop"}, {"plugged", "plug"}, {"snapped", "snap"},
-    {"clipped", "clip"}, {"scrapped", "scrap"}, {"tries", "try"},  {"tried", "try"},    {"is", "is"},
+    {"clipped", "clip"}, {"scrapped", "scrap"}, {"tries", "try"},  {"tried", "try"},
 };
 
 /// British and American spellings: either form is read as the one the assembly uses.

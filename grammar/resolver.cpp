@@ -505,6 +505,7 @@ class Resolver {
     const bool before = (f.rel == ast::Rel::Before) != f.negated;
     if (before) order(subject, anchor, out);
     else order(anchor, subject, out);
+    const PartSet sides[] = {last_before_, last_after_};  // the fronted relation, for remember()
     if (f.then_first && before) fail_clause("'before ... first' says two things at once: say them one at a time");
     if (f.then_first) {
       // After the anchor, the subject comes first: before every other part.
@@ -513,6 +514,8 @@ class Resolver {
         Side others = side_of(rest);
         order(subject, others, out);
       }
+      last_before_ = sides[0];
+      last_after_ = sides[1];
     }
     bind_adjectives(anchor, first);
     bind_adjectives(subject, first + anchor.size());

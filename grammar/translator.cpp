@@ -273,7 +273,6 @@ Frame frame_of(const Lexed& lx) {
     f.intent = Intent::Correction;
     f.replace = true;
     f.body = b;
-    if (f.target == Frame::Target::None) f.target = Frame::Target::None;
   }
   return f;
 }
@@ -669,11 +668,10 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
                       }
                     },
                     c.body);
-              const std::size_t new_first = 0, new_last = words.size();
               // The byte range of the new words in the original sentence.
               std::size_t off = 0, b = std::string::npos, e = 0;
               for (std::size_t k = 0; k < words.size(); ++k) {
-                if (k >= new_first && k < new_last && words[k] != ",") {
+                if (words[k] != ",") {
                   b = std::min(b, frag->source[off]);
                   e = std::max(e, frag->source_end[off]);
                 }
@@ -698,8 +696,6 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
               // An advice with one part named: that is the part meant instead.
               if (!victim && refs.size() == 1 && refs.front()->pronoun == 0 && !new_groups.empty()) victim = refs.front();
               if (!victim && !new_groups.empty()) {
-                auto nt = new_norm ? parse_advice(*new_norm, v) : Expected<ast::Sentence>(Diagnostic{});
-                (void)nt;
                 for (const auto* r : refs) {
                   const std::string old_words = old_norm->original_slice(r->begin, r->end);
                   auto on = normalise(old_words, v);
