@@ -491,6 +491,87 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     if (!matched) out.push_back(w[i++]);
   }
 
+  // A part put in front and taken up again by a pronoun ("the drain plug, wait for the bolts
+  // before that", "base faceplate, it has to be first"): the part takes the pronoun's place.
+  auto rel_word = [](const std::string& t) {
+    return t == "before" || t == "after" || t == "first" || t == "last" || t == "then" || t == "until" ||
+           t == "wait" || t == "start" || t == "end" || t == "finish" || t == "begin";
+  };
+  {
+    std::size_t comma = 0;
+    while (comma < out.size() && out[comma].word) ++comma;
+    bool fronted = comma > 0 && comma < out.size() && out[comma].text == ",";
+    bool noun = false;
+    for (std::size_t k = 0; k < comma && fronted; ++k) {
+      const std::string& t = out[k].text;
+      if (out[k].adjective || noun_start_in(out, k) || t == "one" || t == "ones") noun = true;
+      else if (rel_word(t) || t == "anyorder" || t == "it" || t == "them" || t == "same" || t == "every" ||
+               t == "except" || t == "between" || t == "not" || t == "never" || t == "no" || out[k].canonical)
+        fronted = false;
+      else if (!(t == "the" || t == "a" || t == "both" || t == "all" || t == "and" || t == "two" || t == "three" ||
+                 t == "four" || v.quiet.count(t) || is_assembly_word(v, t)))
+        fronted = false;
+    }
+    std::size_t pronoun = out.size();
+    if (fronted && noun) {
+      for (std::size_t k = comma + 1; k < out.size() && out[k].text != ";"; ++k) {
+        const std::string& t = out[k].text;
+        if (t != "it" && t != "them" && t != "that") continue;
+        std::size_t p = k, q = k + 1;
+        while (p > comma + 1 && v.quiet.count(out[p - 1].text) && !out[p - 1].canonical) --p;
+        while (q < out.size() && v.quiet.count(out[q].text) && !out[q].canonical) ++q;
+        const bool beside_rel = (p > comma + 1 && rel_word(out[p - 1].text)) || (q < out.size() && rel_word(out[q].text)) ||
+                                q == out.size() || !out[q].word;
+        if (beside_rel) pronoun = k;
+        break;
+      }
+    }
+    if (pronoun < out.size()) {
+      std::vector<Word> moved(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(comma));
+      std::vector<Word> next(out.begin() + static_cast<std::ptrdiff_t>(comma + 1),
+                             out.begin() + static_cast<std::ptrdiff_t>(pronoun));
+      next.insert(next.end(), moved.begin(), moved.end());
+      next.insert(next.end(), out.begin() + static_cast<std::ptrdiff_t>(pronoun + 1), out.end());
+      out = std::move(next);
+    }
+  }
+
+  // A quantifier at the end, after a comma: "blue peg before green spacer, both of them" says
+  // the kind means all of its parts, as it does anyway; "red peg before the shaft, only one of
+  // them" makes the first part said one of its kind.
+  {
+    std::size_t comma = out.size();
+    while (comma > 0 && out[comma - 1].word) --comma;
+    if (comma > 1 && out[comma - 1].text == ",") {
+      std::vector<std::string> tail;
+      for (std::size_t k = comma; k < out.size(); ++k)
+        if (!v.quiet.count(out[k].text) || out[k].canonical) tail.push_back(out[k].text);
+      const bool all = tail == std::vector<std::string>{"them"};
+      const bool one = tail == std::vector<std::string>{"one", "them"};
+      std::size_t ref = 0;
+      while (ref < comma && !(out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all" ||
+                              out[ref].adjective || noun_start_in(out, ref)))
+        ++ref;
+      if ((all || one) && ref + 1 < comma) {
+        const std::string quantifier = lexed.original.substr(out[comma].begin, out.back().end - out[comma].begin);
+        if (all) n.ignored.push_back(quantifier);
+        out.erase(out.begin() + static_cast<std::ptrdiff_t>(comma - 1), out.end());
+        if (one) {
+          if (out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all") {
+            out[ref].text = "one";
+            out[ref].canonical = true;
+          } else {
+            Word x = out[ref];
+            x.text = "one";
+            x.canonical = true;
+            x.adjective = false;
+            out.insert(out.begin() + static_cast<std::ptrdiff_t>(ref), x);
+          }
+        }
+      }
+    }
+  }
+
   // "until": "don't put the lever on until the shaft is in" is "the lever after the shaft",
   // whatever the negation; "wait for X before Y" at the start of a clause is "X before Y",
   // "the lever has to wait for the shaft" is "the lever after the shaft".

@@ -142,7 +142,9 @@ class Resolver {
         if (!best.empty()) break;
         for (const auto& x : *p) {
           if (!usable(x)) continue;
-          const bool ok = pass == 0 ? agrees(x) && x.subject : agrees(x);
+          // In the same sentence any part that agrees ("the pegs before the spacer, it seats
+          // on them"); from the line before, its subject first.
+          const bool ok = pass == 0 && p == &ctx_.mentions ? agrees(x) && x.subject : agrees(x);
           if (!ok) continue;
           // The same parts said twice are one candidate.
           if (std::none_of(best.begin(), best.end(), [&](const auto* y) { return y->parts == x.parts; }))
@@ -320,7 +322,7 @@ class Resolver {
   static PartSet excluded(const Side& s) {
     PartSet out;
     for (const auto& m : s)
-      if (m.excluded) out = out | m.kind;
+      if (m.excluded) out = m.single && m.chosen ? out.with(*m.chosen) : out | m.kind;
     return out;
   }
 
@@ -403,6 +405,12 @@ class Resolver {
 
   /// Every part of `a` before every part of `b`, resolving single and kind references.
   void order(Side& a, Side& b, std::vector<Predicate>& out) {
+    // "every part except the top plate before the lever": the one part left out is one that
+    // can stand on the other side.
+    for (auto& m : a)
+      if (m.excluded && m.single && m.kind.size() > 1) choose(m, known(b), false);
+    for (auto& m : b)
+      if (m.excluded && m.single && m.kind.size() > 1) choose(m, known(a), true);
     const PartSet xa = excluded(a), xb = excluded(b);
     const bool ca = std::any_of(a.begin(), a.end(), [](const Meaning& m) { return m.complement; });
     const bool cb = std::any_of(b.begin(), b.end(), [](const Meaning& m) { return m.complement; });
