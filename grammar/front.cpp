@@ -140,6 +140,14 @@ std::vector<CodePoint> decode(std::string_view s) {
 
 }  // namespace detail
 
+namespace {
+/// Nouns that name a group of parts: a name ending in one is read as a plural.
+bool collective(std::string_view noun) {
+  static constexpr std::string_view kGroups[] = {"row", "layer", "tier", "level", "course", "group", "batch", "set"};
+  return std::find(std::begin(kGroups), std::end(kGroups), noun) != std::end(kGroups);
+}
+}  // namespace
+
 Vocabulary make_vocabulary(const Assembly& a) {
   Vocabulary v;
   v.part_count = a.size();
@@ -188,6 +196,7 @@ Vocabulary make_vocabulary(const Assembly& a) {
     if (sp == std::string::npos || pp == std::string::npos) continue;
     const std::string head = v.kinds[k].singular.substr(sp + 1);
     const std::string heads = v.kinds[k].plural.substr(pp + 1);
+    if (collective(head)) continue;  // "bottom row" and "middle row" are not two of a kind "row"
     int h = kind_of(head);
     if (h < 0) {
       v.kinds.push_back({head, heads, {}});
@@ -198,7 +207,10 @@ Vocabulary make_vocabulary(const Assembly& a) {
     v.kinds[static_cast<std::size_t>(h)].parts = v.kinds[static_cast<std::size_t>(h)].parts | v.kinds[k].parts;
   }
   for (std::size_t k = 0; k < v.kinds.size(); ++k) {
-    add_noun(v.kinds[k].singular, {static_cast<int>(k), false});
+    // A name for a group ("the bottom row") means all its parts, as a plural does.
+    const auto sp = v.kinds[k].singular.rfind(' ');
+    const bool group = collective(sp == std::string::npos ? v.kinds[k].singular : v.kinds[k].singular.substr(sp + 1));
+    add_noun(v.kinds[k].singular, {static_cast<int>(k), group});
     add_noun(v.kinds[k].plural, {static_cast<int>(k), true});
   }
   // "the small one", "the round ones", "the big": the first word of a two-word name, when it

@@ -134,6 +134,17 @@ Expected<std::vector<Raw>> split(std::string_view s, bool& question_mark) {
     const std::string shown = c < 0x80 ? std::string(1, static_cast<char>(c)) : std::string(s.substr(cp.offset, cp.length));
     return point_at(s, col, 1, fmt::format("unexpected character '{}' at column {}", shown, col));
   }
+  // "i.e." and "e.g." are one word each, not two sentences.
+  for (std::size_t k = 0; k + 2 < out.size(); ++k) {
+    const bool ie = out[k].text == "i" && out[k + 2].text == "e", eg = out[k].text == "e" && out[k + 2].text == "g";
+    if (!(ie || eg) || out[k + 1].text != ";" || out[k].end != out[k + 1].begin || out[k + 1].end != out[k + 2].begin) continue;
+    std::size_t e = k + 3;
+    if (e < out.size() && out[e].text == ";" && out[e].begin == out[k + 2].end) ++e;
+    out[k].text = ie ? "ie" : "eg";
+    out[k].end = out[e - 1].end;
+    out[k].end_column = out[e - 1].end_column;
+    out.erase(out.begin() + static_cast<std::ptrdiff_t>(k + 1), out.begin() + static_cast<std::ptrdiff_t>(e));
+  }
   while (!out.empty() && !out.back().word) out.pop_back();
   return out;
 }
@@ -385,6 +396,19 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     ++i;
   }
   std::erase_if(w, [](const Word& x) { return x.text.empty(); });
+  // "the centre and left reds": each adjective takes the part words.
+  for (std::size_t i = 0; i + 3 < w.size(); ++i) {
+    if (w[i].adjective || !contains(phrases::kInstanceAdjectives, w[i].text) || is_assembly_word(v, w[i].text)) continue;
+    if (w[i + 1].text != "and" || !w[i + 2].adjective) continue;
+    std::size_t e = i + 3;
+    while (e < w.size() && is_colour_or_noun(e)) ++e;
+    if (e == i + 3) continue;
+    w[i].adjective = true;
+    w[i].canonical = true;
+    std::vector<Word> part(w.begin() + static_cast<std::ptrdiff_t>(i + 3), w.begin() + static_cast<std::ptrdiff_t>(e));
+    w.insert(w.begin() + static_cast<std::ptrdiff_t>(i + 1), part.begin(), part.end());
+    i = e + part.size();
+  }
 
   // Action level ("grasp the block before transporting it"): keep the action verbs there.
   bool action_mode = false;
@@ -448,6 +472,63 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     }
   }
   std::erase_if(w, [](const Word& x) { return x.text.empty(); });
+
+  // A scope in front: "among the bolts, one goes in before all the others" is "one bolt
+  // before all the other bolts"; "within the bottom row, the centre block ..." only sets the scene.
+  if (w.size() > 3 && (w[0].text == "among" || w[0].text == "amongst" || w[0].text == "within")) {
+    std::size_t c = 1;
+    while (c < w.size() && w[c].word) ++c;
+    std::vector<Word> scope;  // its colour and noun words
+    bool names = false;
+    for (std::size_t k = 1; k < c; ++k) {
+      names = names || is_noun_start(k);
+      if (w[k].text != "the" && w[k].text != "all" && w[k].text != "both") scope.push_back(w[k]);
+    }
+    if (c < w.size() && w[c].text == "," && names && !scope.empty()) {
+      bool used = false;
+      std::vector<Word> next;
+      for (std::size_t k = c + 1; k < w.size(); ++k) {
+        next.push_back(w[k]);
+        const bool bare_one = w[k].text == "one" && !is_noun_start(k + 1) && !(k + 1 < w.size() && w[k + 1].text == "of");
+        const bool others = (w[k].text == "others" || w[k].text == "rest") && k > c + 1 && w[k - 1].text == "the" &&
+                            !(k + 1 < w.size() && w[k + 1].text == "of");
+        if (others) next.back().text = "other";
+        if (bare_one || others) {
+          next.insert(next.end(), scope.begin(), scope.end());
+          used = true;
+        }
+      }
+      if (!used) n.ignored.push_back(slice(0, c));
+      w = std::move(next);
+    }
+  }
+  // "to put the red pegs you need the spacer first": what is needed comes before.
+  {
+    std::size_t s = 0;
+    if (w.size() > 4 && w[0].text == "for" && w[1].text == "to") s = 1;
+    std::size_t need = w.size();
+    if (w.size() > 3 && w[s].text == "to" && (contains(phrases::kVerbs, w[s + 1].text) || v.quiet.count(w[s + 1].text)))
+      for (std::size_t k = s + 2; k < w.size() && need == w.size(); ++k)
+        if (w[k].text == "need" || w[k].text == "require") need = k;
+    std::size_t x_end = need;  // the subject before "need": "you", "we", "it"
+    while (x_end > s + 2 && (w[x_end - 1].text == "you" || w[x_end - 1].text == "we" || w[x_end - 1].text == "i" ||
+                             w[x_end - 1].text == "it" || w[x_end - 1].text == "," || w[x_end - 1].text == "do"))
+      --x_end;
+    bool x_names = false, y_names = false;
+    for (std::size_t k = s + 2; k < x_end; ++k) x_names = x_names || is_noun_start(k) || w[k].text == "it" || w[k].text == "them";
+    for (std::size_t k = need + 1; k < w.size(); ++k) y_names = y_names || is_noun_start(k);
+    if (need < w.size() && x_names && y_names) {
+      std::vector<Word> next;
+      for (std::size_t k = need + 1; k < w.size(); ++k)
+        if (w[k].text != "first" && w[k].text != "before") next.push_back(w[k]);
+      Word before = w[need];
+      before.text = "before";
+      before.canonical = true;
+      next.push_back(before);
+      next.insert(next.end(), w.begin() + static_cast<std::ptrdiff_t>(s + 2), w.begin() + static_cast<std::ptrdiff_t>(x_end));
+      w = std::move(next);
+    }
+  }
 
   // Phrase rewrites, longest first.
   std::vector<Word> out;
@@ -536,38 +617,54 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     }
   }
 
-  // A quantifier at the end, after a comma: "blue peg before green spacer, both of them" says
-  // the kind means all of its parts, as it does anyway; "red peg before the shaft, only one of
-  // them" makes the first part said one of its kind.
-  {
-    std::size_t comma = out.size();
-    while (comma > 0 && out[comma - 1].word) --comma;
-    if (comma > 1 && out[comma - 1].text == ",") {
-      std::vector<std::string> tail;
-      for (std::size_t k = comma; k < out.size(); ++k)
-        if (!v.quiet.count(out[k].text) || out[k].canonical) tail.push_back(out[k].text);
-      const bool all = tail == std::vector<std::string>{"them"};
-      const bool one = tail == std::vector<std::string>{"one", "them"};
-      std::size_t ref = 0;
-      while (ref < comma && !(out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all" ||
-                              out[ref].adjective || noun_start_in(out, ref)))
-        ++ref;
-      if ((all || one) && ref + 1 < comma) {
-        const std::string quantifier = lexed.original.substr(out[comma].begin, out.back().end - out[comma].begin);
-        if (all) n.ignored.push_back(quantifier);
-        out.erase(out.begin() + static_cast<std::ptrdiff_t>(comma - 1), out.end());
-        if (one) {
-          if (out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all") {
-            out[ref].text = "one";
-            out[ref].canonical = true;
-          } else {
-            Word x = out[ref];
-            x.text = "one";
-            x.canonical = true;
-            x.adjective = false;
-            out.insert(out.begin() + static_cast<std::ptrdiff_t>(ref), x);
-          }
-        }
+  // "after the round pegs are done, close it up with the other plate": the plate after the
+  // pegs, not last of all; "when the blue blocks go on, either one first is fine" is a freedom.
+  if (!out.empty() && (out[0].text == "after" || out[0].text == "before")) {
+    std::size_t c = 1;
+    while (c < out.size() && out[c].word) ++c;
+    std::size_t k = c + 1;
+    while (k < out.size() && v.quiet.count(out[k].text) && !out[k].canonical) ++k;
+    if (c < out.size() && out[c].text == "," && k + 1 < out.size() && out[k + 1].text == "with" &&
+        (out[k].text == "end" || out[k].text == "finish" || out[k].text == "start" || out[k].text == "begin")) {
+      out[k].text = "";
+      out[k + 1].text = "";
+      std::erase_if(out, [](const Word& x) { return x.text.empty(); });
+    }
+    const bool free = std::any_of(out.begin(), out.end(), [](const Word& x) { return x.text == "anyorder"; });
+    if (free && out[0].text == "after" && out[0].canonical && c < out.size()) out.erase(out.begin());
+  }
+
+  // A quantifier in a clause of its own: "blue peg before green spacer, both of them" and
+  // "bottom row first, all of it, then the rest" say the kind means all of its parts, as it
+  // does anyway; "red peg before the shaft, only one of them" makes the first part said one
+  // of its kind.
+  for (std::size_t comma = 1; comma < out.size(); ++comma) {
+    if (out[comma].text != ",") continue;
+    std::size_t end = comma + 1;
+    while (end < out.size() && out[end].word) ++end;
+    std::vector<std::string> tail;
+    for (std::size_t k = comma + 1; k < end; ++k)
+      if (!v.quiet.count(out[k].text) || out[k].canonical) tail.push_back(out[k].text);
+    const bool all = tail == std::vector<std::string>{"them"};
+    const bool one = tail == std::vector<std::string>{"one", "them"} && end == out.size();
+    std::size_t ref = 0;
+    while (ref < comma && !(out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all" ||
+                            out[ref].adjective || noun_start_in(out, ref)))
+      ++ref;
+    if (!(all || one) || ref >= comma) continue;
+    if (all) n.ignored.push_back(lexed.original.substr(out[comma + 1].begin, out[end - 1].end - out[comma + 1].begin));
+    out.erase(out.begin() + static_cast<std::ptrdiff_t>(comma), out.begin() + static_cast<std::ptrdiff_t>(end));
+    --comma;
+    if (one) {
+      if (out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all") {
+        out[ref].text = "one";
+        out[ref].canonical = true;
+      } else {
+        Word x = out[ref];
+        x.text = "one";
+        x.canonical = true;
+        x.adjective = false;
+        out.insert(out.begin() + static_cast<std::ptrdiff_t>(ref), x);
       }
     }
   }
@@ -658,6 +755,15 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
       n.ignored.push_back(lexed.original.substr(out[b].begin, out[e - 1].end - out[b].begin));
       for (std::size_t k = b; k < e; ++k) out[k].text = "";
     }
+    // ", i.e. the red round pegs,": an apposition that says again what was just named
+    {
+      std::size_t f = b;
+      while (f < e && out[f].text.empty()) ++f;
+      if (b > 0 && f < e && (out[f].text == "ie" || out[f].text == "namely")) {
+        n.ignored.push_back(lexed.original.substr(out[f].begin, out[e - 1].end - out[f].begin));
+        for (std::size_t k = b; k < e; ++k) out[k].text = "";
+      }
+    }
     // ", not after" / ", not the blue ones" after something was said
     std::size_t first_word = b;
     while (first_word < e && (out[first_word].text.empty() || (v.quiet.count(out[first_word].text) && !out[first_word].canonical)))
@@ -691,7 +797,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   auto ref_word = [&](std::size_t j) {
     if (j >= out.size()) return false;
     const std::string& t = out[j].text;
-    return t == "the" || t == "a" || t == "one" || t == "both" || t == "all" || t.starts_with("^") || noun_start_in(out, j);
+    return t == "the" || t == "a" || t == "one" || t == "both" || t == "all" || out[j].adjective || noun_start_in(out, j);
   };
   for (std::size_t k = 0; k + 1 < out.size(); ++k) {
     if (out[k].text != "onto" && out[k].text != "into" && out[k].text != "on") continue;

@@ -156,7 +156,16 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"close everything", "last"}, {"close it up", "last"}, {"close it", "last"}, {"close the stack", "last"},
     {"close the assembly", "last"}, {"open with", "start with"}, {"start from", "start with"},
     {"the very last", "the last"}, {"the very first", "the first"}, {"at the very end", "at the end"},
-    {"first of all ,", ""},
+    {"first of all ,", ""}, {"hold off on", "~"}, {"hold back on", "~"}, {"wait with", "~"}, {"in a cross pattern", ""}, {"cross pattern", ""}, {"in a star pattern", ""},
+    {"star pattern", ""}, {"crosswise", ""},
+    {"the job is finish once", "finish with"}, {"the job is finish when", "finish with"}, {"the job is finished once", "finish with"},
+    {"the job is finished when", "finish with"}, {"the job is do once", "finish with"}, {"the job is do when", "finish with"},
+    {"the job is complete once", "finish with"}, {"the job is complete when", "finish with"}, {"the assembly is finish once", "finish with"},
+    {"the assembly is finish when", "finish with"}, {"the assembly is finished once", "finish with"}, {"the assembly is finished when", "finish with"},
+    {"the assembly is do once", "finish with"}, {"the assembly is do when", "finish with"}, {"the assembly is complete once", "finish with"},
+    {"the assembly is complete when", "finish with"}, {"it is finish once", "finish with"}, {"it is finish when", "finish with"},
+    {"it is finished once", "finish with"}, {"it is finished when", "finish with"}, {"it is do once", "finish with"},
+    {"it is do when", "finish with"}, {"it is complete once", "finish with"}, {"it is complete when", "finish with"},
     {"is the datum part ,", ","}, {"is the datum ,", ","}, {"is the datum part", "first"}, {"is the datum", "first"},
     {"the datum part", "the first part"}, {"is the terminal operation", "last"}, {"the terminal operation", "last"},
     {"is the terminal step", "last"}, {"the terminal step", "last"},
@@ -180,7 +189,7 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"other than", "except"}, {"besides", "except"}, {"excluding", "except"}, {"but not", "except"},
     {"in between", "between"}, {"in the middle ,", ""}, {"in the middle", ""},
     {"one of the", "one"}, {"one of", "one"},
-    {"any of the", "all the"}, {"both of them", "them"}, {"both of those", "them"}, {"all of them", "them"},
+    {"any of the", "all the"}, {"both of them", "them"}, {"all of it", "them"}, {"both of those", "them"}, {"all of them", "them"},
     {"the two of them", "them"}, {"they", "them"}, {"between them", "them"},
     // follow-ups that repeat the previous line with other parts
     {"the same go for", "same"}, {"the same for", "same"}, {"same go for", "same"}, {"same for", "same"},
@@ -235,7 +244,7 @@ inline constexpr std::string_view kReportedWords[] = {
     "always", "just", "only", "still", "already", "again", "course", "sure", "lovely", "great", "perfect",
     "cool", "understood", "hello", "hi", "hey", "morning", "afternoon", "evening", "actually", "correction",
     "sorry", "oops", "apologies", "wrong", "meant", "mean", "instead", "yes", "yeah", "yep", "nope", "wow",
-    "reverse", "swap", "flip", "pattern", "among", "within",
+    "reverse", "swap", "flip", "pattern", "among", "within", "ie", "namely",
 };
 
 /// Words of questions and corrections: known, so that they are never read as typos of others.

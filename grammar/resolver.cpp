@@ -59,7 +59,10 @@ class Resolver {
                                 f.conflict ? f.conflict->message : std::string("a cycle"));
         throw f;
       }
-      out_.predicates.insert(out_.predicates.end(), preds.begin(), preds.end());
+      // "bottom row first, then everything else" says the same twice: keep it once.
+      for (const auto& p : preds)
+        if (std::none_of(out_.predicates.begin(), out_.predicates.end(), [&](const Predicate& q) { return same(p, q); }))
+          out_.predicates.push_back(p);
     }
     out_.context.mentions = sentence_mentions_;
     out_.singled = singled_;
@@ -67,6 +70,19 @@ class Resolver {
   }
 
  private:
+  static bool same(const Predicate& p, const Predicate& q) {
+    if (p.index() != q.index()) return false;
+    return std::visit(
+        [&](const auto& a) {
+          using T = std::decay_t<decltype(a)>;
+          const T& b = std::get<T>(q);
+          if constexpr (std::is_same_v<T, Before>) return a.a == b.a && a.b == b.b;
+          else if constexpr (std::is_same_v<T, First> || std::is_same_v<T, Last>) return a.x == b.x;
+          else if constexpr (std::is_same_v<T, SetBefore>) return a.earlier == b.earlier && a.later == b.later;
+          else return a.parts == b.parts && a.p == b.p && a.q == b.q;
+        },
+        p);
+  }
   const Assembly& as() const { return kb_.assembly(); }
 
   [[noreturn]] void fail(const ast::Ref& r, std::string message) const { throw Failure{r.begin, r.end, std::move(message), {}}; }
@@ -418,9 +434,21 @@ class Resolver {
     for (auto& m : a)
       if (m.single) choose(m, cb ? all_ - m.kind : known(b), true);
     PartSet sa = known(a);
+    // "one bolt before the other bolts": the others are the ones not chosen on the other side.
+    auto not_chosen = [](Side& s, const PartSet& chosen) {
+      for (auto& m : s) {
+        const bool other = m.ref && m.ref->pronoun == 0 && (m.ref->det == ast::Det::Other || m.ref->det == ast::Det::AllOther);
+        if (!other || m.single || m.complement || (m.parts & chosen).empty() || (m.parts - chosen).empty()) continue;
+        m.parts = m.parts - chosen;
+        m.kind = m.kind - chosen;
+      }
+    };
+    not_chosen(b, sa);
     for (auto& m : b)
       if (m.single) choose(m, ca ? all_ - m.kind : sa, false);
     PartSet sb = known(b);
+    not_chosen(a, sb);
+    sa = known(a);
     if (ca && cb) fail_clause("'other' on both sides: say which parts you mean on one side");
     PartSet named;  // parts named elsewhere in the sentence are not "every other part"
     for (const auto& x : sentence_mentions_) named = named | x.parts;

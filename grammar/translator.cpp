@@ -424,14 +424,23 @@ Translation translate_advice(const grammar::Vocabulary& v, const grammar::Lexed&
   return t;
 }
 
-const Advice* latest_about(const KnowledgeBase& kb, const std::vector<PartSet>& groups) {
+/// The latest advice about these parts: first one whose own words name them all, then one
+/// that orders them all (through "every other part", say), then one that orders any.
+const Advice* latest_about(const KnowledgeBase& kb, const grammar::Vocabulary& v, const std::vector<PartSet>& groups) {
   const auto active = kb.active();
-  for (int pass = 0; pass < 2; ++pass)
+  for (int pass = 0; pass < 3; ++pass)
     for (auto it = active.rbegin(); it != active.rend(); ++it) {
-      const PartSet p = grammar::parts_of(**it);
+      PartSet p;
+      if (pass == 0) {
+        auto said = grammar::normalise((*it)->text, v);
+        if (said)
+          for (const auto& g : grammar::groups_named(*said, v, DialogueContext{})) p = p | g;
+      } else {
+        p = grammar::parts_of(**it);
+      }
       const bool all = std::all_of(groups.begin(), groups.end(), [&](const PartSet& g) { return !(g & p).empty(); });
       const bool any = std::any_of(groups.begin(), groups.end(), [&](const PartSet& g) { return !(g & p).empty(); });
-      if (pass == 0 ? all : any) return *it;
+      if (pass < 2 ? all : any) return *it;
     }
   return nullptr;
 }
@@ -519,7 +528,7 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
         if (groups.empty()) {
           target = active.back();
         } else {
-          target = latest_about(kb, groups);
+          target = latest_about(kb, v, groups);
           std::vector<std::string> names;
           for (const auto& g : groups) names.push_back(name_parts(kb.assembly(), g));
           about = fmt::format("{}", fmt::join(names, " and "));
@@ -577,12 +586,84 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
           for (const auto& g : groups_named(*spec, v, ctx)) about_ctx.mentions.push_back({g, true, name_parts(kb.assembly(), g)});
         }
       }
+      // Said again in other words, in place of `old`: the translation of `text` (a sentence
+      // that stands on its own, so that it is what the session records).
+      auto restate = [&](const Advice& old, const std::string& text) -> std::optional<Translation> {
+        KnowledgeBase scratch = kb;
+        scratch.retract(old.id);
+        Translation again = Translator(*this).translate(text, scratch, ctx.previous ? *ctx.previous : DialogueContext{});
+        if (!again.ok || again.intent != Intent::Advice) return std::nullopt;
+        again.intent = Intent::Correction;
+        again.retract = {old.id};
+        again.readings = lx.readings;
+        again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", old.id, old.text));
+        again.restated = text;
+        return again;
+      };
+      // "wait for the spacer instead of the lever before the red pegs": the advice about the
+      // lever, said again with the spacer.
+      for (std::size_t k = f.body; k + 2 < lx.words.size(); ++k) {
+        if (lx.words[k].text != "instead" || lx.words[k + 1].text != "of") continue;
+        std::size_t e = k + 2;
+        while (e < lx.words.size() && lx.words[e].word && !one_of(lx.words[e].text, {"before", "after", "until", "then", "first", "last"}))
+          ++e;
+        auto old_spec = canonicalise(lx, k + 2, e, v);
+        if (!old_spec || e == k + 2) break;
+        const Advice* old = latest_about(kb, v, groups_named(*old_spec, v, ctx));
+        if (!old) break;
+        const std::size_t from = lx.words[f.body].begin;
+        std::string text = lx.original.substr(from, lx.words[k].begin - from);
+        if (e < lx.words.size()) text += lx.original.substr(lx.words[e].begin);
+        while (!text.empty() && (text.back() == ' ' || text.back() == ',')) text.pop_back();
+        if (auto again = restate(*old, text)) return *again;
+        break;
+      }
+      // "I meant after the lever, not before": the last advice about the lever, turned round.
+      {
+        std::size_t k = f.body;
+        while (k < lx.words.size() && (discourse(lx.words[k].text) || !lx.words[k].word)) ++k;
+        std::size_t not_at = k + 1;
+        while (not_at < lx.words.size() && lx.words[not_at].text != "not") ++not_at;
+        const std::string rel = k < lx.words.size() ? lx.words[k].text : "";
+        const std::string other = not_at + 1 < lx.words.size() ? lx.words[not_at + 1].text : "";
+        bool tail = not_at + 2 >= lx.words.size();  // nothing, or only "it" / "them", after the relation
+        for (std::size_t j = not_at + 2; j < lx.words.size(); ++j)
+          tail = !lx.words[j].word || one_of(lx.words[j].text, {"it", "them", "that"});
+        if ((rel == "before" || rel == "after") && (other == "before" || other == "after") && rel != other && tail &&
+            not_at > k + 1) {
+          auto spec = canonicalise(lx, k + 1, not_at, v);
+          const auto groups = spec ? groups_named(*spec, v, ctx) : std::vector<PartSet>{};
+          const Advice* old = groups.empty() ? nullptr : latest_about(kb, v, groups);
+          if (old) {
+            PartSet x;
+            for (const auto& g : groups) x = x | g;
+            std::vector<Predicate> turned;
+            for (const auto& p : old->predicates)
+              turned.push_back(std::visit(
+                  [&](const auto& q) -> Predicate {
+                    using T = std::decay_t<decltype(q)>;
+                    if constexpr (std::is_same_v<T, Before>) {
+                      if (x.contains(q.a) || x.contains(q.b)) return Before{q.b, q.a};
+                    } else if constexpr (std::is_same_v<T, SetBefore>) {
+                      if (!(q.earlier & x).empty() || !(q.later & x).empty()) return SetBefore{q.later, q.earlier};
+                    } else if constexpr (std::is_same_v<T, First>) {
+                      if (x.contains(q.x)) return Last{q.x};
+                    } else if constexpr (std::is_same_v<T, Last>) {
+                      if (x.contains(q.x)) return First{q.x};
+                    }
+                    return q;
+                  },
+                  p));
+            if (auto again = restate(*old, paraphrase(kb.assembly(), turned, old->soft))) return *again;
+          }
+        }
+      }
       Translation body = translate_advice(v, lx, f.body, lx.words.size(), kb, about_ctx);
       const Advice* target = nullptr;
       if (!active.empty()) {
         if (f.target == Frame::Target::About) {
           auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
-          if (spec) target = latest_about(kb, groups_named(*spec, v, ctx));
+          if (spec) target = latest_about(kb, v, groups_named(*spec, v, ctx));
         }
         if (!target && body.conflict) {
           // The advice it contradicts, latest first.
@@ -721,6 +802,16 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
                 const std::size_t vb = old_norm->source[victim->begin];
                 const std::size_t ve = old_norm->source_end[std::max(victim->begin, victim->end) - 1];
                 std::string text = old_text.substr(0, vb) + new_words + old_text.substr(ve);
+                // "red peg before the shaft, only one of them", then "I mean both red pegs": the
+                // quantifier at the end went with the reference, and goes with it.
+                if (const auto comma = text.rfind(','); comma != std::string::npos && comma > vb + new_words.size()) {
+                  bool quantifier = true;
+                  std::string tail = grammar::detail::lower_ascii(text.substr(comma + 1));
+                  std::erase_if(tail, [](char c) { return c == '.' || c == '!' || c == '?'; });
+                  for (const auto& word : tokens(tail))
+                    quantifier = quantifier && one_of(word, {"only", "just", "one", "of", "them", "both", "all", "each"});
+                  if (quantifier) text.erase(comma);
+                }
                 KnowledgeBase scratch = kb;
                 scratch.retract(last->id);
                 Translation again =

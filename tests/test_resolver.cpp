@@ -142,6 +142,88 @@ TEST_F(Dialog, CorrectionsInWordsTakeAdviceBack) {
   EXPECT_EQ(o.message(), "there is no advice to take back yet");
 }
 
+TEST_F(Dialog, APartPutInFrontIsTakenUpByItsPronoun) {
+  EXPECT_EQ(say("the lever, wait for the shaft before that"), Strings{"before({shaft}, {lever})"});
+  EXPECT_EQ(say("base faceplate is the datum part, it has to be first"), Strings{"first(plate1)"});
+  // Within one sentence, "it" is the part of that sentence that agrees, not the line before.
+  EXPECT_EQ(say("both square pegs precede the spacer, it seats on them"),
+            Strings{"before({square_peg1, square_peg2}, {spacer})"});
+}
+
+TEST_F(Dialog, AQuantifierInAClauseOfItsOwn) {
+  const AdviceOutcome all = outcome("blue square peg is before of green spacer, both of them");
+  ASSERT_TRUE(all.ok()) << all.message();
+  EXPECT_EQ(all.predicates_text, Strings{"before({square_peg1, square_peg2}, {spacer})"});
+  EXPECT_EQ(all.translation.ignored, Strings{"both of them"});
+  EXPECT_EQ(say("red peg before the shaft, only one of them"), Strings{"before({round_peg1}, {shaft})"});
+  // "I mean both": the quantifier goes with the reference it replaces.
+  const AdviceOutcome both = outcome("no, sorry, I mean both red pegs");
+  ASSERT_TRUE(both.ok()) << both.message();
+  EXPECT_EQ(both.retracted, std::vector<AdviceId>{2});
+  EXPECT_EQ(both.predicates_text, Strings{"before({round_peg1, round_peg2}, {shaft})"});
+}
+
+TEST_F(Dialog, TheOthersAreTheOnesNotChosen) {
+  Assembly g = test::builtin("gearbox");
+  KnowledgeBase gkb{g};
+  Dialogue gd{g};
+  for (const char* s : {"among the bolts, one goes in before all the others", "one bolt before all the other bolts"}) {
+    const AdviceOutcome o = give_advice(gd, gkb, s);
+    ASSERT_TRUE(o.ok()) << s << "\n" << o.message();
+    EXPECT_EQ(o.predicates_text, Strings{"before({bolt1}, {bolt2, bolt3, bolt4})"}) << s;
+  }
+  // "every part except the top plate": the excepted plate is one that can stand after.
+  EXPECT_EQ(say("the lever is the last thing before the top plate"),
+            Strings{"before({plate1, round_peg1, round_peg2, square_peg1, square_peg2, shaft, spacer}, {lever})"});
+}
+
+TEST_F(Dialog, CorrectionsThatSwapAPartOrTurnARelation) {
+  say("wait for the lever before you do the red pegs");
+  AdviceOutcome o = outcome("actually, wait for the spacer instead of the lever before the red pegs");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.retracted, std::vector<AdviceId>{1});
+  EXPECT_EQ(o.predicates_text, Strings{"before({spacer}, {round_peg1, round_peg2})"});
+  EXPECT_EQ(kb.history().back().text, "wait for the spacer before the red pegs") << "what is recorded stands alone";
+  say("round pegs before the shaft");
+  o = outcome("actually I meant after the shaft, not before");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.retracted, std::vector<AdviceId>{3});
+  EXPECT_EQ(o.predicates_text, Strings{"before({shaft}, {round_peg1, round_peg2})"});
+}
+
+TEST_F(Dialog, ScenesConditionsAndGroupNames) {
+  EXPECT_EQ(say("for to put the red pegs you need first the spacer"), Strings{"before({spacer}, {round_peg1, round_peg2})"});
+  EXPECT_EQ(say("after the round pegs are done, close it up with the other yellow plate"),
+            Strings{"before({round_peg1, round_peg2}, {plate2})"});
+  EXPECT_EQ(say("the dowel pins, i.e. the red round pegs, ought to precede the lever"),
+            Strings{"before({round_peg1, round_peg2}, {lever})"});
+  Assembly p = test::builtin("pyramid");
+  KnowledgeBase pkb{p};
+  Dialogue pd{p};
+  AdviceOutcome o = give_advice(pd, pkb, "bottom row first, all of it, then everything else");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.predicates_text,
+            Strings{"before({left_block, centre_block, right_block}, {middle_left, middle_right, top})"})
+      << "a row is all its blocks, and said twice it is kept once";
+  o = give_advice(pd, pkb, "within the bottom row, the centre block comes before the rest of the reds");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.predicates_text, Strings{"before({centre_block}, {left_block, right_block})"});
+  o = give_advice(pd, pkb, "the centre and left reds can go in either way round");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_TRUE(o.predicates_text.empty());
+  o = give_advice(pd, pkb, "when the blue blocks go on, either one first is fine");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_TRUE(o.predicates_text.empty());
+}
+
+TEST_F(Dialog, ForgetAboutAPartPrefersTheAdviceThatNamesIt) {
+  say("the shaft before the lever");
+  say("the spacer after every other part except the top plate");
+  const AdviceOutcome o = outcome("forget the one about the shaft");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.retracted, std::vector<AdviceId>{1}) << "advice 2 orders the shaft only through 'everything'";
+}
+
 TEST_F(Dialog, QuestionsAndTalkAreNeitherAdviceNorErrors) {
   const AdviceOutcome q = outcome("how many sequences are left?");
   EXPECT_FALSE(q.ok());

@@ -64,8 +64,9 @@ TEST(TranslateCli, FailuresAreReportedAndChangeNothing) {
   EXPECT_EQ(j[1]["added"], nlohmann::json::array());
   EXPECT_EQ(j[1]["sequences"], 181440);
   EXPECT_EQ(j[1]["error"], "unknown word 'magenta' at column 14: the colours here are yellow, red, blue, white, "
-                           "green and purple, and the parts are faceplate, side plate, plate, round peg, square peg, "
-                           "shaft, spacer, separator, lever, pendulum and peg\n"
+                           "green and purple, and the parts are faceplate, side plate, plate, round peg, round pin, "
+                           "dowel pin, dowel, square peg, square pin, shaft, spacer, separator, lever, pendulum, peg "
+                           "and pin\n"
                            "  Green before magenta\n"
                            "               ^^^^^^^");
   EXPECT_EQ(j[2]["ok"], false);
