@@ -230,7 +230,7 @@ inline constexpr std::string_view kQuietWords[] = {
     "also", "too", "lock", "pass", "clip", "snap", "settle", "enter", "stand", "happen",
     "deal", "complete", "so", "very", "whole", "entire", "entirely", "stay",
     "transport", "align", "orient", "drop", "touch", "try", "make", "fine", "good", "ok", "okay", "well",
-    "now", "right", "alright", "please", "kindly", "thanks", "cheers", "though", "anyway", "obviously",
+    "now", "right", "alright", "please", "kindly", "thanks", "thank", "cheers", "though", "anyway", "obviously",
     "naturally", "definitely", "honestly", "basically", "simply", "course", "sure", "which", "where", "hmm", "um", "uh", "mate", "guys", "buddy", "robot", "cobot", "arm",
     "machine", "as", "like", "if", "of", "by", "job", "my", "your", "our", "its",
     "their", "his", "her", "own", "say", "suit", "whether", "instead", "me", "us", "bench", "table", "fixture", "jig", "hole", "bore", "side", "hand", "operation", "done", "finished", "installed", "seated",
@@ -238,7 +238,7 @@ inline constexpr std::string_view kQuietWords[] = {
 
 /// Dropped words that the answer lists as ignored: politeness, fillers, discourse markers.
 inline constexpr std::string_view kReportedWords[] = {
-    "please", "kindly", "thanks", "cheers", "though", "anyway", "obviously", "naturally", "definitely",
+    "please", "kindly", "thanks", "thank", "cheers", "though", "anyway", "obviously", "naturally", "definitely",
     "honestly", "basically", "simply", "hmm", "um", "uh", "mate", "guys", "buddy", "robot", "cobot",
     "also", "too", "really", "ok", "okay", "well", "now", "right", "alright", "so", "fine", "good", "if",
     "always", "just", "only", "still", "already", "again", "course", "sure", "lovely", "great", "perfect",

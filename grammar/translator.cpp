@@ -820,7 +820,7 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
                   again.intent = Intent::Correction;
                   again.retract = {last->id};
                   again.readings = lx.readings;
-                  again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", last->id, text));
+                  again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", last->id, last->text));
                   again.restated = text;
                   return again;
                 }

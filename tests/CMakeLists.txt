@@ -61,7 +61,7 @@ heed_add_test(test_questions LIBS heed_repl)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME Language.DevelopmentCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
-          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/dev --need 0.90 --max-wrong 0.01)
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/dev --need 0.97 --max-wrong 0.01)
 add_test(NAME Language.MeasuringOnlyCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
           ${CMAKE_CURRENT_SOURCE_DIR}/corpus/measure --max-wrong 0.03)

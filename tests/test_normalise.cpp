@@ -82,6 +82,19 @@ TEST_F(Normalise, FramesModalsAndFillersAreDroppedAndTheDroppedFramesListed) {
   EXPECT_EQ(n->ignored, (Strings{"Would you mind", "please"}));
   EXPECT_EQ(text("the shaft has to go in before the lever"), "the shaft before the lever");
   EXPECT_EQ(text("I need the robot to put the shaft in front of the lever"), "the shaft before the lever");
+  EXPECT_EQ(text("shaft before lever, thanks"), "shaft before lever") << "'thanks' is not the verb 'thank'";
+  EXPECT_EQ(text("hold off on the lever until the shaft is in"), "the lever after the shaft");
+}
+
+TEST_F(Normalise, AbbreviationsAppositionsAndQuantifierClauses) {
+  auto n = normalise("the dowel pins, i.e. the red round pegs, precede the shaft", v);
+  ASSERT_TRUE(n) << n.error().message;
+  EXPECT_EQ(n->text, "the dowel pins , precede the shaft");
+  EXPECT_EQ(n->ignored, (Strings{"i.e. the red round pegs"}));
+  EXPECT_EQ(text("red peg before the shaft, only one of them"), "one red peg before the shaft");
+  EXPECT_EQ(text("the lever, wait for the shaft before that"), "the shaft before the lever");
+  EXPECT_EQ(text("to fit the lever you need the shaft first"), "the shaft before the lever");
+  EXPECT_EQ(text("the centre and left pegs in any order"), "the ^centre pegs and ^left pegs anyorder");
 }
 
 TEST_F(Normalise, TimeWordsBecomeRelations) {
