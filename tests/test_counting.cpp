@@ -114,11 +114,64 @@ TEST(Counting, BeyondTheLimitIsALabelledBound) {
     pred[40 + i].insert(i);
     pred[40 + i].insert((i + 1) % 40);
   }
-  auto c = count_sequences(pred, CountOptions{.max_states_per_layer = 10'000});
+  auto c = count_sequences(pred, CountOptions{.max_states_per_layer = 10'000, .max_samples = 0});
   EXPECT_EQ(c.kind, SequenceCount::Kind::UpperBound);
   EXPECT_EQ(c.text().rfind("at most ", 0), 0u) << c.text();
   // chains of two (a lower and an upper part): the bound is 80! / 2^40
   EXPECT_NEAR(std::log(c.approx), std::lgamma(81.0) - 40 * std::log(2.0), 1e-6);
+  // and at least 40! * 40!: the lower parts in any order, then the upper ones
+  EXPECT_NEAR(c.lower_log10, 2 * std::lgamma(41.0) / std::log(10.0), 1e-6);
+  EXPECT_NE(c.text().find(" and at least "), std::string::npos) << c.text();
+}
+
+// The same crown with sampling allowed (the default): an estimate with its interval, the same
+// for the same seed and different for another.
+TEST(Counting, BeyondTheBudgetIsASeededEstimate) {
+  std::vector<PartSet> pred(80);
+  for (std::size_t i = 0; i < 40; ++i) {
+    pred[40 + i].insert(i);
+    pred[40 + i].insert((i + 1) % 40);
+  }
+  const auto c = count_sequences(pred);
+  ASSERT_EQ(c.kind, SequenceCount::Kind::Estimate) << c.text();
+  EXPECT_LE(c.rel_error, 0.05);
+  EXPECT_GE(c.samples, 1000u);
+  EXPECT_EQ(c.text().rfind("\u2248 ", 0), 0u) << c.text();
+  EXPECT_NE(c.text().find("% at 95% confidence"), std::string::npos) << c.text();
+  // between the proven bounds
+  EXPECT_LT(c.log10, (std::lgamma(81.0) - 40 * std::log(2.0)) / std::log(10.0));
+  EXPECT_GT(c.log10, 2 * std::lgamma(41.0) / std::log(10.0));
+  const auto again = count_sequences(pred);
+  EXPECT_EQ(again.log10, c.log10);
+  EXPECT_EQ(again.samples, c.samples);
+  const auto other = count_sequences(pred, CountOptions{.seed = 2});
+  EXPECT_NE(other.log10, c.log10);
+  EXPECT_NEAR(other.log10, c.log10, 0.05);
+}
+
+// The interval means what it says: with the exact count known, at least 95 of 100 seeded
+// estimates (the exact programme forbidden, so that every piece is sampled; a wider target, to
+// keep the test quick) contain it.
+TEST(Counting, EstimatesIntervalsContainTheExactCount) {
+  for (std::uint64_t g : {7u, 11u}) {
+    auto a = generate_assembly({.parts = 36, .kinds = 4, .seed = g, .relations_per_part = 1.2});
+    ASSERT_TRUE(a);
+    KnowledgeBase kb(*a);
+    const auto exact = count_sequences(kb, true);
+    ASSERT_TRUE(exact.exact()) << exact.text();
+    const long double truth = static_cast<long double>(exact.value);
+    int covered = 0, estimated = 0;
+    for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+      const auto c = count_sequences(
+          kb, true, CountOptions{.max_states = 0, .target_rel_error = 0.1, .max_samples = 20'000, .seed = seed});
+      if (c.kind != SequenceCount::Kind::Estimate) continue;
+      ++estimated;
+      const long double v = std::pow(10.0L, static_cast<long double>(c.log10));
+      if (truth >= v * (1 - c.rel_error) && truth <= v * (1 + c.rel_error)) ++covered;
+    }
+    EXPECT_EQ(estimated, 100) << "generated assembly " << g << " has a piece the dense programme cannot take";
+    EXPECT_GE(covered, 95) << "generated assembly " << g << ": exact " << exact.text();
+  }
 }
 
 TEST(Counting, DecompositionKeepsLargeSimpleCasesExact) {

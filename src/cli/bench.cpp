@@ -18,6 +18,7 @@
 #include "grammar/translator.hpp"
 #include "heed/gnuplot.hpp"
 #include "heed/constraints.hpp"
+#include "heed/count_json.hpp"
 #include "heed/counting.hpp"
 #include "heed/generate.hpp"
 #include "heed/learn/environment.hpp"
@@ -295,7 +296,7 @@ Expected<ScaleRow> scale_run(std::size_t n, learn::Method m, std::uint32_t run, 
     const auto c0 = Clock::now();
     const SequenceCount count = count_sequences(pred);
     row.count_ms = 1e3 * seconds_since(c0);
-    row.count_kind = count.exact() ? "exact" : count.kind == SequenceCount::Kind::Approximate ? "approximate" : "bound";
+    row.count_kind = count_kind(count);
   }
   auto made = learn::Learner::create(*a, {}, m, o.seed + run);
   if (!made) return made.error();
@@ -386,7 +387,7 @@ std::vector<ScaleSummary> summarise(const std::vector<ScaleRow>& rows) {
     s.top_states = median(ts);
     s.us_episode = median(us);
     s.count_ms = median(cm);
-    s.count_kind = exact == s.runs ? "exact" : exact == 0 ? "bound" : "mixed";
+    s.count_kind = exact == s.runs ? "exact" : exact == 0 ? "estimate" : "mixed";
   }
   return out;
 }

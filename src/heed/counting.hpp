@@ -17,28 +17,46 @@ std::string to_decimal(u128 value);
 struct SequenceCount {
   enum class Kind : std::uint8_t {
     Exact,        ///< `value` is the exact number
-    Approximate,  ///< exact count overflowed 128 bits; `approx` is the dynamic programme in long double
-    UpperBound,   ///< too many partial orders to enumerate; `approx` is a proven upper bound
+    Approximate,  ///< the exact count overflowed 128 bits: the same dynamic programme in long double
+    Estimate,     ///< too many partial orders to enumerate: a seeded Monte Carlo estimate, ±rel_error
+    UpperBound,   ///< no samples allowed (CountOptions::max_samples == 0): between `lower` and `approx`
   };
   Kind kind = Kind::Exact;
   u128 value = 0;      ///< when exact
-  double approx = 0;   ///< always set: the value, a rounding of it, or the bound
+  double approx = 0;   ///< the value, a rounding of it, the estimate or the bound (inf beyond a double)
+  double log10 = 0;    ///< log10 of approx, also where approx is beyond a double
+  double rel_error = 0;  ///< an estimate's 95% confidence half-width, relative (0.05 is ±5%)
+  double lower_log10 = 0;  ///< an upper bound's proven lower bound, log10
+  std::size_t samples = 0;  ///< random sequences drawn for an estimate
   std::size_t states = 0;  ///< downsets visited by the dynamic programme
 
   bool exact() const { return kind == Kind::Exact; }
   bool fits_u64() const { return exact() && value <= UINT64_MAX; }
-  /// "840", "about 1.2e+40", or "at most 3.1e+25 (upper bound: ...)".
+  /// "840", "about 1.2e+40", "≈ 1.03e+103, ±5% at 95% confidence", or "at most 3.1e+25 ...".
   std::string text() const;
 };
 
+/// "1.034e+1103": a number given by its log10, in scientific notation with `digits` significant digits.
+std::string scientific(double log10_value, int digits = 4);
+
 struct CountOptions {
-  /// Exact dynamic programming visits at most this many downsets (order ideals) per layer.
+  /// Exact dynamic programming visits at most this many downsets (order ideals) per layer...
   std::size_t max_states_per_layer = 4'000'000;
+  /// ... and at most this many in all, so that a count that cannot finish gives way to an
+  /// estimate quickly. A budget of work, not of time: the same input gives the same answer.
+  std::size_t max_states = 400'000;
+  /// The estimate (docs/design.md, "Counting"): random sequences are drawn, as many as a
+  /// pilot run says are needed for a 95% confidence interval within ±target_rel_error, but at
+  /// most max_samples (then the interval says how wide it is).
+  double target_rel_error = 0.05;
+  std::size_t max_samples = 200'000;
+  std::uint64_t seed = 1;  ///< of the estimate's random engine: the same seed, the same estimate
 };
 
 /// Counts the sequences of `n` parts in which every part comes after all of pred[part].
-/// Exact by dynamic programming over the reachable downsets (at least 25 parts fit in the
-/// default limit whatever the constraints); beyond the limit an upper bound, labelled so.
+/// Decomposes (parts before or after all others, independent components), then counts each
+/// piece exactly by dynamic programming over its downsets; a piece beyond the work budget is
+/// estimated by sequential importance sampling (docs/design.md, "Counting").
 SequenceCount count_sequences(const std::vector<PartSet>& pred, CountOptions opt = {});
 
 /// Counts for a knowledge base: advice only, or advice together with physical precedence.
