@@ -94,7 +94,7 @@ TEST(PlanCli, ExportHasTheAdviceHistoryAndThePlan) {
   EXPECT_LE(j["advice"][0]["episode"].get<int>(), j["advice"][1]["episode"].get<int>());
   EXPECT_EQ(j["plan"].size(), 9U);
   EXPECT_EQ(j["assembly"]["name"], "cranfield");
-  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_EQ(j["schema_version"], 2);
   EXPECT_EQ(run_heed({"plan", "--db", db, "--json"}).out.find(j["plan"].dump()) != std::string::npos, true);
 
   auto no_json = run_heed({"export", "--db", db});

@@ -5,6 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
 
 #include "support/test_support.hpp"
 
@@ -45,6 +48,115 @@ TEST(ReplDb, ResumesAdviceAndTraining) {
   EXPECT_EQ(b[1]["method"], "irl-pbrs");
   EXPECT_GE(b[1]["episodes"].get<std::uint64_t>(), episodes);
   EXPECT_EQ(b[1]["plan"], a[2]["plan"]);
+}
+
+/// A reply without what names the file or counts this run's checkpoints: the rest must be
+/// the same whether the session was reopened in between or not.
+json without_run_details(json j) {
+  j.erase("db");
+  j.erase("checkpoints_written");
+  return j;
+}
+
+TEST(ReplDb, AReopenedIdleSessionIsNotTrainedFurther) {
+  // Issue 12, item 2: looking at a converged session trained it 20 more episodes each time.
+  TempDir dir;
+  const auto db = dir.file("x.heed");
+  auto first = run_heed({"--db", db, "--json"}, "shaft before lever\n:status\n");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const auto a = json_lines(first.out);
+  ASSERT_EQ(a.size(), 2U);
+  ASSERT_TRUE(a[1]["converged"].get<bool>());
+  const std::string stored = test::read_file(db);
+  for (int look = 0; look < 2; ++look) {
+    auto again = run_heed({"--db", db, "--json"}, ":status\n");
+    ASSERT_EQ(again.status, 0) << again.err;
+    const auto b = json_lines(again.out);
+    ASSERT_EQ(b.size(), 1U);
+    EXPECT_EQ(without_run_details(b[0]), without_run_details(a[1])) << "look " << look;
+    EXPECT_EQ(b[0]["checkpoints_written"], 0) << "an idle session needs no new checkpoint";
+  }
+  EXPECT_TRUE(test::read_file(db) == stored) << "merely looking changed the file";
+  // The text says the same: the episode count and the count since the last advice.
+  const auto tdb = dir.file("t.heed");
+  auto told = run_heed({"--db", tdb}, "shaft before lever\n:status\n");
+  ASSERT_EQ(told.status, 0) << told.err;
+  const std::string status_line = told.out.substr(told.out.find("method improved"), std::string::npos);
+  ASSERT_NE(status_line.find(" since the last advice"), std::string::npos);
+  for (int look = 0; look < 2; ++look) {
+    auto again = run_heed({"--db", tdb}, ":status\n");
+    ASSERT_EQ(again.status, 0) << again.err;
+    EXPECT_EQ(again.out.substr(0, again.out.find('\n')), status_line.substr(0, status_line.find('\n')))
+        << "look " << look;
+  }
+}
+
+TEST(ReplDb, ARestartInTheMiddleChangesNoAnswer) {
+  // Issue 12, item 2: the same input with a restart in the middle gives the same answers at
+  // the same episodes as without one (same seed), also for the statistics :status shows.
+  const std::vector<std::string> part1 = {"Start with one yellow block", "The lever goes after the shaft.", ":status",
+                                          ":plan"};
+  const std::vector<std::string> part2 = {":status", "Place the red pegs before the spacer.", ":status", ":why lever",
+                                          ":undo", ":status", ":advice"};
+  auto input = [](const std::vector<std::string>& lines) {
+    std::string s;
+    for (const auto& l : lines) s += l + "\n";
+    return s;
+  };
+  TempDir dir;
+  for (const auto* method : {"improved", "irl-pbrs"}) {
+    const auto once = dir.file(std::string("once-") + method + ".heed");
+    const auto twice = dir.file(std::string("twice-") + method + ".heed");
+    auto whole = run_heed({"--db", once, "--json", "-m", method, "-s", "3"}, input(part1) + input(part2));
+    ASSERT_EQ(whole.status, 0) << whole.err;
+    auto before = run_heed({"--db", twice, "--json", "-m", method, "-s", "3"}, input(part1));
+    ASSERT_EQ(before.status, 0) << before.err;
+    auto after = run_heed({"--db", twice, "--json"}, input(part2));
+    ASSERT_EQ(after.status, 0) << after.err;
+    const auto w = json_lines(whole.out);
+    auto r = json_lines(before.out);
+    for (auto& j : json_lines(after.out)) r.push_back(j);
+    ASSERT_EQ(w.size(), part1.size() + part2.size());
+    ASSERT_EQ(r.size(), w.size());
+    for (std::size_t i = 0; i < w.size(); ++i)
+      EXPECT_EQ(without_run_details(r[i]), without_run_details(w[i])) << method << ", line " << i + 1;
+    // The text answers too, apart from the line naming the database.
+    auto strip = [](std::string out) {
+      std::string kept, line;
+      std::istringstream in(out);
+      while (std::getline(in, line))
+        if (line.rfind("session database ", 0) != 0) kept += line + "\n";
+      return kept;
+    };
+    const auto t1 = dir.file(std::string("t1-") + method + ".heed"), t2 = dir.file(std::string("t2-") + method + ".heed");
+    auto text_whole = run_heed({"--db", t1, "-m", method, "-s", "3"}, input(part1) + input(part2));
+    auto text_before = run_heed({"--db", t2, "-m", method, "-s", "3"}, input(part1));
+    auto text_after = run_heed({"--db", t2}, input(part2));
+    ASSERT_EQ(text_whole.status, 0) << text_whole.err;
+    EXPECT_EQ(strip(text_before.out + text_after.out), strip(text_whole.out)) << method;
+  }
+}
+
+TEST(ReplDb, LoadReportsWhatTheFileHolds) {
+  // Issue 12, item 2: :load reported the episodes after training the loaded session further.
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  auto first = run_heed({"--db", db, "--json"}, "The lever goes after the shaft.\n:status\n");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const auto a = json_lines(first.out);
+  ASSERT_EQ(a.size(), 2U);
+  const auto stored = a[1]["episodes"].get<std::uint64_t>();
+  EXPECT_EQ(json::parse(run_heed({"export", "--db", db, "--json"}).out)["episodes"], stored);
+  auto text = run_heed({}, ":load " + db + "\n:status\n");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find(fmt::format("the fitness values after {} episodes from {}", stored, db)), std::string::npos)
+      << text.out;
+  auto loaded = run_heed({"--json"}, ":load " + db + "\n:status\n");
+  ASSERT_EQ(loaded.status, 0) << loaded.err;
+  const auto b = json_lines(loaded.out);
+  ASSERT_EQ(b.size(), 2U);
+  EXPECT_EQ(b[0]["episodes"], stored);
+  EXPECT_EQ(without_run_details(b[1]), without_run_details(a[1]));
 }
 
 TEST(ReplDb, ADifferentSeedOnAResumedSessionIsRefused) {

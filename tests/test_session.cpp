@@ -72,11 +72,14 @@ TEST(Session, AResetTheDatabaseRefusesKeepsTheLearner) {
   EXPECT_NE(r.error->message.find("nothing was reset"), std::string::npos) << r.error->message;
   EXPECT_NE(r.error->message.find("the disk is full"), std::string::npos) << r.error->message;
   EXPECT_EQ(s->kb->active().size(), 1u);
-  // The same learner goes on: its episode count carries on from where it was (a fresh one
-  // would start again from 0 and, with the same seed, settle at the same count as before).
+  // The same learner goes on as it was, with its training progress (issue 12, item 2): still
+  // idle at the same episode, with the same statistics (a fresh one would be re-advised and
+  // train again).
   const auto after = s->settle();
   EXPECT_TRUE(after->idle);
-  EXPECT_GT(after->episodes, trained->episodes);
+  EXPECT_EQ(after->episodes, trained->episodes);
+  EXPECT_EQ(after->episodes_since_advice, trained->episodes_since_advice);
+  EXPECT_EQ(after->rate_history, trained->rate_history);
   EXPECT_EQ(after->plan.parts, trained->plan.parts);
 }
 

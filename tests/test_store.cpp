@@ -276,6 +276,109 @@ TEST(Store, TheChecksumCoversEveryColumnARestoreReads) {
   }
 }
 
+learn::TrainingProgress sample_progress() {
+  learn::TrainingProgress p;
+  p.episodes_since_advice = 17;
+  p.adapted_after = 3;
+  p.stable = 14;
+  p.converged = false;
+  p.idle = false;
+  p.window = {true, false, false, true, false};
+  p.block = 5;
+  p.block_violations = 2;
+  p.rate_history = {0.1, 0.3, 0.0, 1.0 / 3.0};
+  p.epsilon = 0.01;
+  p.alpha = 0.15617376188860607;
+  return p;
+}
+
+// Issue 12, item 2: the trainer's progress (episodes since the advice, converged, the
+// violation statistics) is stored with the tables, so that a reopened session is the one
+// that was closed.
+TEST(Store, TheTrainersProgressRoundTripsWithTheCheckpoint) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path, 20);
+  ASSERT_FALSE(HasFatalFailure());
+  {
+    auto db = Database::open(path, Mode::ReadWrite, &f.a);
+    ASSERT_TRUE(db) << message(db.error());
+    ASSERT_FALSE(db->save_checkpoint(make_checkpoint(*f.learner, f.kb->revision(), sample_progress())));
+  }
+  auto db = Database::open(path, Mode::ReadOnly);
+  ASSERT_TRUE(db) << message(db.error());
+  auto ck = db->checkpoint();
+  ASSERT_TRUE(ck && ck->has_value()) << (ck ? "" : message(ck.error()));
+  ASSERT_TRUE((*ck)->progress);
+  EXPECT_EQ(*(*ck)->progress, sample_progress());
+  // Resumed on the same advice: the stored progress; on new advice: as new advice leaves it.
+  EXPECT_EQ(resume_progress(*ck, f.kb->constraints()), sample_progress());
+  auto more = f.kb->constraints();
+  more.pop_back();
+  auto advised = sample_progress();
+  advised.advised();
+  EXPECT_EQ(resume_progress(*ck, more), advised);
+  EXPECT_EQ(advised.episodes_since_advice, 0U);
+  EXPECT_EQ(advised.window, sample_progress().window);
+  // A checkpoint without a progress (the fixture's first one) gives none.
+  EXPECT_FALSE(resume_progress(std::nullopt, f.kb->constraints()));
+}
+
+TEST(Store, TheChecksumCoversTheTrainersProgress) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path, 20);
+  ASSERT_FALSE(HasFatalFailure());
+  {
+    auto db = Database::open(path, Mode::ReadWrite, &f.a);
+    ASSERT_TRUE(db);
+    ASSERT_FALSE(db->save_checkpoint(make_checkpoint(*f.learner, f.kb->revision(), sample_progress())));
+  }
+  for (const char* change : {"trainer = replace(trainer, '\"idle\":false', '\"idle\":true')", "trainer = NULL"}) {
+    const auto copy = dir.file("copy.heed");
+    fs::remove(copy);
+    fs::copy_file(path, copy);
+    ASSERT_NO_FATAL_FAILURE(run_sql(copy, (std::string("UPDATE checkpoints SET ") + change).c_str()));
+    auto db = Database::open(copy, Mode::ReadOnly);
+    ASSERT_TRUE(db) << message(db.error());
+    auto ck = db->checkpoint();
+    ASSERT_FALSE(ck) << change;
+    EXPECT_NE(message(ck.error()).find("the database is damaged: checkpoint"), std::string::npos)
+        << change << ": " << message(ck.error());
+  }
+}
+
+// A file of schema version 1 (checkpoints without the trainer's progress) is read as it is
+// and migrated when it is opened for writing; its checkpoint has no progress.
+TEST(Store, ASchemaVersion1FileIsReadAndMigrated) {
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path, 20);
+  ASSERT_FALSE(HasFatalFailure());
+  ASSERT_NO_FATAL_FAILURE(run_sql(path,
+                                  "ALTER TABLE checkpoints DROP COLUMN trainer; PRAGMA user_version = 1; "
+                                  "UPDATE meta SET value = '1' WHERE key = 'schema_version'"));
+  {
+    auto db = Database::open(path, Mode::ReadOnly);
+    ASSERT_TRUE(db) << message(db.error());
+    EXPECT_EQ(db->schema_version(), 1);
+    auto ck = db->checkpoint();
+    ASSERT_TRUE(ck && ck->has_value()) << (ck ? "" : message(ck.error()));
+    EXPECT_FALSE((*ck)->progress);
+    EXPECT_EQ((*ck)->state.episodes, 20U);
+  }
+  auto db = Database::open(path, Mode::ReadWrite, &f.a);
+  ASSERT_TRUE(db) << message(db.error());
+  EXPECT_EQ(db->schema_version(), kSchemaVersion);
+  ASSERT_FALSE(db->save_checkpoint(make_checkpoint(*f.learner, f.kb->revision(), sample_progress())));
+  auto ck = db->checkpoint();
+  ASSERT_TRUE(ck && ck->has_value());
+  EXPECT_EQ((*ck)->progress, sample_progress());
+}
+
 TEST(Store, AStateWithoutALowLevelContextIsRefused) {
   TempDir dir;
   Fixture f;

@@ -56,6 +56,67 @@ TEST(Trainer, SameSeedSameSettledState) {
   EXPECT_EQ(run(), run());
 }
 
+// Issue 12, item 2: a trainer resumed with the progress of an idle one stays idle (a
+// reopened converged session used to train 20 more episodes each time it was looked at),
+// and one resumed mid-training goes on exactly as the uninterrupted one.
+TEST(Trainer, AResumedTrainerGoesOnWhereTheStoredOneStopped) {
+  const Assembly a = test::builtin("cranfield");
+  struct Stored {
+    learn::LearnerState state;
+    std::vector<Constraint> constraints;
+    learn::TrainingProgress progress;
+  };
+  auto resume = [&](const Stored& st, const T::Checkpoint& checkpoint = {}) {
+    return std::make_unique<T>(
+        [&a, st] {
+          auto l = std::make_unique<learn::Learner>(a, learn::Hyperparameters{}, learn::Method::Improved, 4);
+          l->set_constraints(st.constraints);
+          EXPECT_FALSE(l->import_state(st.state));
+          return l;
+        },
+        TrainerSettings{}, T::Notify{}, checkpoint, st.progress);
+  };
+  auto t = make(a, 4);
+  const auto ticket = t->advise(reference_chain(a));
+  const auto settled = t->wait_settled(ticket, std::chrono::seconds(60));
+  ASSERT_TRUE(settled->converged);
+  Stored idle;
+  ASSERT_TRUE(t->with_learner(
+      [&](const learn::Learner& l, const learn::TrainingProgress& p) {
+        idle = {l.export_state(), l.constraints(), p};
+      },
+      std::chrono::seconds(60)));
+  EXPECT_TRUE(idle.progress.idle);
+  EXPECT_EQ(idle.progress.episodes_since_advice, settled->episodes_since_advice);
+
+  std::size_t checkpoints = 0;
+  auto r = resume(idle, [&](const learn::Learner&, std::uint64_t, const learn::TrainingProgress&) { ++checkpoints; });
+  const auto s = r->wait_settled(0, std::chrono::seconds(60));
+  EXPECT_TRUE(s->idle);
+  EXPECT_TRUE(s->converged);
+  EXPECT_EQ(s->episodes, settled->episodes);
+  EXPECT_EQ(s->episodes_since_advice, settled->episodes_since_advice);
+  EXPECT_EQ(s->adapted_after, settled->adapted_after);
+  EXPECT_EQ(s->violation_rate, settled->violation_rate);
+  EXPECT_EQ(s->rate_history, settled->rate_history);
+  EXPECT_EQ(s->alpha, settled->alpha);
+  EXPECT_EQ(s->plan.parts, settled->plan.parts);
+  r->stop();
+  EXPECT_EQ(checkpoints, 0U) << "an idle trainer that did nothing has nothing to save";
+
+  // New advice after the resumption: the same answer as the uninterrupted trainer gives.
+  auto again = resume(idle);
+  KnowledgeBase kb(a);
+  ASSERT_TRUE(kb.add("square before round", {Before{*a.find("square_peg1"), *a.find("round_peg1")}}).ok);
+  const auto want = t->wait_settled(t->advise(kb.constraints()), std::chrono::seconds(60));
+  const auto got = again->wait_settled(again->advise(kb.constraints()), std::chrono::seconds(60));
+  EXPECT_EQ(got->episodes, want->episodes);
+  EXPECT_EQ(got->episodes_since_advice, want->episodes_since_advice);
+  EXPECT_EQ(got->rate_history, want->rate_history);
+  EXPECT_EQ(got->violation_rate, want->violation_rate);
+  EXPECT_EQ(got->plan.parts, want->plan.parts);
+}
+
 TEST(Trainer, BudgetBoundsAnUnconvergedRun) {
   const Assembly a = test::builtin("cranfield");
   TrainerSettings st;

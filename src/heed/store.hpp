@@ -14,12 +14,13 @@
 #include "heed/diagnostic.hpp"
 #include "heed/learn/hyperparameters.hpp"
 #include "heed/learn/learner.hpp"
+#include "heed/learn/progress.hpp"
 
 namespace heed::store {
 
 /// The schema this build writes. Older files are migrated when opened for writing; newer
 /// ones are refused.
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
 /// PRAGMA application_id of a heed database: "HEED" in ASCII.
 inline constexpr std::int32_t kApplicationId = 0x48454544;
 
@@ -45,6 +46,9 @@ struct Checkpoint {
   std::uint64_t constraints_hash = 0;   ///< constraints_fingerprint(constraints)
   std::int64_t unix_ms = 0;
   std::int64_t id = 0;  ///< row id (increases with every checkpoint)
+  /// The trainer's progress when it was taken (schema version 2); nullopt in a checkpoint
+  /// of version 1, or one not taken by a trainer.
+  std::optional<learn::TrainingProgress> progress;
 };
 
 /// A stable 64-bit fingerprint of a constraint list (FNV-1a over its fields).
@@ -109,7 +113,15 @@ Expected<learn::Learner> restore_learner(const Assembly& assembly, const Session
                                          const std::optional<Checkpoint>& checkpoint,
                                          const std::vector<Constraint>& current, const std::string& source);
 
-/// A checkpoint of `learner` as it is now.
-Checkpoint make_checkpoint(const learn::Learner& learner, std::uint64_t kb_revision);
+/// A checkpoint of `learner` as it is now, with the trainer's progress when there is one.
+Checkpoint make_checkpoint(const learn::Learner& learner, std::uint64_t kb_revision,
+                           std::optional<learn::TrainingProgress> progress = std::nullopt);
+
+/// The progress a trainer resumes from `checkpoint` with, for a learner restored by
+/// restore_learner() on `current`: the stored one, or, when advice changed after the
+/// checkpoint, the stored one as new advice leaves it (training starts again, the statistics
+/// go on). nullopt when the checkpoint has none (version 1): the trainer starts training.
+std::optional<learn::TrainingProgress> resume_progress(const std::optional<Checkpoint>& checkpoint,
+                                                       const std::vector<Constraint>& current);
 
 }  // namespace heed::store

@@ -219,11 +219,12 @@ std::optional<Diagnostic> Session::adopt(const store::Database& from) {
   hyper = from.settings().hyper;
   options.seed = from.settings().seed;
   ready = std::make_unique<learn::Learner>(std::move(learner).value());
+  ready_progress = store::resume_progress(*ck, kb->constraints());
   return std::nullopt;
 }
 
-void CheckpointSink::write(const learn::Learner& learner, std::uint64_t ticket) {
-  auto e = db->save_checkpoint(store::make_checkpoint(learner, ticket));
+void CheckpointSink::write(const learn::Learner& learner, std::uint64_t ticket, const learn::TrainingProgress& progress) {
+  auto e = db->save_checkpoint(store::make_checkpoint(learner, ticket, progress));
   std::lock_guard lock(mutex);
   if (e) {
     error = std::move(e);
@@ -253,21 +254,27 @@ void Session::start_trainer() {
     auto own = store::Database::open(db->path(), store::Mode::ReadWrite, &assembly);
     if (own) {
       sink->db = std::make_unique<store::Database>(std::move(own).value());
-      checkpoint = [s = sink](const learn::Learner& l, std::uint64_t t) { s->write(l, t); };
+      checkpoint = [s = sink](const learn::Learner& l, std::uint64_t t, const learn::TrainingProgress& p) {
+        s->write(l, t, p);
+      };
     } else {
       sink->error = own.error();
     }
   }
   // A resumed learner is already on the current constraints, with its visit counts: it is
-  // not re-advised (that would reset the counts).
+  // not re-advised (that would reset the counts), and the trainer goes on with the stored
+  // progress (an idle session stays idle).
   const bool resumed = ready != nullptr;
   std::shared_ptr<learn::Learner> prepared(std::move(ready));
+  std::optional<learn::TrainingProgress> progress;
+  if (resumed) progress = std::move(ready_progress);
+  ready_progress.reset();
   trainer = std::make_unique<LearnerTrainer>(
       [a, hp, m, seed, prepared] {
         if (prepared) return std::make_unique<learn::Learner>(std::move(*prepared));
         return std::make_unique<learn::Learner>(*a, hp, m, seed);
       },
-      settings, notify, std::move(checkpoint));
+      settings, notify, std::move(checkpoint), std::move(progress));
   ticket = 0;
   if (!resumed && !kb->constraints().empty()) ticket = trainer->advise(kb->constraints());
 }
@@ -494,6 +501,8 @@ Reply Session::answer(const std::string& raw) {
         100.0 * sn->violation_rate, sparkline(sn->rate_history),
         sn->converged ? "converged: the trainer idles until new advice" : sn->idle ? "idle: training budget spent" : "training");
     r.json["method"] = std::string(learn::to_string(method));
+    r.json["seed"] = options.seed;
+    r.json["episodes_since_advice"] = sn->episodes_since_advice;
     r.json["epsilon"] = sn->epsilon;
     r.json["alpha"] = sn->alpha;
     r.json["violation_rate"] = sn->violation_rate;
@@ -636,14 +645,17 @@ Reply Session::answer(const std::string& raw) {
     // Stopped first: its last checkpoint goes in before the session is emptied. The learner
     // is kept until the reset is recorded: a reset that fails goes on training it.
     auto learner = trainer->take_learner();
+    auto progress = trainer->released_progress();
     if (db)
       if (auto e = db->replace_session({}, std::nullopt, settings())) {
         ready = std::move(learner);
+        ready_progress = std::move(progress);
         start_trainer();
         return command_error(raw, fmt::format("nothing was reset: {}", format_as(*e)));
       }
     kb = std::make_unique<KnowledgeBase>(assembly);
     ready.reset();
+    ready_progress.reset();
     start_trainer();
     const auto sn = settle();
     r.text = "all advice forgotten; the agent starts again\n" + sequences_line(*kb) + "\n" + plan_line(*this, *sn);
@@ -654,7 +666,8 @@ Reply Session::answer(const std::string& raw) {
     if (arg.empty()) return command_error(raw, ":save needs the name of a new file, e.g. :save monday.heed");
     auto taken = std::make_shared<std::optional<store::Checkpoint>>();
     const std::uint64_t t = ticket;
-    if (!trainer->with_learner([taken, t](const learn::Learner& l) { *taken = store::make_checkpoint(l, t); },
+    if (!trainer->with_learner([taken, t](const learn::Learner& l,
+                                          const learn::TrainingProgress& p) { *taken = store::make_checkpoint(l, t, p); },
                                std::chrono::seconds(30)) ||
         !taken->has_value())
       return command_error(raw, "the trainer did not hand over its fitness values; nothing was saved");
@@ -674,11 +687,13 @@ Reply Session::answer(const std::string& raw) {
     auto in = store::Database::open(arg, store::Mode::ReadOnly, &assembly);
     if (!in) return command_error(raw, format_as(in.error()));
     // Check everything before the running session is touched.
+    std::uint64_t stored_episodes = 0;  // what the file holds, reported as it is
     {
       KnowledgeBase probe(assembly);
       if (auto e = in->restore_into(probe)) return command_error(raw, format_as(*e));
       auto ck = in->checkpoint();
       if (!ck) return command_error(raw, format_as(ck.error()));
+      if (*ck) stored_episodes = (*ck)->state.episodes;
       auto l = store::restore_learner(assembly, in->settings(), *ck, probe.constraints(), arg);
       if (!l) return command_error(raw, format_as(l.error()));
     }
@@ -691,7 +706,10 @@ Reply Session::answer(const std::string& raw) {
       else if (!ck) e = ck.error();
       else e = db->replace_session(*advice, *ck, in->settings());
       if (e) {
-        if (auto back = adopt(*db)) ready.reset();
+        if (auto back = adopt(*db)) {
+          ready.reset();
+          ready_progress.reset();
+        }
         start_trainer();
         return command_error(raw, fmt::format("nothing was loaded: {}", format_as(*e)));
       }
@@ -703,10 +721,11 @@ Reply Session::answer(const std::string& raw) {
     start_trainer();
     const auto sn = settle();
     r.text = fmt::format("loaded {} piece{} of advice and the fitness values after {} episodes from {}\n{}\n{}",
-                         kb->history().size(), kb->history().size() == 1 ? "" : "s", sn->episodes, arg,
+                         kb->history().size(), kb->history().size() == 1 ? "" : "s", stored_episodes, arg,
                          sequences_line(*kb), plan_line(*this, *sn));
     r.json["file"] = arg;
     r.json["advice"] = kb->history().size();
+    r.json["stored_episodes"] = stored_episodes;
     add_state(*this, *sn, r.json);
     return r;
   }

@@ -38,7 +38,7 @@ struct CheckpointSink {
   std::mutex mutex;
   std::optional<Diagnostic> error;  ///< the last failed checkpoint (cleared by a good one)
   std::uint64_t written = 0;
-  void write(const learn::Learner& learner, std::uint64_t ticket);
+  void write(const learn::Learner& learner, std::uint64_t ticket, const learn::TrainingProgress& progress);
 };
 
 /// An exclusive advisory lock (flock) on a session file, held while a REPL writes it: a
@@ -91,6 +91,8 @@ struct Session {
   std::shared_ptr<CheckpointSink> sink;
   /// A resumed or loaded learner for the next start_trainer() (already on the current constraints).
   std::unique_ptr<learn::Learner> ready;
+  /// The trainer's progress stored with `ready`'s checkpoint (nullopt: start training).
+  std::optional<learn::TrainingProgress> ready_progress;
 
   /// Loads the assembly and checks the method; the error is for the user as it is.
   static Expected<std::unique_ptr<Session>> create(const ReplOptions& options, bool interactive,

@@ -14,10 +14,12 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
 #include "heed/constraints.hpp"
+#include "heed/learn/progress.hpp"
 
 namespace heed::repl {
 
@@ -90,19 +92,24 @@ class Trainer {
   using Plan = std::decay_t<decltype(std::declval<const Learner&>().greedy_plan())>;
   using Snapshot = TrainerSnapshot<Plan>;
   using Notify = std::function<void()>;  ///< called on the trainer thread after a state change
-  /// Called on the trainer thread, between episodes, with the learner and the advice ticket
-  /// it uses: writes a checkpoint (it must not print; it has its own database connection).
-  using Checkpoint = std::function<void(const Learner&, std::uint64_t ticket)>;
+  /// Called on the trainer thread, between episodes, with the learner, the advice ticket it
+  /// uses and the training progress: writes a checkpoint (it must not print; it has its own
+  /// database connection).
+  using Checkpoint = std::function<void(const Learner&, std::uint64_t ticket, const learn::TrainingProgress&)>;
+  using Visitor = std::function<void(const Learner&, const learn::TrainingProgress&)>;
 
+  /// `resume`: the progress stored with a resumed learner's checkpoint (the learner is on the
+  /// constraints it was trained for), so that the trainer goes on exactly where the stored
+  /// one stopped: an idle one stays idle. Without it the trainer starts training.
   Trainer(std::function<std::unique_ptr<Learner>()> make, TrainerSettings settings, Notify notify = {},
-          Checkpoint checkpoint = {})
+          Checkpoint checkpoint = {}, std::optional<learn::TrainingProgress> resume = std::nullopt)
       : settings_(settings), notify_(std::move(notify)), checkpoint_(std::move(checkpoint)) {
     snapshot_ = std::make_shared<const Snapshot>();
     // An exception on this thread (building the learner, training) must not terminate the
     // program: it is caught here and published as the snapshot's failure.
-    thread_ = std::thread([this, make = std::move(make)] {
+    thread_ = std::thread([this, make = std::move(make), resume = std::move(resume)] {
       try {
-        loop(make());
+        loop(make(), resume);
       } catch (const std::exception& e) {
         fail(e.what());
       } catch (...) {
@@ -143,6 +150,9 @@ class Trainer {
     stop();
     return std::move(released_);
   }
+  /// The training progress when the trainer stopped (after stop() or take_learner(); nullopt
+  /// when its thread failed): a new trainer on the taken learner goes on from it.
+  std::optional<learn::TrainingProgress> released_progress() const { return released_progress_; }
 
   std::shared_ptr<const Snapshot> snapshot() const {
     std::lock_guard lock(mutex_);
@@ -150,14 +160,21 @@ class Trainer {
   }
 
   /// Runs `f` on the trainer thread between episodes (e.g. to export the tables for :save)
-  /// and waits for it; false when the trainer is stopping or `timeout` passed.
-  bool with_learner(std::function<void(const Learner&)> f, std::chrono::milliseconds timeout) {
+  /// and waits for it; false when the trainer is stopping or `timeout` passed. `f` takes the
+  /// learner, or the learner and the training progress.
+  template <class F>
+  bool with_learner(F f, std::chrono::milliseconds timeout) {
+    Visitor v;
+    if constexpr (std::is_invocable_v<F&, const Learner&, const learn::TrainingProgress&>)
+      v = std::move(f);
+    else
+      v = [f = std::move(f)](const Learner& l, const learn::TrainingProgress&) mutable { f(l); };
     auto done = std::make_shared<std::promise<void>>();
     auto fut = done->get_future();
     {
       std::lock_guard lock(mutex_);
       if (stopping_ || !snapshot_->failure.empty()) return false;
-      queue_.push_back(Visit{std::move(f), done});
+      queue_.push_back(Visit{std::move(v), done});
       cv_.notify_all();
     }
     return fut.wait_for(timeout) == std::future_status::ready;
@@ -188,7 +205,7 @@ class Trainer {
     double eps;
   };
   struct Visit {
-    std::function<void(const Learner&)> f;
+    Visitor f;
     std::shared_ptr<std::promise<void>> done;
   };
   using Message = std::variant<Advise, Pace, Visit>;
@@ -219,24 +236,48 @@ class Trainer {
     if (notify_) notify_();
   }
 
-  void loop(std::unique_ptr<Learner> learner) {
+  /// The snapshot's statistics from the progress (the plan and counts are set by the loop).
+  static void show(const learn::TrainingProgress& p, Snapshot& s) {
+    s.episodes_since_advice = p.episodes_since_advice;
+    s.adapted_after = p.adapted_after;
+    s.converged = p.converged;
+    s.idle = p.idle;
+    std::size_t violations = 0;
+    for (bool v : p.window) violations += v ? 1 : 0;
+    s.violation_rate = p.window.empty() ? 0.0 : static_cast<double>(violations) / static_cast<double>(p.window.size());
+    s.rate_history = p.rate_history;
+    s.epsilon = p.epsilon;
+    s.alpha = p.alpha;
+  }
+
+  void loop(std::unique_ptr<Learner> learner, const std::optional<learn::TrainingProgress>& resume) {
     Snapshot s;
-    std::deque<bool> window;  // recent episodes: had a violation?
-    std::size_t window_violations = 0, block = 0, block_violations = 0;
-    std::size_t stable = 0;
+    learn::TrainingProgress p = resume.value_or(learn::TrainingProgress{});
+    std::deque<bool> window(p.window.begin(), p.window.end());  // recent episodes: had a violation?
+    while (window.size() > settings_.window) window.pop_front();
+    p.window.assign(window.begin(), window.end());
+    std::size_t window_violations = 0;
+    for (bool v : window) window_violations += v ? 1 : 0;
     double pace = settings_.pace;
     auto next_tick = std::chrono::steady_clock::now();
     auto last_publish = next_tick;
     auto last_checkpoint = next_tick;
     bool unsaved = false;  // trained or re-advised since the last checkpoint
+    auto sync_window = [&] { p.window.assign(window.begin(), window.end()); };
     auto checkpoint = [&] {
-      if (checkpoint_ && unsaved) checkpoint_(*learner, s.ticket);
+      if (checkpoint_ && unsaved) {
+        sync_window();
+        checkpoint_(*learner, s.ticket, p);
+      }
       unsaved = false;
       last_checkpoint = std::chrono::steady_clock::now();
     };
     if constexpr (requires { learner->episodes(); }) s.episodes = learner->episodes();  // a resumed learner
+    show(p, s);
     s.plan = learner->greedy_plan();
     std::uint64_t signature = learner->greedy_summary().signature;
+    // A resumed trainer that was idle is published as it is: nothing to train.
+    if (resume) publish(s);
     for (;;) {
       std::deque<Message> inbox;
       {
@@ -249,6 +290,8 @@ class Trainer {
             if (auto* v = std::get_if<Visit>(&m)) v->done->set_value();
           lock.unlock();
           checkpoint();
+          sync_window();
+          released_progress_ = p;
           released_ = std::move(learner);  // read by take_learner() after the join
           return;
         }
@@ -258,19 +301,17 @@ class Trainer {
         if (auto* a = std::get_if<Advise>(&m)) {
           learner->set_constraints(a->constraints);
           s.ticket = a->ticket;
-          s.episodes_since_advice = 0;
-          s.adapted_after.reset();
-          s.converged = false;
-          s.idle = false;
-          stable = 0;
+          p.advised();
+          show(p, s);
           s.plan = learner->greedy_plan();
           signature = learner->greedy_summary().signature;
           unsaved = true;
-        } else if (auto* p = std::get_if<Pace>(&m)) {
-          pace = p->eps;
+        } else if (auto* pc = std::get_if<Pace>(&m)) {
+          pace = pc->eps;
           next_tick = std::chrono::steady_clock::now();
         } else if (auto* v = std::get_if<Visit>(&m)) {
-          v->f(*learner);
+          sync_window();
+          v->f(*learner, p);
           v->done->set_value();
         }
       }
@@ -281,7 +322,7 @@ class Trainer {
       const auto stats = learner->train_episode();
       unsaved = true;
       ++s.episodes;
-      ++s.episodes_since_advice;
+      ++p.episodes_since_advice;
       const bool violated = stats.violations > 0;
       window.push_back(violated);
       window_violations += violated ? 1 : 0;
@@ -289,36 +330,44 @@ class Trainer {
         window_violations -= window.front() ? 1 : 0;
         window.pop_front();
       }
-      s.violation_rate = static_cast<double>(window_violations) / static_cast<double>(window.size());
-      block_violations += violated ? 1 : 0;
-      if (++block == settings_.history_block) {
-        s.rate_history.push_back(static_cast<double>(block_violations) / static_cast<double>(block));
-        if (s.rate_history.size() > settings_.history_points) s.rate_history.erase(s.rate_history.begin());
-        block = block_violations = 0;
+      p.block_violations += violated ? 1 : 0;
+      if (++p.block == settings_.history_block) {
+        p.rate_history.push_back(static_cast<double>(p.block_violations) / static_cast<double>(p.block));
+        if (p.rate_history.size() > settings_.history_points) p.rate_history.erase(p.rate_history.begin());
+        p.block = p.block_violations = 0;
       }
       // The allocation-free summary decides; the full plan is rebuilt only when it changed.
       const auto summary = learner->greedy_summary();
       const bool valid = summary.valid();
-      if (valid && !s.adapted_after) s.adapted_after = s.episodes_since_advice;
+      if (valid && !p.adapted_after) p.adapted_after = p.episodes_since_advice;
       const bool changed = summary.signature != signature;
-      stable = (valid && !changed) ? stable + 1 : (valid ? 1 : 0);
+      p.stable = (valid && !changed) ? p.stable + 1 : (valid ? 1 : 0);
       if (changed) {
         signature = summary.signature;
         s.plan = learner->greedy_plan();
       }
       if constexpr (requires { learner->current_alpha(); learner->hyperparameters().epsilon; }) {
-        s.alpha = learner->current_alpha();
-        s.epsilon = learner->hyperparameters().epsilon;
+        p.alpha = learner->current_alpha();
+        p.epsilon = learner->hyperparameters().epsilon;
       }
-      const bool was_converged = s.converged;
-      const bool was_idle = s.idle;
-      s.converged = stable >= settings_.stable_episodes;
-      s.idle = s.converged || (settings_.budget_episodes != 0 && s.episodes_since_advice >= settings_.budget_episodes);
+      const bool was_converged = p.converged;
+      const bool was_idle = p.idle;
+      p.converged = p.stable >= settings_.stable_episodes;
+      p.idle = p.converged || (settings_.budget_episodes != 0 && p.episodes_since_advice >= settings_.budget_episodes);
+      // The snapshot's statistics; the window's rate is kept incrementally here.
+      s.episodes_since_advice = p.episodes_since_advice;
+      s.adapted_after = p.adapted_after;
+      s.converged = p.converged;
+      s.idle = p.idle;
+      s.violation_rate = static_cast<double>(window_violations) / static_cast<double>(window.size());
+      if (p.block == 0) s.rate_history = p.rate_history;
+      s.epsilon = p.epsilon;
+      s.alpha = p.alpha;
       const auto now = std::chrono::steady_clock::now();
       // Checkpoint before the idle snapshot is published: whoever sees "idle" finds the
       // tables committed.
-      if ((s.idle && !was_idle) || now - last_checkpoint >= settings_.checkpoint_every) checkpoint();
-      if (s.idle || changed || s.converged != was_converged || now - last_publish > std::chrono::milliseconds(50)) {
+      if ((p.idle && !was_idle) || now - last_checkpoint >= settings_.checkpoint_every) checkpoint();
+      if (p.idle || changed || p.converged != was_converged || now - last_publish > std::chrono::milliseconds(50)) {
         publish(s);
         last_publish = now;
       }
@@ -341,6 +390,7 @@ class Trainer {
   std::uint64_t last_ticket_ = 0;
   bool stopping_ = false;
   std::unique_ptr<Learner> released_;  ///< the learner, once the thread has stopped
+  std::optional<learn::TrainingProgress> released_progress_;
   std::thread thread_;
 };
 

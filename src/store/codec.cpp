@@ -122,6 +122,23 @@ json hyper_json(const learn::Hyperparameters& h) {
           {"sticky_violations", h.sticky_violations}};
 }
 
+json progress_json(const learn::TrainingProgress& p) {
+  std::string window;
+  for (bool v : p.window) window += v ? '1' : '0';
+  json j = {{"episodes_since_advice", p.episodes_since_advice},
+            {"stable", p.stable},
+            {"converged", p.converged},
+            {"idle", p.idle},
+            {"window", window},
+            {"block", p.block},
+            {"block_violations", p.block_violations},
+            {"rate_history", p.rate_history},
+            {"epsilon", p.epsilon},
+            {"alpha", p.alpha}};
+  j["adapted_after"] = p.adapted_after ? json(*p.adapted_after) : json(nullptr);
+  return j;
+}
+
 Expected<std::vector<Predicate>> parse_predicates(const Assembly& a, const std::string& text) {
   return guarded(text, [&](const json& j) {
     if (!j.is_array()) throw Bad{"the predicates are not a list"};
@@ -181,6 +198,28 @@ Expected<learn::Hyperparameters> parse_hyper(const std::string& text) {
     h.sticky_violations = j.at("sticky_violations").get<bool>();
     if (auto d = learn::validate(h)) throw Bad{d->message};
     return h;
+  });
+}
+
+Expected<learn::TrainingProgress> parse_progress(const std::string& text) {
+  return guarded(text, [&](const json& j) {
+    learn::TrainingProgress p;
+    p.episodes_since_advice = j.at("episodes_since_advice").get<std::uint64_t>();
+    p.stable = j.at("stable").get<std::uint64_t>();
+    p.converged = j.at("converged").get<bool>();
+    p.idle = j.at("idle").get<bool>();
+    for (char c : j.at("window").get<std::string>()) {
+      if (c != '0' && c != '1') throw Bad{"the violation window is not a string of 0 and 1"};
+      p.window.push_back(c == '1');
+    }
+    p.block = j.at("block").get<std::uint64_t>();
+    p.block_violations = j.at("block_violations").get<std::uint64_t>();
+    if (p.block_violations > p.block) throw Bad{"more violations in a block than episodes"};
+    p.rate_history = j.at("rate_history").get<std::vector<double>>();
+    p.epsilon = j.at("epsilon").get<double>();
+    p.alpha = j.at("alpha").get<double>();
+    if (const auto& a = j.at("adapted_after"); !a.is_null()) p.adapted_after = a.get<std::uint64_t>();
+    return p;
   });
 }
 

@@ -12,17 +12,21 @@
 #include "heed/constraints.hpp"
 #include "heed/diagnostic.hpp"
 #include "heed/learn/hyperparameters.hpp"
+#include "heed/learn/progress.hpp"
 
 namespace heed::store::codec {
 
 nlohmann::json predicates_json(const Assembly& a, const std::vector<Predicate>& ps);
 nlohmann::json constraints_json(const Assembly& a, const std::vector<Constraint>& cs);
 nlohmann::json hyper_json(const learn::Hyperparameters& h);
+/// The trainer's progress; the window is a string of 0 and 1, oldest first.
+nlohmann::json progress_json(const learn::TrainingProgress& p);
 
 /// The inverses; the error message says what is wrong (the caller adds the file and row).
 Expected<std::vector<Predicate>> parse_predicates(const Assembly& a, const std::string& text);
 Expected<std::vector<Constraint>> parse_constraints(const Assembly& a, const std::string& text);
 Expected<learn::Hyperparameters> parse_hyper(const std::string& text);
+Expected<learn::TrainingProgress> parse_progress(const std::string& text);
 
 std::string encode(const std::vector<std::uint64_t>& v);
 std::string encode(const std::vector<std::uint32_t>& v);

@@ -74,6 +74,11 @@ CREATE TABLE checkpoints (
   checksum         TEXT    NOT NULL               -- FNV-1a 64 over the blobs
 );
 )sql"},
+    // The trainer's progress with the tables (episodes since the advice, converged, the
+    // violation statistics), JSON; NULL in a checkpoint written by schema version 1.
+    {2, R"sql(
+ALTER TABLE checkpoints ADD COLUMN trainer TEXT;
+)sql"},
 };
 constexpr int kLatestMigration = kMigrations[std::size(kMigrations) - 1].to;
 static_assert(kLatestMigration == kSchemaVersion, "add a migration for every schema version");
@@ -396,10 +401,9 @@ Expected<Database> Database::open(const std::string& path, Mode mode, const Asse
       return diag(path, fmt::format("the database has schema version {}, newer than this heed ({}) understands (version {}): "
                                     "use a newer heed", impl->version, kVersion, kSchemaVersion));
     if (impl->version < 1) return diag(path, "the database is damaged: a heed database without a schema version");
-    if (impl->version < kSchemaVersion) {
-      if (!writing)
-        return diag(path, fmt::format("the database has the older schema version {}: open it once with heed --db to "
-                                      "migrate it to version {}", impl->version, kSchemaVersion));
+    // An older file is read as it is (version 1 lacks only the trainer's progress), and
+    // migrated when it is opened for writing.
+    if (impl->version < kSchemaVersion && writing) {
       sql::Transaction tx(impl->db());
       rc = tx.begin();
       if (rc != SQLITE_OK) return impl->fail(rc, "cannot migrate the database");
@@ -542,9 +546,11 @@ struct CheckpointColumns {
   std::int64_t parts = 0, low_contexts = 0, low_classes = 0;
 };
 
-/// The checkpoint's checksum: "2:" and FNV-1a 64 over every column that restoring reads
-/// (a checkpoint written before this covered only the blobs: plain hex, see blob_checksum).
-std::string checkpoint_checksum(const CheckpointColumns& c, const std::array<std::string, 7>& blobs) {
+/// The checkpoint's checksum: "3:" and FNV-1a 64 over every column that restoring reads,
+/// the trainer's progress included. Older checkpoints: "2:" (every column but the progress,
+/// which they lack), or plain hex over the blobs only (see blob_checksum).
+std::string checkpoint_checksum(const CheckpointColumns& c, const std::array<std::string, 7>& blobs,
+                                const std::optional<std::string>& trainer) {
   std::uint64_t h = blob_checksum(blobs);
   for (const std::string& field : {std::to_string(c.episodes), c.method, c.hyper, std::to_string(c.kb_revision),
                                    c.constraints, c.constraints_hash, std::to_string(c.parts),
@@ -552,7 +558,10 @@ std::string checkpoint_checksum(const CheckpointColumns& c, const std::array<std
     h = codec::fnv1a(std::to_string(field.size()), h);
     h = codec::fnv1a(field, h);
   }
-  return "2:" + codec::hex64(h);
+  if (!trainer) return "2:" + codec::hex64(h);
+  h = codec::fnv1a(std::to_string(trainer->size()), h);
+  h = codec::fnv1a(*trainer, h);
+  return "3:" + codec::hex64(h);
 }
 
 std::optional<Diagnostic> insert_checkpoint(Database::Impl& d, const Checkpoint& c) {
@@ -571,12 +580,14 @@ std::optional<Diagnostic> insert_checkpoint(Database::Impl& d, const Checkpoint&
                               std::int64_t{s.parts},
                               std::int64_t{s.low_contexts},
                               std::int64_t{s.low_classes}};
+  std::optional<std::string> trainer;
+  if (c.progress) trainer = codec::progress_json(*c.progress).dump();
   Statement st;
   int rc = Statement::prepare(
       d.db(),
       "INSERT INTO checkpoints(unix_ms, episodes, method, hyper, rng, kb_revision, constraints, constraints_hash, parts, "
-      "top_keys, top_values, top_counts, low_contexts, low_classes, part_class, low_values, low_counts, checksum) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)",
+      "top_keys, top_values, top_counts, low_contexts, low_classes, part_class, low_values, low_counts, checksum, "
+      "trainer) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19)",
       st);
   if (rc != SQLITE_OK) return d.fail(rc, "cannot write the checkpoint");
   st.bind(1, c.unix_ms != 0 ? c.unix_ms : now_ms())
@@ -596,7 +607,9 @@ std::optional<Diagnostic> insert_checkpoint(Database::Impl& d, const Checkpoint&
       .bind_blob(15, blobs[4])
       .bind_blob(16, blobs[5])
       .bind_blob(17, blobs[6])
-      .bind(18, checkpoint_checksum(cols, blobs));
+      .bind(18, checkpoint_checksum(cols, blobs, trainer));
+  if (trainer) st.bind(19, *trainer);
+  else st.bind_null(19);
   rc = st.step();
   if (rc != SQLITE_DONE) return d.fail(rc, "cannot write the checkpoint");
   // Only the newest checkpoint is kept: the tables are large and the history is the advice.
@@ -659,8 +672,8 @@ Expected<std::optional<Checkpoint>> Database::checkpoint() const {
     int rc = Statement::prepare(
         impl_->db(),
         "SELECT id, unix_ms, episodes, method, hyper, rng, kb_revision, constraints, constraints_hash, parts, top_keys, "
-        "top_values, top_counts, low_contexts, low_classes, part_class, low_values, low_counts, checksum "
-        "FROM checkpoints ORDER BY id DESC LIMIT 1",
+        "top_values, top_counts, low_contexts, low_classes, part_class, low_values, low_counts, checksum, " +
+            std::string(impl_->version >= 2 ? "trainer" : "NULL") + " FROM checkpoints ORDER BY id DESC LIMIT 1",
         st);
     if (rc != SQLITE_OK) return impl_->fail(rc, "cannot read the checkpoint");
     rc = st.step();
@@ -673,8 +686,13 @@ Expected<std::optional<Checkpoint>> Database::checkpoint() const {
     const CheckpointColumns cols{st.int64(2), st.text(3),  st.text(4),  st.int64(6), st.text(7),
                                  st.text(8),  st.int64(9), st.int64(13), st.int64(14)};
     const std::string stored = st.text(18);
-    const bool legacy = stored.rfind("2:", 0) != 0;  // written before the checksum covered every column
-    if (legacy ? codec::hex64(blob_checksum(blobs)) != stored : checkpoint_checksum(cols, blobs) != stored)
+    std::optional<std::string> trainer;
+    if (!st.is_null(19)) trainer = st.text(19);
+    // Written before the checksum covered every column (plain hex), or before the progress
+    // was stored ("2:"): a checkpoint with a progress has "3:".
+    const bool legacy = stored.rfind("2:", 0) != 0 && stored.rfind("3:", 0) != 0;
+    if (trainer && stored.rfind("3:", 0) != 0) return damaged("the trainer's progress is not covered by the checksum");
+    if (legacy ? codec::hex64(blob_checksum(blobs)) != stored : checkpoint_checksum(cols, blobs, trainer) != stored)
       return damaged("the tables do not match their checksum");
     if (cols.episodes < 0 || cols.parts < 0 || cols.parts > 100000 || cols.low_contexts < 0 ||
         cols.low_contexts > UINT32_MAX || cols.low_classes < 0 || cols.low_classes > UINT32_MAX)
@@ -706,14 +724,22 @@ Expected<std::optional<Checkpoint>> Database::checkpoint() const {
         !codec::decode(blobs[3], s.top_counts) || !codec::decode(blobs[4], s.part_class) ||
         !codec::decode(blobs[5], s.low_values) || !codec::decode(blobs[6], s.low_counts))
       return damaged("a table has a size that is not a whole number of entries");
+    if (trainer) {
+      auto pr = codec::parse_progress(*trainer);
+      if (!pr) return damaged(fmt::format("the trainer's progress: {}", pr.error().message));
+      if (pr->episodes_since_advice > s.episodes) return damaged("more episodes since the advice than episodes");
+      c.progress = std::move(pr).value();
+    }
     return std::optional<Checkpoint>{std::move(c)};
   } catch (const std::exception& e) {
     return diag(p, fmt::format("cannot read the checkpoint: {}", e.what()));
   }
 }
 
-Checkpoint make_checkpoint(const learn::Learner& learner, std::uint64_t kb_revision) {
+Checkpoint make_checkpoint(const learn::Learner& learner, std::uint64_t kb_revision,
+                           std::optional<learn::TrainingProgress> progress) {
   Checkpoint c;
+  c.progress = std::move(progress);
   c.state = learner.export_state();
   c.constraints = learner.constraints();
   c.constraints_hash = constraints_fingerprint(c.constraints);
@@ -736,6 +762,14 @@ Expected<learn::Learner> restore_learner(const Assembly& assembly, const Session
     return Diagnostic{source, 0, 0, fmt::format("the stored fitness tables do not fit the learner: {}", d->message)};
   if (constraints_fingerprint(current) != checkpoint->constraints_hash) l->set_constraints(current);
   return l;
+}
+
+std::optional<learn::TrainingProgress> resume_progress(const std::optional<Checkpoint>& checkpoint,
+                                                       const std::vector<Constraint>& current) {
+  if (!checkpoint || !checkpoint->progress) return std::nullopt;
+  auto p = *checkpoint->progress;
+  if (constraints_fingerprint(current) != checkpoint->constraints_hash) p.advised();
+  return p;
 }
 
 }  // namespace heed::store
