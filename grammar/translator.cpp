@@ -830,9 +830,10 @@ AdviceOutcome carry_out(const Translation& tr, KnowledgeBase& kb, std::string_vi
       if (!o.added.duplicates.empty()) text += fmt::format(" ({} already known)", o.added.duplicates.size());
     }
     text += extras();
-    for (const auto& n : t.notes) text += "\n  " + n;
+    o.notes = t.notes;
     for (const auto& c : o.added.unsatisfiable)
-      text += fmt::format("\n  kept, but impossible to meet under hard advice: {}", describe(as, c));
+      o.notes.push_back(fmt::format("kept, but impossible to meet under hard advice: {}", describe(as, c)));
+    for (const auto& n : o.notes) text += "\n  " + n;
   }
   o.text = std::move(text);
   return o;

@@ -149,6 +149,9 @@ struct AdviceOutcome {
   std::vector<AdviceId> retracted;  ///< advice a correction took back
   std::vector<std::string> predicates_text;  ///< describe() of each predicate
   std::vector<std::string> left_out_ids;     ///< part ids of translation.left_out
+  /// The notes the text shows, in its order: translation.notes, then "kept, but impossible to
+  /// meet under hard advice: ..." for each soft constraint that hard advice rules out.
+  std::vector<std::string> notes;
   std::string text;                          ///< see message()
   /// The sentence was understood and accepted (possibly adding nothing, e.g. "in any order").
   bool ok() const { return translation.ok && added.ok; }

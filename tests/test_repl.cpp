@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdlib>
+
+#include <fmt/format.h>
 #include <map>
 #include <set>
 #include <sstream>
@@ -120,11 +123,69 @@ TEST(Repl, CommandsAnswerInJson) {
   auto lines = json_lines(r.out);
   ASSERT_EQ(lines.size(), 7u);
   EXPECT_EQ(lines[1]["command"], "why");
-  EXPECT_EQ(lines[1]["reasons"].size(), 8u);
+  std::size_t from_advice = 0;
+  for (const auto& reason : lines[1]["reasons"]) from_advice += reason["physical"].get<bool>() ? 0 : 1;
+  EXPECT_EQ(from_advice, 8u);
+  EXPECT_EQ(lines[1]["reasons"].size(), 8u + lines[1]["physical"].size());
   EXPECT_NE(test::read_file(dot).find("\"plate1\" -> \"round_peg1\""), std::string::npos);
   EXPECT_EQ(lines[3]["physical_sequences"], 840);
   EXPECT_NE(lines[4]["graph"].get<std::string>().find("plate1"), std::string::npos);
   EXPECT_NE(lines[5]["help"].get<std::string>().find(":forget N"), std::string::npos);
+}
+
+// Issue 12, item 7: the JSON of a line carries everything its text says.
+TEST(Repl, JsonCarriesWhatTheTextSays) {
+  const std::string input =
+      "# a comment\n\nthe spacer before the shaft\npreferably the shaft before the spacer\n:why lever\n"
+      ":why spacer\nGreen before magenta\n:advice\n:nonsense\n";
+  auto r = run_heed({"--json"}, input);
+  EXPECT_EQ(r.status, 1) << r.err;
+  const auto j = json_lines(r.out);
+  ASSERT_EQ(j.size(), 9U);
+  // Every line, whatever it is, has the plan and the episode count.
+  for (const auto& x : j) {
+    EXPECT_TRUE(x.contains("plan")) << x;
+    EXPECT_TRUE(x.contains("plan_violations")) << x;
+    EXPECT_TRUE(x.contains("episodes")) << x;
+    EXPECT_TRUE(x.contains("sequences")) << x;
+    EXPECT_TRUE(x.contains("input")) << x;
+  }
+  EXPECT_EQ(j[0]["kind"], "comment");
+  EXPECT_EQ(j[1]["kind"], "comment");
+  // The soft advice that hard advice rules out: the note the text shows is in notes.
+  auto text = run_heed({}, "the spacer before the shaft\npreferably the shaft before the spacer\n");
+  ASSERT_EQ(text.status, 0) << text.err;
+  const std::string note = "kept, but impossible to meet under hard advice: before(shaft, spacer) [soft, w=0.25]";
+  ASSERT_NE(text.out.find(note), std::string::npos) << text.out;
+  EXPECT_NE(std::find(j[3]["notes"].begin(), j[3]["notes"].end(), note), j[3]["notes"].end()) << j[3];
+  EXPECT_TRUE(j[3].contains("physical_sequences")) << j[3];
+  // :why: the physical precedence and the position in the plan, as the text says them.
+  const auto& why = j[4];
+  ASSERT_TRUE(why.contains("position")) << why;
+  const auto plan = why["plan"];
+  ASSERT_TRUE(why["position"].is_number()) << why;
+  EXPECT_EQ(plan[why["position"].get<std::size_t>() - 1], "lever");
+  EXPECT_EQ(why["physical"], nlohmann::json::parse(R"([["plate1","lever"],["lever","plate2"],["shaft","lever"]])"));
+  std::size_t physical = 0;
+  for (const auto& reason : why["reasons"]) physical += reason["physical"].get<bool>() ? 1 : 0;
+  EXPECT_EQ(physical, 3U);
+  auto why_text = run_heed({}, "the spacer before the shaft\npreferably the shaft before the spacer\n:why lever\n");
+  EXPECT_NE(why_text.out.find(fmt::format("lever is number {} in the current plan", why["position"].get<int>())),
+            std::string::npos)
+      << why_text.out;
+  EXPECT_NE(why_text.out.find("before(shaft, lever)  (physical precedence)"), std::string::npos) << why_text.out;
+  // :why spacer: its advice and where it came from.
+  bool from_advice = false;
+  for (const auto& reason : j[5]["reasons"])
+    if (!reason["physical"].get<bool>() && reason["advice"] == 1) from_advice = true;
+  EXPECT_TRUE(from_advice) << j[5];
+  // A failed line and an unknown command: the error and the state.
+  EXPECT_FALSE(j[6]["ok"].get<bool>());
+  EXPECT_EQ(j[6]["column"], 14);
+  EXPECT_FALSE(j[8]["ok"].get<bool>());
+  // :advice: the counts its text gives.
+  EXPECT_EQ(j[7]["advice"][0]["in_force"], 1);
+  EXPECT_TRUE(j[7].contains("part_constraints")) << j[7];
 }
 
 TEST(Repl, HelpSpeaksTheLoadedAssemblysWords) {

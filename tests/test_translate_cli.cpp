@@ -51,6 +51,20 @@ TEST(TranslateCli, Participant5Json) {
   EXPECT_EQ(j[7]["sequences"], 840);
 }
 
+// Issue 12, item 7: the "impossible to meet" note the text shows is in the JSON's notes.
+TEST(TranslateCli, ANoteOfTheTextIsInTheJsonNotes) {
+  const std::string input = "the spacer before the shaft\npreferably the shaft before the spacer\n";
+  const std::string note = "kept, but impossible to meet under hard advice: before(shaft, spacer) [soft, w=0.25]";
+  auto text = run_heed({"translate"}, input);
+  ASSERT_EQ(text.status, 0) << text.err;
+  ASSERT_NE(text.out.find(note), std::string::npos) << text.out;
+  auto r = run_heed({"translate", "--json"}, input);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = json_lines(r.out);
+  ASSERT_EQ(j.size(), 2U);
+  EXPECT_EQ(j[1]["notes"], nlohmann::json::array({"soft advice ('preferably'): weight 0.25, never a contradiction", note}));
+}
+
 TEST(TranslateCli, FailuresAreReportedAndChangeNothing) {
   auto r = run_heed({"translate", "--json"},
                     "the shaft before the spacer\nGreen before magenta\nthe spacer before the shaft\n\n"

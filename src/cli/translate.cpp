@@ -54,7 +54,7 @@ nlohmann::json outcome_json(const Assembly& a, const std::string& sentence, cons
   }
   j["left_out"] = o.left_out_ids;
   j["predicates"] = o.predicates_text;
-  j["notes"] = o.translation.notes;
+  j["notes"] = o.ok() ? o.notes : t.notes;
   j["soft"] = o.translation.soft;
   j["weight"] = o.translation.weight;
   if (o.ok() && o.added.id != 0) j["advice"] = o.added.id;

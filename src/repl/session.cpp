@@ -57,6 +57,13 @@ void add_state(const Session& s, const Snapshot& snap, nlohmann::json& j) {
   j["plan_complete"] = snap.plan.complete;
   j["episodes"] = snap.episodes;
   j["converged"] = snap.converged;
+  j["adapted_after"] = snap.adapted_after ? nlohmann::json(*snap.adapted_after) : nlohmann::json(nullptr);
+  j["violation_rate"] = snap.violation_rate;
+}
+
+/// What sequences_line() says, for JSON: the physically possible count beside `sequences`.
+void add_physical(const KnowledgeBase& kb, nlohmann::json& j) {
+  put_count(j, "physical_sequences", count_sequences(kb, true));
 }
 
 std::string plan_line(const Session& s, const Snapshot& snap) {
@@ -341,6 +348,7 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
     dialogue->refused();
     Reply f = failure(raw, d);
     f.json["kind"] = "advice";
+    if (outcome.translation.conflict) f.json["conflict"] = outcome.translation.conflict->message;
     put_count(f.json, "sequences", count_sequences(*kb, false));
     if (!t.readings_to_pick.empty()) {
       f.json["ambiguous"] = nlohmann::json::array();
@@ -391,7 +399,7 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
             {"added", added},
             {"left_out", ids(assembly, tr.left_out)},
             {"advice_id", outcome.added.id},
-            {"notes", tr.notes},
+            {"notes", outcome.notes},
             {"understood", tr.echo},
             {"ignored", tr.ignored},
             {"readings", tr.readings},
@@ -399,11 +407,15 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
             {"retracted", outcome.retracted},
             {"soft", tr.soft}};
   add_state(*this, *snap, r.json);
+  add_physical(*kb, r.json);
   return r;
 }
 
 Reply Session::handle_line(const std::string& raw) {
   Reply r = answer(raw);
+  // Every line's JSON carries the plan and the episode count (docs/repl.md): comments,
+  // commands and failed lines too, as the trainer is now (settled before a piped line).
+  if (!r.json.contains("plan")) add_state(*this, *trainer->snapshot(), r.json);
   if (r.json.value("kind", "") == "comment") return r;
   // A trainer whose thread failed trains no more: every answer says so, until :reset or
   // :load starts a new one. A piped answer given before the trainer settled depends on
@@ -529,13 +541,20 @@ Reply Session::answer(const std::string& raw) {
       t += fmt::format("  {:>2}. {}{}  ({} constraint{}{})\n", a.id, a.retracted ? "[retracted] " : "", a.text,
                        a.constraints.size(), a.constraints.size() == 1 ? "" : "s",
                        a.retracted ? "" : fmt::format(", {} first given here", in_force));
-      list.push_back({{"id", a.id}, {"sentence", a.text}, {"constraints", a.constraints.size()},
-                      {"retracted", a.retracted}, {"episode", a.episode}});
+      nlohmann::json item = {{"id", a.id},
+                             {"sentence", a.text},
+                             {"constraints", a.constraints.size()},
+                             {"retracted", a.retracted},
+                             {"episode", a.episode}};
+      if (!a.retracted) item["in_force"] = in_force;
+      list.push_back(std::move(item));
     }
     if (t.empty()) t = "no advice yet\n";
     r.text = t + fmt::format("{} part-level and {} action-level constraints in force", kb->part_constraint_count(),
                              kb->action_constraint_count());
     r.json["advice"] = list;
+    r.json["part_constraints"] = kb->part_constraint_count();
+    r.json["action_constraints"] = kb->action_constraint_count();
     return r;
   }
   if (cmd == "undo" || cmd == "forget") {
@@ -567,7 +586,9 @@ Reply Session::answer(const std::string& raw) {
     const auto sn = settle();
     r.text = fmt::format("retracted {}. \"{}\"\n{}\n{}", adv->id, adv->text, sequences_line(*kb), plan_line(*this, *sn));
     r.json["retracted"] = *id;
+    r.json["retracted_sentence"] = adv->text;
     add_state(*this, *sn, r.json);
+    add_physical(*kb, r.json);
     return r;
   }
   if (cmd == "why") {
@@ -585,12 +606,21 @@ Reply Session::answer(const std::string& raw) {
       const Advice* a = kb->find(c.source);
       const std::string why = a ? fmt::format("advice {}: \"{}\"", a->id, a->text) : "advice";
       t += fmt::format("  {}  ({})\n", describe(assembly, c), why);
-      reasons.push_back({{"constraint", describe(assembly, c)}, {"advice", c.source}});
+      reasons.push_back({{"constraint", describe(assembly, c)}, {"advice", c.source}, {"physical", false}});
     }
+    nlohmann::json physical = nlohmann::json::array();
     for (auto [b, af] : assembly.physical)
-      if (b == *p || af == *p) t += fmt::format("  before({}, {})  (physical precedence)\n", assembly.parts[b].id, assembly.parts[af].id);
+      if (b == *p || af == *p) {
+        const std::string c = fmt::format("before({}, {})", assembly.parts[b].id, assembly.parts[af].id);
+        t += fmt::format("  {}  (physical precedence)\n", c);
+        reasons.push_back({{"constraint", c}, {"advice", nullptr}, {"physical", true}});
+        physical.push_back({assembly.parts[b].id, assembly.parts[af].id});
+      }
     const auto sn = trainer->snapshot();
     const auto pos = std::find(sn->plan.parts.begin(), sn->plan.parts.end(), *p);
+    r.json["position"] = pos == sn->plan.parts.end() ? nlohmann::json(nullptr)
+                                                     : nlohmann::json(pos - sn->plan.parts.begin() + 1);
+    r.json["physical"] = physical;
     if (t.empty()) t = "  no advice mentions it: the agent places it where it is cheapest, in the fixed tie-breaking order\n";
     r.text = fmt::format("{} is {} in the current plan\n{}", arg,
                          pos == sn->plan.parts.end() ? std::string("not placed") : fmt::format("number {}", pos - sn->plan.parts.begin() + 1), t);
@@ -660,6 +690,7 @@ Reply Session::answer(const std::string& raw) {
     const auto sn = settle();
     r.text = "all advice forgotten; the agent starts again\n" + sequences_line(*kb) + "\n" + plan_line(*this, *sn);
     add_state(*this, *sn, r.json);
+    add_physical(*kb, r.json);
     return r;
   }
   if (cmd == "save") {
@@ -679,7 +710,7 @@ Reply Session::answer(const std::string& raw) {
                          kb->history().size() == 1 ? "" : "s", (*taken)->state.episodes, arg);
     r.json["file"] = arg;
     r.json["advice"] = kb->history().size();
-    r.json["episodes"] = (*taken)->state.episodes;
+    r.json["saved_episodes"] = (*taken)->state.episodes;
     return r;
   }
   if (cmd == "load") {
@@ -727,6 +758,7 @@ Reply Session::answer(const std::string& raw) {
     r.json["advice"] = kb->history().size();
     r.json["stored_episodes"] = stored_episodes;
     add_state(*this, *sn, r.json);
+    add_physical(*kb, r.json);
     return r;
   }
   if (cmd == "pace") {
