@@ -42,6 +42,7 @@ target_link_libraries(heed_store PUBLIC heed_core heed_learn PRIVATE SQLite::SQL
 # heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
 add_library(heed_repl
   repl/session.cpp
+  repl/outcome_json.cpp
   repl/examples.cpp
   repl/line_editor.cpp
   repl/questions.cpp

@@ -69,7 +69,7 @@ TEST(TranslateCli, FailuresAreReportedAndChangeNothing) {
   auto r = run_heed({"translate", "--json"},
                     "the shaft before the spacer\nGreen before magenta\nthe spacer before the shaft\n\n"
                     "the shaft before\n");
-  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.status, 1) << r.err;  // as the REPL: 1 when any line failed (issue 12, item 8)
   auto j = json_lines(r.out);
   ASSERT_EQ(j.size(), 5u);
   EXPECT_EQ(j[0]["sequences"], 181440);
@@ -86,8 +86,10 @@ TEST(TranslateCli, FailuresAreReportedAndChangeNothing) {
   EXPECT_EQ(j[2]["ok"], false);
   EXPECT_EQ(j[2]["column"], 1);
   EXPECT_NE(j[2]["error"].get<std::string>().find("advice 1: \"the shaft before the spacer\""), std::string::npos);
-  EXPECT_EQ(j[3]["ok"], false);
-  EXPECT_FALSE(j[3].contains("column"));
+  // A blank line is a comment, as in the REPL: not a failure.
+  EXPECT_EQ(j[3]["ok"], true);
+  EXPECT_EQ(j[3]["kind"], "comment");
+  EXPECT_FALSE(j[3].contains("error"));
   EXPECT_EQ(j[4]["ok"], false);
   EXPECT_EQ(j[4]["column"], 17);
   EXPECT_EQ(j[4]["sequences"], 181440);
@@ -133,13 +135,13 @@ TEST(TranslateCli, ErrorMessagesGolden) {
                     "xyzzy before the lever\n"
                     "the order of the shaft and the lever\n"
                     "the shaft ahed of the lever\n");
-  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.status, 1);
   test::expect_golden("translate_errors.txt", r.out);
 }
 
 TEST(TranslateCli, HugeLineGivesAClearMessage) {
   auto r = run_heed({"translate", "--json"}, std::string(100000, 'x') + "\n", 60);
-  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.status, 1) << r.err;
   auto j = json_lines(r.out);
   ASSERT_EQ(j.size(), 1u);
   EXPECT_EQ(j[0]["ok"], false);
@@ -172,6 +174,62 @@ TEST(TranslateCli, CountsCarryTheirKindAndBigExactCountsAllTheirDigits) {
   ASSERT_EQ(small.size(), 1u);
   EXPECT_EQ(small[0]["sequences"], 40320);  // up to 2^53 a JSON integer
   EXPECT_EQ(small[0]["sequences_kind"], "exact");
+}
+
+// Issue 12, item 8: one set of rules in heed and heed translate: the same JSON keys for the
+// same things (the old translate keys kept as aliases for one release), errors on standard
+// error as <stdin>:LINE:COL:, exit status 1 when any line failed.
+TEST(TranslateCli, TheSameKeysErrorsAndExitStatusAsTheRepl) {
+  const std::string input =
+      "Start with one yellow block\n"
+      "# a comment\n"
+      "Green before magenta\n"
+      "preferably the lever before the shaft\n"
+      "always position before assembling\n"
+      "the spacer before the shaft\n"
+      "the shaft before the spacer\n"
+      "the red pegs and the shaft in any order\n"
+      "\n"
+      "the shaft before\n"
+      "cancel that\n";
+  auto t = run_heed({"translate", "--json"}, input);
+  auto r = run_heed({"--json"}, input);
+  EXPECT_EQ(t.status, 1);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(t.err, r.err);
+  EXPECT_NE(t.err.find("<stdin>:3:14: unknown word 'magenta'"), std::string::npos) << t.err;
+  EXPECT_NE(t.err.find("<stdin>:10:17: expected a part"), std::string::npos) << t.err;
+  const auto tj = json_lines(t.out), rj = json_lines(r.out);
+  ASSERT_EQ(tj.size(), 11U);
+  ASSERT_EQ(rj.size(), 11U);
+  const char* shared[] = {"input", "ok", "kind", "added", "added_actions", "already_known", "left_out",
+                          "predicates", "notes", "soft", "weight", "advice_id", "retracted", "understood",
+                          "ignored", "readings", "resolved", "ambiguous", "error", "column", "conflict",
+                          "sequences", "sequences_kind"};
+  for (std::size_t i = 0; i < tj.size(); ++i) {
+    for (const char* key : shared) {
+      EXPECT_EQ(tj[i].contains(key), rj[i].contains(key)) << "line " << i + 1 << ", " << key << "\n" << tj[i] << "\n" << rj[i];
+      if (tj[i].contains(key) && rj[i].contains(key)) {
+        EXPECT_EQ(tj[i][key], rj[i][key]) << "line " << i + 1 << ", " << key;
+      }
+    }
+    // The keys of earlier releases, as aliases.
+    EXPECT_EQ(tj[i]["sentence"], tj[i]["input"]);
+    EXPECT_EQ(tj[i]["intent"], tj[i]["kind"]);
+    if (tj[i].contains("advice_id")) {
+      EXPECT_EQ(tj[i]["advice"], tj[i]["advice_id"]);
+    }
+  }
+  EXPECT_EQ(tj[0]["advice_id"], 1);
+  EXPECT_EQ(tj[1]["kind"], "comment");
+  EXPECT_EQ(tj[8]["kind"], "comment");
+  EXPECT_EQ(tj[4]["added_actions"].size(), 9U);
+  EXPECT_EQ(tj[10]["kind"], "correction");
+  EXPECT_TRUE(tj[6].contains("conflict")) << tj[6];
+  // The text output fails the same way.
+  auto text = run_heed({"translate"}, input);
+  EXPECT_EQ(text.status, 1);
+  EXPECT_EQ(text.err, t.err);
 }
 
 TEST(TranslateCli, UnusableArgumentsExit2) {

@@ -14,6 +14,7 @@
 #include "heed/count_json.hpp"
 #include "heed/constraints.hpp"
 #include "heed/counting.hpp"
+#include "repl/outcome_json.hpp"
 #include "repl/questions.hpp"
 
 namespace heed::cli {
@@ -25,59 +26,28 @@ struct TranslateOptions {
   bool json = false;
 };
 
-nlohmann::json outcome_json(const Assembly& a, const std::string& sentence, const AdviceOutcome& o,
-                            const SequenceCount& count, const KnowledgeBase& kb_for_answers) {
-  nlohmann::json j;
+/// One line's JSON: the REPL's keys (repl/outcome_json.hpp), the answer to a question, the
+/// note on talk, the count, and the keys of earlier releases as aliases.
+nlohmann::json line_json(const Assembly& a, const std::string& sentence, const AdviceOutcome& o,
+                         const SequenceCount& count, const KnowledgeBase& kb_for_answers) {
+  nlohmann::json j = repl::outcome_json(a, sentence, o);
   const Translation& t = o.translation;
-  j["sentence"] = sentence;
-  j["ok"] = o.ok();
-  j["intent"] = t.intent == Intent::Advice       ? "advice"
-                : t.intent == Intent::Question   ? "question"
-                : t.intent == Intent::Correction ? "correction"
-                                                 : "chat";
   if (t.intent == Intent::Question) {
     j["question"] = true;
     const repl::Answer ans = repl::answer(t.question, kb_for_answers);
     j["answer"] = ans.text;
     j["answer_facts"] = ans.json;
   }
-  j["added"] = nlohmann::json::array();
-  j["added_actions"] = nlohmann::json::array();
-  if (o.ok()) {
-    for (const auto& c : o.added.added) {
-      if (c.level == Constraint::Level::Part)
-        j["added"].push_back({a.parts[c.before].id, a.parts[c.after].id});
-      else
-        j["added_actions"].push_back(
-            {a.parts[c.part].id, std::string(to_string(c.p)), std::string(to_string(c.q))});
-    }
-  }
-  j["left_out"] = o.left_out_ids;
-  j["predicates"] = o.predicates_text;
-  j["notes"] = o.ok() ? o.notes : t.notes;
-  j["soft"] = o.translation.soft;
-  j["weight"] = o.translation.weight;
-  if (o.ok() && o.added.id != 0) j["advice"] = o.added.id;
-  j["retracted"] = o.retracted;
-  if (o.ok() && !t.echo.empty()) j["understood"] = t.echo;
-  j["ignored"] = t.ignored;
-  j["readings"] = t.readings;
-  j["resolved"] = t.resolved;
-  if (!t.readings_to_pick.empty()) {
-    j["ambiguous"] = nlohmann::json::array();
-    for (const auto& r : t.readings_to_pick) j["ambiguous"].push_back(r.echo);
-  }
+  if (t.intent == Intent::Chat) j["note"] = o.text;
   put_count(j, "sequences", count);
-  if (t.intent == Intent::Chat) {
-    j["chat"] = true;
-    j["note"] = o.text;
-  } else if (!o.ok() && t.intent != Intent::Question) {
-    const Diagnostic* d = o.translation.error ? &*o.translation.error : nullptr;
-    j["error"] = d ? d->message : o.message();
-    if (d && d->column > 0) j["column"] = d->column;
-    if (o.translation.conflict) j["conflict"] = o.translation.conflict->message;
-  }
+  repl::add_translate_aliases(j);
   return j;
+}
+
+/// A blank line or a `#` comment: not a sentence (as in the REPL).
+bool is_comment(const std::string& line) {
+  const auto b = line.find_first_not_of(" \t\r\n");
+  return b == std::string::npos || line[b] == '#';
 }
 
 int run_translate(const TranslateOptions& opt, Io& io) {
@@ -87,14 +57,26 @@ int run_translate(const TranslateOptions& opt, Io& io) {
   KnowledgeBase kb(a);
   Dialogue dialogue(a);
   std::string line;
-  for (bool first = true; std::getline(io.in, line); first = false) {
-    if (first) strip_bom_in_place(line);
+  std::size_t line_no = 0;
+  int failures = 0;
+  while (std::getline(io.in, line)) {
+    ++line_no;
+    if (line_no == 1) strip_bom_in_place(line);
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (is_comment(line)) {
+      if (opt.json) {
+        nlohmann::json j = {{"input", line}, {"ok", true}, {"kind", "comment"}};
+        put_count(j, "sequences", count_sequences(kb, /*with_physical=*/false));
+        repl::add_translate_aliases(j);
+        io.out << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+      }
+      continue;
+    }
     const AdviceOutcome o = give_advice(dialogue, kb, line);
     const SequenceCount count = count_sequences(kb, /*with_physical=*/false);
     if (opt.json) {
       // Invalid UTF-8 in the sentence is replaced in the JSON text, never an exception.
-      io.out << outcome_json(a, line, o, count, kb).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+      io.out << line_json(a, line, o, count, kb).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     } else {
       std::string shown = line;  // control characters would garble the terminal
       for (auto& c : shown)
@@ -103,8 +85,15 @@ int run_translate(const TranslateOptions& opt, Io& io) {
       if (o.translation.intent == Intent::Question) text = repl::answer(o.translation.question, kb).text;
       fmt::print(io.out, "> {}\n{}\n  sequences (advice only): {}\n", shown, text, count.text());
     }
+    io.out.flush();
+    // As the REPL: a failed line is an error on standard error, and the exit status is 1.
+    if (repl::failed(o)) {
+      ++failures;
+      const Diagnostic d = repl::outcome_error(o);
+      fmt::print(io.err, "<stdin>:{}:{}: {}\n", line_no, d.column, d.message);
+    }
   }
-  return 0;
+  return failures == 0 ? 0 : 1;
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "heed/counting.hpp"
 #include "heed/graph.hpp"
 #include "repl/examples.hpp"
+#include "repl/outcome_json.hpp"
 #include "repl/sparkline.hpp"
 
 namespace heed::repl {
@@ -341,19 +342,12 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   const std::string sentence = pending_line;
   auto outcome = carry_out(t, *kb, sentence, static_cast<std::int64_t>(before->episodes));
   if (!outcome.ok()) {
-    Diagnostic d;
-    if (outcome.translation.error) d = *outcome.translation.error;
-    else d.message = outcome.message();
-    if (d.column == 0) d.column = 1;
     dialogue->refused();
-    Reply f = failure(raw, d);
-    f.json["kind"] = "advice";
-    if (outcome.translation.conflict) f.json["conflict"] = outcome.translation.conflict->message;
-    put_count(f.json, "sequences", count_sequences(*kb, false));
-    if (!t.readings_to_pick.empty()) {
-      f.json["ambiguous"] = nlohmann::json::array();
-      for (const auto& x : t.readings_to_pick) f.json["ambiguous"].push_back(x.echo);
-    }
+    Reply f;
+    f.ok = false;
+    f.error = outcome_error(outcome);
+    f.text = f.error->message;
+    f.json = outcome_json(assembly, raw, outcome);  // the keys of heed translate --json
     add_state(*this, *trainer->snapshot(), f.json);
     return f;
   }
@@ -388,24 +382,7 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   if (!text.empty() && text.back() != '\n') text += '\n';
   text += sequences_line(*kb) + "\n" + plan_line(*this, *snap);
   r.text = text;
-  nlohmann::json added = nlohmann::json::array();
-  for (const auto& c : outcome.added.added)
-    if (c.level == Constraint::Level::Part)
-      added.push_back({assembly.parts[c.before].id, assembly.parts[c.after].id});
-  const Translation& tr = outcome.translation;
-  r.json = {{"input", raw},
-            {"ok", true},
-            {"kind", tr.intent == Intent::Correction ? "correction" : "advice"},
-            {"added", added},
-            {"left_out", ids(assembly, tr.left_out)},
-            {"advice_id", outcome.added.id},
-            {"notes", outcome.notes},
-            {"understood", tr.echo},
-            {"ignored", tr.ignored},
-            {"readings", tr.readings},
-            {"resolved", tr.resolved},
-            {"retracted", outcome.retracted},
-            {"soft", tr.soft}};
+  r.json = outcome_json(assembly, raw, outcome);  // the keys of heed translate --json
   add_state(*this, *snap, r.json);
   add_physical(*kb, r.json);
   return r;
