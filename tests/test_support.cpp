@@ -67,5 +67,31 @@ TEST(PtyProcess, EnvironmentIsPassedToTheProgram) {
   EXPECT_EQ(p.wait_exit(), 0);
 }
 
+TEST(RenderTerminal, ShowsWhatAPersonSees) {
+  // Carriage return and erase: the second prompt replaces the first in place.
+  auto s = render_terminal("heed [adapting]> red bef\r\x1b[Kheed [ready]> red bef");
+  ASSERT_EQ(s.lines.size(), 1U);
+  EXPECT_EQ(s.cursor_line(), "heed [ready]> red bef");
+  EXPECT_EQ(s.column, std::string("heed [ready]> red bef").size());
+  // Without them, one after the other: what the garbled redraw looked like.
+  EXPECT_EQ(render_terminal("heed [adapting]> red befheed [ready]> red bef").cursor_line(),
+            "heed [adapting]> red befheed [ready]> red bef");
+  // Lines, backspace, cursor movement, deleting, modes and UTF-8.
+  s = render_terminal("one\r\ntwo\x1b[?2004h\r\nab\bX\x1b[3Dq\x1b[2Cz\x1b[1P \xe2\x86\x92 x\x1b[1D\x1b[K");
+  ASSERT_EQ(s.lines.size(), 3U);
+  EXPECT_EQ(s.lines[0], "one");
+  EXPECT_EQ(s.lines[1], "two");
+  EXPECT_EQ(s.lines[2], "qX z \xe2\x86\x92");
+  EXPECT_EQ(s.row, 2U);
+  EXPECT_EQ(s.column, 7U);
+  EXPECT_EQ(render_terminal("abcd\x1b[3D\x1b[1P").cursor_line(), "acd");
+  EXPECT_EQ(render_terminal("abcd\x1b[3D\x1b[2@").cursor_line(), "a  bcd");
+  // Autowrap at the last column.
+  s = render_terminal("abcdef", 4);
+  ASSERT_EQ(s.lines.size(), 2U);
+  EXPECT_EQ(s.lines[0], "abcd");
+  EXPECT_EQ(s.lines[1], "ef");
+}
+
 }  // namespace
 }  // namespace heed::test

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "support/test_support.hpp"
 
@@ -11,8 +12,13 @@ namespace {
 /// The REPL on a pseudo-terminal, with its history under `state_dir`.
 class Pty : public test::PtyProcess {
  public:
-  explicit Pty(const std::string& state_dir)
-      : PtyProcess({test::heed_binary(), "--seed", "5"}, {{"XDG_STATE_HOME", state_dir}, {"TERM", "xterm"}}) {}
+  explicit Pty(const std::string& state_dir, std::vector<std::string> extra = {})
+      : PtyProcess(args(std::move(extra)), {{"XDG_STATE_HOME", state_dir}, {"TERM", "xterm"}}) {}
+  static std::vector<std::string> args(std::vector<std::string> extra) {
+    std::vector<std::string> a = {test::heed_binary(), "--seed", "5"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
   /// Waits for the next prompt: keys typed while the REPL works on a line meet a terminal
   /// in cooked mode (as with any readline program), so a test types only at a prompt.
   /// (The prompt looked for comes after the last text waited for.)
@@ -54,6 +60,52 @@ TEST(Terminal, CtrlCClearsTheLine) {
   ASSERT_TRUE(t.wait_for("sequences left: 362880")) << t.screen();
   ASSERT_TRUE(t.wait_prompt()) << t.screen();
   ASSERT_TRUE(t.type(":quit\r"));
+  EXPECT_EQ(t.wait_exit(), 0);
+}
+
+// Issue 12, item 3: when the trainer settled, the new prompt was written after the
+// half-typed line ("heed [adapting]> red befheed [ready]> red bef"), and at start-up after
+// the old prompt ("heed [adapting]> heed [ready]>"). The prompt changes in place. At 4
+// episodes a second the trainer needs seconds to settle, long after the keys are typed; and
+// whenever it settles, the screen must end the same way, so the test waits on output only.
+TEST(Terminal, ThePromptChangesInPlaceKeepingTheHalfTypedLine) {
+  test::TempDir state;
+  Pty t(state.path(), {"--pace", "4"});
+  ASSERT_TRUE(t.wait_for("heed [adapting]> ")) << t.screen();
+  ASSERT_TRUE(t.type("red bef"));
+  ASSERT_TRUE(t.wait_after("red bef", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.wait_after("heed [ready]> ", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.wait_after("red bef", t.last_match())) << t.screen();  // the line, redrawn after the prompt
+  const auto screen = test::render_terminal(t.screen());
+  EXPECT_EQ(screen.cursor_line(), "heed [ready]> red bef") << t.screen();
+  EXPECT_EQ(screen.column, std::string("heed [ready]> red bef").size());
+  // What is typed next goes on the same line, and the whole of it is what is read.
+  ASSERT_TRUE(t.type("ore the lever\r"));
+  ASSERT_TRUE(t.wait_for("understood:")) << t.screen();
+  ASSERT_TRUE(t.wait_prompt()) << t.screen();
+  ASSERT_TRUE(t.type(":quit\r"));
+  EXPECT_EQ(t.wait_exit(), 0);
+  const auto end = test::render_terminal(t.screen());
+  std::size_t typed = 0;
+  for (const auto& line : end.lines) {
+    EXPECT_EQ(line.find("]> heed ["), std::string::npos) << "a prompt written after a prompt: " << line;
+    EXPECT_EQ(line.find("befheed"), std::string::npos) << line;
+    typed += line == "heed [ready]> red before the lever" ? 1 : 0;
+  }
+  EXPECT_EQ(typed, 1U) << t.screen();
+  const std::string history = test::read_file(state.file("heed/history"));
+  EXPECT_NE(history.find("red before the lever"), std::string::npos) << history;
+}
+
+TEST(Terminal, AtStartUpThePromptChangesInPlace) {
+  test::TempDir state;
+  Pty t(state.path(), {"--pace", "4"});
+  ASSERT_TRUE(t.wait_for("heed [adapting]> ")) << t.screen();
+  ASSERT_TRUE(t.wait_after("heed [ready]> ", t.last_match())) << t.screen();
+  const auto screen = test::render_terminal(t.screen());
+  EXPECT_EQ(screen.cursor_line(), "heed [ready]>") << t.screen();  // (trailing blank trimmed)
+  EXPECT_EQ(screen.column, std::string("heed [ready]> ").size());
+  ASSERT_TRUE(t.type("\x04"));
   EXPECT_EQ(t.wait_exit(), 0);
 }
 

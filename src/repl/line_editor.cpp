@@ -134,8 +134,12 @@ std::optional<std::string> LineEditor::read_line(const std::function<std::string
       if (on_wake) on_wake();
       const std::string now = prompt();
       if (now != shown) {
+        // The prompt changes in place: the line as it is shown (prompt and half-typed text)
+        // is erased from its first column, and readline draws it anew with the new prompt;
+        // the text, the cursor and the undo list are readline's and stay as they were.
         shown = now;
         rl_set_prompt(shown.c_str());
+        rl_clear_visible_line();
         rl_forced_update_display();
       }
     }
@@ -152,17 +156,14 @@ std::optional<std::string> LineEditor::read_line(const std::function<std::string
 }
 
 void LineEditor::print_above(const std::string& text) {
-  const int saved_point = rl_point;
-  char* saved = rl_copy_text(0, rl_end);
-  rl_save_prompt();
-  rl_replace_line("", 0);
-  rl_redisplay();
-  std::fputs(text.c_str(), rl_outstream ? rl_outstream : stdout);
-  rl_restore_prompt();
-  rl_replace_line(saved, 0);
-  rl_point = saved_point;
-  rl_redisplay();
-  std::free(saved);
+  // Erase the line as shown (from its first column), print, and draw prompt and half-typed
+  // line again below, where the cursor now is.
+  std::FILE* out = rl_outstream ? rl_outstream : stdout;
+  rl_clear_visible_line();
+  std::fputs(text.c_str(), out);
+  if (!text.empty() && text.back() != '\n') std::fputc('\n', out);
+  std::fflush(out);
+  rl_forced_update_display();
 }
 
 }  // namespace heed::repl

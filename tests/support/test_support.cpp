@@ -123,6 +123,102 @@ int wait_child(pid_t pid, std::chrono::milliseconds timeout) {
   return -1;
 }
 
+TerminalScreen render_terminal(const std::string& bytes, std::size_t columns) {
+  std::vector<std::vector<std::string>> cells(1);  // one string per cell: a UTF-8 character
+  std::size_t row = 0, col = 0;
+  bool wrap_pending = false;  // a character in the last column: the next one wraps
+  auto line = [&]() -> std::vector<std::string>& {
+    while (cells.size() <= row) cells.emplace_back();
+    return cells[row];
+  };
+  auto put = [&](std::string ch) {
+    if (wrap_pending) {
+      ++row;
+      col = 0;
+      wrap_pending = false;
+    }
+    auto& l = line();
+    if (l.size() <= col) l.resize(col + 1, " ");
+    l[col] = std::move(ch);
+    if (col + 1 >= columns) wrap_pending = true;
+    else ++col;
+  };
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    const auto c = static_cast<unsigned char>(bytes[i]);
+    if (c == '\r') {
+      col = 0;
+      wrap_pending = false;
+    } else if (c == '\n') {
+      ++row;
+      wrap_pending = false;
+      line();
+    } else if (c == '\b') {
+      if (col > 0) --col;
+      wrap_pending = false;
+    } else if (c == 0x1b && i + 1 < bytes.size()) {
+      const char kind = bytes[++i];
+      if (kind == '[') {  // CSI: parameters, then a final byte
+        std::string params;
+        while (i + 1 < bytes.size() && !(bytes[i + 1] >= 0x40 && bytes[i + 1] <= 0x7e)) params += bytes[++i];
+        if (i + 1 >= bytes.size()) break;
+        const char final = bytes[++i];
+        if (!params.empty() && params[0] == '?') continue;  // modes (bracketed paste, cursor keys)
+        const std::size_t n = params.empty() ? 1 : static_cast<std::size_t>(std::max(1, std::atoi(params.c_str())));
+        const int p0 = params.empty() ? 0 : std::atoi(params.c_str());
+        auto& l = line();
+        wrap_pending = false;
+        switch (final) {
+          case 'K':  // erase in line
+            if (p0 == 0 && l.size() > col) l.resize(col);
+            else if (p0 == 1) for (std::size_t k = 0; k <= col && k < l.size(); ++k) l[k] = " ";
+            else if (p0 == 2) l.clear();
+            break;
+          case 'J':  // erase below (0) or everything (2)
+            if (p0 == 0) {
+              if (l.size() > col) l.resize(col);
+              cells.resize(row + 1);
+            } else if (p0 == 2) {
+              for (auto& x : cells) x.clear();
+            }
+            break;
+          case 'C': col = std::min(columns - 1, col + n); break;
+          case 'D': col = col >= n ? col - n : 0; break;
+          case 'A': row = row >= n ? row - n : 0; break;
+          case 'B': row += n; line(); break;
+          case 'G': col = std::min(columns, n) - 1; break;
+          case 'P':  // delete characters
+            if (col < l.size()) l.erase(l.begin() + static_cast<std::ptrdiff_t>(col),
+                                        l.begin() + static_cast<std::ptrdiff_t>(std::min(l.size(), col + n)));
+            break;
+          case '@':  // insert blanks
+            if (col < l.size()) l.insert(l.begin() + static_cast<std::ptrdiff_t>(col), n, " ");
+            break;
+          default: break;  // colours and the rest do not move text
+        }
+      } else if (kind == ']') {  // OSC: up to BEL or ST
+        while (i + 1 < bytes.size() && bytes[i + 1] != '\a' && !(bytes[i + 1] == 0x1b)) ++i;
+        if (i + 1 < bytes.size() && bytes[i + 1] == '\a') ++i;
+      }
+      // other two-byte escapes (keypad modes) change nothing on the screen
+    } else if (c >= 0x20 && c != 0x7f) {
+      std::string ch(1, static_cast<char>(c));
+      if (c >= 0xc0)
+        while (i + 1 < bytes.size() && (static_cast<unsigned char>(bytes[i + 1]) & 0xc0) == 0x80) ch += bytes[++i];
+      put(std::move(ch));
+    }
+  }
+  TerminalScreen screen;
+  for (const auto& l : cells) {
+    std::string text;
+    for (const auto& ch : l) text += ch;
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    screen.lines.push_back(std::move(text));
+  }
+  screen.row = row;
+  screen.column = col;
+  return screen;
+}
+
 PtyProcess::PtyProcess(const std::vector<std::string>& argv, const std::vector<std::pair<std::string, std::string>>& env) {
   winsize ws{};
   ws.ws_row = 40;

@@ -86,6 +86,18 @@ class PtyProcess {
   std::size_t last_match_ = 0;
 };
 
+/// What a terminal shows after `bytes` (a program's output on a pseudo-terminal): a small
+/// emulator for what readline and heed write (printable text and UTF-8, CR, LF, BS, autowrap
+/// at `columns`, and the CSI sequences for erasing and moving the cursor; other escapes are
+/// ignored), so that a test can check the screen a person sees, not the bytes that drew it.
+struct TerminalScreen {
+  std::vector<std::string> lines;  ///< without trailing blanks
+  std::size_t row = 0, column = 0;  ///< the cursor
+  /// The line the cursor is on.
+  const std::string& cursor_line() const { return lines[row]; }
+};
+TerminalScreen render_terminal(const std::string& bytes, std::size_t columns = 160);
+
 /// The heed binary as a running child with its standard input and output on pipes that the
 /// test keeps open: write a line, read the answer line, kill it at any moment (issue 6's
 /// durability tests). Standard error goes to a file. The destructor kills what still runs.
