@@ -1,10 +1,18 @@
-// :help's example sentences, built from the loaded assembly's own words (issue 12, item 13).
+// :help's example sentences, built from the loaded assembly's own words (issue 12, item 13),
+// and every example sentence and sample session of README.md, docs/*.md and :help, run and
+// compared with the text of the documentation (issue 12, item 6), so that docs cannot drift.
 #include "repl/examples.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <filesystem>
+#include <regex>
 #include <set>
 #include <sstream>
+#include <cstring>
+#include <optional>
 
 #include "heed/generate.hpp"
 #include "support/test_support.hpp"
@@ -75,8 +83,8 @@ TEST(Examples, PyramidHasNoCranfieldWords) {
   for (const char* cranfield : {"shaft", "peg", "pegs", "faceplate", "lever", "spacer", "yellow faceplate"})
     for (const auto& e : ex) EXPECT_EQ(e.find(cranfield), std::string::npos) << e;
   EXPECT_EQ(ex, (std::vector<std::string>{"The red blocks before the blue blocks.", "Start with a red block.", "The yellow block last.",
-                                            "Don't place the red block before the blue block.",
-                                            "Preferably put the blue block before the red block."}));
+                                            "Don't place the blue block before the red block.",
+                                            "Preferably put the red block before the yellow block."}));
 }
 
 TEST(Examples, AGeneratedAssembly) {
@@ -98,6 +106,257 @@ TEST(Examples, HelpTextGolden) {
   for (const std::string name : {"cranfield", "pyramid"}) {
     const Assembly a = test::builtin(name);
     test::expect_golden("help_examples_" + name + ".txt", help_text(a, Translator(a)));
+  }
+}
+
+// ---- the documentation's examples ----
+
+/// A code block of a Markdown file: fenced (```) or indented by four spaces, its lines
+/// without the block's indentation.
+struct Block {
+  std::string where;  ///< file:line of its first line
+  std::vector<std::string> lines;
+};
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> v;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+std::string trim(std::string s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+std::vector<Block> code_blocks(const std::string& relative) {
+  const auto lines = split_lines(test::read_file(test::source_path(relative)));
+  std::vector<Block> blocks;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string t = trim(lines[i]);
+    if (t.rfind("```", 0) == 0) {  // fenced: strip the fence's own indentation
+      const std::size_t indent = lines[i].find('`');
+      Block b{relative + ":" + std::to_string(i + 2), {}};
+      for (++i; i < lines.size() && trim(lines[i]).rfind("```", 0) != 0; ++i)
+        b.lines.push_back(lines[i].size() >= indent ? lines[i].substr(indent) : trim(lines[i]));
+      blocks.push_back(std::move(b));
+    } else if (lines[i].rfind("    ", 0) == 0 && !t.empty() && (i == 0 || trim(lines[i - 1]).empty())) {
+      Block b{relative + ":" + std::to_string(i + 1), {}};
+      for (; i < lines.size() && (lines[i].rfind("    ", 0) == 0 || trim(lines[i]).empty()); ++i)
+        b.lines.push_back(lines[i].size() >= 4 ? lines[i].substr(4) : std::string());
+      while (!b.lines.empty() && b.lines.back().empty()) b.lines.pop_back();
+      blocks.push_back(std::move(b));
+    }
+  }
+  return blocks;
+}
+
+/// Every line of `expected` appears in `actual`, in this order: "..." alone stands for any
+/// lines, a line ending in "..." for any line that starts with the rest.
+testing::AssertionResult appears_in_order(const std::vector<std::string>& expected, const std::string& actual) {
+  const auto got = split_lines(actual);
+  std::size_t at = 0;
+  for (const auto& want : expected) {
+    if (trim(want) == "..." || trim(want).empty()) continue;
+    const bool prefix = want.size() > 3 && want.compare(want.size() - 3, 3, "...") == 0;
+    const std::string w = prefix ? want.substr(0, want.size() - 3) : want;
+    while (at < got.size() && !(prefix ? got[at].rfind(w, 0) == 0 : got[at] == w)) ++at;
+    if (at == got.size()) return testing::AssertionFailure() << "the documented line\n  " << want << "\nis not in\n" << actual;
+    ++at;
+  }
+  return testing::AssertionSuccess();
+}
+
+constexpr const char* kDocs[] = {"README.md",        "docs/repl.md",       "docs/grammar.md", "docs/persistence.md",
+                                 "docs/assemblies.md", "docs/experiments.md", "docs/learning.md", "docs/performance.md",
+                                 "docs/design.md"};
+
+bool starts_with(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+/// The REPL's prompt at the start of a documented line: what follows is typed.
+std::optional<std::string> typed(const std::string& line) {
+  for (const char* p : {"heed [ready]> ", "heed [adapting]> ", "heed [stuck]> "})
+    if (starts_with(line, p)) return line.substr(std::strlen(p));
+  return std::nullopt;
+}
+
+/// The assembly a documented command names (-a/--assembly), else Cranfield.
+std::vector<std::string> assembly_args(const std::vector<std::string>& lines) {
+  static const std::regex a(R"((?:--assembly|-a) ([A-Za-z0-9_./-]+))");
+  for (const auto& l : lines) {
+    std::smatch m;
+    if (starts_with(l, "$ ") && std::regex_search(l, m, a)) {
+      const std::string v = m[1];
+      return {"--assembly", v.find('/') != std::string::npos ? test::source_path(v) : v};
+    }
+  }
+  return {};
+}
+
+// A sample REPL session (lines after a `heed [ready]> ` prompt are typed) is piped into heed
+// and its documented answers must appear in what heed prints, in order.
+TEST(DocExamples, EverySampleReplSessionRunsAsDocumented) {
+  std::size_t sessions = 0;
+  for (const char* doc : kDocs)
+    for (const auto& b : code_blocks(doc)) {
+      if (std::none_of(b.lines.begin(), b.lines.end(), [](const std::string& l) { return typed(l).has_value(); }))
+        continue;
+      ++sessions;
+      test::TempDir dir;
+      std::string input;
+      std::vector<std::string> expected;
+      bool started = false;
+      for (const auto& l : b.lines) {
+        if (auto t = typed(l)) {
+          started = true;
+          std::string line = *t;
+          // Files a command writes go to a temporary directory.
+          static const std::regex file_command(R"(^(:graph|:save|:load) (\S+)$)");
+          std::smatch m;
+          if (std::regex_match(line, m, file_command)) line = std::string(m[1]) + " " + dir.file(m[2]);
+          input += line + "\n";
+        } else if (started) {
+          expected.push_back(l);
+        }
+      }
+      auto r = test::run_heed(assembly_args(b.lines), input);
+      EXPECT_EQ(r.status, 0) << b.where << "\n" << r.err;
+      EXPECT_TRUE(appears_in_order(expected, r.out)) << b.where;
+    }
+  EXPECT_GE(sessions, 2U);  // README.md and docs/repl.md
+}
+
+// A `heed translate` transcript (its `> ` lines are the sentences) is run as one dialogue
+// and must print what the documentation shows, in order.
+TEST(DocExamples, EveryTranslateTranscriptRunsAsDocumented) {
+  std::size_t transcripts = 0;
+  for (const char* doc : kDocs)
+    for (const auto& b : code_blocks(doc)) {
+      const auto first = std::find_if(b.lines.begin(), b.lines.end(), [](const std::string& l) { return !trim(l).empty(); });
+      if (first == b.lines.end()) continue;
+      const bool command = starts_with(*first, "$ ") && first->find("heed translate") != std::string::npos;
+      if (!command && !starts_with(*first, "> ")) continue;
+      ++transcripts;
+      std::string input;
+      std::vector<std::string> expected;
+      bool continued = false;  // a command line ending in a backslash goes on
+      for (const auto& l : b.lines) {
+        if (starts_with(l, "$ ") || continued) {
+          continued = !l.empty() && l.back() == '\\';
+          continue;
+        }
+        if (starts_with(l, "> ")) input += l.substr(2) + "\n";
+        expected.push_back(l);
+      }
+      std::vector<std::string> args = {"translate"};
+      for (auto& a : assembly_args(b.lines)) args.push_back(a);
+      auto r = test::run_heed(args, input);
+      EXPECT_TRUE(appears_in_order(expected, r.out)) << b.where;
+    }
+  EXPECT_GE(transcripts, 5U);
+}
+
+// A documented `printf '...' | heed --json` runs: one JSON object per line, exit 0.
+TEST(DocExamples, EveryPipedJsonCommandRuns) {
+  std::size_t commands = 0;
+  static const std::regex piped(R"(^\$ printf '([^']*)' \| heed --json$)");
+  for (const char* doc : kDocs)
+    for (const auto& b : code_blocks(doc))
+      for (const auto& l : b.lines) {
+        std::smatch m;
+        if (!std::regex_match(l, m, piped)) continue;
+        ++commands;
+        const std::string input = std::regex_replace(std::string(m[1]), std::regex(R"(\\n)"), "\n");
+        auto r = test::run_heed({"--json"}, input);
+        EXPECT_EQ(r.status, 0) << b.where << ": " << l << "\n" << r.err;
+        const auto lines = test::json_lines(r.out);
+        EXPECT_EQ(lines.size(), static_cast<std::size_t>(std::count(input.begin(), input.end(), '\n'))) << l;
+        for (const auto& j : lines) EXPECT_TRUE(j["ok"].get<bool>()) << b.where << ": " << j;
+      }
+  EXPECT_GE(commands, 1U);
+}
+
+/// The quoted sentences of README.md's paragraph on how workers talk, in order.
+std::vector<std::string> readme_sentences() {
+  const std::string readme = test::read_file(test::source_path("README.md"));
+  const auto b = readme.find("Workers talk the way they talk:");
+  const auto e = readme.find("Heed says back", b);
+  EXPECT_NE(b, std::string::npos);
+  EXPECT_NE(e, std::string::npos);
+  std::string para = readme.substr(b, e - b);
+  std::replace(para.begin(), para.end(), '\n', ' ');
+  std::vector<std::string> v;
+  static const std::regex quoted("\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(para.begin(), para.end(), quoted); it != std::sregex_iterator(); ++it)
+    v.push_back((*it)[1]);
+  return v;
+}
+
+// README.md's example sentences, said in its order to one dialogue on Cranfield: each is
+// understood (advice or a correction accepted, a question answered), none fails.
+TEST(DocExamples, ReadmeSentencesAreUnderstoodInOrder) {
+  const auto sentences = readme_sentences();
+  ASSERT_GE(sentences.size(), 8U);
+  std::string input;
+  for (const auto& s : sentences) input += s + "\n";
+  auto r = test::run_heed({"translate", "--json"}, input);
+  EXPECT_EQ(r.status, 0) << r.err;
+  const auto j = test::json_lines(r.out);
+  ASSERT_EQ(j.size(), sentences.size());
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string kind = j[i]["kind"];
+    EXPECT_TRUE(kind == "question" || j[i]["ok"].get<bool>()) << sentences[i] << "\n" << j[i];
+    EXPECT_NE(kind, "chat") << sentences[i];
+  }
+}
+
+/// The sentences of :help (the examples, then "Ask, and correct yourself"), in order.
+std::vector<std::string> help_sentences(const std::string& help) {
+  std::vector<std::string> v;
+  const auto lines = split_lines(help);
+  enum { None, Examples, Ask } part = None;
+  for (const auto& l : lines) {
+    if (l.find("you could say:") != std::string::npos) { part = Examples; continue; }
+    if (starts_with(l, "Ask, and correct yourself")) { part = Ask; continue; }
+    if (starts_with(l, "\"It\"") || starts_with(l, "Commands")) { part = None; continue; }
+    if (part == None || trim(l).empty()) continue;
+    // Sentences are separated by two or more spaces; a note in brackets is not said.
+    std::string rest = trim(l);
+    for (std::size_t k; !rest.empty(); rest = k == std::string::npos ? std::string() : trim(rest.substr(k))) {
+      k = rest.find("  ");
+      std::string s = trim(rest.substr(0, k));
+      if (!s.empty() && s.front() != '(') v.push_back(s);
+    }
+  }
+  return v;
+}
+
+// :help's sentences, said in its order to one dialogue: the examples are accepted, the
+// questions answered, the corrections carried out (a test of the whole manual, not only of
+// each example on an empty knowledge base).
+TEST(DocExamples, HelpSentencesWorkInOrder) {
+  for (const std::string name : {"cranfield", "pyramid"}) {
+    const Assembly a = test::builtin(name);
+    const Translator tr(a);
+    const auto sentences = help_sentences(help_text(a, tr));
+    ASSERT_GE(sentences.size(), 10U) << name;
+    KnowledgeBase kb(a);
+    Dialogue d(tr);
+    std::size_t questions = 0, corrections = 0;
+    for (const auto& s : sentences) {
+      const AdviceOutcome o = give_advice(d, kb, s);
+      if (o.translation.intent == Intent::Question) {
+        ++questions;
+        continue;
+      }
+      EXPECT_NE(o.translation.intent, Intent::Chat) << name << ": " << s;
+      EXPECT_TRUE(o.ok()) << name << ": " << s << "\n" << o.message();
+      corrections += o.translation.intent == Intent::Correction ? 1 : 0;
+    }
+    EXPECT_GE(questions, 4U) << name;
+    EXPECT_GE(corrections, 3U) << name;
   }
 }
 

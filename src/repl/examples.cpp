@@ -46,11 +46,13 @@ std::string sentence_case(std::string s) {
   return s + ".";
 }
 
-/// Tries candidates on an empty knowledge base and takes the best: understood, adding a
-/// constraint, leaving out no part and needing no note; else the first understood at all.
+/// Tries candidates and takes the best: understood on an empty knowledge base and after the
+/// examples taken so far (a worker may well say them in the order :help shows them), adding
+/// a constraint, leaving out no part and needing no note; else the first understood both
+/// ways; else the first understood on an empty knowledge base.
 class Picker {
  public:
-  Picker(const Assembly& a, const Translator& t) : assembly_(a), translator_(t), after_(a.size()) {
+  Picker(const Assembly& a, const Translator& t) : assembly_(a), translator_(t), said_(a), after_(a.size()) {
     // after_[x]: the parts the physics puts after x (transitively).
     for (bool grew = true; grew;) {
       grew = false;
@@ -66,12 +68,15 @@ class Picker {
 
   /// `soft`: the note that soft advice always gets is expected.
   void take(std::vector<std::string>& out, const std::vector<std::string>& candidates, bool soft = false) {
-    std::optional<std::string> fallback;
+    std::optional<std::string> fallback, alone;
     std::size_t tried = 0;
     for (const auto& c : candidates) {
       if (std::find(taken_.begin(), taken_.end(), c) != taken_.end()) continue;
       if (++tried > kMaxTries) break;
-      KnowledgeBase kb(assembly_);
+      KnowledgeBase empty(assembly_);
+      if (!give_advice(translator_, empty, c).ok()) continue;
+      if (!alone) alone = c;
+      KnowledgeBase kb = said_;
       const AdviceOutcome o = give_advice(translator_, kb, c);
       if (!o.ok()) continue;
       // Soft advice is never refused: refuse here what the physics cannot do.
@@ -88,9 +93,12 @@ class Picker {
       }
       if (!fallback) fallback = c;
     }
+    if (!fallback) fallback = alone;
     if (fallback) {
       taken_.push_back(*fallback);
       out.push_back(sentence_case(*fallback));
+      KnowledgeBase kb = said_;
+      if (give_advice(translator_, kb, *fallback).ok()) said_ = std::move(kb);
     }
   }
 
@@ -98,6 +106,7 @@ class Picker {
   static constexpr std::size_t kMaxTries = 64;  // bounded on a 128-part assembly
   const Assembly& assembly_;
   const Translator& translator_;
+  KnowledgeBase said_;  ///< the examples taken so far, said in order
   std::vector<PartSet> after_;
   std::vector<std::string> taken_;
 };
