@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <cstring>
@@ -184,13 +183,11 @@ std::optional<std::string> typed(const std::string& line) {
 
 /// The assembly a documented command names (-a/--assembly), else Cranfield.
 std::vector<std::string> assembly_args(const std::vector<std::string>& lines) {
-  static const std::regex a(R"((?:--assembly|-a) ([A-Za-z0-9_./-]+))");
   for (const auto& l : lines) {
-    std::smatch m;
-    if (starts_with(l, "$ ") && std::regex_search(l, m, a)) {
-      const std::string v = m[1];
-      return {"--assembly", v.find('/') != std::string::npos ? test::source_path(v) : v};
-    }
+    if (!starts_with(l, "$ ")) continue;
+    std::istringstream words(l);
+    for (std::string w, prev; words >> w; prev = w)
+      if (prev == "--assembly" || prev == "-a") return {"--assembly", w.find('/') != std::string::npos ? test::source_path(w) : w};
   }
   return {};
 }
@@ -213,9 +210,9 @@ TEST(DocExamples, EverySampleReplSessionRunsAsDocumented) {
           started = true;
           std::string line = *t;
           // Files a command writes go to a temporary directory.
-          static const std::regex file_command(R"(^(:graph|:save|:load) (\S+)$)");
-          std::smatch m;
-          if (std::regex_match(line, m, file_command)) line = std::string(m[1]) + " " + dir.file(m[2]);
+          for (const char* c : {":graph ", ":save ", ":load "})
+            if (starts_with(line, c) && line.find(' ', std::strlen(c)) == std::string::npos)
+              line = std::string(c) + dir.file(line.substr(std::strlen(c)));
           input += line + "\n";
         } else if (started) {
           expected.push_back(l);
@@ -261,14 +258,25 @@ TEST(DocExamples, EveryTranslateTranscriptRunsAsDocumented) {
 // A documented `printf '...' | heed --json` runs: one JSON object per line, exit 0.
 TEST(DocExamples, EveryPipedJsonCommandRuns) {
   std::size_t commands = 0;
-  static const std::regex piped(R"(^\$ printf '([^']*)' \| heed --json$)");
+  const std::string head = "$ printf '", tail = "' | heed --json";
   for (const char* doc : kDocs)
     for (const auto& b : code_blocks(doc))
       for (const auto& l : b.lines) {
-        std::smatch m;
-        if (!std::regex_match(l, m, piped)) continue;
+        if (!starts_with(l, head.c_str()) || l.size() < head.size() + tail.size() ||
+            l.compare(l.size() - tail.size(), tail.size(), tail) != 0)
+          continue;
+        const std::string format = l.substr(head.size(), l.size() - head.size() - tail.size());
+        if (format.find('\'') != std::string::npos) continue;
         ++commands;
-        const std::string input = std::regex_replace(std::string(m[1]), std::regex(R"(\\n)"), "\n");
+        std::string input;
+        for (std::size_t k = 0; k < format.size(); ++k) {
+          if (format[k] == '\\' && k + 1 < format.size() && format[k + 1] == 'n') {
+            input += '\n';
+            ++k;
+          } else {
+            input += format[k];
+          }
+        }
         auto r = test::run_heed({"--json"}, input);
         EXPECT_EQ(r.status, 0) << b.where << ": " << l << "\n" << r.err;
         const auto lines = test::json_lines(r.out);
@@ -288,9 +296,12 @@ std::vector<std::string> readme_sentences() {
   std::string para = readme.substr(b, e - b);
   std::replace(para.begin(), para.end(), '\n', ' ');
   std::vector<std::string> v;
-  static const std::regex quoted("\"([^\"]+)\"");
-  for (auto it = std::sregex_iterator(para.begin(), para.end(), quoted); it != std::sregex_iterator(); ++it)
-    v.push_back((*it)[1]);
+  for (std::size_t open = para.find('"'); open != std::string::npos; open = para.find('"', open)) {
+    const std::size_t close = para.find('"', open + 1);
+    if (close == std::string::npos) break;
+    v.push_back(para.substr(open + 1, close - open - 1));
+    open = close + 1;
+  }
   return v;
 }
 
