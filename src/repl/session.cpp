@@ -19,6 +19,7 @@
 #include "heed/counting.hpp"
 #include "heed/graph.hpp"
 #include "repl/examples.hpp"
+#include "repl/outcome_json.hpp"
 #include "repl/sparkline.hpp"
 
 namespace heed::repl {
@@ -57,6 +58,13 @@ void add_state(const Session& s, const Snapshot& snap, nlohmann::json& j) {
   j["plan_complete"] = snap.plan.complete;
   j["episodes"] = snap.episodes;
   j["converged"] = snap.converged;
+  j["adapted_after"] = snap.adapted_after ? nlohmann::json(*snap.adapted_after) : nlohmann::json(nullptr);
+  j["violation_rate"] = snap.violation_rate;
+}
+
+/// What sequences_line() says, for JSON: the physically possible count beside `sequences`.
+void add_physical(const KnowledgeBase& kb, nlohmann::json& j) {
+  put_count(j, "physical_sequences", count_sequences(kb, true));
 }
 
 std::string plan_line(const Session& s, const Snapshot& snap) {
@@ -219,11 +227,12 @@ std::optional<Diagnostic> Session::adopt(const store::Database& from) {
   hyper = from.settings().hyper;
   options.seed = from.settings().seed;
   ready = std::make_unique<learn::Learner>(std::move(learner).value());
+  ready_progress = store::resume_progress(*ck, kb->constraints());
   return std::nullopt;
 }
 
-void CheckpointSink::write(const learn::Learner& learner, std::uint64_t ticket) {
-  auto e = db->save_checkpoint(store::make_checkpoint(learner, ticket));
+void CheckpointSink::write(const learn::Learner& learner, std::uint64_t ticket, const learn::TrainingProgress& progress) {
+  auto e = db->save_checkpoint(store::make_checkpoint(learner, ticket, progress));
   std::lock_guard lock(mutex);
   if (e) {
     error = std::move(e);
@@ -253,21 +262,27 @@ void Session::start_trainer() {
     auto own = store::Database::open(db->path(), store::Mode::ReadWrite, &assembly);
     if (own) {
       sink->db = std::make_unique<store::Database>(std::move(own).value());
-      checkpoint = [s = sink](const learn::Learner& l, std::uint64_t t) { s->write(l, t); };
+      checkpoint = [s = sink](const learn::Learner& l, std::uint64_t t, const learn::TrainingProgress& p) {
+        s->write(l, t, p);
+      };
     } else {
       sink->error = own.error();
     }
   }
   // A resumed learner is already on the current constraints, with its visit counts: it is
-  // not re-advised (that would reset the counts).
+  // not re-advised (that would reset the counts), and the trainer goes on with the stored
+  // progress (an idle session stays idle).
   const bool resumed = ready != nullptr;
   std::shared_ptr<learn::Learner> prepared(std::move(ready));
+  std::optional<learn::TrainingProgress> progress;
+  if (resumed) progress = std::move(ready_progress);
+  ready_progress.reset();
   trainer = std::make_unique<LearnerTrainer>(
       [a, hp, m, seed, prepared] {
         if (prepared) return std::make_unique<learn::Learner>(std::move(*prepared));
         return std::make_unique<learn::Learner>(*a, hp, m, seed);
       },
-      settings, notify, std::move(checkpoint));
+      settings, notify, std::move(checkpoint), std::move(progress));
   ticket = 0;
   if (!resumed && !kb->constraints().empty()) ticket = trainer->advise(kb->constraints());
 }
@@ -327,18 +342,12 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   const std::string sentence = pending_line;
   auto outcome = carry_out(t, *kb, sentence, static_cast<std::int64_t>(before->episodes));
   if (!outcome.ok()) {
-    Diagnostic d;
-    if (outcome.translation.error) d = *outcome.translation.error;
-    else d.message = outcome.message();
-    if (d.column == 0) d.column = 1;
     dialogue->refused();
-    Reply f = failure(raw, d);
-    f.json["kind"] = "advice";
-    put_count(f.json, "sequences", count_sequences(*kb, false));
-    if (!t.readings_to_pick.empty()) {
-      f.json["ambiguous"] = nlohmann::json::array();
-      for (const auto& x : t.readings_to_pick) f.json["ambiguous"].push_back(x.echo);
-    }
+    Reply f;
+    f.ok = false;
+    f.error = outcome_error(outcome);
+    f.text = f.error->message;
+    f.json = outcome_json(assembly, raw, outcome);  // the keys of heed translate --json
     add_state(*this, *trainer->snapshot(), f.json);
     return f;
   }
@@ -373,30 +382,17 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   if (!text.empty() && text.back() != '\n') text += '\n';
   text += sequences_line(*kb) + "\n" + plan_line(*this, *snap);
   r.text = text;
-  nlohmann::json added = nlohmann::json::array();
-  for (const auto& c : outcome.added.added)
-    if (c.level == Constraint::Level::Part)
-      added.push_back({assembly.parts[c.before].id, assembly.parts[c.after].id});
-  const Translation& tr = outcome.translation;
-  r.json = {{"input", raw},
-            {"ok", true},
-            {"kind", tr.intent == Intent::Correction ? "correction" : "advice"},
-            {"added", added},
-            {"left_out", ids(assembly, tr.left_out)},
-            {"advice_id", outcome.added.id},
-            {"notes", tr.notes},
-            {"understood", tr.echo},
-            {"ignored", tr.ignored},
-            {"readings", tr.readings},
-            {"resolved", tr.resolved},
-            {"retracted", outcome.retracted},
-            {"soft", tr.soft}};
+  r.json = outcome_json(assembly, raw, outcome);  // the keys of heed translate --json
   add_state(*this, *snap, r.json);
+  add_physical(*kb, r.json);
   return r;
 }
 
 Reply Session::handle_line(const std::string& raw) {
   Reply r = answer(raw);
+  // Every line's JSON carries the plan and the episode count (docs/repl.md): comments,
+  // commands and failed lines too, as the trainer is now (settled before a piped line).
+  if (!r.json.contains("plan")) add_state(*this, *trainer->snapshot(), r.json);
   if (r.json.value("kind", "") == "comment") return r;
   // A trainer whose thread failed trains no more: every answer says so, until :reset or
   // :load starts a new one. A piped answer given before the trainer settled depends on
@@ -494,6 +490,8 @@ Reply Session::answer(const std::string& raw) {
         100.0 * sn->violation_rate, sparkline(sn->rate_history),
         sn->converged ? "converged: the trainer idles until new advice" : sn->idle ? "idle: training budget spent" : "training");
     r.json["method"] = std::string(learn::to_string(method));
+    r.json["seed"] = options.seed;
+    r.json["episodes_since_advice"] = sn->episodes_since_advice;
     r.json["epsilon"] = sn->epsilon;
     r.json["alpha"] = sn->alpha;
     r.json["violation_rate"] = sn->violation_rate;
@@ -520,13 +518,20 @@ Reply Session::answer(const std::string& raw) {
       t += fmt::format("  {:>2}. {}{}  ({} constraint{}{})\n", a.id, a.retracted ? "[retracted] " : "", a.text,
                        a.constraints.size(), a.constraints.size() == 1 ? "" : "s",
                        a.retracted ? "" : fmt::format(", {} first given here", in_force));
-      list.push_back({{"id", a.id}, {"sentence", a.text}, {"constraints", a.constraints.size()},
-                      {"retracted", a.retracted}, {"episode", a.episode}});
+      nlohmann::json item = {{"id", a.id},
+                             {"sentence", a.text},
+                             {"constraints", a.constraints.size()},
+                             {"retracted", a.retracted},
+                             {"episode", a.episode}};
+      if (!a.retracted) item["in_force"] = in_force;
+      list.push_back(std::move(item));
     }
     if (t.empty()) t = "no advice yet\n";
     r.text = t + fmt::format("{} part-level and {} action-level constraints in force", kb->part_constraint_count(),
                              kb->action_constraint_count());
     r.json["advice"] = list;
+    r.json["part_constraints"] = kb->part_constraint_count();
+    r.json["action_constraints"] = kb->action_constraint_count();
     return r;
   }
   if (cmd == "undo" || cmd == "forget") {
@@ -558,7 +563,9 @@ Reply Session::answer(const std::string& raw) {
     const auto sn = settle();
     r.text = fmt::format("retracted {}. \"{}\"\n{}\n{}", adv->id, adv->text, sequences_line(*kb), plan_line(*this, *sn));
     r.json["retracted"] = *id;
+    r.json["retracted_sentence"] = adv->text;
     add_state(*this, *sn, r.json);
+    add_physical(*kb, r.json);
     return r;
   }
   if (cmd == "why") {
@@ -576,12 +583,21 @@ Reply Session::answer(const std::string& raw) {
       const Advice* a = kb->find(c.source);
       const std::string why = a ? fmt::format("advice {}: \"{}\"", a->id, a->text) : "advice";
       t += fmt::format("  {}  ({})\n", describe(assembly, c), why);
-      reasons.push_back({{"constraint", describe(assembly, c)}, {"advice", c.source}});
+      reasons.push_back({{"constraint", describe(assembly, c)}, {"advice", c.source}, {"physical", false}});
     }
+    nlohmann::json physical = nlohmann::json::array();
     for (auto [b, af] : assembly.physical)
-      if (b == *p || af == *p) t += fmt::format("  before({}, {})  (physical precedence)\n", assembly.parts[b].id, assembly.parts[af].id);
+      if (b == *p || af == *p) {
+        const std::string c = fmt::format("before({}, {})", assembly.parts[b].id, assembly.parts[af].id);
+        t += fmt::format("  {}  (physical precedence)\n", c);
+        reasons.push_back({{"constraint", c}, {"advice", nullptr}, {"physical", true}});
+        physical.push_back({assembly.parts[b].id, assembly.parts[af].id});
+      }
     const auto sn = trainer->snapshot();
     const auto pos = std::find(sn->plan.parts.begin(), sn->plan.parts.end(), *p);
+    r.json["position"] = pos == sn->plan.parts.end() ? nlohmann::json(nullptr)
+                                                     : nlohmann::json(pos - sn->plan.parts.begin() + 1);
+    r.json["physical"] = physical;
     if (t.empty()) t = "  no advice mentions it: the agent places it where it is cheapest, in the fixed tie-breaking order\n";
     r.text = fmt::format("{} is {} in the current plan\n{}", arg,
                          pos == sn->plan.parts.end() ? std::string("not placed") : fmt::format("number {}", pos - sn->plan.parts.begin() + 1), t);
@@ -636,25 +652,30 @@ Reply Session::answer(const std::string& raw) {
     // Stopped first: its last checkpoint goes in before the session is emptied. The learner
     // is kept until the reset is recorded: a reset that fails goes on training it.
     auto learner = trainer->take_learner();
+    auto progress = trainer->released_progress();
     if (db)
       if (auto e = db->replace_session({}, std::nullopt, settings())) {
         ready = std::move(learner);
+        ready_progress = std::move(progress);
         start_trainer();
         return command_error(raw, fmt::format("nothing was reset: {}", format_as(*e)));
       }
     kb = std::make_unique<KnowledgeBase>(assembly);
     ready.reset();
+    ready_progress.reset();
     start_trainer();
     const auto sn = settle();
     r.text = "all advice forgotten; the agent starts again\n" + sequences_line(*kb) + "\n" + plan_line(*this, *sn);
     add_state(*this, *sn, r.json);
+    add_physical(*kb, r.json);
     return r;
   }
   if (cmd == "save") {
     if (arg.empty()) return command_error(raw, ":save needs the name of a new file, e.g. :save monday.heed");
     auto taken = std::make_shared<std::optional<store::Checkpoint>>();
     const std::uint64_t t = ticket;
-    if (!trainer->with_learner([taken, t](const learn::Learner& l) { *taken = store::make_checkpoint(l, t); },
+    if (!trainer->with_learner([taken, t](const learn::Learner& l,
+                                          const learn::TrainingProgress& p) { *taken = store::make_checkpoint(l, t, p); },
                                std::chrono::seconds(30)) ||
         !taken->has_value())
       return command_error(raw, "the trainer did not hand over its fitness values; nothing was saved");
@@ -666,7 +687,7 @@ Reply Session::answer(const std::string& raw) {
                          kb->history().size() == 1 ? "" : "s", (*taken)->state.episodes, arg);
     r.json["file"] = arg;
     r.json["advice"] = kb->history().size();
-    r.json["episodes"] = (*taken)->state.episodes;
+    r.json["saved_episodes"] = (*taken)->state.episodes;
     return r;
   }
   if (cmd == "load") {
@@ -674,11 +695,13 @@ Reply Session::answer(const std::string& raw) {
     auto in = store::Database::open(arg, store::Mode::ReadOnly, &assembly);
     if (!in) return command_error(raw, format_as(in.error()));
     // Check everything before the running session is touched.
+    std::uint64_t stored_episodes = 0;  // what the file holds, reported as it is
     {
       KnowledgeBase probe(assembly);
       if (auto e = in->restore_into(probe)) return command_error(raw, format_as(*e));
       auto ck = in->checkpoint();
       if (!ck) return command_error(raw, format_as(ck.error()));
+      if (*ck) stored_episodes = (*ck)->state.episodes;
       auto l = store::restore_learner(assembly, in->settings(), *ck, probe.constraints(), arg);
       if (!l) return command_error(raw, format_as(l.error()));
     }
@@ -691,7 +714,10 @@ Reply Session::answer(const std::string& raw) {
       else if (!ck) e = ck.error();
       else e = db->replace_session(*advice, *ck, in->settings());
       if (e) {
-        if (auto back = adopt(*db)) ready.reset();
+        if (auto back = adopt(*db)) {
+          ready.reset();
+          ready_progress.reset();
+        }
         start_trainer();
         return command_error(raw, fmt::format("nothing was loaded: {}", format_as(*e)));
       }
@@ -703,11 +729,13 @@ Reply Session::answer(const std::string& raw) {
     start_trainer();
     const auto sn = settle();
     r.text = fmt::format("loaded {} piece{} of advice and the fitness values after {} episodes from {}\n{}\n{}",
-                         kb->history().size(), kb->history().size() == 1 ? "" : "s", sn->episodes, arg,
+                         kb->history().size(), kb->history().size() == 1 ? "" : "s", stored_episodes, arg,
                          sequences_line(*kb), plan_line(*this, *sn));
     r.json["file"] = arg;
     r.json["advice"] = kb->history().size();
+    r.json["stored_episodes"] = stored_episodes;
     add_state(*this, *sn, r.json);
+    add_physical(*kb, r.json);
     return r;
   }
   if (cmd == "pace") {
