@@ -642,11 +642,13 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     if (out[comma].text != ",") continue;
     std::size_t end = comma + 1;
     while (end < out.size() && out[end].word) ++end;
-    std::vector<std::string> tail;
-    for (std::size_t k = comma + 1; k < end; ++k)
-      if (!v.quiet.count(out[k].text) || out[k].canonical) tail.push_back(out[k].text);
-    const bool all = tail == std::vector<std::string>{"them"};
-    const bool one = tail == std::vector<std::string>{"one", "them"} && end == out.size();
+    std::array<const std::string*, 3> tail{};  // the clause's words that are not quiet, up to three
+    std::size_t said = 0;
+    for (std::size_t k = comma + 1; k < end && said < tail.size(); ++k)
+      if (out[k].canonical || !v.quiet.count(out[k].text)) tail[said++] = &out[k].text;
+    const bool all = said == 1 && *tail[0] == "them";
+    const bool one = said == 2 && *tail[0] == "one" && *tail[1] == "them" && end == out.size();
+    if (!all && !one) continue;
     std::size_t ref = 0;
     while (ref < comma && !(out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all" ||
                             out[ref].adjective || noun_start_in(out, ref)))
