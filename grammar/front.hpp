@@ -13,6 +13,7 @@
 #include "grammar/ast.hpp"
 #include "heed/assembly.hpp"
 #include "heed/diagnostic.hpp"
+#include "heed/edit_distance.hpp"
 #include "heed/partset.hpp"
 
 namespace heed::grammar {
@@ -147,9 +148,6 @@ inline bool is_ascii_word(char32_t c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
 }
 }  // namespace detail
-
-/// Optimal string alignment distance (edits and adjacent transpositions).
-std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// The closest known words to `word` by edit distance (at most 3), best first.
 std::vector<std::string> suggestions(std::string_view word, const Vocabulary& vocabulary);

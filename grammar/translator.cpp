@@ -339,6 +339,7 @@ Translator::Translator(const Assembly& assembly)
     : vocabulary_(std::make_shared<const grammar::Vocabulary>(grammar::make_vocabulary(assembly))) {}
 Translator::~Translator() = default;
 Translator::Translator(const Translator&) = default;
+const std::vector<std::string>& Translator::known_words() const { return vocabulary_->known_words; }
 Translator& Translator::operator=(const Translator&) = default;
 
 namespace {

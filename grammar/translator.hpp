@@ -100,6 +100,10 @@ class Translator {
   /// questions and corrections are recognised.
   Translation translate(std::string_view sentence, const KnowledgeBase& kb, const DialogueContext& context) const;
   const grammar::Vocabulary& vocabulary() const { return *vocabulary_; }
+  /// Every single word the grammar reads on this assembly (the lexicon's words, their
+  /// inflections and spellings, and the assembly's colours and names), sorted: what Tab
+  /// completion offers.
+  const std::vector<std::string>& known_words() const;
 
  private:
   std::shared_ptr<const grammar::Vocabulary> vocabulary_;

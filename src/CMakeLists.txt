@@ -14,6 +14,7 @@ add_library(heed_core
   core/closure.cpp
   core/constraints.cpp
   core/counting.cpp
+  core/edit_distance.cpp
   core/potential.cpp
   core/generate.cpp
   core/graph.cpp
@@ -42,6 +43,7 @@ target_link_libraries(heed_store PUBLIC heed_core heed_learn PRIVATE SQLite::SQL
 # heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
 add_library(heed_repl
   repl/session.cpp
+  repl/commands.cpp
   repl/examples.cpp
   repl/line_editor.cpp
   repl/questions.cpp

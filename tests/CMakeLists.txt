@@ -55,6 +55,7 @@ heed_add_test(test_normalise LIBS heed_grammar)
 heed_add_test(test_resolver LIBS heed_grammar)
 heed_add_test(test_paraphrase LIBS heed_grammar)
 heed_add_test(test_questions LIBS heed_repl)
+heed_add_test(test_commands LIBS heed_repl)
 
 # Language understanding measured on the corpora with the shared judge (docs/grammar.md):
 # the development set must stay at its level, and the measuring-only set is reported.

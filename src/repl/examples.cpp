@@ -8,7 +8,7 @@
 #include <map>
 #include <optional>
 
-#include "repl/manual.hpp"
+#include "repl/commands.hpp"
 
 namespace heed::repl {
 
@@ -230,7 +230,7 @@ std::string help_text(const Assembly& a, const Translator& t) {
       "\"It\", \"them\", \"the same goes for ...\" and \"next, ...\" refer to the line before.\n",
       one, other);
   text += "\n";
-  text += kCommandHelp;
+  text += commands_help();
   return text;
 }
 

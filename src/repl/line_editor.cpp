@@ -1,4 +1,5 @@
 #include "repl/line_editor.hpp"
+#include "repl/commands.hpp"
 
 #include <poll.h>
 #include <readline/history.h>
@@ -38,20 +39,17 @@ void on_line(char* line) {
 }
 
 char* complete_word(const char* text, int state) {
+  static std::vector<std::string> matches;
   static std::size_t index = 0;
-  static std::size_t length = 0;
   if (state == 0) {
+    matches = g_words != nullptr ? repl::complete(*g_words, text) : std::vector<std::string>{};
     index = 0;
-    length = std::strlen(text);
   }
-  while (g_words != nullptr && index < g_words->size()) {
-    const std::string& w = (*g_words)[index++];
-    if (w.compare(0, length, text) == 0) return strdup(w.c_str());
-  }
+  if (index < matches.size()) return strdup(matches[index++].c_str());
   return nullptr;
 }
 
-char** complete(const char* text, int /*start*/, int /*end*/) {
+char** complete_line(const char* text, int /*start*/, int /*end*/) {
   rl_attempted_completion_over = 1;  // no file-name completion
   return rl_completion_matches(text, complete_word);
 }
@@ -80,7 +78,7 @@ LineEditor::LineEditor(std::string history_file, std::vector<std::string> words)
   rl_readline_name = "heed";
   rl_catch_signals = 0;
   rl_catch_sigwinch = 1;
-  rl_attempted_completion_function = complete;
+  rl_attempted_completion_function = complete_line;
   using_history();
   stifle_history(kHistoryCap);
   if (!history_file_.empty()) {
@@ -149,20 +147,6 @@ std::optional<std::string> LineEditor::read_line(const std::function<std::string
     }
   }
   return result;
-}
-
-void LineEditor::print_above(const std::string& text) {
-  const int saved_point = rl_point;
-  char* saved = rl_copy_text(0, rl_end);
-  rl_save_prompt();
-  rl_replace_line("", 0);
-  rl_redisplay();
-  std::fputs(text.c_str(), rl_outstream ? rl_outstream : stdout);
-  rl_restore_prompt();
-  rl_replace_line(saved, 0);
-  rl_point = saved_point;
-  rl_redisplay();
-  std::free(saved);
 }
 
 }  // namespace heed::repl

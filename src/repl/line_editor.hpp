@@ -10,7 +10,7 @@ namespace heed::repl {
 
 class LineEditor {
  public:
-  /// `history_file` empty: no persistent history. `words`: for Tab completion.
+  /// `history_file` empty: no persistent history. `words`: what Tab completes (completion_words()).
   LineEditor(std::string history_file, std::vector<std::string> words);
   ~LineEditor();
   LineEditor(const LineEditor&) = delete;
@@ -20,9 +20,6 @@ class LineEditor {
   /// (after draining it) and redraws with prompt() if it changed. nullopt on end of input.
   std::optional<std::string> read_line(const std::function<std::string()>& prompt, int wake_fd,
                                        const std::function<void()>& on_wake);
-
-  /// Prints text above the prompt, keeping the half-typed line.
-  void print_above(const std::string& text);
 
   /// The capped, persistent history file: $XDG_STATE_HOME/heed/history, or
   /// ~/.local/state/heed/history.

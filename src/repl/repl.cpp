@@ -11,48 +11,13 @@
 
 #include "heed/bom.hpp"
 #include "heed/counting.hpp"
+#include "repl/commands.hpp"
 #include "repl/line_editor.hpp"
 #include "repl/session.hpp"
 
 namespace heed::repl {
 
 namespace {
-
-constexpr const char* kKeywords[] = {
-    "before",   "after",     "start",     "begin",     "end",        "finish",     "with",     "first",
-    "last",     "then",      "finally",   "place",     "put",        "assemble",   "mount",    "install",
-    "insert",   "all",       "both",      "every",     "each",       "the",        "one",      "other",
-    "remaining", "and",      "prior",     "ahead",     "following",  "precedes",   "follows",  "comes",
-    "goes",     "must",      "should",    "only",      "order",      "any",        "never",    "don't",
-    "preferably", "ideally", "possible",  "position",  "grasp",      "transport",  "release",  "assembling",
-    "positioning", "grasping", "transporting", "releasing", "always", "parts",     "objects",  "blocks",
-    "pieces",   "components"};
-constexpr const char* kCommands[] = {":help", ":plan",  ":status", ":advice", ":undo",  ":forget",
-                                     ":why",  ":graph", ":count",  ":reset",  ":quit",  ":pace",
-                                     ":save", ":load"};
-
-std::vector<std::string> completion_words(const Assembly& a) {
-  std::vector<std::string> w(std::begin(kKeywords), std::end(kKeywords));
-  w.insert(w.end(), std::begin(kCommands), std::end(kCommands));
-  auto add_words = [&](const std::string& phrase) {
-    std::size_t start = 0;
-    while (start <= phrase.size()) {
-      const auto sp = phrase.find(' ', start);
-      const auto word = phrase.substr(start, sp == std::string::npos ? std::string::npos : sp - start);
-      if (!word.empty()) w.push_back(word);
-      if (sp == std::string::npos) break;
-      start = sp + 1;
-    }
-  };
-  for (const auto& p : a.parts) {
-    w.push_back(p.id);
-    add_words(p.colour);
-    add_words(p.name);
-    add_words(p.plural);
-    for (const auto& s : p.synonyms) add_words(s);
-  }
-  return w;
-}
 
 void report_failure(const Session& s, const Reply& r, std::size_t line_no, Streams& io) {
   const Diagnostic& d = *r.error;
@@ -117,7 +82,7 @@ int run_terminal(const ReplOptions& options, Streams& io) {
     io.out.flush();
   }
   {
-    LineEditor editor(LineEditor::default_history_file(), completion_words(s.assembly));
+    LineEditor editor(LineEditor::default_history_file(), completion_words(s.assembly, *s.translator));
     for (bool first = true;; first = false) {
       auto line = editor.read_line([&] { return s.prompt(); }, wake[0], [&] { pending.store(false); });
       if (!line) {

@@ -18,6 +18,7 @@
 #include "heed/count_json.hpp"
 #include "heed/counting.hpp"
 #include "heed/graph.hpp"
+#include "repl/commands.hpp"
 #include "repl/examples.hpp"
 #include "repl/sparkline.hpp"
 
@@ -427,306 +428,333 @@ Reply Session::answer(const std::string& raw) {
 
   if (line.front() != ':') return handle_sentence(raw, line);
 
-  // ---- commands ----
+  // ---- commands: one table (repl/commands.cpp) dispatches ----
   std::istringstream words(line.substr(1));
-  std::string cmd, arg, extra;
-  words >> cmd;
-  std::getline(words >> std::ws, arg);
-  arg = trim(arg);
-  r.json = {{"input", raw}, {"ok", true}, {"command", cmd}};
-  auto snap = [&] { return settle(); };
+  CommandCall call{raw, {}, {}};
+  words >> call.name;
+  std::getline(words >> std::ws, call.arg);
+  call.arg = trim(call.arg);
+  r.json = {{"input", raw}, {"ok", true}, {"command", call.name}};
+  const Command* command = find_command(call.name);
+  if (command == nullptr) return command_error(raw, unknown_command(call.name));
   // A command given words it does not take changes nothing: ":reset now" is an error, not a reset.
-  static constexpr std::string_view kNoArgument[] = {"help", "h", "?", "quit", "q", "exit", "plan",
-                                                     "status", "advice", "count", "reset"};
-  if (!arg.empty() && std::find(std::begin(kNoArgument), std::end(kNoArgument), cmd) != std::end(kNoArgument))
-    return command_error(raw, fmt::format(":{} takes no argument, not '{}'", cmd, arg));
-  // ":undo N" means what it says: advice N, as ":forget N".
-  if (cmd == "undo" && !arg.empty()) cmd = "forget";
-
-  if (cmd == "help" || cmd == "h" || cmd == "?") {
-    if (help.empty()) help = help_text(assembly, *translator);  // built once, in this assembly's words
-    r.text = help;
-    r.json["help"] = r.text;
-    return r;
-  }
-  if (cmd == "quit" || cmd == "q" || cmd == "exit") {
-    r.quit = true;
-    return r;
-  }
-  if (cmd == "plan") {
-    const auto sn = snap();
-    std::string t = plan_line(*this, *sn) + "\n";
-    nlohmann::json actions = nlohmann::json::array();
-    std::size_t step = 0;
-    PartIndex current = static_cast<PartIndex>(assembly.size());
-    std::vector<std::string> current_actions;
-    auto flush = [&] {
-      if (current < assembly.size())
-        t += fmt::format("  {:>2}. {:<14} {}\n", ++step, assembly.parts[current].id, fmt::join(current_actions, ", "));
-      current_actions.clear();
-    };
-    for (auto [part, act] : sn->plan.actions) {
-      if (part != current) {
-        flush();
-        current = part;
-      }
-      current_actions.emplace_back(to_string(act));
-      actions.push_back({{"part", assembly.parts[part].id}, {"action", std::string(to_string(act))}});
-    }
-    flush();
-    nlohmann::json violated = nlohmann::json::array();
-    for (const auto& c : sn->plan.violated) {
-      t += fmt::format("  violates {}\n", describe(assembly, c));
-      violated.push_back(describe(assembly, c));
-    }
-    r.text = t;
-    r.json["actions"] = actions;
-    r.json["violated"] = violated;
-    add_state(*this, *sn, r.json);
-    return r;
-  }
-  if (cmd == "status") {
-    const auto sn = trainer->snapshot();
-    r.text = fmt::format(
-        "method {}, seed {}; {} training episodes, {} since the last advice; epsilon {}, alpha {:.3g}\n"
-        "recent violation rate {:.1f}%  {}\n{}",
-        learn::to_string(method), options.seed, sn->episodes, sn->episodes_since_advice, sn->epsilon, sn->alpha,
-        100.0 * sn->violation_rate, sparkline(sn->rate_history),
-        sn->converged ? "converged: the trainer idles until new advice" : sn->idle ? "idle: training budget spent" : "training");
-    r.json["method"] = std::string(learn::to_string(method));
-    r.json["epsilon"] = sn->epsilon;
-    r.json["alpha"] = sn->alpha;
-    r.json["violation_rate"] = sn->violation_rate;
-    r.json["rate_history"] = sn->rate_history;
-    r.json["idle"] = sn->idle;
-    if (db) {
-      std::lock_guard lock(sink->mutex);
-      r.text += fmt::format("\nsession database {}: {} checkpoint{} written by this run", db->path(), sink->written,
-                            sink->written == 1 ? "" : "s");
-      if (sink->error) r.text += fmt::format("\nwarning: the last checkpoint failed: {}", format_as(*sink->error));
-      r.json["db"] = db->path();
-      r.json["checkpoints_written"] = sink->written;
-      if (sink->error) r.json["checkpoint_error"] = format_as(*sink->error);
-    }
-    add_state(*this, *sn, r.json);
-    return r;
-  }
-  if (cmd == "advice") {
-    std::string t;
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& a : kb->history()) {
-      std::size_t in_force = 0;
-      for (const auto& c : kb->constraints()) in_force += c.source == a.id ? 1 : 0;
-      t += fmt::format("  {:>2}. {}{}  ({} constraint{}{})\n", a.id, a.retracted ? "[retracted] " : "", a.text,
-                       a.constraints.size(), a.constraints.size() == 1 ? "" : "s",
-                       a.retracted ? "" : fmt::format(", {} first given here", in_force));
-      list.push_back({{"id", a.id}, {"sentence", a.text}, {"constraints", a.constraints.size()},
-                      {"retracted", a.retracted}, {"episode", a.episode}});
-    }
-    if (t.empty()) t = "no advice yet\n";
-    r.text = t + fmt::format("{} part-level and {} action-level constraints in force", kb->part_constraint_count(),
-                             kb->action_constraint_count());
-    r.json["advice"] = list;
-    return r;
-  }
-  if (cmd == "undo" || cmd == "forget") {
-    std::optional<AdviceId> id;
-    if (cmd == "undo") {
-      auto act = kb->active();
-      if (act.empty()) return command_error(raw, "there is no advice to undo");
-      id = act.back()->id;
-    } else {
-      try {
-        std::size_t used = 0;
-        const unsigned long v = std::stoul(arg, &used);
-        if (used != arg.size() || v > UINT32_MAX) throw std::invalid_argument(arg);
-        id = static_cast<AdviceId>(v);
-      } catch (const std::exception&) {
-        return command_error(raw, fmt::format(":forget needs the number of an advice (see :advice), not '{}'", arg));
-      }
-    }
-    const KnowledgeBase kept = *kb;  // memory as it was, should the retraction not be recorded
-    const Advice* adv = kb->find(*id);
-    if (adv == nullptr || !kb->retract(*id))
-      return command_error(raw, fmt::format("there is no advice {} in force (see :advice)", *id));
-    if (db)
-      if (auto e = db->retract_advice(*id, static_cast<std::int64_t>(trainer->snapshot()->episodes))) {
-        *kb = kept;  // the trainer never saw the retraction
-        return command_error(raw, fmt::format("nothing was retracted: it could not be recorded: {}", format_as(*e)));
-      }
-    ticket = trainer->advise(kb->constraints());
-    const auto sn = settle();
-    r.text = fmt::format("retracted {}. \"{}\"\n{}\n{}", adv->id, adv->text, sequences_line(*kb), plan_line(*this, *sn));
-    r.json["retracted"] = *id;
-    add_state(*this, *sn, r.json);
-    return r;
-  }
-  if (cmd == "why") {
-    auto p = assembly.find(arg);
-    if (!p) {
-      std::vector<std::string_view> all;
-      for (const auto& part : assembly.parts) all.push_back(part.id);
-      return command_error(raw, fmt::format(":why needs a part id ({}), not '{}'", fmt::join(all, ", "), arg));
-    }
-    std::string t;
-    nlohmann::json reasons = nlohmann::json::array();
-    for (const auto& c : kb->constraints()) {
-      if (c.level == Constraint::Level::Part && c.before != *p && c.after != *p) continue;
-      if (c.level == Constraint::Level::Action && c.part != *p) continue;
-      const Advice* a = kb->find(c.source);
-      const std::string why = a ? fmt::format("advice {}: \"{}\"", a->id, a->text) : "advice";
-      t += fmt::format("  {}  ({})\n", describe(assembly, c), why);
-      reasons.push_back({{"constraint", describe(assembly, c)}, {"advice", c.source}});
-    }
-    for (auto [b, af] : assembly.physical)
-      if (b == *p || af == *p) t += fmt::format("  before({}, {})  (physical precedence)\n", assembly.parts[b].id, assembly.parts[af].id);
-    const auto sn = trainer->snapshot();
-    const auto pos = std::find(sn->plan.parts.begin(), sn->plan.parts.end(), *p);
-    if (t.empty()) t = "  no advice mentions it: the agent places it where it is cheapest, in the fixed tie-breaking order\n";
-    r.text = fmt::format("{} is {} in the current plan\n{}", arg,
-                         pos == sn->plan.parts.end() ? std::string("not placed") : fmt::format("number {}", pos - sn->plan.parts.begin() + 1), t);
-    r.json["part"] = arg;
-    r.json["reasons"] = reasons;
-    return r;
-  }
-  if (cmd == "count") {
-    r.text = sequences_line(*kb);
-    put_count(r.json, "sequences", count_sequences(*kb, false));
-    put_count(r.json, "physical_sequences", count_sequences(*kb, true));
-    return r;
-  }
-  if (cmd == "graph") {
-    const auto g = precedence_graph(*kb);
-    if (arg.empty()) {
-      r.text = render_text(assembly, g);
-      r.json["graph"] = r.text;
-      return r;
-    }
-    const std::string dot = render_dot(assembly, g);
-    const std::string ext = std::filesystem::path(arg).extension().string();
-    if (ext == ".dot" || ext == ".gv") {
-      std::ofstream f(arg, std::ios::binary | std::ios::trunc);
-      f << dot;
-      f.close();
-      if (!f) return command_error(raw, fmt::format("{}: cannot write the file", arg));
-    } else if (ext == ".svg" || ext == ".png" || ext == ".pdf") {
-      const std::string tmp = arg + ".dot.tmp";
-      {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        f << dot;
-        if (!f) return command_error(raw, fmt::format("{}: cannot write the file", arg));
-      }
-      const std::string command = fmt::format("dot -T{} '{}' -o '{}' 2>&1", ext.substr(1), tmp, arg);
-      if (arg.find('\'') != std::string::npos) {
-        std::filesystem::remove(tmp);
-        return command_error(raw, "the file name must not contain a quote");
-      }
-      const int status = std::system(command.c_str());
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      if (status != 0) return command_error(raw, fmt::format("{}: Graphviz 'dot' failed (is graphviz installed?)", arg));
-    } else {
-      return command_error(raw, fmt::format("{}: the graph file must end in .dot, .svg, .png or .pdf", arg));
-    }
-    r.text = fmt::format("wrote the precedence graph to {}", arg);
-    r.json["file"] = arg;
-    return r;
-  }
-  if (cmd == "reset") {
-    // Stopped first: its last checkpoint goes in before the session is emptied. The learner
-    // is kept until the reset is recorded: a reset that fails goes on training it.
-    auto learner = trainer->take_learner();
-    if (db)
-      if (auto e = db->replace_session({}, std::nullopt, settings())) {
-        ready = std::move(learner);
-        start_trainer();
-        return command_error(raw, fmt::format("nothing was reset: {}", format_as(*e)));
-      }
-    kb = std::make_unique<KnowledgeBase>(assembly);
-    ready.reset();
-    start_trainer();
-    const auto sn = settle();
-    r.text = "all advice forgotten; the agent starts again\n" + sequences_line(*kb) + "\n" + plan_line(*this, *sn);
-    add_state(*this, *sn, r.json);
-    return r;
-  }
-  if (cmd == "save") {
-    if (arg.empty()) return command_error(raw, ":save needs the name of a new file, e.g. :save monday.heed");
-    auto taken = std::make_shared<std::optional<store::Checkpoint>>();
-    const std::uint64_t t = ticket;
-    if (!trainer->with_learner([taken, t](const learn::Learner& l) { *taken = store::make_checkpoint(l, t); },
-                               std::chrono::seconds(30)) ||
-        !taken->has_value())
-      return command_error(raw, "the trainer did not hand over its fitness values; nothing was saved");
-    const auto st = settings();
-    auto out = store::Database::open(arg, store::Mode::Create, &assembly, &st);
-    if (!out) return command_error(raw, format_as(out.error()));
-    if (auto e = out->replace_session(kb->history(), *taken, st)) return command_error(raw, format_as(*e));
-    r.text = fmt::format("saved {} piece{} of advice and the fitness values after {} episodes to {}", kb->history().size(),
-                         kb->history().size() == 1 ? "" : "s", (*taken)->state.episodes, arg);
-    r.json["file"] = arg;
-    r.json["advice"] = kb->history().size();
-    r.json["episodes"] = (*taken)->state.episodes;
-    return r;
-  }
-  if (cmd == "load") {
-    if (arg.empty()) return command_error(raw, ":load needs the name of a session file, e.g. :load monday.heed");
-    auto in = store::Database::open(arg, store::Mode::ReadOnly, &assembly);
-    if (!in) return command_error(raw, format_as(in.error()));
-    // Check everything before the running session is touched.
-    {
-      KnowledgeBase probe(assembly);
-      if (auto e = in->restore_into(probe)) return command_error(raw, format_as(*e));
-      auto ck = in->checkpoint();
-      if (!ck) return command_error(raw, format_as(ck.error()));
-      auto l = store::restore_learner(assembly, in->settings(), *ck, probe.constraints(), arg);
-      if (!l) return command_error(raw, format_as(l.error()));
-    }
-    trainer->stop();  // its last checkpoint goes in first, so it cannot overwrite the loaded one
-    if (db) {
-      auto advice = in->advice();
-      auto ck = in->checkpoint();
-      std::optional<Diagnostic> e;
-      if (!advice) e = advice.error();
-      else if (!ck) e = ck.error();
-      else e = db->replace_session(*advice, *ck, in->settings());
-      if (e) {
-        if (auto back = adopt(*db)) ready.reset();
-        start_trainer();
-        return command_error(raw, fmt::format("nothing was loaded: {}", format_as(*e)));
-      }
-    }
-    if (auto e = adopt(*in)) {
-      start_trainer();
-      return command_error(raw, format_as(*e));
-    }
-    start_trainer();
-    const auto sn = settle();
-    r.text = fmt::format("loaded {} piece{} of advice and the fitness values after {} episodes from {}\n{}\n{}",
-                         kb->history().size(), kb->history().size() == 1 ? "" : "s", sn->episodes, arg,
-                         sequences_line(*kb), plan_line(*this, *sn));
-    r.json["file"] = arg;
-    r.json["advice"] = kb->history().size();
-    add_state(*this, *sn, r.json);
-    return r;
-  }
-  if (cmd == "pace") {
-    double v = -1;
-    try {
-      std::size_t used = 0;
-      v = std::stod(arg, &used);
-      if (used != arg.size()) v = -1;
-    } catch (const std::exception&) {
-    }
-    if (!(v >= 0) || !valid_pace(v))
-      return command_error(raw, fmt::format(":pace needs 0 (full speed) or from {} to {:g} episodes per second, not '{}'", kMinPace, kMaxPace, arg));
-    options.pace = v;
-    trainer->set_pace(v);
-    r.text = v == 0 ? "training at full speed" : fmt::format("training at {} episodes per second", v);
-    r.json["pace"] = v;
-    return r;
-  }
-  return command_error(raw, fmt::format("unknown command ':{}' (:help lists the commands)", cmd));
+  if (command->takes == Takes::Nothing && !call.arg.empty())
+    return command_error(raw, fmt::format(":{} takes no argument, not '{}'", call.name, call.arg));
+  return (this->*command->run)(call, std::move(r));
 }
 
+// :help: how to give advice in this assembly's words, and the commands (built once).
+Reply Session::help_command(const CommandCall& /*call*/, Reply r) {
+  if (help.empty()) help = help_text(assembly, *translator);  // built once, in this assembly's words
+  r.text = help;
+  r.json["help"] = r.text;
+  return r;
+}
+
+// :quit (:q, :exit): leaves; Ctrl-D does the same.
+Reply Session::quit_command(const CommandCall& /*call*/, Reply r) {
+  r.quit = true;
+  return r;
+}
+
+// :plan: the greedy plan with its primitive actions per part, and what it violates.
+Reply Session::plan_command(const CommandCall& /*call*/, Reply r) {
+  const auto sn = settle();
+  std::string t = plan_line(*this, *sn) + "\n";
+  nlohmann::json actions = nlohmann::json::array();
+  std::size_t step = 0;
+  PartIndex current = static_cast<PartIndex>(assembly.size());
+  std::vector<std::string> current_actions;
+  auto flush = [&] {
+    if (current < assembly.size())
+      t += fmt::format("  {:>2}. {:<14} {}\n", ++step, assembly.parts[current].id, fmt::join(current_actions, ", "));
+    current_actions.clear();
+  };
+  for (auto [part, act] : sn->plan.actions) {
+    if (part != current) {
+      flush();
+      current = part;
+    }
+    current_actions.emplace_back(to_string(act));
+    actions.push_back({{"part", assembly.parts[part].id}, {"action", std::string(to_string(act))}});
+  }
+  flush();
+  nlohmann::json violated = nlohmann::json::array();
+  for (const auto& c : sn->plan.violated) {
+    t += fmt::format("  violates {}\n", describe(assembly, c));
+    violated.push_back(describe(assembly, c));
+  }
+  r.text = t;
+  r.json["actions"] = actions;
+  r.json["violated"] = violated;
+  add_state(*this, *sn, r.json);
+  return r;
+}
+
+// :status: episodes, method, epsilon, alpha, the recent violation rate and its sparkline.
+Reply Session::status_command(const CommandCall& /*call*/, Reply r) {
+  const auto sn = trainer->snapshot();
+  r.text = fmt::format(
+      "method {}, seed {}; {} training episodes, {} since the last advice; epsilon {}, alpha {:.3g}\n"
+      "recent violation rate {:.1f}%  {}\n{}",
+      learn::to_string(method), options.seed, sn->episodes, sn->episodes_since_advice, sn->epsilon, sn->alpha,
+      100.0 * sn->violation_rate, sparkline(sn->rate_history),
+      sn->converged ? "converged: the trainer idles until new advice" : sn->idle ? "idle: training budget spent" : "training");
+  r.json["method"] = std::string(learn::to_string(method));
+  r.json["epsilon"] = sn->epsilon;
+  r.json["alpha"] = sn->alpha;
+  r.json["violation_rate"] = sn->violation_rate;
+  r.json["rate_history"] = sn->rate_history;
+  r.json["idle"] = sn->idle;
+  if (db) {
+    std::lock_guard lock(sink->mutex);
+    r.text += fmt::format("\nsession database {}: {} checkpoint{} written by this run", db->path(), sink->written,
+                          sink->written == 1 ? "" : "s");
+    if (sink->error) r.text += fmt::format("\nwarning: the last checkpoint failed: {}", format_as(*sink->error));
+    r.json["db"] = db->path();
+    r.json["checkpoints_written"] = sink->written;
+    if (sink->error) r.json["checkpoint_error"] = format_as(*sink->error);
+  }
+  add_state(*this, *sn, r.json);
+  return r;
+}
+
+// :advice: the numbered advice history, retracted advice marked.
+Reply Session::advice_command(const CommandCall& /*call*/, Reply r) {
+  std::string t;
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& a : kb->history()) {
+    std::size_t in_force = 0;
+    for (const auto& c : kb->constraints()) in_force += c.source == a.id ? 1 : 0;
+    t += fmt::format("  {:>2}. {}{}  ({} constraint{}{})\n", a.id, a.retracted ? "[retracted] " : "", a.text,
+                     a.constraints.size(), a.constraints.size() == 1 ? "" : "s",
+                     a.retracted ? "" : fmt::format(", {} first given here", in_force));
+    list.push_back({{"id", a.id}, {"sentence", a.text}, {"constraints", a.constraints.size()},
+                    {"retracted", a.retracted}, {"episode", a.episode}});
+  }
+  if (t.empty()) t = "no advice yet\n";
+  r.text = t + fmt::format("{} part-level and {} action-level constraints in force", kb->part_constraint_count(),
+                           kb->action_constraint_count());
+  r.json["advice"] = list;
+  return r;
+}
+
+// :undo [N]: retracts the last advice in force; ":undo N" means what it says, as ":forget N".
+Reply Session::undo_command(const CommandCall& call, Reply r) {
+  if (!call.arg.empty()) return forget_command(call, std::move(r));
+  auto act = kb->active();
+  if (act.empty()) return command_error(call.raw, "there is no advice to undo");
+  return retract_command(call, std::move(r), act.back()->id);
+}
+
+// :forget N: retracts advice N (the numbers :advice shows).
+Reply Session::forget_command(const CommandCall& call, Reply r) {
+  AdviceId id = 0;
+  try {
+    std::size_t used = 0;
+    const unsigned long v = std::stoul(call.arg, &used);
+    if (used != call.arg.size() || v > UINT32_MAX) throw std::invalid_argument(call.arg);
+    id = static_cast<AdviceId>(v);
+  } catch (const std::exception&) {
+    return command_error(call.raw, fmt::format(":forget needs the number of an advice (see :advice), not '{}'", call.arg));
+  }
+  return retract_command(call, std::move(r), id);
+}
+
+Reply Session::retract_command(const CommandCall& call, Reply r, AdviceId id) {
+  const KnowledgeBase kept = *kb;  // memory as it was, should the retraction not be recorded
+  const Advice* adv = kb->find(id);
+  if (adv == nullptr || !kb->retract(id))
+    return command_error(call.raw, fmt::format("there is no advice {} in force (see :advice)", id));
+  if (db)
+    if (auto e = db->retract_advice(id, static_cast<std::int64_t>(trainer->snapshot()->episodes))) {
+      *kb = kept;  // the trainer never saw the retraction
+      return command_error(call.raw, fmt::format("nothing was retracted: it could not be recorded: {}", format_as(*e)));
+    }
+  ticket = trainer->advise(kb->constraints());
+  const auto sn = settle();
+  r.text = fmt::format("retracted {}. \"{}\"\n{}\n{}", adv->id, adv->text, sequences_line(*kb), plan_line(*this, *sn));
+  r.json["retracted"] = id;
+  add_state(*this, *sn, r.json);
+  return r;
+}
+
+// :why PART: the constraints, and the advice they came from, that place the part with id PART.
+Reply Session::why_command(const CommandCall& call, Reply r) {
+  auto p = assembly.find(call.arg);
+  if (!p) {
+    std::vector<std::string_view> all;
+    for (const auto& part : assembly.parts) all.push_back(part.id);
+    return command_error(call.raw, fmt::format(":why needs a part id ({}), not '{}'", fmt::join(all, ", "), call.arg));
+  }
+  std::string t;
+  nlohmann::json reasons = nlohmann::json::array();
+  for (const auto& c : kb->constraints()) {
+    if (c.level == Constraint::Level::Part && c.before != *p && c.after != *p) continue;
+    if (c.level == Constraint::Level::Action && c.part != *p) continue;
+    const Advice* a = kb->find(c.source);
+    const std::string why = a ? fmt::format("advice {}: \"{}\"", a->id, a->text) : "advice";
+    t += fmt::format("  {}  ({})\n", describe(assembly, c), why);
+    reasons.push_back({{"constraint", describe(assembly, c)}, {"advice", c.source}});
+  }
+  for (auto [b, af] : assembly.physical)
+    if (b == *p || af == *p) t += fmt::format("  before({}, {})  (physical precedence)\n", assembly.parts[b].id, assembly.parts[af].id);
+  const auto sn = trainer->snapshot();
+  const auto pos = std::find(sn->plan.parts.begin(), sn->plan.parts.end(), *p);
+  if (t.empty()) t = "  no advice mentions it: the agent places it where it is cheapest, in the fixed tie-breaking order\n";
+  r.text = fmt::format("{} is {} in the current plan\n{}", call.arg,
+                       pos == sn->plan.parts.end() ? std::string("not placed") : fmt::format("number {}", pos - sn->plan.parts.begin() + 1), t);
+  r.json["part"] = call.arg;
+  r.json["reasons"] = reasons;
+  return r;
+}
+
+// :count: the sequences the advice leaves, and how many of them the physics allows.
+Reply Session::count_command(const CommandCall& /*call*/, Reply r) {
+  r.text = sequences_line(*kb);
+  put_count(r.json, "sequences", count_sequences(*kb, false));
+  put_count(r.json, "physical_sequences", count_sequences(*kb, true));
+  return r;
+}
+
+// :graph [FILE]: the precedence graph by layers; FILE .dot/.gv writes DOT, .svg/.png/.pdf renders it.
+Reply Session::graph_command(const CommandCall& call, Reply r) {
+  const auto g = precedence_graph(*kb);
+  if (call.arg.empty()) {
+    r.text = render_text(assembly, g);
+    r.json["graph"] = r.text;
+    return r;
+  }
+  const std::string dot = render_dot(assembly, g);
+  const std::string ext = std::filesystem::path(call.arg).extension().string();
+  if (ext == ".dot" || ext == ".gv") {
+    std::ofstream f(call.arg, std::ios::binary | std::ios::trunc);
+    f << dot;
+    f.close();
+    if (!f) return command_error(call.raw, fmt::format("{}: cannot write the file", call.arg));
+  } else if (ext == ".svg" || ext == ".png" || ext == ".pdf") {
+    const std::string tmp = call.arg + ".dot.tmp";
+    {
+      std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+      f << dot;
+      if (!f) return command_error(call.raw, fmt::format("{}: cannot write the file", call.arg));
+    }
+    const std::string command = fmt::format("dot -T{} '{}' -o '{}' 2>&1", ext.substr(1), tmp, call.arg);
+    if (call.arg.find('\'') != std::string::npos) {
+      std::filesystem::remove(tmp);
+      return command_error(call.raw, "the file name must not contain a quote");
+    }
+    const int status = std::system(command.c_str());
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    if (status != 0) return command_error(call.raw, fmt::format("{}: Graphviz 'dot' failed (is graphviz installed?)", call.arg));
+  } else {
+    return command_error(call.raw, fmt::format("{}: the graph file must end in .dot, .svg, .png or .pdf", call.arg));
+  }
+  r.text = fmt::format("wrote the precedence graph to {}", call.arg);
+  r.json["file"] = call.arg;
+  return r;
+}
+
+// :reset: forgets all advice and starts a new agent (recorded first when there is a database).
+Reply Session::reset_command(const CommandCall& call, Reply r) {
+  // Stopped first: its last checkpoint goes in before the session is emptied. The learner
+  // is kept until the reset is recorded: a reset that fails goes on training it.
+  auto learner = trainer->take_learner();
+  if (db)
+    if (auto e = db->replace_session({}, std::nullopt, settings())) {
+      ready = std::move(learner);
+      start_trainer();
+      return command_error(call.raw, fmt::format("nothing was reset: {}", format_as(*e)));
+    }
+  kb = std::make_unique<KnowledgeBase>(assembly);
+  ready.reset();
+  start_trainer();
+  const auto sn = settle();
+  r.text = "all advice forgotten; the agent starts again\n" + sequences_line(*kb) + "\n" + plan_line(*this, *sn);
+  add_state(*this, *sn, r.json);
+  return r;
+}
+
+// :save FILE: copies the session (advice and learned values) into the new file FILE.
+Reply Session::save_command(const CommandCall& call, Reply r) {
+  if (call.arg.empty()) return command_error(call.raw, ":save needs the name of a new file, e.g. :save monday.heed");
+  auto taken = std::make_shared<std::optional<store::Checkpoint>>();
+  const std::uint64_t t = ticket;
+  if (!trainer->with_learner([taken, t](const learn::Learner& l) { *taken = store::make_checkpoint(l, t); },
+                             std::chrono::seconds(30)) ||
+      !taken->has_value())
+    return command_error(call.raw, "the trainer did not hand over its fitness values; nothing was saved");
+  const auto st = settings();
+  auto out = store::Database::open(call.arg, store::Mode::Create, &assembly, &st);
+  if (!out) return command_error(call.raw, format_as(out.error()));
+  if (auto e = out->replace_session(kb->history(), *taken, st)) return command_error(call.raw, format_as(*e));
+  r.text = fmt::format("saved {} piece{} of advice and the fitness values after {} episodes to {}", kb->history().size(),
+                       kb->history().size() == 1 ? "" : "s", (*taken)->state.episodes, call.arg);
+  r.json["file"] = call.arg;
+  r.json["advice"] = kb->history().size();
+  r.json["episodes"] = (*taken)->state.episodes;
+  return r;
+}
+
+// :load FILE: replaces the session by the one stored in FILE (same assembly).
+Reply Session::load_command(const CommandCall& call, Reply r) {
+  if (call.arg.empty()) return command_error(call.raw, ":load needs the name of a session file, e.g. :load monday.heed");
+  auto in = store::Database::open(call.arg, store::Mode::ReadOnly, &assembly);
+  if (!in) return command_error(call.raw, format_as(in.error()));
+  // Check everything before the running session is touched.
+  {
+    KnowledgeBase probe(assembly);
+    if (auto e = in->restore_into(probe)) return command_error(call.raw, format_as(*e));
+    auto ck = in->checkpoint();
+    if (!ck) return command_error(call.raw, format_as(ck.error()));
+    auto l = store::restore_learner(assembly, in->settings(), *ck, probe.constraints(), call.arg);
+    if (!l) return command_error(call.raw, format_as(l.error()));
+  }
+  trainer->stop();  // its last checkpoint goes in first, so it cannot overwrite the loaded one
+  if (db) {
+    auto advice = in->advice();
+    auto ck = in->checkpoint();
+    std::optional<Diagnostic> e;
+    if (!advice) e = advice.error();
+    else if (!ck) e = ck.error();
+    else e = db->replace_session(*advice, *ck, in->settings());
+    if (e) {
+      if (auto back = adopt(*db)) ready.reset();
+      start_trainer();
+      return command_error(call.raw, fmt::format("nothing was loaded: {}", format_as(*e)));
+    }
+  }
+  if (auto e = adopt(*in)) {
+    start_trainer();
+    return command_error(call.raw, format_as(*e));
+  }
+  start_trainer();
+  const auto sn = settle();
+  r.text = fmt::format("loaded {} piece{} of advice and the fitness values after {} episodes from {}\n{}\n{}",
+                       kb->history().size(), kb->history().size() == 1 ? "" : "s", sn->episodes, call.arg,
+                       sequences_line(*kb), plan_line(*this, *sn));
+  r.json["file"] = call.arg;
+  r.json["advice"] = kb->history().size();
+  add_state(*this, *sn, r.json);
+  return r;
+}
+
+// :pace N: N training episodes per second, 0 for full speed.
+Reply Session::pace_command(const CommandCall& call, Reply r) {
+  double v = -1;
+  try {
+    std::size_t used = 0;
+    v = std::stod(call.arg, &used);
+    if (used != call.arg.size()) v = -1;
+  } catch (const std::exception&) {
+  }
+  if (!(v >= 0) || !valid_pace(v))
+    return command_error(call.raw, fmt::format(":pace needs 0 (full speed) or from {} to {:g} episodes per second, not '{}'", kMinPace, kMaxPace, call.arg));
+  options.pace = v;
+  trainer->set_pace(v);
+  r.text = v == 0 ? "training at full speed" : fmt::format("training at {} episodes per second", v);
+  r.json["pace"] = v;
+  return r;
+}
 }  // namespace heed::repl

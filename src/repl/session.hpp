@@ -16,6 +16,7 @@
 #include "grammar/translator.hpp"
 #include "heed/learn/learner.hpp"
 #include "heed/store.hpp"
+#include "repl/commands.hpp"
 #include "repl/repl.hpp"
 #include "repl/trainer.hpp"
 
@@ -114,6 +115,25 @@ struct Session {
   Reply handle_sentence(const std::string& raw, const std::string& line);
   /// handle_line() before the trainer's state is checked: the answer to one line.
   Reply answer(const std::string& line);
+  // The ':' commands, one function each; the table in repl/commands.cpp dispatches to them,
+  // lists them in :help and completes their names. Each gets the reply with "input", "ok"
+  // and "command" filled in.
+  Reply help_command(const CommandCall& call, Reply r);
+  Reply quit_command(const CommandCall& call, Reply r);
+  Reply plan_command(const CommandCall& call, Reply r);
+  Reply status_command(const CommandCall& call, Reply r);
+  Reply advice_command(const CommandCall& call, Reply r);
+  Reply undo_command(const CommandCall& call, Reply r);
+  Reply forget_command(const CommandCall& call, Reply r);
+  Reply why_command(const CommandCall& call, Reply r);
+  Reply count_command(const CommandCall& call, Reply r);
+  Reply graph_command(const CommandCall& call, Reply r);
+  Reply reset_command(const CommandCall& call, Reply r);
+  Reply save_command(const CommandCall& call, Reply r);
+  Reply load_command(const CommandCall& call, Reply r);
+  Reply pace_command(const CommandCall& call, Reply r);
+  /// :undo and :forget: retracts advice `id`, recorded first when there is a database.
+  Reply retract_command(const CommandCall& call, Reply r, AdviceId id);
   /// The prompt for a terminal: shows whether the agent is adapting or ready.
   std::string prompt() const;
 };
