@@ -32,7 +32,7 @@ add_library(heed_learn
 target_include_directories(heed_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_learn PUBLIC heed_core Threads::Threads PRIVATE heed_warnings)
 
-# heed_store: sessions in an embedded SQLite database (WAL): advice, fitness tables (issue 6).
+# heed_store: sessions in an embedded SQLite database (WAL): advice, fitness-table checkpoints.
 add_library(heed_store
   store/sqlite.cpp
   store/codec.cpp
@@ -68,12 +68,12 @@ target_link_libraries(heed_cli PUBLIC heed_core heed_grammar heed_learn heed_rep
 add_executable(heed main.cpp)
 target_link_libraries(heed PRIVATE heed_cli heed_warnings)
 
-# Sessions in SQLite (issue 6): the Greedy Action Selector and the export read a database.
+# Sessions in SQLite (docs/persistence.md): the Greedy Action Selector and the export read a database.
 target_sources(heed_cli PRIVATE cli/stored_session.cpp cli/plan.cpp cli/export.cpp)
 target_link_libraries(heed_cli PUBLIC heed_store)
 target_link_libraries(heed_repl PUBLIC heed_store)
 
-# heed bench: speed and memory figures (issue 7, docs/performance.md).
+# heed bench: speed and memory figures (docs/performance.md).
 target_sources(heed_cli PRIVATE cli/bench.cpp)
 # Every subcommand compiles the header-only CLI11 and nlohmann/json: built as a few unity
 # translation units, they are compiled a few times instead of once per file (in a sanitizer

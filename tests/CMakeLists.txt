@@ -56,6 +56,7 @@ heed_add_test(test_resolver LIBS heed_grammar)
 heed_add_test(test_paraphrase LIBS heed_grammar)
 heed_add_test(test_questions LIBS heed_repl)
 heed_add_test(test_commands LIBS heed_repl)
+heed_add_test(test_defaults LIBS heed_repl)
 
 # Language understanding measured on the corpora with the shared judge (docs/grammar.md):
 # the development set must stay at its level, and the measuring-only set is reported.
@@ -67,7 +68,7 @@ add_test(NAME Language.MeasuringOnlyCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
           ${CMAKE_CURRENT_SOURCE_DIR}/corpus/measure --max-wrong 0.03)
 
-# Sessions that last (issue 6)
+# Sessions that last (docs/persistence.md)
 heed_add_test(test_store LIBS heed_store SQLite::SQLite3)
 heed_add_test(test_plan_cli LIBS nlohmann_json::nlohmann_json)
 heed_add_test(test_durability LIBS nlohmann_json::nlohmann_json)

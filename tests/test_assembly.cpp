@@ -117,7 +117,7 @@ TEST(Assembly, ErrorsNameFileLineAndProblem) {
 }
 
 TEST(Assembly, TheReasonsAreTheRightOnes) {
-  // Issue 12, item 12: the documented field name, and first/last said as such, not as a
+  // The documented field name, and first/last said as such, not as a
   // cycle through a relation the file never wrote.
   EXPECT_EQ(error_of("[[part]]\nid = \"a\"\nname = \"x\"\n"), "bad.toml:1:1: part 'a' is missing the field 'colour'");
   EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"red\"\ncolor = \"blue\"\nname = \"x\"\n"),
@@ -141,7 +141,7 @@ TEST(Assembly, TheReasonsAreTheRightOnes) {
 std::string two_parts_and(std::string_view extra_b) { return std::string(kTwoParts) + std::string(extra_b); }
 
 TEST(Assembly, AmbiguousVocabularyIsRefusedNamingBothUses) {
-  // Issue 12, item 1: such files loaded, and "the shaft before the peg" became a part before itself.
+  // Such files once loaded, and "the shaft before the peg" became a part before itself.
   EXPECT_EQ(error_of(two_parts_and("synonyms = [\"crate\", \"peg\"]\n")),
             "bad.toml:11:22: the synonym 'peg' of part 'b' is also the name of part 'a' (bad.toml:6:8): \"the peg\" "
             "could mean either; choose another synonym");

@@ -1,4 +1,4 @@
-// heed bench (issue 7): the JSON figures are there and positive; no timed assertions.
+// heed bench: the JSON figures are there and positive; no timed assertions.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 

@@ -64,7 +64,7 @@ TEST(Cli, GenerateWritesWhatInfoReads) {
 }
 
 TEST(Cli, GenerateChecksTheOutputFirst) {
-  // Issue 12, item 11.
+  // An unusable output file is refused before anything is generated.
   test::TempDir dir;
   const std::string missing = dir.file("missing");
   auto r = run_heed({"generate", "--parts", "12", "--kinds", "4", "-o", missing + "/g.toml"});
@@ -85,7 +85,7 @@ TEST(Cli, BadArgumentsExitTwoWithAMessage) {
                    "Run 'heed generate --help' for the usage.\n");
   auto k = run_heed({"generate", "--parts", "3", "--kinds", "9"});
   EXPECT_EQ(k.status, 2);
-  // Issue 12, item 12: the limit is the number of parts (never the 192 kinds the generator could name).
+  // The limit is the number of parts (never the 192 kinds the generator could name).
   EXPECT_EQ(k.err, "heed generate: --kinds must be between 1 and 3 (no more kinds than the 3 parts), not 9\n");
   auto many = run_heed({"generate", "--parts", "10", "--kinds", "30"});
   EXPECT_EQ(many.status, 2);
@@ -99,7 +99,7 @@ std::pair<int, std::string> refusal(const std::vector<std::string>& args) {
 }
 
 TEST(Cli, NumericOptionsStateTheirRangeInWords) {
-  // Issue 12, item 9: not "Value 0 not in range 0.000000 to 1797693134862315708145...".
+  // Not CLI11's "Value 0 not in range 0.000000 to 1797693134862315708145...".
   using R = std::pair<int, std::string>;
   EXPECT_EQ(refusal({"experiment", "--runs", "0"}), R(2, "heed: --runs must be between 1 and 100000, not 0"));
   EXPECT_EQ(refusal({"experiment", "--episodes", "0"}), R(2, "heed: --episodes must be between 1 and 100000000, not 0"));
@@ -121,7 +121,7 @@ TEST(Cli, NumericOptionsStateTheirRangeInWords) {
 }
 
 TEST(Cli, NegativeNumbersAreRefusedNotWrappedAround) {
-  // Issue 12, item 10: -1 became 18446744073709551615.
+  // -1 once became 18446744073709551615.
   using R = std::pair<int, std::string>;
   EXPECT_EQ(refusal({"--seed", "-1"}), R(2, "heed: --seed must be between 0 and 18446744073709551615, not -1"));
   EXPECT_EQ(refusal({"--budget", "-1"}), R(2, "heed: --budget must be between 0 and 1000000000, not -1"));
@@ -135,7 +135,7 @@ TEST(Cli, NegativeNumbersAreRefusedNotWrappedAround) {
 }
 
 TEST(Cli, HelpStatesTheRangeOfEveryNumericOption) {
-  // Issue 12, item 9: every option that takes a number says which numbers, in words.
+  // Every option that takes a number says which numbers, in words.
   for (const std::string cmd : {"", "generate", "replay", "experiment", "bench"}) {
     std::vector<std::string> args;
     if (!cmd.empty()) args.push_back(cmd);

@@ -44,11 +44,10 @@ TEST_F(Cranfield, AddIsAtomicAndDuplicatesAreNotAddedTwice) {
   EXPECT_EQ(r2.duplicates.size(), 1u);
   EXPECT_EQ(kb.constraints().size(), 9u);
   // the second half contradicts advice 1: nothing of the sentence is added
-  const auto rev = kb.revision();
+  const auto kept = kb.constraints();
   auto r3 = kb.add("bad", {Before{id("lever"), id("spacer")}, Before{id("shaft"), id("plate1")}});
   ASSERT_FALSE(r3.ok);
-  EXPECT_EQ(kb.constraints().size(), 9u);
-  EXPECT_EQ(kb.revision(), rev);
+  EXPECT_EQ(kb.constraints(), kept);
   EXPECT_EQ(kb.history().size(), 2u);
 }
 

@@ -1,4 +1,4 @@
-// Issue 6, durability: advice is committed before the REPL acknowledges it. `heed --db F`
+// Durability: advice is committed before the REPL acknowledges it. `heed --db F`
 // is killed with SIGKILL at seeded random moments (often while it trains); each time the
 // database must open, resume, and hold every acknowledged sentence, and the resumed agent
 // must have at least the training it had when the last answer was given.

@@ -1,4 +1,4 @@
-// :help's example sentences, built from the loaded assembly's own words (issue 12, item 13).
+// :help's example sentences, built from the loaded assembly's own words.
 #include "repl/examples.hpp"
 
 #include <gtest/gtest.h>

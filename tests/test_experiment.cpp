@@ -76,7 +76,7 @@ TEST(Experiment, Errors) {
 }
 
 TEST(Experiment, OutputsAreCheckedBeforeTheRun) {
-  // Issue 12, item 11: the whole experiment ran, then exited 1 on an unusable output.
+  // Not the whole experiment run first and then exit 1 on an unusable output.
   test::TempDir dir;
   const std::vector<std::string> base = {"experiment", "--runs", "2", "--episodes", "5"};
   auto with = [&](std::vector<std::string> extra) {

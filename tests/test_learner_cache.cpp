@@ -1,4 +1,4 @@
-// The hot-path caches of issue 7 change no result: the cached greedy summary equals a fresh
+// The learner's hot-path caches change no result: the cached greedy summary equals a fresh
 // rollout after every episode, and the O(1) newly-violated weight equals the sum in list order.
 #include <gtest/gtest.h>
 

@@ -111,7 +111,7 @@ std::vector<std::string> files_in(const std::string& dir) {
 }
 
 TEST(PlanCli, ReadingCommandsLeaveNoWalOrShmFiles) {
-  // Issue 12, item 14: heed plan and heed export left s.heed-wal and s.heed-shm behind.
+  // Reading must not leave s.heed-wal and s.heed-shm behind (they once did).
   TempDir dir;
   const auto db = dir.file("s.heed");
   ASSERT_EQ(run_heed({"--db", db, "--json"}, lines(kSentences)).status, 0);

@@ -22,7 +22,7 @@ TEST_F(PotentialTest, PhiIsMinusTheWeightOfViolatedConstraints) {
   KnowledgeBase kb(a);
   ASSERT_TRUE(kb.add("a", {Before{id("shaft"), id("spacer")}}).ok);
   ASSERT_TRUE(kb.add("b", {Before{id("round_peg1"), id("spacer")}}, 2.0).ok);
-  const Potential pot(kb);
+  const Potential pot(a, kb.constraints());
   EXPECT_EQ(pot.part_constraints(), 2u);
   EXPECT_DOUBLE_EQ(pot.phi({}), 0.0);
   EXPECT_DOUBLE_EQ(pot.phi(set({"spacer"})), -3.0);
@@ -35,7 +35,7 @@ TEST_F(PotentialTest, PhiIsMinusTheWeightOfViolatedConstraints) {
 TEST_F(PotentialTest, DeltaFinishMatchesTheFullEvaluation) {
   KnowledgeBase kb(a);
   ASSERT_TRUE(kb.add("x", {First{id("plate1")}, Before{id("shaft"), id("lever")}, Before{id("lever"), id("spacer")}}).ok);
-  const Potential pot(kb);
+  const Potential pot(a, kb.constraints());
   // every state and part of a 9-part assembly
   for (std::uint32_t m = 0; m < (1u << 9); ++m) {
     PartSet f;
@@ -54,7 +54,7 @@ TEST_F(PotentialTest, DeltaFinishMatchesTheFullEvaluation) {
 TEST_F(PotentialTest, LowLevelFollowsTheRecipePrefix) {
   KnowledgeBase kb(a);
   ASSERT_TRUE(kb.add("position before assembling", {ActionBefore{set({"lever"}), Action::Position, Action::Assemble}}).ok);
-  const Potential pot(kb);
+  const Potential pot(a, kb.constraints());
   const PartIndex lever = id("lever");
   // the recipe applies position before assemble, so no state violates it
   for (std::uint8_t s = 0; s < kLowStates; ++s) EXPECT_DOUBLE_EQ(pot.phi_low(lever, s), 0.0);

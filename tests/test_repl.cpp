@@ -128,7 +128,7 @@ TEST(Repl, CommandsAnswerInJson) {
 }
 
 TEST(Repl, HelpSpeaksTheLoadedAssemblysWords) {
-  // Issue 12, item 13: :help showed Cranfield's sentences on every assembly.
+  // Not Cranfield's sentences on every assembly.
   auto r = run_heed({"--json", "--assembly", "pyramid"}, ":help\n");
   ASSERT_EQ(r.status, 0) << r.err;
   auto lines = json_lines(r.out);
@@ -151,7 +151,7 @@ TEST(Repl, BadOptionsAreUnusable) {
 }
 
 TEST(Repl, AByteOrderMarkBeforeTheFirstLineIsDropped) {
-  // Issue 12, item 5: a file saved by an editor that writes a BOM.
+  // A file saved by an editor that writes a BOM.
   auto r = run_heed({"--json"}, "\xEF\xBB\xBFStart with one yellow block\nthe spacer before the shaft\n");
   EXPECT_EQ(r.status, 0) << r.err;
   auto lines = json_lines(r.out);
@@ -294,7 +294,7 @@ TEST(ReplDialogue, QuestionsCorrectionsAndTalkInPipedJson) {
 namespace heed {
 namespace {
 
-// Issue 12, item 4: ":undo 1" retracted the last advice, and ":reset now" reset.
+// ":undo 1" once retracted the last advice, and ":reset now" reset.
 TEST(ReplCommands, ExtraArgumentsAreRefusedAndUndoNMeansN) {
   auto r = test::run_heed({"--json"},
                           "the shaft before the lever\nthe spacer before the lever\n:undo 1\n:reset now\n:count x\n"

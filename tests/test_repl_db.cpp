@@ -48,7 +48,7 @@ TEST(ReplDb, ResumesAdviceAndTraining) {
 }
 
 TEST(ReplDb, ADifferentSeedOnAResumedSessionIsRefused) {
-  // Issue 12, item 10: --seed was silently ignored on a resumed session.
+  // --seed was once silently ignored on a resumed session.
   TempDir dir;
   const auto db = dir.file("s.heed");
   ASSERT_EQ(run_heed({"--db", db, "--json", "-s", "5"}, "The lever goes after the shaft.\n").status, 0);
@@ -67,7 +67,7 @@ TEST(ReplDb, ADifferentSeedOnAResumedSessionIsRefused) {
 }
 
 TEST(ReplDb, AMissingDirectoryIsNotCalledReadOnly) {
-  // Issue 12, item 12.
+  // A missing directory is reported as missing, not as a read-only file.
   TempDir dir;
   const auto db = dir.file("missing/s.heed");
   auto r = run_heed({"--db", db}, "The lever goes after the shaft.\n");
@@ -121,7 +121,7 @@ TEST(ReplDb, LoadChecksTheAssemblyAndTheFile) {
 }
 
 TEST(ReplDb, LoadLeavesNoWalOrShmFilesBehind) {
-  // Issue 12, item 14: :load reads the file; reading creates nothing next to it.
+  // :load reads the file; reading creates nothing next to it.
   TempDir dir;
   const auto db = dir.file("s.heed");
   ASSERT_EQ(run_heed({"--db", db, "--json"}, "The lever goes after the shaft.\n").status, 0);

@@ -29,7 +29,7 @@ TEST(Transcript, FormatCommentsAndBlankLines) {
 }
 
 TEST(Transcript, AByteOrderMarkAtTheStartIsDropped) {
-  // Issue 12, item 5: columns count from after the mark, as an editor shows them.
+  // Columns count from after the mark, as an editor shows them.
   auto r = parse_transcript("\xEF\xBB\xBF" "0: Start with yellow\n", "t.txt");
   ASSERT_TRUE(r) << format_as(r.error());
   ASSERT_EQ(r->size(), 1u);
@@ -118,14 +118,14 @@ TEST(Replay, CsvAndBadArguments) {
   auto past = test::run_heed({"replay", test::source_path("assemblies/transcripts/cranfield-participant2.txt"), "--episodes", "100"});
   EXPECT_EQ(past.status, 2);
   EXPECT_EQ(past.err, "heed replay: advice at episode 155 is past the last episode (99)\n");
-  // Issue 12, item 11: outputs are checked before the runs.
+  // Outputs are checked before the runs, not after them.
   const std::string nodir = dir.file("missing");
   auto unusable = test::run_heed({"replay", test::source_path("assemblies/transcripts/cranfield-participant2.txt"),
                                   "--csv", nodir + "/r.csv"});
   EXPECT_EQ(unusable.status, 2);
   EXPECT_EQ(unusable.err, "heed: --csv " + nodir + "/r.csv: the directory " + nodir + " does not exist\n");
   EXPECT_TRUE(unusable.out.empty()) << unusable.out;
-  // Issue 12, item 12: not "the transcript has no sentence".
+  // A folder is named as such, not as "the transcript has no sentence".
   auto folder = test::run_heed({"replay", dir.path()});
   EXPECT_EQ(folder.status, 2);
   EXPECT_EQ(folder.err, "heed replay: " + dir.path() + ": is a directory, not a transcript\n");

@@ -91,7 +91,6 @@ TEST(Session, AnOperationThatCannotBeRecordedLeavesMemoryAsItWas) {
   ASSERT_TRUE(s->handle_line("Start with the yellow faceplate.").ok);
   s->settle();
   const auto constraints = s->kb->constraints();
-  const auto revision = s->kb->revision();
   const auto ticket = s->ticket;
   ASSERT_NO_FATAL_FAILURE(run_sql(db,
                                   "CREATE TRIGGER no_update BEFORE UPDATE ON advice BEGIN SELECT RAISE(ABORT, 'disk full'); END;"
@@ -102,8 +101,7 @@ TEST(Session, AnOperationThatCannotBeRecordedLeavesMemoryAsItWas) {
   EXPECT_NE(undo.text.find("nothing was retracted"), std::string::npos) << undo.text;
   EXPECT_EQ(s->kb->active().size(), 1u);
   EXPECT_FALSE(s->kb->history().at(0).retracted);
-  EXPECT_EQ(s->kb->constraints().size(), constraints.size());
-  EXPECT_EQ(s->kb->revision(), revision);
+  EXPECT_EQ(s->kb->constraints(), constraints);
   EXPECT_EQ(s->ticket, ticket);  // the trainer was not told
   EXPECT_EQ(s->trainer->wait_for([](const auto&) { return true; }, std::chrono::seconds(0))->ticket, ticket);
 
@@ -111,7 +109,7 @@ TEST(Session, AnOperationThatCannotBeRecordedLeavesMemoryAsItWas) {
   EXPECT_FALSE(advice.ok);
   EXPECT_NE(advice.text.find("the advice was not taken"), std::string::npos) << advice.text;
   EXPECT_EQ(s->kb->history().size(), 1u);  // not even as retracted
-  EXPECT_EQ(s->kb->revision(), revision);
+  EXPECT_EQ(s->kb->constraints(), constraints);
   const Reply listed = s->handle_line(":advice");
   EXPECT_EQ(listed.json["advice"].size(), 1u) << listed.json;
 

@@ -67,7 +67,7 @@ struct Fixture {
     learner.emplace(a, settings.hyper, settings.method, settings.seed);
     learner->set_constraints(*kb);
     for (std::uint64_t e = 0; e < episodes; ++e) learner->train_episode();
-    ASSERT_FALSE(db->save_checkpoint(make_checkpoint(*learner, kb->revision())));
+    ASSERT_FALSE(db->save_checkpoint(make_checkpoint(*learner, /*kb_revision=*/1)));
   }
 };
 
@@ -281,7 +281,7 @@ TEST(Store, AStateWithoutALowLevelContextIsRefused) {
   Fixture f;
   f.build(dir.file("s.heed"), 20);
   ASSERT_FALSE(HasFatalFailure());
-  auto ck = make_checkpoint(*f.learner, f.kb->revision());
+  auto ck = make_checkpoint(*f.learner, /*kb_revision=*/1);
   ck.state.low_contexts = 0;
   ck.state.low_values.clear();
   ck.state.low_counts.clear();
@@ -469,7 +469,7 @@ TEST(Store, AReaderNeverSeesAHalfWrittenCheckpoint) {
     ASSERT_TRUE(db) << message(db.error());
     for (int i = 0; i < 40; ++i) {
       for (int e = 0; e < 25; ++e) f.learner->train_episode();
-      ASSERT_FALSE(db->save_checkpoint(make_checkpoint(*f.learner, f.kb->revision())));
+      ASSERT_FALSE(db->save_checkpoint(make_checkpoint(*f.learner, /*kb_revision=*/1)));
     }
   }
   while (reads < 20 && bad == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -79,7 +79,7 @@ TEST(TranslateCli, FailuresAreReportedAndChangeNothing) {
 }
 
 TEST(TranslateCli, AByteOrderMarkAtTheStartIsDropped) {
-  // Issue 12, item 5.
+  // A file saved by an editor that writes a BOM.
   auto r = run_heed({"translate", "--json"}, "\xEF\xBB\xBFStart with one yellow block\n");
   ASSERT_EQ(r.status, 0) << r.err;
   auto j = json_lines(r.out);

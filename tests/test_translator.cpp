@@ -31,11 +31,11 @@ class Translate : public ::testing::Test {
   }
   /// Gives advice that must be refused; the knowledge base must not change.
   std::string refused(const std::string& s) {
-    const auto before = kb.revision();
+    const auto before = kb.constraints();
     const std::size_t history = kb.history().size();
     const AdviceOutcome o = give_advice(tr, kb, s);
     EXPECT_FALSE(o.ok()) << s;
-    EXPECT_EQ(kb.revision(), before);
+    EXPECT_EQ(kb.constraints(), before);
     EXPECT_EQ(kb.history().size(), history);
     return o.translation.error ? o.translation.error->message : "";
   }

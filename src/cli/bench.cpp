@@ -1,4 +1,4 @@
-// heed bench: the user-facing speed figures of issue 7 (docs/performance.md): training
+// heed bench: the user-facing speed figures (docs/performance.md): training
 // episodes per second and nanoseconds per primitive step on one core after convergence,
 // advice-to-valid-plan latency, peak memory; with --scale, how time and table memory grow
 // with the number of parts on generated assemblies with generated advice.
@@ -45,22 +45,22 @@ constexpr const char* kParticipant5 =
     "322: Purple after white\n";
 
 /// Episodes the trainer needs stable before it idles (TrainerSettings::stable_episodes).
-constexpr std::uint32_t kStable = 20;
+constexpr std::uint32_t kStable = defaults::kStableEpisodes;
 /// Episodes after which an advice step counts as not converging (TrainerSettings::budget_episodes).
-constexpr std::uint64_t kBudget = 5000;
+constexpr std::uint64_t kBudget = defaults::kBudgetEpisodes;
 
 struct BenchOptions {
-  std::string assembly = kDefaultAssembly;
+  std::string assembly = defaults::kAssembly;
   bool json = false;
   double seconds = 1.0;
   std::uint32_t repetitions = 5;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = defaults::kSeed;
   std::vector<std::string> transcripts;
   double advice = 1.5;
   // --scale
   bool scale = false;
   std::string sizes = "10,20,40,80";
-  std::string methods = "improved";
+  std::string methods = defaults::kMethod;
   std::uint32_t runs = 5;
   double cap_seconds = 10.0;
   std::string csv, plot;

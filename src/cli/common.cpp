@@ -65,7 +65,7 @@ std::string check_real(const std::string& name, const std::string& text, double 
 }  // namespace detail
 
 void add_assembly_option(CLI::App& app, std::string& spec) {
-  spec = kDefaultAssembly;
+  spec = defaults::kAssembly;
   std::string names;
   for (const auto& n : builtin_assembly_names()) names += (names.empty() ? "" : ", ") + n;
   app.add_option("-a,--assembly", spec, fmt::format("A built-in assembly ({}) or a TOML file", names))

@@ -14,10 +14,9 @@
 #include "cli.hpp"
 #include "heed/assembly.hpp"
 #include "heed/counting.hpp"
+#include "heed/defaults.hpp"
 
 namespace heed::cli {
-
-inline constexpr const char* kDefaultAssembly = "cranfield";
 
 /// An option value refused by a range check, printed as it is after "heed: " (exit 2):
 /// "--runs must be between 1 and 100000, not 0".

@@ -13,11 +13,11 @@ namespace heed::cli {
 namespace {
 
 struct ExperimentOptions {
-  std::string assembly = kDefaultAssembly;
+  std::string assembly = defaults::kAssembly;
   std::string methods = "irl-pbrs,irl-fb,irl-fbws,improved";
-  std::uint32_t runs = 30;
-  std::uint32_t episodes = 500;
-  std::uint64_t seed = 1;
+  std::uint32_t runs = defaults::kRuns;
+  std::uint32_t episodes = defaults::kExperimentEpisodes;
+  std::uint64_t seed = defaults::kSeed;
   std::uint32_t threads = 0;
   std::string csv, plot;
   double omega = learn::Hyperparameters{}.omega;

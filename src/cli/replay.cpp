@@ -22,11 +22,11 @@ namespace {
 
 struct ReplayOptions {
   std::string file;
-  std::string assembly = kDefaultAssembly;
-  std::string method = "improved";
-  std::uint32_t runs = 30;
+  std::string assembly = defaults::kAssembly;
+  std::string method = defaults::kMethod;
+  std::uint32_t runs = defaults::kRuns;
   std::uint32_t episodes = 0;  // 0: last stamp + 100
-  std::uint64_t seed = 1;
+  std::uint64_t seed = defaults::kSeed;
   std::uint32_t threads = 0;
   std::string csv, plot;
   bool json = false;

@@ -1,7 +1,7 @@
 #pragma once
 // What heed plan and heed export read from a session database: the stored assembly, the
 // knowledge base rebuilt from the advice, and the Greedy Action Selector's plan from the
-// newest checkpoint of the fitness tables (issue 6, docs/persistence.md).
+// newest checkpoint of the fitness tables (docs/persistence.md).
 #include <nlohmann/json.hpp>
 
 #include <memory>

@@ -127,7 +127,6 @@ void KnowledgeBase::rebuild() {
       }
     }
   }
-  ++revision_;
 }
 
 std::vector<PartSet> KnowledgeBase::predecessors(bool with_advice, bool with_physical) const {

@@ -5,8 +5,6 @@
 
 namespace heed {
 
-Potential::Potential(const KnowledgeBase& kb) { compile(kb.assembly(), kb.constraints()); }
-
 Potential::Potential(const Assembly& assembly, const std::vector<Constraint>& constraints) {
   compile(assembly, constraints);
 }

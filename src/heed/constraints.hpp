@@ -57,6 +57,7 @@ struct Constraint {
     return level == Level::Part ? (before == o.before && after == o.after)
                                 : (part == o.part && p == o.p && q == o.q);
   }
+  bool operator==(const Constraint&) const = default;  ///< every field, the source included
 };
 
 /// Expands predicates into pairwise constraints (set forms pairwise, first/last with every
@@ -127,8 +128,6 @@ class KnowledgeBase {
   const std::vector<Constraint>& constraints() const { return effective_; }
   std::size_t part_constraint_count() const;
   std::size_t action_constraint_count() const;
-  /// Monotonic counter that changes whenever the effective constraints change.
-  std::uint64_t revision() const { return revision_; }
 
   /// Does the transitive closure of hard advice (optionally with physics) put a before b?
   bool implies_before(PartIndex a, PartIndex b, bool with_physical = true) const;
@@ -145,7 +144,6 @@ class KnowledgeBase {
   std::vector<Advice> history_;
   std::vector<Constraint> effective_;
   AdviceId next_id_ = 1;
-  std::uint64_t revision_ = 0;
 };
 
 /// A readable form: "before(plate1, round_peg1)", "before(grasp, transport) on lever".

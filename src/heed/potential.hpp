@@ -20,8 +20,6 @@ constexpr std::uint8_t low_state_after(Action a) { return static_cast<std::uint8
 class Potential {
  public:
   Potential() = default;
-  /// Compiles the effective constraints of `kb` (part level and action level).
-  explicit Potential(const KnowledgeBase& kb);
   /// Compiles an explicit constraint list (used by tests and the simulated human).
   Potential(const Assembly& assembly, const std::vector<Constraint>& constraints);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Sessions that last (issue 6): the assembly, the advice and the fitness tables in an
+// Sessions that last (docs/persistence.md): the assembly, the advice and the fitness tables in an
 // embedded SQLite database (WAL mode). One Database object is one connection; use one per
 // thread. Every failure is a Diagnostic whose source is the file name, never an exception.
 // Schema, guarantees and decisions: docs/persistence.md.
@@ -41,7 +41,7 @@ struct SessionSettings {
 struct Checkpoint {
   learn::LearnerState state;
   std::vector<Constraint> constraints;  ///< Learner::constraints() when it was taken
-  std::uint64_t kb_revision = 0;        ///< KnowledgeBase::revision() of the writer (informative)
+  std::uint64_t kb_revision = 0;        ///< the writer's advice ticket when it was taken (informative)
   std::uint64_t constraints_hash = 0;   ///< constraints_fingerprint(constraints)
   std::int64_t unix_ms = 0;
   std::int64_t id = 0;  ///< row id (increases with every checkpoint)

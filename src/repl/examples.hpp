@@ -1,6 +1,6 @@
 #pragma once
 // Example advice in the loaded assembly's own words, for :help: not Cranfield's sentences on
-// every assembly (issue 12, item 13).
+// every assembly.
 #include <string>
 #include <vector>
 

@@ -5,16 +5,18 @@
 #include <optional>
 #include <string>
 
+#include "heed/defaults.hpp"
+
 namespace heed::repl {
 
 struct ReplOptions {
-  std::string assembly = "cranfield";
-  std::string method = "improved";
-  std::uint64_t seed = 1;
+  std::string assembly = defaults::kAssembly;
+  std::string method = defaults::kMethod;
+  std::uint64_t seed = defaults::kSeed;
   double pace = 0.0;             ///< episodes per second, 0 = full speed
   bool bail = false;             ///< stop at the first failed line
   bool json = false;             ///< one JSON object per input line
-  std::size_t budget = 5000;     ///< episodes after advice before the trainer gives up and idles
+  std::size_t budget = defaults::kBudgetEpisodes;  ///< episodes after advice before the trainer gives up and idles
   std::string source = "<stdin>";  ///< name used in batch error messages
   std::string db;                ///< --db FILE: keep the session in this SQLite database ("" = none)
   bool assembly_given = false;   ///< -a was on the command line (else a stored session's assembly is used)

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "heed/constraints.hpp"
+#include "heed/defaults.hpp"
 
 namespace heed::repl {
 
@@ -49,10 +50,10 @@ inline std::chrono::steady_clock::duration pace_period(double pace) {
 struct TrainerSettings {
   /// The greedy plan must be complete, violation-free and unchanged for this many
   /// consecutive episodes before the trainer calls it converged and idles.
-  std::size_t stable_episodes = 20;
+  std::size_t stable_episodes = defaults::kStableEpisodes;
   /// After new advice the trainer stops after at most this many episodes even when it has
   /// not converged, and idles until the next advice (0 = never stop).
-  std::size_t budget_episodes = 5000;
+  std::size_t budget_episodes = defaults::kBudgetEpisodes;
   /// Episodes per second; 0 = full speed.
   double pace = 0.0;
   /// While training, the checkpoint callback (if any) runs at most this often; it also runs

@@ -1,4 +1,4 @@
-// Microbenchmarks of heed_core's hot paths (issue 7): evaluating the compiled potential,
+// Microbenchmarks of heed_core's hot paths: evaluating the compiled potential,
 // compiling it, counting sequences, generating advice.
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// Microbenchmarks of the learner's hot paths on Cranfield (issue 7): one training episode and
+// Microbenchmarks of the learner's hot paths on Cranfield: one training episode and
 // one greedy rollout, after convergence, on one core.
 #include <benchmark/benchmark.h>
 

@@ -87,7 +87,7 @@ class PtyProcess {
 };
 
 /// The heed binary as a running child with its standard input and output on pipes that the
-/// test keeps open: write a line, read the answer line, kill it at any moment (issue 6's
+/// test keeps open: write a line, read the answer line, kill it at any moment (the
 /// durability tests). Standard error goes to a file. The destructor kills what still runs.
 class HeedProcess {
  public:

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "heed/assembly.hpp"
+#include "heed/defaults.hpp"
 #include "heed/diagnostic.hpp"
 #include "heed/learn/hyperparameters.hpp"
 
@@ -15,9 +16,9 @@ namespace heed::learn {
 
 struct ExperimentConfig {
   std::vector<Method> methods{Method::IrlPbrs, Method::IrlFb, Method::IrlFbws, Method::Improved};
-  std::uint32_t runs = 30;
-  std::uint32_t episodes = 500;
-  std::uint64_t seed = 1;
+  std::uint32_t runs = defaults::kRuns;
+  std::uint32_t episodes = defaults::kExperimentEpisodes;
+  std::uint64_t seed = defaults::kSeed;
   std::uint32_t threads = 1;
   Hyperparameters hyper;
   /// Called on the calling thread, about ten times a second, with (runs done, runs total).

@@ -49,7 +49,7 @@ struct PlanSummary {
   bool valid() const { return complete && violations == 0; }
 };
 
-/// Every fitness table and visit count as plain data (SQLite persistence, issue 6).
+/// Every fitness table and visit count as plain data (what a session database checkpoints).
 struct LearnerState {
   Method method = Method::Improved;
   Hyperparameters hyper;

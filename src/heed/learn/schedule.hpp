@@ -8,6 +8,7 @@
 
 #include "heed/assembly.hpp"
 #include "heed/constraints.hpp"
+#include "heed/defaults.hpp"
 #include "heed/diagnostic.hpp"
 #include "heed/learn/hyperparameters.hpp"
 
@@ -20,9 +21,9 @@ struct ScheduledAdvice {
 
 struct ScheduleConfig {
   Method method = Method::Improved;
-  std::uint32_t runs = 30;
+  std::uint32_t runs = defaults::kRuns;
   std::uint32_t episodes = 0;  ///< total training episodes per run
-  std::uint64_t seed = 1;
+  std::uint64_t seed = defaults::kSeed;
   std::uint32_t threads = 1;
   Hyperparameters hyper;
   std::function<void(std::size_t, std::size_t)> progress;  ///< (runs done, runs), on the calling thread
