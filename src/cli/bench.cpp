@@ -1,11 +1,9 @@
 // heed bench: the user-facing speed figures (docs/performance.md): training
 // episodes per second and nanoseconds per primitive step on one core after convergence,
-// advice-to-valid-plan latency, peak memory; with --scale, how time and table memory grow
-// with the number of parts on generated assemblies with generated advice.
+// advice-to-valid-plan latency, peak memory. The --scale study is in bench_scale.cpp, the
+// timers in metrics.cpp.
 #include <fmt/format.h>
 #include <fmt/ostream.h>
-#include <sys/resource.h>
-#include <sys/utsname.h>
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +12,7 @@
 #include <memory>
 #include <sstream>
 
+#include "bench.hpp"
 #include "common.hpp"
 #include "grammar/translator.hpp"
 #include "heed/gnuplot.hpp"
@@ -22,6 +21,7 @@
 #include "heed/generate.hpp"
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
+#include "metrics.hpp"
 #include "repl/replay.hpp"
 
 namespace heed::cli {
@@ -44,61 +44,6 @@ constexpr const char* kParticipant5 =
     "283: Green after blue\n"
     "322: Purple after white\n";
 
-/// Episodes the trainer needs stable before it idles (TrainerSettings::stable_episodes).
-constexpr std::uint32_t kStable = defaults::kStableEpisodes;
-/// Episodes after which an advice step counts as not converging (TrainerSettings::budget_episodes).
-constexpr std::uint64_t kBudget = defaults::kBudgetEpisodes;
-
-struct BenchOptions {
-  std::string assembly = defaults::kAssembly;
-  bool json = false;
-  double seconds = 1.0;
-  std::uint32_t repetitions = 5;
-  std::uint64_t seed = defaults::kSeed;
-  std::vector<std::string> transcripts;
-  double advice = 1.5;
-  // --scale
-  bool scale = false;
-  std::string sizes = "10,20,40,80";
-  std::string methods = defaults::kMethod;
-  std::uint32_t runs = 5;
-  double cap_seconds = 10.0;
-  std::string csv, plot;
-};
-
-using Clock = std::chrono::steady_clock;
-
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
-double peak_rss_mib() {
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  return static_cast<double>(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(colon + 2);
-    }
-  utsname u{};
-  return uname(&u) == 0 ? std::string(u.machine) : std::string("unknown");
-}
 
 /// The advice a benchmark trains with: the reference chain when the assembly has a complete
 /// reference order (Cranfield: the paper's 8 constraints), else nothing to stand on.
@@ -242,262 +187,6 @@ Expected<std::vector<LatencyStep>> measure_latency(const Assembly& a, const std:
     }
   }
   return steps;
-}
-
-// ---- scale ------------------------------------------------------------------------------------
-struct ScaleRow {
-  std::size_t parts = 0;
-  learn::Method method = learn::Method::Improved;
-  std::uint32_t run = 0;
-  std::size_t constraints = 0;
-  bool reached = false, stable = false;
-  std::uint64_t episodes_valid = 0, episodes_stable = 0;
-  double ms_valid = 0.0, ms_stable = 0.0;
-  std::size_t top_states = 0;
-  double table_mib = 0.0;
-  double us_per_episode = 0.0;  ///< after convergence (0 when it did not converge)
-  std::string count_kind;
-  double count_ms = 0.0;
-};
-
-std::optional<std::vector<std::size_t>> parse_sizes(const std::string& text) {
-  std::vector<std::size_t> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      const unsigned long v = std::stoul(item, &used);
-      if (used != item.size() || v < 2 || v > kMaxParts) return std::nullopt;
-      out.push_back(v);
-    } catch (...) {
-      return std::nullopt;
-    }
-  }
-  if (out.empty()) return std::nullopt;
-  return out;
-}
-
-Expected<ScaleRow> scale_run(std::size_t n, learn::Method m, std::uint32_t run, const BenchOptions& o) {
-  auto a = generate_assembly({.parts = n, .kinds = std::min<std::size_t>(n, 8), .seed = o.seed + run, .relations_per_part = 1.0});
-  if (!a) return a.error();
-  auto advice = generate_advice(*a, {.per_part = o.advice, .seed = o.seed + run});
-  if (!advice) return advice.error();
-  ScaleRow row;
-  row.parts = n;
-  row.method = m;
-  row.run = run;
-  row.constraints = advice->size();
-  {
-    // what exhaustive reasoning costs: counting the sequences the advice allows
-    std::vector<PartSet> pred(n);
-    for (const Constraint& c : *advice) pred[c.after].insert(c.before);
-    const auto c0 = Clock::now();
-    const SequenceCount count = count_sequences(pred);
-    row.count_ms = 1e3 * seconds_since(c0);
-    row.count_kind = count.exact() ? "exact" : count.kind == SequenceCount::Kind::Approximate ? "approximate" : "bound";
-  }
-  auto made = learn::Learner::create(*a, {}, m, o.seed + run);
-  if (!made) return made.error();
-  learn::Learner& l = *made;
-  const auto t0 = Clock::now();
-  l.set_constraints(*advice);
-  while (seconds_since(t0) < o.cap_seconds) {
-    l.train_episode();
-    if (!row.reached && l.greedy_summary().valid()) {
-      row.reached = true;
-      row.episodes_valid = l.episodes();
-      row.ms_valid = 1e3 * seconds_since(t0);
-    }
-    if (l.converged(kStable)) {
-      row.stable = true;
-      row.episodes_stable = l.episodes();
-      row.ms_stable = 1e3 * seconds_since(t0);
-      break;
-    }
-  }
-  if (!row.reached) row.episodes_valid = l.episodes();
-  if (!row.stable) row.episodes_stable = l.episodes();
-  if (row.stable) {
-    constexpr int kEpisodes = 200;
-    const double c0 = thread_cpu_seconds();
-    for (int e = 0; e < kEpisodes; ++e) l.train_episode();
-    row.us_per_episode = 1e6 * (thread_cpu_seconds() - c0) / kEpisodes;
-  }
-  row.top_states = l.top_states();
-  row.table_mib = static_cast<double>(l.table_bytes()) / (1024.0 * 1024.0);
-  return row;
-}
-
-std::string scale_csv(const std::vector<ScaleRow>& rows) {
-  std::string s =
-      "parts,method,run,constraints,valid,episodes_to_valid,ms_to_valid,stable,episodes_to_stable,ms_to_stable,"
-      "top_states,table_mib,us_per_episode,count,count_ms\n";
-  for (const auto& r : rows)
-    s += fmt::format("{},{},{},{},{},{},{:.3f},{},{},{:.3f},{},{:.3f},{:.3f},{},{:.3f}\n", r.parts, to_string(r.method), r.run,
-                     r.constraints, r.reached ? 1 : 0, r.episodes_valid, r.ms_valid, r.stable ? 1 : 0, r.episodes_stable,
-                     r.ms_stable, r.top_states, r.table_mib, r.us_per_episode, r.count_kind, r.count_ms);
-  return s;
-}
-
-/// Medians over the runs of one (parts, method).
-struct ScaleSummary {
-  std::size_t parts = 0;
-  learn::Method method{};
-  std::size_t runs = 0, reached = 0;
-  double constraints = 0, episodes_valid = 0, ms_valid = 0, ms_stable = 0, table_mib = 0, top_states = 0, us_episode = 0,
-         count_ms = 0;
-  std::string count_kind;
-};
-
-std::vector<ScaleSummary> summarise(const std::vector<ScaleRow>& rows) {
-  std::vector<ScaleSummary> out;
-  for (const auto& r : rows) {
-    auto it = std::find_if(out.begin(), out.end(), [&](const ScaleSummary& s) { return s.parts == r.parts && s.method == r.method; });
-    if (it == out.end()) {
-      ScaleSummary s;
-      s.parts = r.parts;
-      s.method = r.method;
-      out.push_back(s);
-    }
-  }
-  for (auto& s : out) {
-    std::vector<double> c, ev, mv, ms, tm, ts, us, cm;
-    std::size_t exact = 0;
-    for (const auto& r : rows) {
-      if (r.parts != s.parts || r.method != s.method) continue;
-      ++s.runs;
-      s.reached += r.reached ? 1 : 0;
-      c.push_back(static_cast<double>(r.constraints));
-      ev.push_back(static_cast<double>(r.episodes_valid));
-      mv.push_back(r.ms_valid);
-      ms.push_back(r.ms_stable);
-      tm.push_back(r.table_mib);
-      ts.push_back(static_cast<double>(r.top_states));
-      if (r.stable) us.push_back(r.us_per_episode);
-      cm.push_back(r.count_ms);
-      exact += r.count_kind == "exact" ? 1 : 0;
-    }
-    s.constraints = median(c);
-    s.episodes_valid = median(ev);
-    s.ms_valid = median(mv);
-    s.ms_stable = median(ms);
-    s.table_mib = median(tm);
-    s.top_states = median(ts);
-    s.us_episode = median(us);
-    s.count_ms = median(cm);
-    s.count_kind = exact == s.runs ? "exact" : exact == 0 ? "bound" : "mixed";
-  }
-  return out;
-}
-
-std::string scale_gnuplot(const std::string& csv, const std::string& output, const std::vector<learn::Method>& methods) {
-  const bool png = output.ends_with(".png");
-  std::string s = fmt::format(
-      "# Made by heed bench --scale; run: gnuplot {3}.gp\n"
-      "set terminal {1} size 900,420 {2}\nset output {0}\nset datafile separator ','\n"
-      "set multiplot layout 1,2 title 'heed: generated assemblies, 1.5 advice constraints per part (one core)'\n"
-      "set logscale y\nset key top left\nset xlabel 'parts'\nset grid\n"
-      "set ylabel 'ms to a violation-free greedy plan'\n",
-      gnuplot_string(output), png ? "pngcairo" : "svg", png ? "" : "dynamic background rgb 'white'", gnuplot_comment(output));
-  auto plots = [&](int col) {
-    std::string p = "plot ";
-    for (std::size_t i = 0; i < methods.size(); ++i) {
-      if (i) p += ", ";
-      p += fmt::format("{} using 1:(strcol(2) eq '{}' && ${} > 0 ? ${} : 1/0) with points pt 7 title '{}'", gnuplot_string(csv),
-                       to_string(methods[i]), col, col, to_string(methods[i]));
-    }
-    return p + "\n";
-  };
-  s += plots(7);
-  s += "set ylabel 'fitness tables (MiB)'\n";
-  s += plots(12);
-  s += "unset multiplot\n";
-  return s;
-}
-
-int run_scale(const BenchOptions& o, Io& io) {
-  auto sizes = parse_sizes(o.sizes);
-  if (!sizes) {
-    fmt::print(io.err, "heed: --sizes must be a comma-separated list of part counts between 2 and {}, not '{}'\n", kMaxParts,
-               o.sizes);
-    return 2;
-  }
-  auto methods = learn::parse_methods(o.methods);
-  if (!methods) {
-    fmt::print(io.err, "heed: {}\n", methods.error().message);
-    return 2;
-  }
-  for (learn::Method m : *methods)
-    if (learn::uses_feedback(m)) {
-      fmt::print(io.err, "heed: --scale measures the advice methods (irl-pbrs, improved), not {}\n", to_string(m));
-      return 2;
-    }
-  if (!o.plot.empty() && (o.csv.empty() || o.csv == "-")) {
-    fmt::print(io.err, "heed: --plot needs --csv FILE (the plot reads it)\n");
-    return 2;
-  }
-  if (!o.csv.empty() && !output_possible("--csv", o.csv, io)) return 2;
-  if (!o.plot.empty() && !output_possible("--plot", o.plot, io)) return 2;
-  if (!o.plot.empty() && !plot_possible(o.plot, io)) return 2;
-  std::vector<ScaleRow> rows;
-  auto progress = progress_bar(io, "runs");
-  const std::size_t total = sizes->size() * methods->size() * o.runs;
-  for (std::size_t n : *sizes)
-    for (learn::Method m : *methods)
-      for (std::uint32_t r = 0; r < o.runs; ++r) {
-        auto row = scale_run(n, m, r, o);
-        if (!row) {
-          fmt::print(io.err, "heed: {}\n", row.error().message);
-          return 1;
-        }
-        rows.push_back(*row);
-        if (progress) progress(rows.size(), total);
-      }
-  const auto sum = summarise(rows);
-  if (!o.csv.empty()) {
-    if (o.csv == "-")
-      io.out << scale_csv(rows);
-    else if (!write_text_file(o.csv, scale_csv(rows), io))
-      return 1;
-  }
-  if (o.json) {
-    nlohmann::json j;
-    j["machine"] = cpu_model();
-    j["runs"] = o.runs;
-    j["cap_seconds"] = o.cap_seconds;
-    for (const auto& s : sum)
-      j["sizes"].push_back({{"parts", s.parts},
-                            {"method", std::string(to_string(s.method))},
-                            {"runs", s.runs},
-                            {"valid_runs", s.reached},
-                            {"constraints", s.constraints},
-                            {"episodes_to_valid", s.episodes_valid},
-                            {"ms_to_valid", s.ms_valid},
-                            {"ms_to_stable", s.ms_stable},
-                            {"top_states", s.top_states},
-                            {"table_mib", s.table_mib},
-                            {"us_per_episode", s.us_episode},
-                            {"count", s.count_kind},
-                            {"count_ms", s.count_ms}});
-    j["peak_rss_mib"] = peak_rss_mib();
-    io.out << j.dump() << "\n";
-  } else if (o.csv != "-") {
-    fmt::print(io.out, "generated assemblies, {} advice constraints per part, medians of {} runs (cap {} s per run)\n",
-               o.advice, o.runs, o.cap_seconds);
-    fmt::print(io.out, "{:>5} {:>9} {:>11} {:>6} {:>9} {:>10} {:>10} {:>10} {:>10} {:>9} {:>13}\n", "parts", "method",
-               "constraints", "valid", "episodes", "ms valid", "ms stable", "states", "table MiB", "us/ep", "count ms");
-    for (const auto& s : sum)
-      fmt::print(io.out, "{:>5} {:>9} {:>11} {:>6} {:>9} {:>10.3f} {:>10.3f} {:>10} {:>10.3f} {:>9.3f} {:>8.3f} {}\n", s.parts,
-                 to_string(s.method), s.constraints, fmt::format("{}/{}", s.reached, s.runs), s.episodes_valid, s.ms_valid,
-                 s.ms_stable, s.top_states, s.table_mib, s.us_episode, s.count_ms, s.count_kind);
-    fmt::print(io.out, "peak RSS {:.1f} MiB\n", peak_rss_mib());
-  }
-  if (!o.plot.empty()) {
-    if (!run_gnuplot(scale_gnuplot(o.csv, o.plot, *methods), o.plot, io)) return 1;
-    if (!o.json) fmt::print(io.out, "plot: {} (script {}.gp)\n", o.plot, o.plot);
-  }
-  return 0;
 }
 
 // ---- the default figures --------------------------------------------------------------------
