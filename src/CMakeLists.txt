@@ -26,6 +26,7 @@ target_link_libraries(heed_core PUBLIC fmt::fmt PRIVATE heed_warnings tomlpluspl
 add_library(heed_learn
   learn/environment.cpp
   learn/hyperparameters.cpp
+  learn/agent.cpp
   learn/learner.cpp
   learn/experiment.cpp
   learn/schedule.cpp)

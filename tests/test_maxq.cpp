@@ -137,6 +137,53 @@ TEST(Maxq, NewAdviceResetsCountsKeepsValues) {
   EXPECT_FALSE(l.converged(1));
 }
 
+TEST(Maxq, RestoreLearnerRebuildsACheckpointAndTakesUpLaterAdvice) {
+  Hyperparameters h;
+  h.epsilon = 0.0;
+  const Assembly a = two_parts();
+  const std::vector<Constraint> trained{before(1, 0)};
+  Learner l(a, h, Method::IrlPbrs, 3);
+  l.set_constraints(trained);
+  l.train_episode();
+  l.train_episode();
+  const LearnerState stored = l.export_state();
+  ASSERT_NE(stored.top_counts, std::vector<std::uint32_t>(stored.top_counts.size(), 0U));
+
+  // The same advice (from other sentences: the source does not matter): counts kept.
+  std::vector<Constraint> same = trained;
+  same[0].source = 7;
+  auto kept = restore_learner(a, Method::IrlPbrs, h, 3, &stored, trained, same, "s.heed");
+  ASSERT_TRUE(kept) << kept.error().message;
+  EXPECT_EQ(kept->episodes(), 2U);
+  EXPECT_EQ(kept->export_state().top_counts, stored.top_counts);
+  EXPECT_EQ(kept->export_state().low_counts, stored.low_counts);
+  EXPECT_EQ(kept->export_state().rng, stored.rng);
+
+  // Advice after the checkpoint: values kept, counts reset, the new constraints in force.
+  const std::vector<Constraint> later{before(0, 1)};
+  auto moved = restore_learner(a, Method::IrlPbrs, h, 3, &stored, trained, later, "s.heed");
+  ASSERT_TRUE(moved) << moved.error().message;
+  EXPECT_EQ(moved->constraints().size(), 1U);
+  EXPECT_EQ(moved->constraints()[0].before, 0U);
+  EXPECT_EQ(moved->export_state().top_values, stored.top_values);
+  EXPECT_EQ(moved->export_state().top_counts, std::vector<std::uint32_t>(stored.top_counts.size(), 0U));
+
+  // No checkpoint: a fresh learner on the current advice.
+  auto fresh = restore_learner(a, Method::IrlPbrs, h, 3, nullptr, {}, later, "s.heed");
+  ASSERT_TRUE(fresh);
+  EXPECT_EQ(fresh->episodes(), 0U);
+  EXPECT_EQ(fresh->constraints().size(), 1U);
+
+  // Tables of another shape are refused, naming the file.
+  LearnerState bad = stored;
+  bad.top_values.pop_back();
+  auto refused = restore_learner(a, Method::IrlPbrs, h, 3, &bad, trained, trained, "s.heed");
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().source, "s.heed");
+  EXPECT_EQ(refused.error().message.rfind("the stored fitness tables do not fit the learner: ", 0), 0U)
+      << refused.error().message;
+}
+
 TEST(Maxq, RejectsBadHyperparameters) {
   const Assembly as = test::builtin("cranfield");
   struct Case {

@@ -101,13 +101,16 @@ class Database {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Builds the learner a stored session describes: stored method and hyperparameters,
-/// set_constraints(checkpoint's constraints), import_state, then the current constraints
-/// when they differ (new advice after the last checkpoint: values kept, counts reset).
-/// Without a checkpoint: a fresh learner on the current constraints. `source` names the file.
-Expected<learn::Learner> restore_learner(const Assembly& assembly, const SessionSettings& settings,
-                                         const std::optional<Checkpoint>& checkpoint,
-                                         const std::vector<Constraint>& current, const std::string& source);
+/// The learner a stored session describes: the store hands its decoded settings and
+/// checkpoint to learn::restore_learner(), which rebuilds it (`source` names the file).
+inline Expected<learn::Learner> restore_learner(const Assembly& assembly, const SessionSettings& settings,
+                                                const std::optional<Checkpoint>& checkpoint,
+                                                const std::vector<Constraint>& current, const std::string& source) {
+  static const std::vector<Constraint> kNone;
+  return learn::restore_learner(assembly, settings.method, settings.hyper, settings.seed,
+                                checkpoint ? &checkpoint->state : nullptr, checkpoint ? checkpoint->constraints : kNone,
+                                current, source);
+}
 
 /// A checkpoint of `learner` as it is now.
 Checkpoint make_checkpoint(const learn::Learner& learner, std::uint64_t kb_revision);

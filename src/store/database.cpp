@@ -722,20 +722,4 @@ Checkpoint make_checkpoint(const learn::Learner& learner, std::uint64_t kb_revis
   return c;
 }
 
-Expected<learn::Learner> restore_learner(const Assembly& assembly, const SessionSettings& settings,
-                                         const std::optional<Checkpoint>& checkpoint,
-                                         const std::vector<Constraint>& current, const std::string& source) {
-  auto l = learn::Learner::create(assembly, settings.hyper, settings.method, settings.seed);
-  if (!l) return Diagnostic{source, 0, 0, l.error().message};
-  if (!checkpoint) {
-    l->set_constraints(current);
-    return l;
-  }
-  l->set_constraints(checkpoint->constraints);
-  if (auto d = l->import_state(checkpoint->state))
-    return Diagnostic{source, 0, 0, fmt::format("the stored fitness tables do not fit the learner: {}", d->message)};
-  if (constraints_fingerprint(current) != checkpoint->constraints_hash) l->set_constraints(current);
-  return l;
-}
-
 }  // namespace heed::store

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -129,5 +130,15 @@ class Learner {
   explicit Learner(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+/// Rebuilds the learner of a stored session from its decoded checkpoint: the stored method,
+/// hyperparameters and seed; set_constraints(trained_for), then import_state(*state); then
+/// the `current` constraints when they differ from `trained_for` (advice given after the
+/// checkpoint: values kept, visit counts reset). Without a state, a fresh learner on
+/// `current`. Errors name `source` (the session file).
+Expected<Learner> restore_learner(const Assembly& assembly, Method method, const Hyperparameters& hyper,
+                                  std::uint64_t seed, const LearnerState* state,
+                                  const std::vector<Constraint>& trained_for,
+                                  const std::vector<Constraint>& current, const std::string& source);
 
 }  // namespace heed::learn

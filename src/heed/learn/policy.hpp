@@ -3,8 +3,8 @@
 // declaration order for parts, Action enum order for primitives: the paper's "ordered GLIE"),
 // and epsilon-greedy exploration drawing from the run's one engine.
 #include <bit>
-#include <concepts>
 #include <cstdint>
+#include <type_traits>
 
 #include "heed/learn/rng.hpp"
 #include "heed/partset.hpp"
@@ -50,12 +50,6 @@ inline std::size_t nth_member(const PartSet& s, std::uint32_t k) {
 inline std::uint32_t member_count(std::uint64_t bits) { return static_cast<std::uint32_t>(std::popcount(bits)); }
 inline std::uint32_t member_count(const PartSet& s) { return static_cast<std::uint32_t>(s.size()); }
 
-/// What the learner needs from a policy.
-template <class P>
-concept ActionPolicy = requires(const P& p, Rng& rng, std::uint64_t mask, PartSet set) {
-  { p.explore(rng) } -> std::same_as<bool>;
-};
-
 /// Epsilon-greedy: explore with probability epsilon (one draw per decision), then pick
 /// uniformly among the allowed actions; epsilon = 0 is the Greedy Action Selector.
 class EpsilonGreedy {
@@ -78,6 +72,5 @@ class EpsilonGreedy {
  private:
   std::uint64_t threshold_ = 0;
 };
-static_assert(ActionPolicy<EpsilonGreedy>);
 
 }  // namespace heed::learn
