@@ -1,5 +1,5 @@
 # heed_grammar: the Constraint Translator (Boost.Spirit X3). Nothing outside this folder
-# includes Spirit headers: the public front is translator.hpp (and front.hpp/ast.hpp, plain C++).
+# includes Spirit headers: the one public header is include/grammar/translator.hpp.
 # advice.cpp is the only translation unit that instantiates the grammar.
 add_library(heed_grammar
   advice.cpp
@@ -8,7 +8,7 @@ add_library(heed_grammar
   paraphrase.cpp
   resolver.cpp
   translator.cpp)
-target_include_directories(heed_grammar PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(heed_grammar PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_grammar PUBLIC heed_core PRIVATE Boost::headers heed_warnings)
 
 if(HEED_BUILD_FUZZ)

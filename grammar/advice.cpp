@@ -1,12 +1,12 @@
 // The one translation unit that instantiates the Spirit X3 advice grammar, and the front
 // functions that need X3 types: building the symbol tables and running the parser.
-#include "grammar/advice_def.hpp"
+#include "advice_def.hpp"
 
 #include <fmt/format.h>
 
 #include <memory>
 
-#include "grammar/front.hpp"
+#include "front.hpp"
 
 namespace heed::grammar {
 

@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "grammar/ast.hpp"
-#include "grammar/config.hpp"
+#include "ast.hpp"
+#include "config.hpp"
 
 namespace heed::grammar::parser {
 

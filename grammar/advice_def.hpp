@@ -14,11 +14,11 @@
 #include <utility>
 #include <vector>
 
-#include "grammar/advice.hpp"
-#include "grammar/ast.hpp"
-#include "grammar/ast_adapted.hpp"
-#include "grammar/config.hpp"
-#include "grammar/lexicon.hpp"
+#include "advice.hpp"
+#include "ast.hpp"
+#include "ast_adapted.hpp"
+#include "config.hpp"
+#include "lexicon.hpp"
 
 namespace heed::grammar::parser {
 

@@ -2,7 +2,7 @@
 // Boost.Fusion adaptation of the AST structs that the grammar fills by attribute propagation.
 #include <boost/fusion/include/adapt_struct.hpp>
 
-#include "grammar/ast.hpp"
+#include "ast.hpp"
 
 BOOST_FUSION_ADAPT_STRUCT(heed::grammar::ast::Noun, kind, plural)
 BOOST_FUSION_ADAPT_STRUCT(heed::grammar::ast::Ref, begin, det, number, adjective, colours, noun, end)

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-#include "grammar/ast.hpp"
+#include "ast.hpp"
 
 namespace heed::grammar::parser {
 

@@ -1,14 +1,14 @@
 // The front of the grammar without Spirit: the vocabulary, normalisation, the word check
 // with suggestions, and the caret-line diagnostics.
-#include "grammar/front.hpp"
+#include "front.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
 
-#include "grammar/lexicon.hpp"
-#include "grammar/phrases.hpp"
+#include "lexicon.hpp"
+#include "phrases.hpp"
 
 namespace heed::grammar {
 

@@ -10,7 +10,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "grammar/ast.hpp"
+#include "ast.hpp"
 #include "heed/assembly.hpp"
 #include "heed/diagnostic.hpp"
 #include "heed/edit_distance.hpp"

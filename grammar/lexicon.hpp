@@ -6,7 +6,7 @@
 #include <string_view>
 #include <utility>
 
-#include "grammar/ast.hpp"
+#include "ast.hpp"
 #include "heed/assembly.hpp"
 
 namespace heed::grammar::lexicon {

@@ -12,9 +12,9 @@
 #include <algorithm>
 #include <array>
 
-#include "grammar/front.hpp"
-#include "grammar/lexicon.hpp"
-#include "grammar/phrases.hpp"
+#include "front.hpp"
+#include "lexicon.hpp"
+#include "phrases.hpp"
 
 namespace heed::grammar {
 

@@ -1,5 +1,5 @@
 // The reference semantics (docs/grammar.md, "Reference semantics" and "Dialogue context").
-#include "grammar/resolver.hpp"
+#include "resolver.hpp"
 
 #include <fmt/format.h>
 

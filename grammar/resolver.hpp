@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "grammar/ast.hpp"
-#include "grammar/front.hpp"
+#include "ast.hpp"
+#include "front.hpp"
 #include "grammar/translator.hpp"
 
 namespace heed::grammar {

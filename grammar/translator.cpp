@@ -10,8 +10,8 @@
 #include <new>
 #include <utility>
 
-#include "grammar/front.hpp"
-#include "grammar/resolver.hpp"
+#include "front.hpp"
+#include "resolver.hpp"
 
 namespace heed {
 

@@ -1,3 +1,7 @@
+# Every library exports only its include/ folder (its public headers) and keeps its own
+# folder private: a library that includes another's private header, or the header of a
+# library it does not link, does not compile (docs/design.md, "Modules").
+
 # heed_core: the assembly model and the constraint library (no Spirit, no I/O on hot paths).
 file(GLOB HEED_BUILTIN_ASSEMBLIES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assemblies/*.toml)
 set(HEED_BUILTIN_CPP ${CMAKE_CURRENT_BINARY_DIR}/builtin_assemblies.cpp)
@@ -19,7 +23,7 @@ add_library(heed_core
   core/generate.cpp
   core/graph.cpp
   ${HEED_BUILTIN_CPP})
-target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(heed_core PUBLIC fmt::fmt PRIVATE heed_warnings tomlplusplus::tomlplusplus)
 
 # heed_learn: the simulated environment, MAXQ-0 with dynamic PBRS, the baselines, experiments.
@@ -30,7 +34,7 @@ add_library(heed_learn
   learn/learner.cpp
   learn/experiment.cpp
   learn/schedule.cpp)
-target_include_directories(heed_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(heed_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/learn/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/learn)
 target_link_libraries(heed_learn PUBLIC heed_core Threads::Threads PRIVATE heed_warnings)
 
 # heed_store: sessions in an embedded SQLite database (WAL): advice, fitness-table checkpoints.
@@ -38,7 +42,7 @@ add_library(heed_store
   store/sqlite.cpp
   store/codec.cpp
   store/database.cpp)
-target_include_directories(heed_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(heed_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/store/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/store)
 target_link_libraries(heed_store PUBLIC heed_core heed_learn PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json heed_warnings)
 
 # heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
@@ -50,7 +54,7 @@ add_library(heed_repl
   repl/questions.cpp
   repl/repl.cpp
   repl/replay.cpp)
-target_include_directories(heed_repl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(heed_repl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/repl/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/repl)
 target_link_libraries(heed_repl PUBLIC heed_core heed_learn heed_grammar nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE heed_warnings PkgConfig::READLINE)
 
@@ -63,7 +67,7 @@ add_library(heed_cli
   cli/replay.cpp
   cli/experiment.cpp
   cli/translate.cpp)
-target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(heed_cli PUBLIC heed_core heed_grammar heed_learn heed_repl CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 
 add_executable(heed main.cpp)

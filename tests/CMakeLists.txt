@@ -10,11 +10,16 @@ target_compile_definitions(heed_test_support PRIVATE
   HEED_BINARY="$<TARGET_FILE:heed>")
 target_link_libraries(heed_test_support PUBLIC heed_core GTest::gtest GTest::gmock nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 
-# heed_add_test(NAME [LIBS lib...]): tests/NAME.cpp becomes one GoogleTest executable.
+# heed_add_test(NAME [INTERNALS] [LIBS lib...]): tests/NAME.cpp becomes one GoogleTest
+# executable. INTERNALS: a white-box test of a library's private units, which it includes as
+# "learn/rng.hpp", "store/codec.hpp", "repl/session.hpp", "grammar/front.hpp".
 function(heed_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "INTERNALS" "" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE heed_test_support GTest::gtest_main heed_warnings ${ARG_LIBS})
+  if(ARG_INTERNALS)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+  endif()
   add_dependencies(${name} heed)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
 endfunction()
@@ -37,8 +42,8 @@ heed_add_test(test_gnuplot)
 heed_add_test(test_edit_distance)
 
 # heed_grammar
-heed_add_test(test_normalise LIBS heed_grammar)
-heed_add_test(test_front LIBS heed_grammar)
+heed_add_test(test_normalise INTERNALS LIBS heed_grammar)
+heed_add_test(test_front INTERNALS LIBS heed_grammar)
 heed_add_test(test_resolver LIBS heed_grammar)
 heed_add_test(test_paraphrase LIBS heed_grammar)
 heed_add_test(test_translator LIBS heed_grammar)
@@ -53,26 +58,26 @@ add_test(NAME Language.MeasuringOnlyCorpus
           ${CMAKE_CURRENT_SOURCE_DIR}/corpus/measure --max-wrong 0.03)
 
 # heed_learn
-heed_add_test(test_rng LIBS heed_learn)
-heed_add_test(test_policy LIBS heed_learn)
-heed_add_test(test_tables LIBS heed_learn)
+heed_add_test(test_rng INTERNALS LIBS heed_learn)
+heed_add_test(test_policy INTERNALS LIBS heed_learn)
+heed_add_test(test_tables INTERNALS LIBS heed_learn)
 heed_add_test(test_environment LIBS heed_learn)
-heed_add_test(test_learner LIBS heed_learn)
-heed_add_test(test_convergence LIBS heed_learn)  # the learner over 20,000 episodes (not timed)
+heed_add_test(test_learner INTERNALS LIBS heed_learn)
+heed_add_test(test_convergence INTERNALS LIBS heed_learn)  # the learner over 20,000 episodes (not timed)
 heed_add_test(test_experiment LIBS heed_learn)
 
 # heed_store (docs/persistence.md)
-heed_add_test(test_codec LIBS heed_store)
+heed_add_test(test_codec INTERNALS LIBS heed_store)
 heed_add_test(test_database LIBS heed_store SQLite::SQLite3)
 
 # heed_repl
-heed_add_test(test_commands LIBS heed_repl)
-heed_add_test(test_session LIBS heed_repl SQLite::SQLite3)
-heed_add_test(test_trainer LIBS heed_repl)
+heed_add_test(test_commands INTERNALS LIBS heed_repl)
+heed_add_test(test_session INTERNALS LIBS heed_repl SQLite::SQLite3)
+heed_add_test(test_trainer INTERNALS LIBS heed_repl)
 heed_add_test(test_questions LIBS heed_repl)
-heed_add_test(test_examples LIBS heed_repl)
+heed_add_test(test_examples INTERNALS LIBS heed_repl)
 heed_add_test(test_replay LIBS heed_repl)
-heed_add_test(test_defaults LIBS heed_repl)
+heed_add_test(test_defaults INTERNALS LIBS heed_repl)
 # The REPL as a user meets it, through the heed binary: pipes, a pseudo-terminal (the line
 # editor), a session file, and the durability kill test.
 heed_add_test(test_repl)
@@ -89,3 +94,25 @@ heed_add_test(test_cli_bench LIBS nlohmann_json::nlohmann_json)
 if(HEED_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The layering the build enforces (docs/design.md): with the include paths heed_core and
+# heed_learn export, a public header compiles, and a private header of heed_learn, or the
+# header of heed_store (a library above them), is not found.
+# heed_add_layering_test(NAME SOURCE [MISSING header]): compiles tests/layering/SOURCE with
+# those include paths; with MISSING, passes only when the compiler cannot find `header`.
+function(heed_add_layering_test name source)
+  cmake_parse_arguments(ARG "" "MISSING" "" ${ARGN})
+  add_test(NAME Layering.${name}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+            "-I$<JOIN:$<TARGET_PROPERTY:heed_core,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+            "-I$<JOIN:$<TARGET_PROPERTY:heed_learn,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+            ${CMAKE_CURRENT_SOURCE_DIR}/layering/${source}
+    COMMAND_EXPAND_LISTS)
+  if(ARG_MISSING)
+    set_tests_properties(Layering.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${ARG_MISSING}: No such file or directory")
+  endif()
+endfunction()
+heed_add_layering_test(APublicHeaderCompiles public_learn.cpp)
+heed_add_layering_test(APrivateHeaderIsNotExported private_learn.cpp MISSING learn/tables.hpp)
+heed_add_layering_test(APrivateHeaderByItsNameIsNotExported private_learn_bare.cpp MISSING tables.hpp)
+heed_add_layering_test(AnUnlinkedLibrarysHeaderIsNotFound unlinked_store.cpp MISSING heed/store.hpp)

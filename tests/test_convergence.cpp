@@ -4,7 +4,7 @@
 #include "heed/constraints.hpp"
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
-#include "heed/learn/rng.hpp"
+#include "learn/rng.hpp"
 #include "support/test_support.hpp"
 
 namespace heed::learn {

@@ -11,7 +11,7 @@
 #include "heed/generate.hpp"
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
-#include "heed/learn/rng.hpp"
+#include "learn/rng.hpp"
 #include "heed/potential.hpp"
 #include "support/test_support.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "heed/learn/policy.hpp"
+#include "learn/policy.hpp"
 
 namespace heed::learn {
 namespace {

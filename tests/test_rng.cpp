@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "heed/learn/rng.hpp"
+#include "learn/rng.hpp"
 
 namespace heed::learn {
 namespace {

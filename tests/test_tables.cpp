@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "heed/learn/tables.hpp"
+#include "learn/tables.hpp"
 
 namespace heed::learn {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <type_traits>
 
-#include "cli.hpp"
+#include "cli/cli.hpp"
 #include "heed/assembly.hpp"
 #include "heed/counting.hpp"
 #include "heed/defaults.hpp"

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "cli.hpp"
+#include "cli/cli.hpp"
 #include "heed/learn/learner.hpp"
 #include "heed/store.hpp"
 

@@ -12,9 +12,9 @@
 
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
-#include "heed/learn/policy.hpp"
-#include "heed/learn/rng.hpp"
-#include "heed/learn/tables.hpp"
+#include "policy.hpp"
+#include "rng.hpp"
+#include "tables.hpp"
 #include "heed/potential.hpp"
 
 namespace heed::learn {

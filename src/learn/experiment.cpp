@@ -6,7 +6,7 @@
 #include "heed/gnuplot.hpp"
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
-#include "heed/learn/rng.hpp"
+#include "rng.hpp"
 #include "heed/learn/schedule.hpp"
 
 namespace heed::learn {

@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "heed/learn/learner.hpp"
-#include "heed/learn/rng.hpp"
+#include "rng.hpp"
 
 namespace heed::learn {
 

@@ -1,4 +1,4 @@
-#include "repl/commands.hpp"
+#include "commands.hpp"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 
 #include "grammar/translator.hpp"
 #include "heed/edit_distance.hpp"
-#include "repl/session.hpp"
+#include "session.hpp"
 
 namespace heed::repl {
 

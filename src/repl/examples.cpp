@@ -1,4 +1,4 @@
-#include "repl/examples.hpp"
+#include "examples.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <map>
 #include <optional>
 
-#include "repl/commands.hpp"
+#include "commands.hpp"
 
 namespace heed::repl {
 

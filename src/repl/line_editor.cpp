@@ -1,5 +1,5 @@
-#include "repl/line_editor.hpp"
-#include "repl/commands.hpp"
+#include "line_editor.hpp"
+#include "commands.hpp"
 
 #include <poll.h>
 #include <readline/history.h>

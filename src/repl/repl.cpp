@@ -11,9 +11,9 @@
 
 #include "heed/bom.hpp"
 #include "heed/counting.hpp"
-#include "repl/commands.hpp"
-#include "repl/line_editor.hpp"
-#include "repl/session.hpp"
+#include "commands.hpp"
+#include "line_editor.hpp"
+#include "session.hpp"
 
 namespace heed::repl {
 

@@ -1,4 +1,4 @@
-#include "repl/session.hpp"
+#include "session.hpp"
 #include "repl/questions.hpp"
 
 #include <fcntl.h>
@@ -18,9 +18,9 @@
 #include "heed/count_json.hpp"
 #include "heed/counting.hpp"
 #include "heed/graph.hpp"
-#include "repl/commands.hpp"
-#include "repl/examples.hpp"
-#include "repl/sparkline.hpp"
+#include "commands.hpp"
+#include "examples.hpp"
+#include "sparkline.hpp"
 
 namespace heed::repl {
 

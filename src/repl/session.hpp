@@ -16,9 +16,9 @@
 #include "grammar/translator.hpp"
 #include "heed/learn/learner.hpp"
 #include "heed/store.hpp"
-#include "repl/commands.hpp"
+#include "commands.hpp"
 #include "repl/repl.hpp"
-#include "repl/trainer.hpp"
+#include "trainer.hpp"
 
 namespace heed::repl {
 

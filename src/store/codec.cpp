@@ -1,4 +1,4 @@
-#include "store/codec.hpp"
+#include "codec.hpp"
 
 #include <fmt/format.h>
 

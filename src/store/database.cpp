@@ -14,8 +14,8 @@
 
 #include "heed/store.hpp"
 #include "heed/version.hpp"
-#include "store/codec.hpp"
-#include "store/sqlite.hpp"
+#include "codec.hpp"
+#include "sqlite.hpp"
 
 namespace heed::store {
 

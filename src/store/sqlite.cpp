@@ -1,4 +1,4 @@
-#include "store/sqlite.hpp"
+#include "sqlite.hpp"
 
 #include <fmt/format.h>
 

@@ -15,7 +15,6 @@
 #include "heed/constraints.hpp"
 #include "heed/diagnostic.hpp"
 #include "heed/learn/hyperparameters.hpp"
-#include "heed/learn/tables.hpp"
 
 namespace heed::learn {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "heed/learn/rng.hpp"
+#include "rng.hpp"
 #include "heed/partset.hpp"
 
 namespace heed::learn {
