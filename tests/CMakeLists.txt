@@ -61,6 +61,7 @@ add_test(NAME Language.MeasuringOnlyCorpus
 heed_add_test(test_rng INTERNALS LIBS heed_learn)
 heed_add_test(test_policy INTERNALS LIBS heed_learn)
 heed_add_test(test_tables INTERNALS LIBS heed_learn)
+heed_add_test(test_hyperparameters LIBS heed_learn)
 heed_add_test(test_environment LIBS heed_learn)
 heed_add_test(test_learner INTERNALS LIBS heed_learn)
 heed_add_test(test_convergence INTERNALS LIBS heed_learn)  # the learner over 20,000 episodes (not timed)

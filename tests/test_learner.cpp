@@ -45,7 +45,7 @@ std::uint32_t low_n(const LearnerState& s, std::size_t low, std::size_t a) { ret
 // Dense top table: slot = bits of the finished set ({} = 0, {A} = 1, {B} = 2).
 double root_c(const LearnerState& s, std::size_t slot, std::size_t t) { return s.top_values[slot * 2 + t]; }
 
-TEST(Maxq, ExactUpdatesByHand) {
+TEST(Learner, ExactUpdatesByHand) {
   Hyperparameters h;
   h.epsilon = 0.0;  // greedy, so the run is the one computed below
   h.omega = 1.0;    // alpha = 1/n
@@ -129,7 +129,7 @@ TEST(Maxq, ExactUpdatesByHand) {
   EXPECT_FALSE(l.converged(3));
 }
 
-TEST(Maxq, NewAdviceResetsCountsKeepsValues) {
+TEST(Learner, NewAdviceResetsCountsKeepsValues) {
   Hyperparameters h;
   h.epsilon = 0.0;
   Learner l(two_parts(), h, Method::IrlPbrs, 3);
@@ -145,7 +145,7 @@ TEST(Maxq, NewAdviceResetsCountsKeepsValues) {
   EXPECT_FALSE(l.converged(1));
 }
 
-TEST(Maxq, RestoreLearnerRebuildsACheckpointAndTakesUpLaterAdvice) {
+TEST(Learner, RestoreLearnerRebuildsACheckpointAndTakesUpLaterAdvice) {
   Hyperparameters h;
   h.epsilon = 0.0;
   const Assembly a = two_parts();
@@ -192,7 +192,7 @@ TEST(Maxq, RestoreLearnerRebuildsACheckpointAndTakesUpLaterAdvice) {
       << refused.error().message;
 }
 
-TEST(Maxq, RejectsBadHyperparameters) {
+TEST(Learner, RejectsBadHyperparameters) {
   const Assembly as = test::builtin("cranfield");
   struct Case {
     Hyperparameters h;
@@ -240,19 +240,7 @@ TEST(Maxq, RejectsBadHyperparameters) {
   EXPECT_NE(fb.error().message.find("reference sequence"), std::string::npos);
 }
 
-TEST(Maxq, MethodNames) {
-  for (Method m : kAllMethods) EXPECT_EQ(parse_method(to_string(m)), m);
-  EXPECT_EQ(parse_method("IRL-PBRS"), Method::IrlPbrs);
-  EXPECT_FALSE(parse_method("sarsa"));
-  auto list = parse_methods("irl-pbrs, improved");
-  ASSERT_TRUE(list);
-  EXPECT_EQ(list->size(), 2U);
-  auto bad = parse_methods("irl-pbrs,foo");
-  ASSERT_FALSE(bad);
-  EXPECT_NE(bad.error().message.find("'foo'"), std::string::npos);
-}
-
-TEST(Maxq, SameSeedSameRunAndPersistence) {
+TEST(Learner, SameSeedSameRunAndPersistence) {
   const Assembly as = test::builtin("cranfield");
   for (Method m : kAllMethods) {
     const std::uint64_t seed = 42;
