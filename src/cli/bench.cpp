@@ -17,6 +17,7 @@
 #include "grammar/translator.hpp"
 #include "heed/gnuplot.hpp"
 #include "heed/constraints.hpp"
+#include "heed/count_json.hpp"
 #include "heed/counting.hpp"
 #include "heed/generate.hpp"
 #include "heed/learn/environment.hpp"
