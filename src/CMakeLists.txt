@@ -1,3 +1,7 @@
+# Every library exports only its include/ folder (its public headers) and keeps its own
+# folder private: a library that includes another's private header, or the header of a
+# library it does not link, does not compile (docs/design.md, "Modules").
+
 # heed_core: the assembly model and the constraint library (no Spirit, no I/O on hot paths).
 file(GLOB HEED_BUILTIN_ASSEMBLIES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assemblies/*.toml)
 set(HEED_BUILTIN_CPP ${CMAKE_CURRENT_BINARY_DIR}/builtin_assemblies.cpp)
@@ -14,41 +18,44 @@ add_library(heed_core
   core/closure.cpp
   core/constraints.cpp
   core/counting.cpp
+  core/edit_distance.cpp
   core/potential.cpp
   core/generate.cpp
   core/graph.cpp
   ${HEED_BUILTIN_CPP})
-target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(heed_core PUBLIC fmt::fmt PRIVATE heed_warnings tomlplusplus::tomlplusplus)
 
 # heed_learn: the simulated environment, MAXQ-0 with dynamic PBRS, the baselines, experiments.
 add_library(heed_learn
   learn/environment.cpp
   learn/hyperparameters.cpp
+  learn/agent.cpp
   learn/learner.cpp
   learn/experiment.cpp
   learn/schedule.cpp)
-target_include_directories(heed_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(heed_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/learn/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/learn)
 target_link_libraries(heed_learn PUBLIC heed_core Threads::Threads PRIVATE heed_warnings)
 
-# heed_store: sessions in an embedded SQLite database (WAL): advice, fitness tables (issue 6).
+# heed_store: sessions in an embedded SQLite database (WAL): advice, fitness-table checkpoints.
 add_library(heed_store
   store/sqlite.cpp
   store/codec.cpp
   store/database.cpp)
-target_include_directories(heed_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(heed_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/store/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/store)
 target_link_libraries(heed_store PUBLIC heed_core heed_learn PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json heed_warnings)
 
 # heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
 add_library(heed_repl
   repl/session.cpp
+  repl/commands.cpp
   repl/outcome_json.cpp
   repl/examples.cpp
   repl/line_editor.cpp
   repl/questions.cpp
   repl/repl.cpp
   repl/replay.cpp)
-target_include_directories(heed_repl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(heed_repl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/repl/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/repl)
 target_link_libraries(heed_repl PUBLIC heed_core heed_learn heed_grammar nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE heed_warnings PkgConfig::READLINE)
 
@@ -61,19 +68,19 @@ add_library(heed_cli
   cli/replay.cpp
   cli/experiment.cpp
   cli/translate.cpp)
-target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(heed_cli PUBLIC heed_core heed_grammar heed_learn heed_repl CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 
 add_executable(heed main.cpp)
 target_link_libraries(heed PRIVATE heed_cli heed_warnings)
 
-# Sessions in SQLite (issue 6): the Greedy Action Selector and the export read a database.
+# Sessions in SQLite (docs/persistence.md): the Greedy Action Selector and the export read a database.
 target_sources(heed_cli PRIVATE cli/stored_session.cpp cli/plan.cpp cli/export.cpp)
 target_link_libraries(heed_cli PUBLIC heed_store)
 target_link_libraries(heed_repl PUBLIC heed_store)
 
-# heed bench: speed and memory figures (issue 7, docs/performance.md).
-target_sources(heed_cli PRIVATE cli/bench.cpp)
+# heed bench: speed and memory figures (docs/performance.md).
+target_sources(heed_cli PRIVATE cli/bench.cpp cli/bench_scale.cpp cli/metrics.cpp)
 # Every subcommand compiles the header-only CLI11 and nlohmann/json: built as a few unity
 # translation units, they are compiled a few times instead of once per file (in a sanitizer
 # build this was half of the build's CPU time).

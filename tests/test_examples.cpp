@@ -1,6 +1,6 @@
-// :help's example sentences, built from the loaded assembly's own words (issue 12, item 13),
-// and every example sentence and sample session of README.md, docs/*.md and :help, run and
-// compared with the text of the documentation (issue 12, item 6), so that docs cannot drift.
+// :help's example sentences, built from the loaded assembly's own words, and every example
+// sentence and sample session of README.md, docs/*.md and :help, run and compared with the
+// text of the documentation, so that docs cannot drift.
 #include "repl/examples.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "repl/examples.hpp"
+#include "examples.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <map>
 #include <optional>
 
-#include "repl/manual.hpp"
+#include "commands.hpp"
 
 namespace heed::repl {
 
@@ -239,7 +239,7 @@ std::string help_text(const Assembly& a, const Translator& t) {
       "\"It\", \"them\", \"the same goes for ...\" and \"next, ...\" refer to the line before.\n",
       one, other);
   text += "\n";
-  text += kCommandHelp;
+  text += commands_help();
   return text;
 }
 

@@ -14,8 +14,8 @@
 
 #include "heed/store.hpp"
 #include "heed/version.hpp"
-#include "store/codec.hpp"
-#include "store/sqlite.hpp"
+#include "codec.hpp"
+#include "sqlite.hpp"
 
 namespace heed::store {
 
@@ -746,22 +746,6 @@ Checkpoint make_checkpoint(const learn::Learner& learner, std::uint64_t kb_revis
   c.kb_revision = kb_revision;
   c.unix_ms = now_ms();
   return c;
-}
-
-Expected<learn::Learner> restore_learner(const Assembly& assembly, const SessionSettings& settings,
-                                         const std::optional<Checkpoint>& checkpoint,
-                                         const std::vector<Constraint>& current, const std::string& source) {
-  auto l = learn::Learner::create(assembly, settings.hyper, settings.method, settings.seed);
-  if (!l) return Diagnostic{source, 0, 0, l.error().message};
-  if (!checkpoint) {
-    l->set_constraints(current);
-    return l;
-  }
-  l->set_constraints(checkpoint->constraints);
-  if (auto d = l->import_state(checkpoint->state))
-    return Diagnostic{source, 0, 0, fmt::format("the stored fitness tables do not fit the learner: {}", d->message)};
-  if (constraints_fingerprint(current) != checkpoint->constraints_hash) l->set_constraints(current);
-  return l;
 }
 
 std::optional<learn::TrainingProgress> resume_progress(const std::optional<Checkpoint>& checkpoint,

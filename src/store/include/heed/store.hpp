@@ -1,5 +1,5 @@
 #pragma once
-// Sessions that last (issue 6): the assembly, the advice and the fitness tables in an
+// Sessions that last (docs/persistence.md): the assembly, the advice and the fitness tables in an
 // embedded SQLite database (WAL mode). One Database object is one connection; use one per
 // thread. Every failure is a Diagnostic whose source is the file name, never an exception.
 // Schema, guarantees and decisions: docs/persistence.md.
@@ -42,7 +42,7 @@ struct SessionSettings {
 struct Checkpoint {
   learn::LearnerState state;
   std::vector<Constraint> constraints;  ///< Learner::constraints() when it was taken
-  std::uint64_t kb_revision = 0;        ///< KnowledgeBase::revision() of the writer (informative)
+  std::uint64_t kb_revision = 0;        ///< the writer's advice ticket when it was taken (informative)
   std::uint64_t constraints_hash = 0;   ///< constraints_fingerprint(constraints)
   std::int64_t unix_ms = 0;
   std::int64_t id = 0;  ///< row id (increases with every checkpoint)
@@ -105,13 +105,16 @@ class Database {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Builds the learner a stored session describes: stored method and hyperparameters,
-/// set_constraints(checkpoint's constraints), import_state, then the current constraints
-/// when they differ (new advice after the last checkpoint: values kept, counts reset).
-/// Without a checkpoint: a fresh learner on the current constraints. `source` names the file.
-Expected<learn::Learner> restore_learner(const Assembly& assembly, const SessionSettings& settings,
-                                         const std::optional<Checkpoint>& checkpoint,
-                                         const std::vector<Constraint>& current, const std::string& source);
+/// The learner a stored session describes: the store hands its decoded settings and
+/// checkpoint to learn::restore_learner(), which rebuilds it (`source` names the file).
+inline Expected<learn::Learner> restore_learner(const Assembly& assembly, const SessionSettings& settings,
+                                                const std::optional<Checkpoint>& checkpoint,
+                                                const std::vector<Constraint>& current, const std::string& source) {
+  static const std::vector<Constraint> kNone;
+  return learn::restore_learner(assembly, settings.method, settings.hyper, settings.seed,
+                                checkpoint ? &checkpoint->state : nullptr, checkpoint ? checkpoint->constraints : kNone,
+                                current, source);
+}
 
 /// A checkpoint of `learner` as it is now, with the trainer's progress when there is one.
 Checkpoint make_checkpoint(const learn::Learner& learner, std::uint64_t kb_revision,

@@ -1,10 +1,18 @@
-// MAXQ-0 with dynamic PBRS: exact updates on a two-part assembly, computed by hand, and the
-// learner's contract (validation, determinism, persistence, re-advice).
+// The Learner (learn/learner.hpp, the agent in learn/agent.hpp): exact MAXQ-0 updates with
+// dynamic PBRS on a two-part assembly, computed by hand; the learner's contract (validation,
+// determinism, persistence, re-advice, restoring a checkpoint); and its hot-path caches,
+// which change no result: the cached greedy summary equals a fresh rollout after every
+// episode, and the O(1) newly-violated weight equals the sum in list order.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <vector>
+
+#include "heed/generate.hpp"
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
-#include "heed/learn/rng.hpp"
+#include "learn/rng.hpp"
+#include "heed/potential.hpp"
 #include "support/test_support.hpp"
 
 namespace heed::learn {
@@ -37,7 +45,7 @@ std::uint32_t low_n(const LearnerState& s, std::size_t low, std::size_t a) { ret
 // Dense top table: slot = bits of the finished set ({} = 0, {A} = 1, {B} = 2).
 double root_c(const LearnerState& s, std::size_t slot, std::size_t t) { return s.top_values[slot * 2 + t]; }
 
-TEST(Maxq, ExactUpdatesByHand) {
+TEST(Learner, ExactUpdatesByHand) {
   Hyperparameters h;
   h.epsilon = 0.0;  // greedy, so the run is the one computed below
   h.omega = 1.0;    // alpha = 1/n
@@ -121,7 +129,7 @@ TEST(Maxq, ExactUpdatesByHand) {
   EXPECT_FALSE(l.converged(3));
 }
 
-TEST(Maxq, NewAdviceResetsCountsKeepsValues) {
+TEST(Learner, NewAdviceResetsCountsKeepsValues) {
   Hyperparameters h;
   h.epsilon = 0.0;
   Learner l(two_parts(), h, Method::IrlPbrs, 3);
@@ -137,7 +145,54 @@ TEST(Maxq, NewAdviceResetsCountsKeepsValues) {
   EXPECT_FALSE(l.converged(1));
 }
 
-TEST(Maxq, RejectsBadHyperparameters) {
+TEST(Learner, RestoreLearnerRebuildsACheckpointAndTakesUpLaterAdvice) {
+  Hyperparameters h;
+  h.epsilon = 0.0;
+  const Assembly a = two_parts();
+  const std::vector<Constraint> trained{before(1, 0)};
+  Learner l(a, h, Method::IrlPbrs, 3);
+  l.set_constraints(trained);
+  l.train_episode();
+  l.train_episode();
+  const LearnerState stored = l.export_state();
+  ASSERT_NE(stored.top_counts, std::vector<std::uint32_t>(stored.top_counts.size(), 0U));
+
+  // The same advice (from other sentences: the source does not matter): counts kept.
+  std::vector<Constraint> same = trained;
+  same[0].source = 7;
+  auto kept = restore_learner(a, Method::IrlPbrs, h, 3, &stored, trained, same, "s.heed");
+  ASSERT_TRUE(kept) << kept.error().message;
+  EXPECT_EQ(kept->episodes(), 2U);
+  EXPECT_EQ(kept->export_state().top_counts, stored.top_counts);
+  EXPECT_EQ(kept->export_state().low_counts, stored.low_counts);
+  EXPECT_EQ(kept->export_state().rng, stored.rng);
+
+  // Advice after the checkpoint: values kept, counts reset, the new constraints in force.
+  const std::vector<Constraint> later{before(0, 1)};
+  auto moved = restore_learner(a, Method::IrlPbrs, h, 3, &stored, trained, later, "s.heed");
+  ASSERT_TRUE(moved) << moved.error().message;
+  EXPECT_EQ(moved->constraints().size(), 1U);
+  EXPECT_EQ(moved->constraints()[0].before, 0U);
+  EXPECT_EQ(moved->export_state().top_values, stored.top_values);
+  EXPECT_EQ(moved->export_state().top_counts, std::vector<std::uint32_t>(stored.top_counts.size(), 0U));
+
+  // No checkpoint: a fresh learner on the current advice.
+  auto fresh = restore_learner(a, Method::IrlPbrs, h, 3, nullptr, {}, later, "s.heed");
+  ASSERT_TRUE(fresh);
+  EXPECT_EQ(fresh->episodes(), 0U);
+  EXPECT_EQ(fresh->constraints().size(), 1U);
+
+  // Tables of another shape are refused, naming the file.
+  LearnerState bad = stored;
+  bad.top_values.pop_back();
+  auto refused = restore_learner(a, Method::IrlPbrs, h, 3, &bad, trained, trained, "s.heed");
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().source, "s.heed");
+  EXPECT_EQ(refused.error().message.rfind("the stored fitness tables do not fit the learner: ", 0), 0U)
+      << refused.error().message;
+}
+
+TEST(Learner, RejectsBadHyperparameters) {
   const Assembly as = test::builtin("cranfield");
   struct Case {
     Hyperparameters h;
@@ -185,19 +240,7 @@ TEST(Maxq, RejectsBadHyperparameters) {
   EXPECT_NE(fb.error().message.find("reference sequence"), std::string::npos);
 }
 
-TEST(Maxq, MethodNames) {
-  for (Method m : kAllMethods) EXPECT_EQ(parse_method(to_string(m)), m);
-  EXPECT_EQ(parse_method("IRL-PBRS"), Method::IrlPbrs);
-  EXPECT_FALSE(parse_method("sarsa"));
-  auto list = parse_methods("irl-pbrs, improved");
-  ASSERT_TRUE(list);
-  EXPECT_EQ(list->size(), 2U);
-  auto bad = parse_methods("irl-pbrs,foo");
-  ASSERT_FALSE(bad);
-  EXPECT_NE(bad.error().message.find("'foo'"), std::string::npos);
-}
-
-TEST(Maxq, SameSeedSameRunAndPersistence) {
+TEST(Learner, SameSeedSameRunAndPersistence) {
   const Assembly as = test::builtin("cranfield");
   for (Method m : kAllMethods) {
     const std::uint64_t seed = 42;
@@ -229,3 +272,75 @@ TEST(Maxq, SameSeedSameRunAndPersistence) {
 
 }  // namespace
 }  // namespace heed::learn
+
+namespace heed {
+namespace {
+
+using learn::Learner;
+using learn::Method;
+
+void expect_same(const learn::PlanSummary& a, const learn::PlanSummary& b) {
+  EXPECT_EQ(a.signature, b.signature);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.violations, b.violations);
+  EXPECT_EQ(a.complete, b.complete);
+  EXPECT_EQ(a.shortest, b.shortest);
+}
+
+TEST(LearnerCache, SummaryEqualsRolloutAfterEveryEpisode) {
+  const Assembly a = test::builtin("cranfield");
+  const auto full = learn::reference_constraints(a);
+  const std::vector<Constraint> half(full.begin(), full.begin() + 4);
+  for (Method m : learn::kAllMethods) {
+    Learner l(a, {}, m, 3);
+    expect_same(l.greedy_summary(), l.greedy_rollout());
+    l.set_constraints(half);
+    for (int e = 0; e < 400; ++e) {
+      if (e == 150) l.set_constraints(full);
+      if (e == 300) {
+        ASSERT_FALSE(l.set_epsilon(0.3));
+      }
+      l.train_episode();
+      expect_same(l.greedy_summary(), l.greedy_rollout());
+      ASSERT_FALSE(::testing::Test::HasFailure()) << to_string(m) << " episode " << e;
+    }
+    // a copy restored from the exported state agrees as well
+    Learner k(a, {}, m, 9);
+    k.set_constraints(full);
+    ASSERT_FALSE(k.import_state(l.export_state()));
+    expect_same(k.greedy_summary(), l.greedy_rollout());
+  }
+}
+
+TEST(LearnerCache, FastNewlyViolatedWeightIsBitIdentical) {
+  const Assembly a = *generate_assembly({.parts = 30, .kinds = 5, .seed = 4});
+  auto base = *generate_advice(a, {.per_part = 3.0, .seed = 2});
+  // uniform weights (fast path), non-dyadic soft weights, mixed weights and a duplicate (list walk)
+  std::vector<std::vector<Constraint>> sets{base, base, base, base};
+  for (auto& c : sets[1]) c.weight = 0.1;
+  for (std::size_t i = 0; i < sets[2].size(); ++i) sets[2][i].weight = i % 3 == 0 ? kSoftWeight : 1.0;
+  sets[3].push_back(sets[3].front());
+  for (const auto& cs : sets) {
+    const Potential pot(a, cs);
+    PartSet f;
+    for (std::size_t k = 0; k <= a.size(); ++k) {
+      for (std::size_t x = 0; x < a.size(); ++x) {
+        if (f.contains(x)) continue;
+        double w = 0.0;
+        std::size_t n = 0;
+        for (const auto& c : cs)
+          if (c.after == x && !f.contains(c.before)) {
+            w += c.weight;
+            ++n;
+          }
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(pot.newly_violated_weight(f, static_cast<PartIndex>(x))),
+                  std::bit_cast<std::uint64_t>(w));
+        EXPECT_EQ(pot.newly_violated(f, static_cast<PartIndex>(x)), n);
+      }
+      if (k < a.size()) f.insert(a.reference[k]);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace heed

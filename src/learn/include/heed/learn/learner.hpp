@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -14,7 +15,6 @@
 #include "heed/constraints.hpp"
 #include "heed/diagnostic.hpp"
 #include "heed/learn/hyperparameters.hpp"
-#include "heed/learn/tables.hpp"
 
 namespace heed::learn {
 
@@ -49,7 +49,7 @@ struct PlanSummary {
   bool valid() const { return complete && violations == 0; }
 };
 
-/// Every fitness table and visit count as plain data (SQLite persistence, issue 6).
+/// Every fitness table and visit count as plain data (what a session database checkpoints).
 struct LearnerState {
   Method method = Method::Improved;
   Hyperparameters hyper;
@@ -129,5 +129,15 @@ class Learner {
   explicit Learner(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+/// Rebuilds the learner of a stored session from its decoded checkpoint: the stored method,
+/// hyperparameters and seed; set_constraints(trained_for), then import_state(*state); then
+/// the `current` constraints when they differ from `trained_for` (advice given after the
+/// checkpoint: values kept, visit counts reset). Without a state, a fresh learner on
+/// `current`. Errors name `source` (the session file).
+Expected<Learner> restore_learner(const Assembly& assembly, Method method, const Hyperparameters& hyper,
+                                  std::uint64_t seed, const LearnerState* state,
+                                  const std::vector<Constraint>& trained_for,
+                                  const std::vector<Constraint>& current, const std::string& source);
 
 }  // namespace heed::learn
