@@ -69,7 +69,7 @@ TEST(TranslateCli, FailuresAreReportedAndChangeNothing) {
   auto r = run_heed({"translate", "--json"},
                     "the shaft before the spacer\nGreen before magenta\nthe spacer before the shaft\n\n"
                     "the shaft before\n");
-  EXPECT_EQ(r.status, 1) << r.err;  // as the REPL: 1 when any line failed (issue 12, item 8)
+  EXPECT_EQ(r.status, 1) << r.err;  // as the REPL: 1 when any line failed
   auto j = json_lines(r.out);
   ASSERT_EQ(j.size(), 5u);
   EXPECT_EQ(j[0]["sequences"], 181440);

@@ -72,7 +72,7 @@ TEST(Session, AResetTheDatabaseRefusesKeepsTheLearner) {
   EXPECT_NE(r.error->message.find("nothing was reset"), std::string::npos) << r.error->message;
   EXPECT_NE(r.error->message.find("the disk is full"), std::string::npos) << r.error->message;
   EXPECT_EQ(s->kb->active().size(), 1u);
-  // The same learner goes on as it was, with its training progress (issue 12, item 2): still
+  // The same learner goes on as it was, with its training progress: still
   // idle at the same episode, with the same statistics (a fresh one would be re-advised and
   // train again).
   const auto after = s->settle();

@@ -1,6 +1,6 @@
 #pragma once
 // One set of JSON keys for one sentence, shared by `heed --json` and `heed translate --json`
-// (issue 12, item 8; docs/repl.md lists them).
+// (docs/repl.md lists them).
 #include <nlohmann/json.hpp>
 
 #include <string>
