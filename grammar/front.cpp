@@ -213,11 +213,11 @@ Vocabulary make_vocabulary(const Assembly& a) {
     add_noun(m + " ones", {static_cast<int>(k), true});
   }
   v.named_kinds = v.kinds.size();
-  // An engineer's names: every part id names that one part ("bearing1", "bolt3").
+  // An engineer's names: every part id names that one part ("bearing1", "bolt3", and
+  // "round_peg1" as :plan and heed info print it).
   for (std::size_t i = 0; i < a.size(); ++i) {
-    const std::string id = a.parts[i].id;
+    const std::string id = detail::lower_ascii(a.parts[i].id);
     if (std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) { return x.first == id; })) continue;
-    if (id.find('_') != std::string::npos) continue;  // "round_peg1" is not a word anyone types
     v.kinds.push_back({id, id, PartSet{}.with(i)});
     add_noun(id, {static_cast<int>(v.kinds.size() - 1), false});
   }

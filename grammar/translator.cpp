@@ -925,6 +925,12 @@ AdviceOutcome carry_out(const Translation& tr, KnowledgeBase& kb, std::string_vi
     o.notes = t.notes;
     for (const auto& c : o.added.unsatisfiable)
       o.notes.push_back(fmt::format("kept, but impossible to meet under hard advice: {}", describe(as, c)));
+    for (const auto& c : o.added.against_wishes)
+      o.notes.push_back(fmt::format("kept, but it cannot be met together with earlier soft advice (the earlier wish wins): {}",
+                                    describe(as, c)));
+    for (const auto& c : o.added.now_unmet)
+      o.notes.push_back(fmt::format("the soft wish {} of advice {} can no longer be met: this advice rules it out",
+                                    describe(as, c), c.source));
     for (const auto& n : o.notes) text += "\n  " + n;
   }
   o.text = std::move(text);

@@ -106,6 +106,50 @@ TEST_F(Cranfield, SoftAdviceNeverContradictsAndIsReportedWhenImpossible) {
   EXPECT_EQ(kb.part_constraint_count(), 2u);
 }
 
+// A soft wish that cannot be met does not steer the learner (KnowledgeBase::steering()), and
+// each answer says once which wishes it made impossible.
+TEST_F(Cranfield, SoftWishesThatCannotBeMetDoNotSteer) {
+  KnowledgeBase kb(a);
+  ASSERT_TRUE(kb.add("the spacer before the red pegs", {SetBefore{set({"spacer"}), set({"round_peg1", "round_peg2"})}}).ok);
+  auto r = kb.add("preferably the red pegs before the spacer",
+                  {SetBefore{set({"round_peg1", "round_peg2"}), set({"spacer"})}}, kSoftWeight, true);
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.unsatisfiable.size(), 2u);
+  EXPECT_TRUE(r.against_wishes.empty());
+  EXPECT_EQ(kb.constraints().size(), 4u);
+  EXPECT_EQ(kb.steering().size(), 2u) << "the hard advice only";
+  EXPECT_EQ(kb.unmet_wishes().size(), 2u);
+  // against the physics: the shaft is physically before the lever
+  r = kb.add("preferably the lever before the shaft", {Before{id("lever"), id("shaft")}}, kSoftWeight, true);
+  EXPECT_EQ(r.unsatisfiable.size(), 1u);
+  EXPECT_EQ(kb.unmet_wishes().size(), 3u);
+  // against an earlier wish: the earlier one wins
+  r = kb.add("preferably the square pegs before the lever", {SetBefore{set({"square_peg1", "square_peg2"}), set({"lever"})}},
+             kSoftWeight, true);
+  EXPECT_TRUE(r.unsatisfiable.empty());
+  EXPECT_TRUE(r.against_wishes.empty());
+  EXPECT_EQ(kb.steering().size(), 4u);
+  r = kb.add("preferably the lever before square_peg1", {Before{id("lever"), id("square_peg1")}}, kSoftWeight, true);
+  EXPECT_TRUE(r.unsatisfiable.empty()) << "hard advice and physics allow it";
+  ASSERT_EQ(r.against_wishes.size(), 1u);
+  EXPECT_EQ(describe(a, r.against_wishes[0]), "before(lever, square_peg1) [soft, w=0.25]");
+  EXPECT_EQ(kb.steering().size(), 4u);
+  EXPECT_EQ(kb.unmet_wishes().size(), 4u);
+  // hard advice that rules out an earlier wish says so, and taking it back brings the wish back
+  r = kb.add("the lever before the square pegs", {SetBefore{set({"lever"}), set({"square_peg1", "square_peg2"})}});
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.now_unmet.size(), 2u);
+  EXPECT_EQ(kb.unmet_wishes().size(), 5u) << "square pegs before the lever (2) out; lever before square_peg1 is now hard";
+  ASSERT_TRUE(kb.retract(r.id));
+  EXPECT_EQ(kb.steering().size(), 4u);
+  // whatever the advice, the steering constraints can all be met together
+  std::vector<PartSet> pred(a.size());
+  for (auto [b, af] : a.physical) pred[af].insert(b);
+  for (const auto& c : kb.steering())
+    if (c.level == Constraint::Level::Part) pred[c.after].insert(c.before);
+  EXPECT_TRUE(topological_sequence(pred).has_value());
+}
+
 TEST_F(Cranfield, HardAdviceSupersedesTheSameSoftAdvice) {
   KnowledgeBase kb(a);
   ASSERT_TRUE(kb.add("soft", {Before{id("shaft"), id("spacer")}}, kSoftWeight, true).ok);

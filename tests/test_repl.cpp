@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -88,6 +89,62 @@ TEST(Repl, AdviceAgainstThePhysicsIsRefused) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("<stdin>:1:1: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("the assembly's physical precedence"), std::string::npos) << r.err;
+}
+
+// Soft advice that hard advice or the physics rule out is kept and said, but steers nothing:
+// the plan is the best one (valid, converged), and a wish the answer calls impossible does not
+// show up in the plan as if it had been met.
+TEST(Repl, ASoftWishThatCannotBeMetDoesNotSteerThePlan) {
+  for (const char* method : {"improved", "irl-pbrs"}) {
+    auto r = run_heed({"--json", "--method", method, "--seed", "2"},
+                      "the spacer before the red pegs\npreferably the red pegs before the spacer\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto lines = json_lines(r.out);
+    ASSERT_EQ(lines.size(), 2u);
+    EXPECT_EQ(lines[1]["plan_violations"], 0) << method << lines[1];
+    EXPECT_TRUE(lines[1]["converged"].get<bool>()) << method << lines[1];
+    EXPECT_EQ(lines[1]["unmet_wishes"].size(), 2u) << lines[1];
+    EXPECT_EQ(lines[1]["plan"], lines[0]["plan"]) << method << ": the wish changed the plan";
+  }
+  auto none = run_heed({"--json"}, ":plan\n");
+  auto wish = run_heed({"--json"}, "Preferably put the lever before the shaft\n");
+  ASSERT_EQ(wish.status, 0) << wish.err;
+  auto a = json_lines(none.out), b = json_lines(wish.out);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(b[0]["plan"], a[0]["plan"]) << "a wish against the physics steers nothing";
+  EXPECT_EQ(b[0]["unmet_wishes"], nlohmann::json::array({"before(lever, shaft) [soft, w=0.25]"}));
+  auto text = run_heed({}, "the spacer before the red pegs\npreferably the red pegs before the spacer\n");
+  EXPECT_NE(text.out.find("0 violations (2 soft wishes cannot be met, see the answer that accepted them); valid after"),
+            std::string::npos)
+      << text.out;
+}
+
+// A seeded soak of random hard and soft advice: after every accepted line the trainer reaches a
+// valid plan and converges, whichever soft wishes could not be met.
+TEST(Repl, RandomHardAndSoftAdviceAlwaysConverges) {
+  const Assembly a = test::builtin("cranfield");
+  std::mt19937_64 rng(11);
+  std::string script;
+  for (int i = 0; i < 30; ++i) {
+    const auto x = rng() % a.size(), y = rng() % a.size();
+    if (x == y) continue;
+    script += fmt::format("{}{} before {}\n", rng() % 2 ? "preferably " : "", a.parts[x].id, a.parts[y].id);
+  }
+  for (const char* method : {"improved", "irl-pbrs"}) {
+    auto r = run_heed({"--json", "--method", method, "--seed", "5"}, script);
+    const auto lines = json_lines(r.out);
+    std::size_t accepted = 0;
+    for (const auto& j : lines) {
+      if (!j["ok"].get<bool>()) continue;  // refused hard advice changes nothing
+      ++accepted;
+      EXPECT_EQ(j["plan_violations"], 0) << method << " " << j["input"];
+      EXPECT_TRUE(j["converged"].get<bool>()) << method << " " << j["input"];
+    }
+    // the soak means something: most lines were taken, and several wishes could not be met
+    EXPECT_GE(accepted, 15u) << method;
+    ASSERT_FALSE(lines.empty());
+    EXPECT_GE(lines.back()["unmet_wishes"].size(), 3u) << method;
+  }
 }
 
 TEST(Repl, AContradictionChangesNothing) {

@@ -323,6 +323,11 @@ TEST_F(Translate, AnyBytesGiveAMessage) {
   }
 }
 
+TEST_F(Translate, PartIdsAsHeedPrintsThemNameOnePart) {
+  EXPECT_EQ(one("square_peg1 before the shaft"), "before({square_peg1}, {shaft})");
+  EXPECT_EQ(one("Round_Peg2 after the lever"), "before({lever}, {round_peg2})");
+}
+
 TEST_F(Translate, WorksForAnotherAssemblyWithoutRecompiling) {
   Assembly p = test::builtin("pyramid");
   KnowledgeBase pk(p);

@@ -19,11 +19,11 @@ std::optional<StoredSession> read_stored_session(const std::string& path, Io& io
   auto ck = s.db->checkpoint();
   if (!ck) return fail(ck.error());
   s.checkpoint = std::move(ck).value();
-  auto learner = store::restore_learner(s.db->assembly(), s.db->settings(), s.checkpoint, s.kb->constraints(), path);
+  auto learner = store::restore_learner(s.db->assembly(), s.db->settings(), s.checkpoint, s.kb->steering(), path);
   if (!learner) return fail(learner.error());
   s.plan = learner->greedy_plan();
   s.episodes = learner->episodes();
-  s.current = s.checkpoint && s.checkpoint->constraints_hash == store::constraints_fingerprint(s.kb->constraints());
+  s.current = s.checkpoint && s.checkpoint->constraints_hash == store::constraints_fingerprint(s.kb->steering());
   return s;
 }
 

@@ -127,6 +127,34 @@ void KnowledgeBase::rebuild() {
       }
     }
   }
+  // steering(): hard advice, physics, then each soft wish in turn that leaves them acyclic.
+  const std::size_t n = assembly_->size();
+  std::vector<PartSet> below(n);  // below[x]: every part that must come before x
+  auto add_edge = [&](PartIndex a, PartIndex b) {
+    const PartSet gained = below[a].with(a);
+    for (std::size_t y = 0; y < n; ++y)
+      if (y == b || below[y].contains(b)) below[y] = below[y] | gained;
+  };
+  for (auto [b, a] : assembly_->physical) add_edge(b, a);
+  for (const auto& c : effective_)
+    if (c.level == Constraint::Level::Part && !c.soft) add_edge(c.before, c.after);
+  steering_.clear();
+  unmet_.clear();
+  for (const auto& c : effective_) {
+    if (!c.soft) {
+      steering_.push_back(c);
+      continue;
+    }
+    const bool possible = c.level == Constraint::Level::Part
+                              ? c.before != c.after && !below[c.before].contains(c.after)
+                              : action_satisfiable(*assembly_, c);
+    if (!possible) {
+      unmet_.push_back(c);
+      continue;
+    }
+    if (c.level == Constraint::Level::Part) add_edge(c.before, c.after);
+    steering_.push_back(c);
+  }
 }
 
 std::vector<PartSet> KnowledgeBase::predecessors(bool with_advice, bool with_physical) const {
@@ -280,8 +308,20 @@ AddResult KnowledgeBase::add(std::string text, const std::vector<Predicate>& pre
   r.id = adv.id;
   for (auto* list : {&r.added, &r.duplicates, &r.unsatisfiable})
     for (auto& c : *list) c.source = adv.id;
+  const std::vector<Constraint> unmet_before = unmet_;
   history_.push_back(std::move(adv));
   rebuild();
+  // What this advice changed among the wishes that cannot be met.
+  for (const auto& c : unmet_) {
+    const bool known = std::any_of(unmet_before.begin(), unmet_before.end(), [&](const Constraint& e) { return e == c; });
+    if (c.source == r.id) {
+      const bool by_hard = std::any_of(r.unsatisfiable.begin(), r.unsatisfiable.end(),
+                                       [&](const Constraint& e) { return e.same_predicate(c); });
+      if (!by_hard) r.against_wishes.push_back(c);
+    } else if (!known) {
+      r.now_unmet.push_back(c);
+    }
+  }
   return r;
 }
 

@@ -77,7 +77,7 @@ Learner& Learner::operator=(const Learner& o) {
   return *this;
 }
 
-void Learner::set_constraints(const KnowledgeBase& kb) { set_constraints(kb.constraints()); }
+void Learner::set_constraints(const KnowledgeBase& kb) { set_constraints(kb.steering()); }
 void Learner::set_constraints(const std::vector<Constraint>& constraints) {
   visit(*impl_, [&](auto& a) { a.set_constraints(constraints); });
 }

@@ -62,7 +62,7 @@ Expected<PreparedReplay> prepare_replay(const Assembly& assembly, std::vector<Tr
         col = l.column + outcome.translation.error->column - 1;
       return Diagnostic{source, l.line, col, outcome.message()};
     }
-    r.schedule.push_back({l.episode, kb.constraints()});
+    r.schedule.push_back({l.episode, kb.steering()});
     r.translations.push_back(outcome.message());
     r.sequences.push_back(count_sequences(kb, false));
   }

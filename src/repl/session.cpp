@@ -56,6 +56,9 @@ void add_state(const Session& s, const Snapshot& snap, nlohmann::json& j) {
   put_count(j, "sequences", count_sequences(*s.kb, /*with_physical=*/false));
   j["plan"] = ids(s.assembly, snap.plan.parts);
   j["plan_violations"] = snap.plan.violations;
+  nlohmann::json unmet = nlohmann::json::array();  // soft advice that cannot be met, not trained on
+  for (const auto& c : s.kb->unmet_wishes()) unmet.push_back(describe(s.assembly, c));
+  j["unmet_wishes"] = unmet;
   j["plan_complete"] = snap.plan.complete;
   j["episodes"] = snap.episodes;
   j["converged"] = snap.converged;
@@ -80,9 +83,18 @@ std::string plan_line(const Session& s, const Snapshot& snap) {
     when = fmt::format("no valid plan after {} episodes", snap.episodes_since_advice);
   else
     when = "still adapting";
-  return fmt::format("plan: {}\n      {} violation{}; {}; episode {}; {:.1f}% of recent training episodes violate",
-                     plan_text(s.assembly, snap.plan), snap.plan.violations, snap.plan.violations == 1 ? "" : "s", when,
-                     snap.episodes, 100.0 * snap.violation_rate);
+  // The soft wishes the plan misses are said apart; those that cannot be met are not trained
+  // on (KnowledgeBase::steering()), only said.
+  std::size_t soft = 0;
+  for (const auto& c : snap.plan.violated) soft += c.soft ? 1 : 0;
+  std::string violations = fmt::format("{} violation{}", snap.plan.violations, snap.plan.violations == 1 ? "" : "s");
+  if (soft > 0) violations += fmt::format(", {} of them of soft advice", soft);
+  const std::size_t unmet = s.kb->unmet_wishes().size();
+  if (unmet > 0)
+    violations += fmt::format(" ({} soft wish{} cannot be met, see the answer that accepted {})", unmet,
+                              unmet == 1 ? "" : "es", unmet == 1 ? "it" : "them");
+  return fmt::format("plan: {}\n      {}; {}; episode {}; {:.1f}% of recent training episodes violate",
+                     plan_text(s.assembly, snap.plan), violations, when, snap.episodes, 100.0 * snap.violation_rate);
 }
 
 std::string sequences_line(const KnowledgeBase& kb) {
@@ -221,14 +233,14 @@ std::optional<Diagnostic> Session::adopt(const store::Database& from) {
   if (auto e = from.restore_into(*fresh)) return e;
   auto ck = from.checkpoint();
   if (!ck) return ck.error();
-  auto learner = store::restore_learner(assembly, from.settings(), *ck, fresh->constraints(), from.path());
+  auto learner = store::restore_learner(assembly, from.settings(), *ck, fresh->steering(), from.path());
   if (!learner) return learner.error();
   kb = std::move(fresh);
   method = from.settings().method;
   hyper = from.settings().hyper;
   options.seed = from.settings().seed;
   ready = std::make_unique<learn::Learner>(std::move(learner).value());
-  ready_progress = store::resume_progress(*ck, kb->constraints());
+  ready_progress = store::resume_progress(*ck, kb->steering());
   return std::nullopt;
 }
 
@@ -285,7 +297,7 @@ void Session::start_trainer() {
       },
       settings, notify, std::move(checkpoint), std::move(progress));
   ticket = 0;
-  if (!resumed && !kb->constraints().empty()) ticket = trainer->advise(kb->constraints());
+  if (!resumed && !kb->steering().empty()) ticket = trainer->advise(kb->steering());
 }
 
 std::shared_ptr<const LearnerTrainer::Snapshot> Session::settle() const {
@@ -370,14 +382,14 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
         Reply f = failure(raw, Diagnostic{"", 0, 1, fmt::format("the advice was not taken: {}", format_as(*e))});
         f.json["kind"] = "advice";
         if (!outcome.retracted.empty()) {
-          ticket = trainer->advise(kb->constraints());
+          ticket = trainer->advise(kb->steering());
           f.json["retracted"] = outcome.retracted;
         }
         return f;
       }
   }
   dialogue->accepted(outcome.translation);
-  ticket = trainer->advise(kb->constraints());
+  ticket = trainer->advise(kb->steering());
   const auto snap = settle();
   std::string text = outcome.message();
   if (!text.empty() && text.back() != '\n') text += '\n';
@@ -576,7 +588,7 @@ Reply Session::retract_command(const CommandCall& call, Reply r, AdviceId id) {
       *kb = kept;  // the trainer never saw the retraction
       return command_error(call.raw, fmt::format("nothing was retracted: it could not be recorded: {}", format_as(*e)));
     }
-  ticket = trainer->advise(kb->constraints());
+  ticket = trainer->advise(kb->steering());
   const auto sn = settle();
   r.text = fmt::format("retracted {}. \"{}\"\n{}\n{}", adv->id, adv->text, sequences_line(*kb), plan_line(*this, *sn));
   r.json["retracted"] = id;
@@ -731,7 +743,7 @@ Reply Session::load_command(const CommandCall& call, Reply r) {
     auto ck = in->checkpoint();
     if (!ck) return command_error(call.raw, format_as(ck.error()));
     if (*ck) stored_episodes = (*ck)->state.episodes;
-    auto l = store::restore_learner(assembly, in->settings(), *ck, probe.constraints(), call.arg);
+    auto l = store::restore_learner(assembly, in->settings(), *ck, probe.steering(), call.arg);
     if (!l) return command_error(call.raw, format_as(l.error()));
   }
   trainer->stop();  // its last checkpoint goes in first, so it cannot overwrite the loaded one

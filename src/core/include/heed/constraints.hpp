@@ -95,7 +95,12 @@ struct AddResult {
   AdviceId id = 0;                      ///< when ok
   std::vector<Constraint> added;        ///< new pairwise constraints (not already present)
   std::vector<Constraint> duplicates;   ///< already present, not added again
-  std::vector<Constraint> unsatisfiable;  ///< soft constraints that hard advice rules out
+  std::vector<Constraint> unsatisfiable;  ///< soft constraints that hard advice or the physics rule out
+  /// Soft constraints of this advice that hard advice and physics allow, but not together with
+  /// earlier soft advice in force (the earlier wish is kept).
+  std::vector<Constraint> against_wishes;
+  /// Soft constraints of earlier advice that this (hard) advice now rules out.
+  std::vector<Constraint> now_unmet;
   std::optional<Conflict> conflict;     ///< when !ok
 };
 
@@ -126,6 +131,14 @@ class KnowledgeBase {
   /// The effective constraints: the union of active advice, one per predicate, with the
   /// earliest advice as its source.
   const std::vector<Constraint>& constraints() const { return effective_; }
+  /// What shapes a learner: the effective constraints without the soft wishes that cannot be
+  /// met, so that a plan meeting every one of them exists and the learner does not chase a
+  /// penalty it cannot avoid. A soft wish cannot be met when hard advice or the physics put
+  /// its parts the other way round, or when it contradicts earlier soft advice in force (the
+  /// earlier wish wins, as the earlier hard advice does). Recomputed on every change.
+  const std::vector<Constraint>& steering() const { return steering_; }
+  /// The soft wishes left out of steering(), in the order of the advice.
+  const std::vector<Constraint>& unmet_wishes() const { return unmet_; }
   std::size_t part_constraint_count() const;
   std::size_t action_constraint_count() const;
 
@@ -143,6 +156,8 @@ class KnowledgeBase {
   const Assembly* assembly_;
   std::vector<Advice> history_;
   std::vector<Constraint> effective_;
+  std::vector<Constraint> steering_;
+  std::vector<Constraint> unmet_;
   AdviceId next_id_ = 1;
 };
 
