@@ -638,23 +638,37 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
           if (old) {
             PartSet x;
             for (const auto& g : groups) x = x | g;
+            // Only the named parts change sides: "the red pegs before the lever and the shaft",
+            // then "I meant after the lever": the shaft stays after the pegs.
             std::vector<Predicate> turned;
             for (const auto& p : old->predicates)
-              turned.push_back(std::visit(
-                  [&](const auto& q) -> Predicate {
+              std::visit(
+                  [&](const auto& q) {
                     using T = std::decay_t<decltype(q)>;
                     if constexpr (std::is_same_v<T, Before>) {
-                      if (x.contains(q.a) || x.contains(q.b)) return Before{q.b, q.a};
+                      turned.push_back(x.contains(q.a) || x.contains(q.b) ? Before{q.b, q.a} : q);
                     } else if constexpr (std::is_same_v<T, SetBefore>) {
-                      if (!(q.earlier & x).empty() || !(q.later & x).empty()) return SetBefore{q.later, q.earlier};
+                      const PartSet e = q.earlier & x, l = q.later & x;
+                      if (!e.empty() && !l.empty()) {
+                        turned.push_back(SetBefore{q.later, q.earlier});
+                      } else if (!l.empty()) {
+                        if (!(q.later - x).empty()) turned.push_back(SetBefore{q.earlier, q.later - x});
+                        turned.push_back(SetBefore{l, q.earlier});
+                      } else if (!e.empty()) {
+                        if (!(q.earlier - x).empty()) turned.push_back(SetBefore{q.earlier - x, q.later});
+                        turned.push_back(SetBefore{q.later, e});
+                      } else {
+                        turned.push_back(q);
+                      }
                     } else if constexpr (std::is_same_v<T, First>) {
-                      if (x.contains(q.x)) return Last{q.x};
+                      turned.push_back(x.contains(q.x) ? Predicate{Last{q.x}} : Predicate{q});
                     } else if constexpr (std::is_same_v<T, Last>) {
-                      if (x.contains(q.x)) return First{q.x};
+                      turned.push_back(x.contains(q.x) ? Predicate{First{q.x}} : Predicate{q});
+                    } else {
+                      turned.push_back(q);
                     }
-                    return q;
                   },
-                  p));
+                  p);
             if (auto again = restate(*old, paraphrase(kb.assembly(), turned, old->soft))) return *again;
           }
         }

@@ -189,6 +189,12 @@ TEST_F(Dialog, CorrectionsThatSwapAPartOrTurnARelation) {
   ASSERT_TRUE(o.ok()) << o.message();
   EXPECT_EQ(o.retracted, std::vector<AdviceId>{3});
   EXPECT_EQ(o.predicates_text, Strings{"before({shaft}, {round_peg1, round_peg2})"});
+  // only the part named changes sides
+  say("the square pegs before the lever and the spacer");
+  o = outcome("no, I meant after the lever, not before");
+  ASSERT_TRUE(o.ok()) << o.message();
+  EXPECT_EQ(o.predicates_text,
+            (Strings{"before({square_peg1, square_peg2}, {spacer})", "before({lever}, {square_peg1, square_peg2})"}));
 }
 
 TEST_F(Dialog, ScenesConditionsAndGroupNames) {
