@@ -63,15 +63,23 @@ TEST(Terminal, CtrlCClearsTheLine) {
   EXPECT_EQ(t.wait_exit(), 0);
 }
 
-// Issue 12, item 3: when the trainer settled, the new prompt was written after the
+// When the trainer settled, the new prompt was written after the
 // half-typed line ("heed [adapting]> red befheed [ready]> red bef"), and at start-up after
 // the old prompt ("heed [adapting]> heed [ready]>"). The prompt changes in place. At 4
 // episodes a second the trainer needs seconds to settle, long after the keys are typed; and
 // whenever it settles, the screen must end the same way, so the test waits on output only.
 TEST(Terminal, ThePromptChangesInPlaceKeepingTheHalfTypedLine) {
   test::TempDir state;
+  // Start-up first (it may settle before the first prompt shows, if the machine is slow),
+  // then new advice at 2 episodes a second: the trainer settles more than 10 s after the
+  // advice, so "red bef" is on the line when it does, however loaded the machine is.
   Pty t(state.path(), {"--pace", "4"});
-  ASSERT_TRUE(t.wait_for("heed [adapting]> ")) << t.screen();
+  ASSERT_TRUE(t.wait_for("heed [ready]> ")) << t.screen();
+  ASSERT_TRUE(t.type(":pace 2\r"));
+  ASSERT_TRUE(t.wait_after("training at 2 episodes per second", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.type("the spacer before the lever\r"));
+  ASSERT_TRUE(t.wait_after("understood:", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.wait_after("heed [adapting]> ", t.last_match())) << t.screen();
   ASSERT_TRUE(t.type("red bef"));
   ASSERT_TRUE(t.wait_after("red bef", t.last_match())) << t.screen();
   ASSERT_TRUE(t.wait_after("heed [ready]> ", t.last_match())) << t.screen();
@@ -81,7 +89,7 @@ TEST(Terminal, ThePromptChangesInPlaceKeepingTheHalfTypedLine) {
   EXPECT_EQ(screen.column, std::string("heed [ready]> red bef").size());
   // What is typed next goes on the same line, and the whole of it is what is read.
   ASSERT_TRUE(t.type("ore the lever\r"));
-  ASSERT_TRUE(t.wait_for("understood:")) << t.screen();
+  ASSERT_TRUE(t.wait_after("understood:", t.last_match())) << t.screen();
   ASSERT_TRUE(t.wait_prompt()) << t.screen();
   ASSERT_TRUE(t.type(":quit\r"));
   EXPECT_EQ(t.wait_exit(), 0);
@@ -99,7 +107,9 @@ TEST(Terminal, ThePromptChangesInPlaceKeepingTheHalfTypedLine) {
 
 TEST(Terminal, AtStartUpThePromptChangesInPlace) {
   test::TempDir state;
-  Pty t(state.path(), {"--pace", "4"});
+  // At one episode a second the trainer settles 21 s after it starts: long after the first
+  // prompt shows, even on a loaded machine.
+  Pty t(state.path(), {"--pace", "1"});
   ASSERT_TRUE(t.wait_for("heed [adapting]> ")) << t.screen();
   ASSERT_TRUE(t.wait_after("heed [ready]> ", t.last_match())) << t.screen();
   const auto screen = test::render_terminal(t.screen());
