@@ -48,6 +48,8 @@ target_link_libraries(heed_store PUBLIC heed_core heed_learn PRIVATE SQLite::SQL
 # heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
 add_library(heed_repl
   repl/session.cpp
+  repl/count_worker.cpp
+  repl/latency.cpp
   repl/commands.cpp
   repl/outcome_json.cpp
   repl/examples.cpp

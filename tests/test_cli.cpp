@@ -81,7 +81,7 @@ TEST(Cli, BadArgumentsExitTwoWithAMessage) {
   EXPECT_NE(r.err.find("--no-such-flag"), std::string::npos);
   auto g = run_heed({"generate", "--parts", "many"});
   EXPECT_EQ(g.status, 2);
-  EXPECT_EQ(g.err, "heed: --parts must be a whole number between 1 and 128, not 'many'\n"
+  EXPECT_EQ(g.err, "heed: --parts must be a whole number between 1 and 1024, not 'many'\n"
                    "Run 'heed generate --help' for the usage.\n");
   auto k = run_heed({"generate", "--parts", "3", "--kinds", "9"});
   EXPECT_EQ(k.status, 2);
@@ -125,7 +125,7 @@ TEST(Cli, NegativeNumbersAreRefusedNotWrappedAround) {
   using R = std::pair<int, std::string>;
   EXPECT_EQ(refusal({"--seed", "-1"}), R(2, "heed: --seed must be between 0 and 18446744073709551615, not -1"));
   EXPECT_EQ(refusal({"--budget", "-1"}), R(2, "heed: --budget must be between 0 and 1000000000, not -1"));
-  EXPECT_EQ(refusal({"generate", "--parts", "-1"}), R(2, "heed: --parts must be between 1 and 128, not -1"));
+  EXPECT_EQ(refusal({"generate", "--parts", "-1"}), R(2, "heed: --parts must be between 1 and 1024, not -1"));
   EXPECT_EQ(refusal({"generate", "--seed", "-3"}), R(2, "heed: --seed must be between 0 and 18446744073709551615, not -3"));
   EXPECT_EQ(refusal({"experiment", "--threads", "-2"}), R(2, "heed: --threads must be between 0 and 1024, not -2"));
   EXPECT_EQ(refusal({"replay", "t.txt", "--episodes", "-5"}),

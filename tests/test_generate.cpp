@@ -43,10 +43,23 @@ TEST(Generate, SeveralPartsPerKind) {
 }
 
 TEST(Generate, RejectsBadSizes) {
-  EXPECT_EQ(format_as(generate_assembly({.parts = 0}).error()), "--parts must be between 1 and 128, not 0");
+  EXPECT_EQ(format_as(generate_assembly({.parts = 0}).error()), "--parts must be between 1 and 1024, not 0");
   EXPECT_EQ(format_as(generate_assembly({.parts = 5, .kinds = 6}).error()),
             "--kinds must be between 1 and 5 (no more kinds than the 5 parts), not 6");
-  EXPECT_FALSE(generate_assembly({.parts = 500}));
+  EXPECT_FALSE(generate_assembly({.parts = 1025}));
+  EXPECT_EQ(format_as(generate_assembly({.parts = 500, .kinds = 193}).error()),
+            "--kinds must be between 1 and 192 (the distinct colour and name pairs), not 193");
+}
+
+// The most parts a set can hold: an assembly that loads, with every part id distinct.
+TEST(Generate, AThousandAndTwentyFourParts) {
+  auto a = generate_assembly({.parts = 1024, .kinds = 192, .seed = 3});
+  ASSERT_TRUE(a);
+  ASSERT_EQ(a->parts.size(), 1024u);
+  auto again = parse_assembly(to_toml(*a), "generated");
+  ASSERT_TRUE(again) << format_as(again.error());
+  EXPECT_EQ(again->parts.size(), 1024u);
+  EXPECT_EQ(again->parts.back().id, a->parts.back().id);
 }
 
 TEST(GenerateAdvice, PinnedForASeed) {

@@ -4,7 +4,10 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -18,6 +21,7 @@
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
 #include "metrics.hpp"
+#include "repl/latency.hpp"
 
 namespace heed::cli {
 
@@ -118,6 +122,49 @@ std::string scale_csv(const std::vector<ScaleRow>& rows) {
   return s;
 }
 
+/// The REPL's answers on one generated assembly: a terminal session given three sentences of
+/// the generated advice, one that contradicts the first (refused), and the commands.
+struct ReplTimes {
+  double startup_ms = 0;
+  double median_ms = 0;
+  double max_ms = 0;
+  std::size_t answers = 0;
+};
+
+Expected<ReplTimes> repl_times(std::size_t n, learn::Method m, const BenchOptions& o) {
+  auto a = generate_assembly({.parts = n, .kinds = std::min<std::size_t>(n, 8), .seed = o.seed, .relations_per_part = 1.0});
+  if (!a) return a.error();
+  auto advice = generate_advice(*a, {.per_part = o.advice, .seed = o.seed});
+  if (!advice) return advice.error();
+  std::vector<std::string> lines;
+  const auto& p = a->parts;
+  for (std::size_t i = 0; i < std::min<std::size_t>(3, advice->size()); ++i)
+    lines.push_back(fmt::format("{} before {}", p[(*advice)[i].before].id, p[(*advice)[i].after].id));
+  if (!advice->empty()) lines.push_back(fmt::format("{} before {}", p[advice->front().after].id, p[advice->front().before].id));
+  for (const char* c : {":plan", ":status", ":graph", ":count", ":undo"}) lines.emplace_back(c);
+  // The session loads its assembly from a file, as a user's would be.
+  const auto path = std::filesystem::temp_directory_path() / fmt::format("heed-bench-{}-{}.toml", n, getpid());
+  {
+    std::ofstream f(path);
+    f << to_toml(*a);
+    if (!f.flush()) return Diagnostic{path.string(), 0, 0, "cannot write the generated assembly for the REPL's timing"};
+  }
+  repl::ReplOptions ro;
+  ro.assembly = path.string();
+  ro.method = std::string(to_string(m));
+  ro.seed = o.seed;
+  auto t = repl::time_answers(ro, lines);
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+  if (!t) return t.error();
+  ReplTimes out;
+  out.startup_ms = t->startup_ms;
+  out.answers = t->ms.size();
+  out.median_ms = median(t->ms);
+  out.max_ms = t->ms.empty() ? 0 : *std::max_element(t->ms.begin(), t->ms.end());
+  return out;
+}
+
 /// Medians over the runs of one (parts, method).
 struct ScaleSummary {
   std::size_t parts = 0;
@@ -126,6 +173,8 @@ struct ScaleSummary {
   double constraints = 0, episodes_valid = 0, ms_valid = 0, ms_stable = 0, table_mib = 0, top_states = 0, us_episode = 0,
          count_ms = 0;
   std::string count_kind;
+  ReplTimes repl;
+  double peak_rss_mib = 0;  ///< of the process, after this size's runs (sizes in increasing order)
 };
 
 std::vector<ScaleSummary> summarise(const std::vector<ScaleRow>& rows) {
@@ -234,7 +283,16 @@ int run_scale(const BenchOptions& o, Io& io) {
         rows.push_back(*row);
         if (progress) progress(rows.size(), total);
       }
-  const auto sum = summarise(rows);
+  auto sum = summarise(rows);
+  for (auto& s : sum) {
+    auto t = repl_times(s.parts, s.method, o);
+    if (!t) {
+      fmt::print(io.err, "heed: {}\n", format_as(t.error()));
+      return 1;
+    }
+    s.repl = *t;
+    s.peak_rss_mib = peak_rss_mib();
+  }
   if (!o.csv.empty()) {
     if (o.csv == "-")
       io.out << scale_csv(rows);
@@ -259,18 +317,29 @@ int run_scale(const BenchOptions& o, Io& io) {
                             {"table_mib", s.table_mib},
                             {"us_per_episode", s.us_episode},
                             {"count", s.count_kind},
-                            {"count_ms", s.count_ms}});
+                            {"count_ms", s.count_ms},
+                            // the names of docs/performance.md's limits
+                            {"advice_latency_ms", s.ms_valid},
+                            {"repl_startup_ms", s.repl.startup_ms},
+                            {"repl_answer_ms", s.repl.max_ms},
+                            {"repl_answer_median_ms", s.repl.median_ms},
+                            {"repl_answers", s.repl.answers},
+                            {"count_seconds", s.count_ms / 1e3},
+                            {"count_kind", s.count_kind},
+                            {"peak_rss_mib", s.peak_rss_mib}});
     j["peak_rss_mib"] = peak_rss_mib();
     io.out << j.dump() << "\n";
   } else if (o.csv != "-") {
     fmt::print(io.out, "generated assemblies, {} advice constraints per part, medians of {} runs (cap {} s per run)\n",
                o.advice, o.runs, o.cap_seconds);
-    fmt::print(io.out, "{:>5} {:>9} {:>11} {:>6} {:>9} {:>10} {:>10} {:>10} {:>10} {:>9} {:>13}\n", "parts", "method",
-               "constraints", "valid", "episodes", "ms valid", "ms stable", "states", "table MiB", "us/ep", "count ms");
+    fmt::print(io.out, "{:>5} {:>9} {:>11} {:>6} {:>9} {:>10} {:>10} {:>10} {:>10} {:>9} {:>17} {:>10} {:>10} {:>9}\n", "parts",
+               "method", "constraints", "valid", "episodes", "ms valid", "ms stable", "states", "table MiB", "us/ep",
+               "count ms", "REPL start", "answer max", "peak MiB");
     for (const auto& s : sum)
-      fmt::print(io.out, "{:>5} {:>9} {:>11} {:>6} {:>9} {:>10.3f} {:>10.3f} {:>10} {:>10.3f} {:>9.3f} {:>8.3f} {}\n", s.parts,
-                 to_string(s.method), s.constraints, fmt::format("{}/{}", s.reached, s.runs), s.episodes_valid, s.ms_valid,
-                 s.ms_stable, s.top_states, s.table_mib, s.us_episode, s.count_ms, s.count_kind);
+      fmt::print(io.out, "{:>5} {:>9} {:>11} {:>6} {:>9} {:>10.3f} {:>10.3f} {:>10} {:>10.3f} {:>9.3f} {:>8.1f} {:<8} {:>7.1f} ms {:>7.1f} ms {:>9.1f}\n",
+                 s.parts, to_string(s.method), s.constraints, fmt::format("{}/{}", s.reached, s.runs), s.episodes_valid,
+                 s.ms_valid, s.ms_stable, s.top_states, s.table_mib, s.us_episode, s.count_ms, s.count_kind,
+                 s.repl.startup_ms, s.repl.max_ms, s.peak_rss_mib);
     fmt::print(io.out, "peak RSS {:.1f} MiB\n", peak_rss_mib());
   }
   if (!o.plot.empty()) {

@@ -54,8 +54,9 @@ int run_generate(const GenerateCliOptions& o, Io& io) {
 Runner register_generate(CLI::App& app) {
   auto o = std::make_shared<GenerateCliOptions>();
   add_number(app, "-n,--parts", o->gen.parts, "Number of parts", std::size_t{1}, kMaxParts)->capture_default_str();
-  add_number(app, "-k,--kinds", o->gen.kinds, "Number of kinds (colour and part name), at most one per part",
-             std::size_t{1}, kMaxParts)
+  add_number(app, "-k,--kinds", o->gen.kinds,
+             "Number of kinds (colour and part name), at most one per part",
+             std::size_t{1}, kMaxGeneratedKinds)
       ->capture_default_str();
   add_number(app, "-s,--seed", o->gen.seed, "Random seed", std::uint64_t{0}, UINT64_MAX)->capture_default_str();
   add_number(app, "--relations", o->gen.relations_per_part, "Physical precedence relations per part", 0.0, 16.0)

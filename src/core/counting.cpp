@@ -50,15 +50,23 @@ std::string SequenceCount::text() const {
 
 namespace {
 
+/// Thrown inside counting when CountOptions::cancel is set; count_sequences() catches it.
+struct Cancelled {};
+
+void check_cancel(const std::atomic<bool>* cancel) {
+  if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) throw Cancelled{};
+}
+
 template <class Num>
 struct Layered {
   // Returns false when a layer exceeds the limit.
   static bool run(const std::vector<PartSet>& pred, std::size_t limit, std::size_t budget, Num& result,
-                  std::size_t& states, bool& overflow) {
+                  std::size_t& states, bool& overflow, const std::atomic<bool>* cancel) {
     const std::size_t n = pred.size();
     std::unordered_map<PartSet, Num, PartSetHash> layer{{PartSet{}, Num{1}}}, next;
     overflow = false;
     states = 1;
+    std::size_t visited = 0;
     for (std::size_t k = 0; k < n; ++k) {
       next.clear();
       for (const auto& [s, count] : layer) {
@@ -72,6 +80,7 @@ struct Layered {
           }
         }
         if (next.size() > limit || states + next.size() > budget) return false;
+        if ((++visited & 1023) == 0) check_cancel(cancel);
       }
       states += next.size();
       std::swap(layer, next);
@@ -283,7 +292,10 @@ Sampled sample_count(const std::vector<PartSet>& pred, const CountOptions& opt, 
   };
   auto run = [&](std::size_t m) {
     std::vector<long double> log_w(m);
-    for (auto& l : log_w) l = draw_one();
+    for (std::size_t i = 0; i < m; ++i) {
+      if ((i & 63) == 0) check_cancel(opt.cancel);
+      log_w[i] = draw_one();
+    }
     const long double top = *std::max_element(log_w.begin(), log_w.end());
     long double sum = 0, sum2 = 0;
     for (long double l : log_w) {
@@ -316,11 +328,11 @@ Sampled sample_count(const std::vector<PartSet>& pred, const CountOptions& opt, 
   // A pilot run measures the spread; the estimate comes from a fresh run of the size the
   // pilot asks for. Stopping a single run once its interval looks narrow enough would favour
   // the runs that have not yet met a rare large weight, and their intervals fall short.
-  const std::size_t cap = std::max<std::size_t>(opt.max_samples, 1);
+  const std::size_t cap = std::max<std::size_t>(std::min(opt.max_samples, opt.max_sample_steps / std::max<std::size_t>(n, 1)), 1);
   const Sampled pilot = run(std::min<std::size_t>(2000, cap));
   const double wanted = 2.0 * static_cast<double>(pilot.samples) *
                         std::pow(pilot.half_width / std::max(opt.target_rel_error, 1e-6), 2);
-  const std::size_t m = static_cast<std::size_t>(std::clamp(std::ceil(wanted), 2000.0, static_cast<double>(cap)));
+  const std::size_t m = static_cast<std::size_t>(std::clamp(std::ceil(wanted), static_cast<double>(pilot.samples), static_cast<double>(cap)));
   return run(m);
 }
 
@@ -409,14 +421,14 @@ void count_into(const std::vector<PartSet>& pred, const CountOptions& opt, Tally
   bool overflow = false;
   std::size_t states = 0;
   const std::size_t budget = opt.max_states > t.states ? opt.max_states - t.states : 0;
-  if (Layered<u128>::run(pred, opt.max_states_per_layer, budget, e, states, overflow)) {
+  if (Layered<u128>::run(pred, opt.max_states_per_layer, budget, e, states, overflow, opt.cancel)) {
     t.states += states;
     if (!overflow) {
       t.times(e, std::log(static_cast<long double>(e)));
       return;
     }
     long double approx = 0;
-    Layered<long double>::run(pred, opt.max_states_per_layer, budget, approx, states, overflow);
+    Layered<long double>::run(pred, opt.max_states_per_layer, budget, approx, states, overflow, opt.cancel);
     t.exact = false;
     t.log_value += std::log(approx);
     t.log_lower += std::log(approx);
@@ -446,7 +458,12 @@ SequenceCount count_sequences(const std::vector<PartSet>& pred, CountOptions opt
   if (!topological_sequence(pred)) return c;  // a cycle: 0, exactly
   Tally t;
   t.seed = opt.seed;
-  count_into(pred, opt, t);
+  try {
+    count_into(pred, opt, t);
+  } catch (const Cancelled&) {
+    c.cancelled = true;
+    return c;
+  }
   c.states = t.states;
   constexpr long double kLn10 = 2.302585092994045684L;
   c.log10 = static_cast<double>(t.log_value / kLn10);

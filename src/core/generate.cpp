@@ -25,12 +25,17 @@ std::size_t below(std::mt19937_64& rng, std::size_t n) { return static_cast<std:
 Expected<Assembly> generate_assembly(const GenerateOptions& opt) {
   if (opt.parts < 1 || opt.parts > kMaxParts)
     return Diagnostic{"", 0, 0, fmt::format("--parts must be between 1 and {}, not {}", kMaxParts, opt.parts)};
-  // Every part count up to kMaxParts has enough distinct kinds: the number of parts is the limit.
-  static_assert(kColours.size() * kNames.size() >= kMaxParts);
-  if (opt.kinds < 1 || opt.kinds > opt.parts)
+  // Kinds are distinct (colour, name) pairs; beyond them, parts of one kind are numbered.
+  constexpr std::size_t kMaxKinds = kColours.size() * kNames.size();
+  static_assert(kMaxKinds == kMaxGeneratedKinds);
+  const std::size_t max_kinds = std::min(opt.parts, kMaxKinds);
+  if (opt.kinds < 1 || opt.kinds > max_kinds)
     return Diagnostic{"", 0, 0,
-                      fmt::format("--kinds must be between 1 and {} (no more kinds than the {} part{}), not {}", opt.parts,
-                                  opt.parts, opt.parts == 1 ? "" : "s", opt.kinds)};
+                      opt.parts <= kMaxKinds
+                          ? fmt::format("--kinds must be between 1 and {} (no more kinds than the {} part{}), not {}",
+                                        max_kinds, opt.parts, opt.parts == 1 ? "" : "s", opt.kinds)
+                          : fmt::format("--kinds must be between 1 and {} (the distinct colour and name pairs), not {}",
+                                        max_kinds, opt.kinds)};
   if (!(opt.relations_per_part >= 0.0) || opt.relations_per_part > 16.0)
     return Diagnostic{"", 0, 0, fmt::format("--relations must be between 0 and 16, not {}", opt.relations_per_part)};
 

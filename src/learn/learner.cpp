@@ -19,6 +19,10 @@ struct Learner::Impl {
 };
 
 namespace {
+/// Words of a finished set in a stored top-level key: two up to 128 parts (the format of
+/// every session stored before sets grew), then as many as the parts need.
+std::size_t key_words(std::size_t parts) { return std::max<std::size_t>(2, (parts + 63) / 64); }
+
 template <class F>
 decltype(auto) visit(Learner::Impl& i, F&& f) { return std::visit(std::forward<F>(f), i.agent); }
 template <class F>
@@ -199,7 +203,8 @@ LearnerState Learner::export_state() const {
     const auto& top = a.top();
     for (std::uint32_t s = 0; s < top.size(); ++s) {
       const TopKey k = top.key(s);
-      st.top_keys.insert(st.top_keys.end(), {k.finished.word(0), k.finished.word(1), k.record});
+      for (std::size_t w = 0; w < key_words(c.env.parts()); ++w) st.top_keys.push_back(k.finished.word(w));
+      st.top_keys.push_back(k.record);
       st.top_values.insert(st.top_values.end(), top.values(s), top.values(s) + c.env.parts());
       st.top_counts.insert(st.top_counts.end(), top.counts(s), top.counts(s) + c.env.parts());
     }
@@ -220,8 +225,9 @@ std::optional<Diagnostic> Learner::import_state(const LearnerState& st) {
     if (st.method != c.method) return bad("the stored state is for another learning method");
     if (st.parts != n) return bad(fmt::format("the stored state has {} parts, the assembly {}", st.parts, n));
     if (st.hyper.gamma != c.hyper.gamma) return bad("the stored state was learned with another gamma");
-    const std::size_t slots = st.top_keys.size() / 3;
-    if (st.top_keys.size() % 3 != 0 || st.top_values.size() != slots * n || st.top_counts.size() != slots * n)
+    const std::size_t stride = key_words(n) + 1;
+    const std::size_t slots = st.top_keys.size() / stride;
+    if (st.top_keys.size() % stride != 0 || st.top_values.size() != slots * n || st.top_counts.size() != slots * n)
       return bad("the stored top-level table is malformed");
     // At least one low-level context (exactly one without feedback): training reads it.
     if (st.low_contexts == 0 || (!c.feedback() && st.low_contexts != 1))
@@ -232,12 +238,11 @@ std::optional<Diagnostic> Learner::import_state(const LearnerState& st) {
       return bad("the stored low-level table does not match the assembly and constraints");
     for (std::size_t i = 0; i < slots; ++i) {
       TopKey k;
-      for (std::size_t b = 0; b < 64; ++b) {
-        if ((st.top_keys[3 * i] >> b) & 1U) k.finished.insert(b);
-        if ((st.top_keys[3 * i + 1] >> b) & 1U) k.finished.insert(64 + b);
-      }
+      for (std::size_t w = 0; w + 1 < stride; ++w)
+        for (std::size_t b = 0; b < 64; ++b)
+          if ((st.top_keys[stride * i + w] >> b) & 1U) k.finished.insert(64 * w + b);
       if (!k.finished.subset_of(c.env.all())) return bad("the stored top-level table names parts the assembly lacks");
-      k.record = st.top_keys[3 * i + 2];
+      k.record = st.top_keys[stride * i + stride - 1];
       const std::uint32_t s = a.top().slot(k);
       std::copy_n(&st.top_values[i * n], n, a.top().values(s));
       std::copy_n(&st.top_counts[i * n], n, a.top().counts(s));

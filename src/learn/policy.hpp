@@ -44,8 +44,12 @@ inline std::size_t nth_member(std::uint64_t bits, std::uint32_t k) {
   return static_cast<std::size_t>(std::countr_zero(bits));
 }
 inline std::size_t nth_member(const PartSet& s, std::uint32_t k) {
-  const auto w0 = static_cast<std::uint32_t>(std::popcount(s.word(0)));
-  return k < w0 ? nth_member(s.word(0), k) : 64 + nth_member(s.word(1), k - w0);
+  for (std::size_t w = 0; w < PartSet::kWords; ++w) {
+    const auto in_word = static_cast<std::uint32_t>(std::popcount(s.word(w)));
+    if (k < in_word) return 64 * w + nth_member(s.word(w), k);
+    k -= in_word;
+  }
+  return kMaxParts;  // k >= the number of members: no such member
 }
 inline std::uint32_t member_count(std::uint64_t bits) { return static_cast<std::uint32_t>(std::popcount(bits)); }
 inline std::uint32_t member_count(const PartSet& s) { return static_cast<std::uint32_t>(s.size()); }

@@ -103,7 +103,7 @@ LineEditor::~LineEditor() {
 }
 
 std::optional<std::string> LineEditor::read_line(const std::function<std::string()>& prompt, int wake_fd,
-                                                 const std::function<void()>& on_wake) {
+                                                 const std::function<std::string()>& on_wake) {
   std::optional<std::string> result;
   bool done = false;
   g_result = &result;
@@ -129,9 +129,21 @@ std::optional<std::string> LineEditor::read_line(const std::function<std::string
     if (fds[1].revents & POLLIN) {
       char buf[256];
       [[maybe_unused]] auto r = read(wake_fd, buf, sizeof buf);
-      if (on_wake) on_wake();
+      const std::string above = on_wake ? on_wake() : std::string();
       const std::string now = prompt();
-      if (now != shown) {
+      if (!above.empty()) {
+        // A message arrives: the line as shown is erased, the message takes its place, and
+        // readline draws the prompt and the half-typed text again below it.
+        shown = now;
+        rl_set_prompt(shown.c_str());
+        rl_clear_visible_line();
+        std::FILE* out = rl_outstream ? rl_outstream : stdout;
+        std::fputs(above.c_str(), out);
+        if (above.back() != '\n') std::fputc('\n', out);
+        std::fflush(out);
+        rl_on_new_line();
+        rl_forced_update_display();
+      } else if (now != shown) {
         // The prompt changes in place: the line as it is shown (prompt and half-typed text)
         // is erased from its first column, and readline draws it anew with the new prompt;
         // the text, the cursor and the undo list are readline's and stay as they were.

@@ -17,9 +17,10 @@ class LineEditor {
   LineEditor& operator=(const LineEditor&) = delete;
 
   /// Reads one line. While waiting, calls `on_wake` whenever `wake_fd` becomes readable
-  /// (after draining it) and redraws with prompt() if it changed. nullopt on end of input.
+  /// (after draining it): what it returns (if anything) is printed above the line being
+  /// typed, and the line is redrawn with prompt() if that changed. nullopt on end of input.
   std::optional<std::string> read_line(const std::function<std::string()>& prompt, int wake_fd,
-                                       const std::function<void()>& on_wake);
+                                       const std::function<std::string()>& on_wake);
 
   /// The capped, persistent history file: $XDG_STATE_HOME/heed/history, or
   /// ~/.local/state/heed/history.

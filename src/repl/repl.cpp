@@ -10,7 +10,6 @@
 #include <ostream>
 
 #include "heed/bom.hpp"
-#include "heed/counting.hpp"
 #include "commands.hpp"
 #include "line_editor.hpp"
 #include "session.hpp"
@@ -74,17 +73,22 @@ int run_terminal(const ReplOptions& options, Streams& io) {
   }
   Session& s = **created;
   {
-    const auto count = count_sequences(*s.kb, true);
+    const auto count = s.counts_to_show();  // on a big assembly it follows when ready
     fmt::print(io.out,
-               "Heed — teach the cobot the {} assembly ({} parts, {} physically valid sequences).\n"
+               "Heed — teach the cobot the {} assembly ({} parts, {}).\n"
                "Type advice in plain English, or :help. Method {}, seed {}. Ctrl-D quits.\n",
-               s.assembly.name, s.assembly.size(), count.text(), learn::to_string(s.method), s.options.seed);
+               s.assembly.name, s.assembly.size(),
+               count ? fmt::format("{} physically valid sequences", count->both.text()) : std::string("counting the sequences…"),
+               learn::to_string(s.method), s.options.seed);
     io.out.flush();
   }
   {
     LineEditor editor(LineEditor::default_history_file(), completion_words(s.assembly, *s.translator));
     for (bool first = true;; first = false) {
-      auto line = editor.read_line([&] { return s.prompt(); }, wake[0], [&] { pending.store(false); });
+      auto line = editor.read_line([&] { return s.prompt(); }, wake[0], [&] {
+        pending.store(false);
+        return s.take_count_announcement().value_or(std::string());
+      });
       if (!line) {
         io.out << '\n';
         break;

@@ -53,7 +53,10 @@ std::string plan_text(const Assembly& a, const learn::Plan& p) {
 
 /// The common fields of every JSON reply.
 void add_state(const Session& s, const Snapshot& snap, nlohmann::json& j) {
-  put_count(j, "sequences", count_sequences(*s.kb, /*with_physical=*/false));
+  if (const auto c = s.counts())
+    put_count(j, "sequences", c->advice);
+  else
+    j["sequences"] = nullptr, j["sequences_kind"] = "counting";
   j["plan"] = ids(s.assembly, snap.plan.parts);
   j["plan_violations"] = snap.plan.violations;
   nlohmann::json unmet = nlohmann::json::array();  // soft advice that cannot be met, not trained on
@@ -67,8 +70,11 @@ void add_state(const Session& s, const Snapshot& snap, nlohmann::json& j) {
 }
 
 /// What sequences_line() says, for JSON: the physically possible count beside `sequences`.
-void add_physical(const KnowledgeBase& kb, nlohmann::json& j) {
-  put_count(j, "physical_sequences", count_sequences(kb, true));
+void add_physical(const Session& s, nlohmann::json& j) {
+  if (const auto c = s.counts())
+    put_count(j, "physical_sequences", c->both);
+  else
+    j["physical_sequences"] = nullptr, j["physical_sequences_kind"] = "counting";
 }
 
 std::string plan_line(const Session& s, const Snapshot& snap) {
@@ -97,12 +103,18 @@ std::string plan_line(const Session& s, const Snapshot& snap) {
                      plan_text(s.assembly, snap.plan), violations, when, snap.episodes, 100.0 * snap.violation_rate);
 }
 
-std::string sequences_line(const KnowledgeBase& kb) {
-  const auto advice = count_sequences(kb, false);
-  const auto both = count_sequences(kb, true);
+std::string sequences_line(const CountPair& c) {
+  const auto& advice = c.advice;
+  const auto& both = c.both;
   if (advice.exact() && both.exact() && advice.value == both.value)
     return fmt::format("sequences left: {}", advice.text());
   return fmt::format("sequences left: {} ({} of them physically possible)", advice.text(), both.text());
+}
+
+/// The count line of an answer: the counts, or a note that they follow when ready.
+std::string sequences_line(const Session& s) {
+  if (const auto c = s.counts_to_show()) return sequences_line(*c);
+  return "sequences left: counting… (shown when ready, or ask :count)";
 }
 
 Reply failure(std::string input, Diagnostic d) {
@@ -172,7 +184,7 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
   s->method = *m;
   s->interactive = interactive;
   s->notify = std::move(notify);
-  s->settle_wait = interactive ? std::chrono::milliseconds(400) : piped_guard(options);
+  s->settle_wait = interactive ? kTerminalSettleWait : piped_guard(options);
 
   std::error_code ec;
   const bool resume = !options.db.empty() && std::filesystem::exists(options.db, ec) &&
@@ -222,6 +234,8 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
       s->db = std::make_unique<store::Database>(std::move(db).value());
     }
   }
+  // The worker wakes the terminal loop when a count it owes is ready.
+  s->counter = std::make_unique<CountWorker>(CountOptions{}, s->notify);
   s->start_trainer();
   return s;
 }
@@ -305,6 +319,39 @@ std::shared_ptr<const LearnerTrainer::Snapshot> Session::settle() const {
   const bool settled = (snap->ticket >= ticket && snap->idle) || !snap->failure.empty();
   if (!settled && !interactive) unsettled = true;
   return snap;
+}
+
+CountQuery Session::count_query() const { return CountQuery{kb->predecessors(true, false), kb->predecessors(true, true)}; }
+
+std::optional<CountPair> Session::counts() const {
+  const CountQuery q = count_query();
+  if (!interactive || options.json) return counter->wait(q);
+  return counter->get(q);
+}
+
+std::optional<CountPair> Session::counts_to_show() const {
+  const CountQuery q = count_query();
+  if (!interactive || options.json) return counter->wait(q);
+  // Waited for once already (an answer said "counting…"): no more waiting.
+  const bool owed = count_owed && *count_owed == q;
+  if (auto c = owed ? counter->get(q) : counter->get_within(q, kTerminalCountWait)) {
+    if (owed) count_owed.reset();  // shown now, so not announced
+    return c;
+  }
+  count_owed = q;
+  return std::nullopt;
+}
+
+std::optional<std::string> Session::take_count_announcement() {
+  if (!count_owed) return std::nullopt;
+  if (!(*count_owed == count_query())) {  // the advice changed since: the next answer says it
+    count_owed.reset();
+    return std::nullopt;
+  }
+  auto c = counter->get(*count_owed);
+  if (!c) return std::nullopt;
+  count_owed.reset();
+  return sequences_line(*c);
 }
 
 std::string Session::prompt() const {
@@ -393,11 +440,11 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   const auto snap = settle();
   std::string text = outcome.message();
   if (!text.empty() && text.back() != '\n') text += '\n';
-  text += sequences_line(*kb) + "\n" + plan_line(*this, *snap);
+  text += sequences_line(*this) + "\n" + plan_line(*this, *snap);
   r.text = text;
   r.json = outcome_json(assembly, raw, outcome);  // the keys of heed translate --json
   add_state(*this, *snap, r.json);
-  add_physical(*kb, r.json);
+  add_physical(*this, r.json);
   return r;
 }
 
@@ -507,7 +554,11 @@ Reply Session::status_command(const CommandCall& /*call*/, Reply r) {
       "recent violation rate {:.1f}%  {}\n{}",
       learn::to_string(method), options.seed, sn->episodes, sn->episodes_since_advice, sn->epsilon, sn->alpha,
       100.0 * sn->violation_rate, sparkline(sn->rate_history),
-      sn->converged ? "converged: the trainer idles until new advice" : sn->idle ? "idle: training budget spent" : "training");
+      sn->converged     ? std::string("converged: the trainer idles until new advice")
+      : sn->memory_full ? fmt::format("idle: the fitness tables reached their memory budget ({} MiB); new advice trains on",
+                                      defaults::kMaxTableBytes >> 20)
+      : sn->idle        ? std::string("idle: training budget spent")
+                        : std::string("training"));
   r.json["method"] = std::string(learn::to_string(method));
   r.json["seed"] = options.seed;
   r.json["episodes_since_advice"] = sn->episodes_since_advice;
@@ -516,6 +567,7 @@ Reply Session::status_command(const CommandCall& /*call*/, Reply r) {
   r.json["violation_rate"] = sn->violation_rate;
   r.json["rate_history"] = sn->rate_history;
   r.json["idle"] = sn->idle;
+  r.json["memory_full"] = sn->memory_full;
   if (db) {
     std::lock_guard lock(sink->mutex);
     r.text += fmt::format("\nsession database {}: {} checkpoint{} written by this run", db->path(), sink->written,
@@ -590,11 +642,11 @@ Reply Session::retract_command(const CommandCall& call, Reply r, AdviceId id) {
     }
   ticket = trainer->advise(kb->steering());
   const auto sn = settle();
-  r.text = fmt::format("retracted {}. \"{}\"\n{}\n{}", adv->id, adv->text, sequences_line(*kb), plan_line(*this, *sn));
+  r.text = fmt::format("retracted {}. \"{}\"\n{}\n{}", adv->id, adv->text, sequences_line(*this), plan_line(*this, *sn));
   r.json["retracted"] = id;
   r.json["retracted_sentence"] = adv->text;
   add_state(*this, *sn, r.json);
-  add_physical(*kb, r.json);
+  add_physical(*this, r.json);
   return r;
 }
 
@@ -639,9 +691,8 @@ Reply Session::why_command(const CommandCall& call, Reply r) {
 
 // :count: the sequences the advice leaves, and how many of them the physics allows.
 Reply Session::count_command(const CommandCall& /*call*/, Reply r) {
-  r.text = sequences_line(*kb);
-  put_count(r.json, "sequences", count_sequences(*kb, false));
-  put_count(r.json, "physical_sequences", count_sequences(*kb, true));
+  r.text = sequences_line(*this);
+  add_physical(*this, r.json);
   return r;
 }
 
@@ -702,9 +753,9 @@ Reply Session::reset_command(const CommandCall& call, Reply r) {
   ready_progress.reset();
   start_trainer();
   const auto sn = settle();
-  r.text = "all advice forgotten; the agent starts again\n" + sequences_line(*kb) + "\n" + plan_line(*this, *sn);
+  r.text = "all advice forgotten; the agent starts again\n" + sequences_line(*this) + "\n" + plan_line(*this, *sn);
   add_state(*this, *sn, r.json);
-  add_physical(*kb, r.json);
+  add_physical(*this, r.json);
   return r;
 }
 
@@ -771,12 +822,12 @@ Reply Session::load_command(const CommandCall& call, Reply r) {
   const auto sn = settle();
   r.text = fmt::format("loaded {} piece{} of advice and the fitness values after {} episodes from {}\n{}\n{}",
                        kb->history().size(), kb->history().size() == 1 ? "" : "s", stored_episodes, call.arg,
-                       sequences_line(*kb), plan_line(*this, *sn));
+                       sequences_line(*this), plan_line(*this, *sn));
   r.json["file"] = call.arg;
   r.json["advice"] = kb->history().size();
   r.json["stored_episodes"] = stored_episodes;
   add_state(*this, *sn, r.json);
-  add_physical(*kb, r.json);
+  add_physical(*this, r.json);
   return r;
 }
 

@@ -17,6 +17,7 @@
 #include "heed/learn/learner.hpp"
 #include "heed/store.hpp"
 #include "commands.hpp"
+#include "count_worker.hpp"
 #include "repl/repl.hpp"
 #include "trainer.hpp"
 
@@ -94,6 +95,14 @@ struct Session {
   std::unique_ptr<learn::Learner> ready;
   /// The trainer's progress stored with `ready`'s checkpoint (nullopt: start training).
   std::optional<learn::TrainingProgress> ready_progress;
+  /// Counts on their own thread (the REPL never blocks on counting in a terminal).
+  std::unique_ptr<CountWorker> counter;
+  /// A count an answer in a terminal said would follow: the loop shows it when it is ready.
+  mutable std::optional<CountQuery> count_owed;
+  /// How long a terminal answer waits for the trainer to settle, and then for its count
+  /// before it says "counting…": together well inside the 50 ms an answer may take.
+  static constexpr std::chrono::milliseconds kTerminalSettleWait{30};
+  static constexpr std::chrono::milliseconds kTerminalCountWait{10};
 
   /// Loads the assembly and checks the method; the error is for the user as it is.
   static Expected<std::unique_ptr<Session>> create(const ReplOptions& options, bool interactive,
@@ -136,6 +145,17 @@ struct Session {
   Reply pace_command(const CommandCall& call, Reply r);
   /// :undo and :forget: retracts advice `id`, recorded first when there is a database.
   Reply retract_command(const CommandCall& call, Reply r, AdviceId id);
+  /// The relations the counts of the current advice are of.
+  CountQuery count_query() const;
+  /// The counts of the current advice. Piped (and with --json) it waits for them, under a
+  /// work budget, so the answer depends on the input and the seed only; in a terminal it
+  /// returns them if they are known, else nullopt (and they are being counted).
+  std::optional<CountPair> counts() const;
+  /// counts() for a line a person reads: in a terminal it waits kTerminalCountWait, and
+  /// otherwise owes them (take_count_announcement() shows them when they are ready).
+  std::optional<CountPair> counts_to_show() const;
+  /// The count line owed to the terminal, once it is ready (and the advice unchanged since).
+  std::optional<std::string> take_count_announcement();
   /// The prompt for a terminal: shows whether the agent is adapting or ready.
   std::string prompt() const;
 };

@@ -58,6 +58,11 @@ struct TrainerSettings {
   std::size_t budget_episodes = defaults::kBudgetEpisodes;
   /// Episodes per second; 0 = full speed.
   double pace = 0.0;
+  /// The trainer idles once the learner's tables hold this many bytes (0 = no limit): a
+  /// learner whose tables grow with every new state (irl-pbrs on hundreds of parts) cannot
+  /// take the machine's memory. Checked between episodes; one episode adds at most one state
+  /// per part, so the tables end at most that much above it.
+  std::size_t max_table_bytes = defaults::kMaxTableBytes;
   /// While training, the checkpoint callback (if any) runs at most this often; it also runs
   /// when the trainer becomes idle (before that snapshot is published) and when it stops.
   std::chrono::milliseconds checkpoint_every{2000};
@@ -76,6 +81,7 @@ struct TrainerSnapshot {
   std::optional<std::uint64_t> adapted_after;  ///< episodes after the advice until the plan first became valid
   bool converged = false;  ///< valid plan, stable for stable_episodes
   bool idle = false;       ///< not training: converged or budget spent
+  bool memory_full = false;  ///< idle because the tables reached TrainerSettings::max_table_bytes
   Plan plan{};
   double violation_rate = 0.0;        ///< share of recent training episodes with a violation
   std::vector<double> rate_history;   ///< violation rate per block of episodes, oldest first
@@ -354,7 +360,12 @@ class Trainer {
       const bool was_converged = p.converged;
       const bool was_idle = p.idle;
       p.converged = p.stable >= settings_.stable_episodes;
-      p.idle = p.converged || (settings_.budget_episodes != 0 && p.episodes_since_advice >= settings_.budget_episodes);
+      bool full = false;
+      if constexpr (requires { learner->table_bytes(); })
+        full = settings_.max_table_bytes != 0 && learner->table_bytes() >= settings_.max_table_bytes;
+      p.idle = p.converged || full ||
+               (settings_.budget_episodes != 0 && p.episodes_since_advice >= settings_.budget_episodes);
+      s.memory_full = full && !p.converged;
       // The snapshot's statistics; the window's rate is kept incrementally here.
       s.episodes_since_advice = p.episodes_since_advice;
       s.adapted_after = p.adapted_after;

@@ -1,5 +1,6 @@
 #pragma once
 // Counting the part sequences (linear extensions) consistent with a precedence relation.
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -29,6 +30,8 @@ struct SequenceCount {
   double lower_log10 = 0;  ///< an upper bound's proven lower bound, log10
   std::size_t samples = 0;  ///< random sequences drawn for an estimate
   std::size_t states = 0;  ///< downsets visited by the dynamic programme
+  /// CountOptions::cancel was set while counting: the other fields mean nothing.
+  bool cancelled = false;
 
   bool exact() const { return kind == Kind::Exact; }
   bool fits_u64() const { return exact() && value <= UINT64_MAX; }
@@ -50,7 +53,13 @@ struct CountOptions {
   /// most max_samples (then the interval says how wide it is).
   double target_rel_error = 0.05;
   std::size_t max_samples = 200'000;
+  /// ... and at most this many placements in all (samples x parts), so that a large assembly
+  /// is estimated in bounded work (with a wider interval, which the count states).
+  std::size_t max_sample_steps = 20'000'000;
   std::uint64_t seed = 1;  ///< of the estimate's random engine: the same seed, the same estimate
+  /// When set (by another thread) the count stops soon and comes back `cancelled`. Cancelling
+  /// only discards work: a count that is not cancelled is the same as without this.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Counts the sequences of `n` parts in which every part comes after all of pred[part].

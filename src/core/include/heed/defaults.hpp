@@ -15,6 +15,8 @@ inline constexpr const char* kMethod = "improved";
 inline constexpr std::uint64_t kSeed = 1;
 /// Episodes after new advice before an unconverged trainer idles (--budget; 0 = never).
 inline constexpr std::size_t kBudgetEpisodes = 5000;
+/// Bytes of fitness tables after which a trainer idles (docs/performance.md, "Memory").
+inline constexpr std::size_t kMaxTableBytes = std::size_t{768} << 20;
 /// Consecutive episodes with the same complete, violation-free greedy plan before the
 /// trainer calls it converged and idles.
 inline constexpr std::size_t kStableEpisodes = 20;

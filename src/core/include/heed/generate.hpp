@@ -9,6 +9,9 @@
 
 namespace heed {
 
+/// Distinct kinds (colour and part name pairs) a generated assembly can have.
+inline constexpr std::size_t kMaxGeneratedKinds = 192;
+
 struct GenerateOptions {
   std::size_t parts = 20;
   std::size_t kinds = 5;

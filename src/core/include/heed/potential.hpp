@@ -73,7 +73,7 @@ class Potential {
   /// needs no popcnt instruction).
   static std::uint32_t count_missing(const PartSet& need, const PartSet& have) {
     std::uint32_t n = 0;
-    for (std::size_t w = 0; w < PartSet::kWords; ++w)
+    for (std::size_t w = 0; w < need.words_in_use(); ++w)
       for (std::uint64_t b = need.word(w) & ~have.word(w); b != 0; b &= b - 1) ++n;
     return n;
   }

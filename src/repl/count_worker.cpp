@@ -1,0 +1,106 @@
+#include "count_worker.hpp"
+
+#include <utility>
+
+namespace heed::repl {
+
+namespace {
+/// Finished counts kept: enough for undo and redo to find the counts they had.
+constexpr std::size_t kCacheEntries = 8;
+}  // namespace
+
+CountWorker::CountWorker(CountOptions options, std::function<void()> notify)
+    : options_(options), notify_(std::move(notify)), thread_([this] { run(); }) {}
+
+CountWorker::~CountWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    cancel_.store(true);
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+std::optional<CountPair> CountWorker::cached(const CountQuery& q) const {
+  for (const auto& [key, value] : cache_)
+    if (key == q) return value;
+  return std::nullopt;
+}
+
+void CountWorker::request(const CountQuery& q) {
+  if (wanted_ && *wanted_ == q) return;
+  wanted_ = q;
+  if (running_ && !(*running_ == q)) cancel_.store(true);  // stale: what is running is no longer wanted
+  wake_.notify_all();
+}
+
+std::optional<CountPair> CountWorker::get(const CountQuery& q) {
+  std::lock_guard lock(mutex_);
+  if (auto c = cached(q)) return c;
+  request(q);
+  return std::nullopt;
+}
+
+std::optional<CountPair> CountWorker::get_within(const CountQuery& q, std::chrono::milliseconds wait) {
+  std::unique_lock lock(mutex_);
+  if (auto c = cached(q)) return c;
+  request(q);
+  std::optional<CountPair> found;
+  finished_.wait_for(lock, wait, [&] { return (found = cached(q)).has_value(); });
+  return found;
+}
+
+CountPair CountWorker::wait(const CountQuery& q) {
+  std::unique_lock lock(mutex_);
+  if (auto c = cached(q)) return *c;
+  request(q);
+  std::optional<CountPair> found;
+  finished_.wait(lock, [&] { return (found = cached(q)).has_value(); });
+  return *found;
+}
+
+std::uint64_t CountWorker::started() const {
+  std::lock_guard lock(mutex_);
+  return started_;
+}
+
+std::uint64_t CountWorker::cancelled() const {
+  std::lock_guard lock(mutex_);
+  return cancelled_;
+}
+
+void CountWorker::run() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [&] { return stop_ || (wanted_ && !cached(*wanted_)); });
+    if (stop_) return;
+    running_ = *wanted_;
+    cancel_.store(false);
+    ++started_;
+    const CountQuery q = *running_;
+    lock.unlock();
+    CountOptions o = options_;
+    o.cancel = &cancel_;
+    CountPair pair;
+    pair.advice = count_sequences(q.advice, o);
+    // With no physical precedence beyond the advice the second count is the first.
+    pair.both = pair.advice.cancelled || q.both == q.advice ? pair.advice : count_sequences(q.both, o);
+    lock.lock();
+    running_.reset();
+    if (pair.advice.cancelled || pair.both.cancelled) {
+      ++cancelled_;
+      continue;
+    }
+    cache_.emplace_front(q, pair);
+    if (cache_.size() > kCacheEntries) cache_.pop_back();
+    finished_.notify_all();
+    if (notify_) {
+      lock.unlock();
+      notify_();
+      lock.lock();
+    }
+  }
+}
+
+}  // namespace heed::repl

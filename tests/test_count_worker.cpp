@@ -1,0 +1,104 @@
+#include "repl/count_worker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "support/test_support.hpp"
+
+namespace heed::repl {
+namespace {
+
+/// Polls `done` until it holds or the child deadline passes (a count starts on its thread).
+template <class F>
+bool eventually(F&& done) {
+  const auto end = std::chrono::steady_clock::now() + test::kChildDeadline;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+std::vector<PartSet> chain(std::size_t n) {
+  std::vector<PartSet> pred(n);
+  for (std::size_t i = 1; i < n; ++i) pred[i].insert(i - 1);
+  return pred;
+}
+
+/// 40 parts below, 40 above, each above part after two neighbours below: beyond the exact
+/// programme's budget, so it is estimated.
+std::vector<PartSet> crown() {
+  std::vector<PartSet> pred(80);
+  for (std::size_t i = 0; i < 40; ++i) {
+    pred[40 + i].insert(i);
+    pred[40 + i].insert((i + 1) % 40);
+  }
+  return pred;
+}
+
+TEST(CountWorker, CountsBothRelationsExactly) {
+  CountWorker w;
+  std::vector<PartSet> one_before(3);  // a before b, c free: 3 sequences
+  one_before[1].insert(0);
+  const CountPair c = w.wait(CountQuery{std::vector<PartSet>(3), one_before});
+  EXPECT_EQ(c.advice.text(), "6");
+  EXPECT_EQ(c.both.text(), "3");
+  // Known now: get() answers at once, without counting again.
+  const auto again = w.get(CountQuery{std::vector<PartSet>(3), one_before});
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->both.text(), "3");
+  EXPECT_EQ(w.started(), 1u);
+}
+
+// A count is the same as counting directly with the same options and seed, however it was
+// waited for: the worker changes when a count is known, never what it is.
+TEST(CountWorker, AnEstimateIsTheSameAsCountingDirectly) {
+  const CountQuery q{crown(), crown()};
+  const auto direct = count_sequences(q.advice, CountOptions{.seed = 5});
+  CountWorker w(CountOptions{.seed = 5});
+  const CountPair c = w.wait(q);
+  ASSERT_EQ(c.advice.kind, SequenceCount::Kind::Estimate);
+  EXPECT_EQ(c.advice.log10, direct.log10);
+  EXPECT_EQ(c.advice.samples, direct.samples);
+  EXPECT_EQ(c.both.text(), direct.text());
+}
+
+// New advice makes a count in progress stale: it is cancelled, and the new one is counted.
+// The stale count is one that could not finish on its own (an estimate asked for an interval
+// of a millionth), so only cancelling ends it.
+TEST(CountWorker, AStaleCountIsCancelled) {
+  std::atomic<int> notified{0};
+  CountWorker w(CountOptions{.target_rel_error = 1e-6, .max_samples = std::size_t{1} << 40,
+                             .max_sample_steps = std::size_t{1} << 50},
+                [&] { ++notified; });
+  const CountQuery endless{crown(), crown()};
+  EXPECT_FALSE(w.get(endless).has_value());
+  ASSERT_TRUE(eventually([&] { return w.started() == 1; }));
+  const CountQuery small{chain(4), chain(4)};
+  const CountPair c = w.wait(small);
+  EXPECT_EQ(c.advice.text(), "1");
+  EXPECT_EQ(w.cancelled(), 1u);
+  EXPECT_EQ(w.started(), 2u);
+  // The finished count is announced (after waiters are woken), the cancelled one never.
+  EXPECT_TRUE(eventually([&] { return notified.load() == 1; }));
+  w.wait(small);
+  EXPECT_EQ(notified.load(), 1);
+  EXPECT_FALSE(w.get(small) == std::nullopt);
+}
+
+// A worker that is destroyed while it counts stops at once (the REPL quits without waiting
+// for a count nobody will read).
+TEST(CountWorker, DestroyingItCancelsTheCountInProgress) {
+  auto w = std::make_unique<CountWorker>(
+      CountOptions{.target_rel_error = 1e-6, .max_samples = std::size_t{1} << 40, .max_sample_steps = std::size_t{1} << 50});
+  EXPECT_FALSE(w->get(CountQuery{crown(), crown()}).has_value());
+  ASSERT_TRUE(eventually([&] { return w->started() == 1; }));
+  w.reset();  // returns: the test would hang otherwise
+  SUCCEED();
+}
+
+}  // namespace
+}  // namespace heed::repl
