@@ -48,6 +48,7 @@ target_link_libraries(heed_store PUBLIC heed_core heed_learn PRIVATE SQLite::SQL
 # heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
 add_library(heed_repl
   repl/session.cpp
+  repl/live_session.cpp
   repl/commands.cpp
   repl/outcome_json.cpp
   repl/examples.cpp
@@ -85,3 +86,29 @@ target_sources(heed_cli PRIVATE cli/bench.cpp cli/bench_scale.cpp cli/metrics.cp
 # translation units, they are compiled a few times instead of once per file (in a sanitizer
 # build this was half of the build's CPU time).
 set_target_properties(heed_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+
+# heed_serve: heed serve, the teaching page in a browser (docs/web.md): cpp-httplib (Debian's
+# compiled library), one thread owning the REPL's session, the page embedded into the binary
+# (nothing is served from the file system).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+file(GLOB HEED_WEB_ASSETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serve/web/*.html
+     ${CMAKE_CURRENT_SOURCE_DIR}/serve/web/*.js ${CMAKE_CURRENT_SOURCE_DIR}/serve/web/*.css
+     ${CMAKE_CURRENT_SOURCE_DIR}/serve/web/*.svg)
+set(HEED_WEB_CPP ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+add_custom_command(
+  OUTPUT ${HEED_WEB_CPP}
+  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${HEED_WEB_ASSETS}" -DOUTPUT=${HEED_WEB_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake
+  DEPENDS ${HEED_WEB_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/embed_web.cmake
+  COMMENT "Embedding the page of heed serve"
+  VERBATIM)
+add_library(heed_serve
+  serve/serve.cpp
+  serve/engine.cpp
+  serve/guard.cpp
+  serve/dot_svg.cpp
+  ${HEED_WEB_CPP})
+target_include_directories(heed_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/serve/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/serve)
+target_link_libraries(heed_serve PUBLIC heed_repl PRIVATE heed_warnings PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+target_sources(heed_cli PRIVATE cli/serve.cpp)
+target_link_libraries(heed_cli PUBLIC heed_serve)

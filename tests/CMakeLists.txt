@@ -92,6 +92,30 @@ heed_add_test(test_cli_translate)
 heed_add_test(test_cli_plan LIBS nlohmann_json::nlohmann_json)
 heed_add_test(test_cli_bench LIBS nlohmann_json::nlohmann_json)
 
+# heed_serve (docs/web.md): the request rules and dot as units; then the server itself, the
+# build's own heed binary, over real HTTP on loopback (its rules, a soak of concurrent
+# clients) and its page in a real browser (Debian's chromium, driven by python3-selenium).
+heed_add_test(test_guard INTERNALS LIBS heed_serve)
+heed_add_test(test_dot_svg INTERNALS LIBS heed_serve)
+add_test(NAME Serve.Security
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_security.py $<TARGET_FILE:heed>)
+set(HEED_SOAK_ARGS --iterations 100)
+if(NOT HEED_SANITIZE)
+  list(APPEND HEED_SOAK_ARGS --check-memory)  # sanitizers keep freed memory in quarantine
+endif()
+add_test(NAME Serve.Soak
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_soak.py $<TARGET_FILE:heed> ${HEED_SOAK_ARGS})
+# Debian's python3-selenium is installed for Debian's own python3, which need not be the first
+# python3 on the PATH.
+find_program(HEED_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT HEED_DEBIAN_PYTHON)
+  set(HEED_DEBIAN_PYTHON ${Python3_EXECUTABLE})
+endif()
+add_test(NAME Serve.Browser
+  COMMAND ${HEED_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_browser.py $<TARGET_FILE:heed>
+          --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+set_tests_properties(Serve.Security Serve.Soak Serve.Browser PROPERTIES TIMEOUT 600)
+
 if(HEED_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

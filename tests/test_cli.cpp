@@ -132,11 +132,13 @@ TEST(Cli, NegativeNumbersAreRefusedNotWrappedAround) {
             R(2, "heed: --episodes must be between 1 and 100000000, not -5"));
   EXPECT_EQ(refusal({"bench", "--seconds", "-1"}), R(2, "heed: --seconds must be between 0.01 and 3600, not -1"));
   EXPECT_EQ(refusal({"--pace", "-3"}), R(2, "heed: --pace must be between 0 and 1000000000, not -3"));
+  EXPECT_EQ(refusal({"serve", "--port", "70000"}), R(2, "heed: --port must be between 0 and 65535, not 70000"));
+  EXPECT_EQ(refusal({"serve", "--rate", "0"}), R(2, "heed: --rate must be between 0.01 and 1000000, not 0"));
 }
 
 TEST(Cli, HelpStatesTheRangeOfEveryNumericOption) {
   // Every option that takes a number says which numbers, in words.
-  for (const std::string cmd : {"", "generate", "replay", "experiment", "bench"}) {
+  for (const std::string cmd : {"", "generate", "replay", "experiment", "bench", "serve"}) {
     std::vector<std::string> args;
     if (!cmd.empty()) args.push_back(cmd);
     args.emplace_back("--help");

@@ -1,0 +1,221 @@
+#!/usr/bin/env python3
+"""heed serve's page in a real browser: Debian's chromium, headless, driven by selenium.
+
+Usage: test_serve_browser.py HEED --screenshots DIR [--pace N]
+Loads the page, gives the paper's participant 2 dialogue and checks each answer, the plan
+tiles, the advice list and the graph; a contradiction shows the error with the offending
+words marked and changes nothing; the input line's history; undo; a second tab shows the
+same state and its forget reaches the first tab live; a reload shows the current state.
+Writes web-start.png, web-error.png and web-participant2.png (1280x800) into DIR.
+Every wait waits for a condition, with a deadline (harness.DEADLINE).
+"""
+import os
+import shutil
+import struct
+import tempfile
+
+from harness import DEADLINE, Server, check, fail, run
+
+try:
+    from selenium import webdriver
+    from selenium.common.exceptions import WebDriverException
+    from selenium.webdriver.chrome.options import Options
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    from selenium.webdriver.support.ui import WebDriverWait
+except ImportError:
+    fail("python3-selenium is missing: run scripts/install-deps")
+
+PARTICIPANT2 = [  # assemblies/transcripts/cranfield-participant2.txt
+    "Start with one yellow block",
+    "Place all red, blue and white objects before the green, purple and yellow block",
+    "End with a yellow block",
+]
+
+
+def browser(profile):
+    opts = Options()
+    opts.binary_location = shutil.which("chromium") or "/usr/bin/chromium"
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1280,800",
+              "--hide-scrollbars", "--force-device-scale-factor=1", f"--user-data-dir={profile}", "--no-first-run",
+              "--disable-extensions", "--disable-background-networking", "--disable-sync", "--lang=en-US",
+              "--disable-features=Translate,MediaRouter", "--proxy-server=direct://", "--proxy-bypass-list=*"):
+        opts.add_argument(a)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(executable_path=shutil.which("chromedriver") or "/usr/bin/chromedriver"),
+                              options=opts)
+    driver.set_page_load_timeout(DEADLINE)
+    driver.set_script_timeout(DEADLINE)
+    # The page's own viewport, whatever the window decorations: 1280 x 800 CSS pixels.
+    driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                           {"width": 1280, "height": 800, "deviceScaleFactor": 1, "mobile": False})
+    return driver
+
+
+def wait(driver, condition, what):
+    try:
+        return WebDriverWait(driver, DEADLINE, poll_frequency=0.05).until(lambda d: condition(d))
+    except WebDriverException as e:
+        fail(f"{what}: not within {DEADLINE} s ({type(e).__name__})")
+
+
+def js(driver, script, *args):
+    return driver.execute_script(script, *args)
+
+
+def status(driver):
+    return js(driver, "return document.getElementById('status').dataset.state")
+
+
+def advice(driver):
+    return js(driver, """return [...document.querySelectorAll('#advice-list li')].map(
+        li => [Number(li.dataset.id), li.dataset.retracted === 'true', li.querySelector('.text').firstChild.textContent])""")
+
+
+def tiles(driver):
+    return js(driver, "return [...document.querySelectorAll('#plan-tiles .tile')].map(t => t.dataset.part || '?')")
+
+
+def graph_loaded(driver):
+    return js(driver, """const g = document.getElementById('graph');
+        return g.dataset.loaded && g.dataset.loaded === new URL(g.src).pathname + new URL(g.src).search
+            && g.complete && g.naturalWidth > 0 ? g.dataset.loaded : ''""")
+
+
+def version(driver):
+    return int(js(driver, "return Number(document.body.dataset.version || 0)"))
+
+
+def say(driver, line):
+    """Types `line` and Enter; returns the answer once this page has it."""
+    box = driver.find_element(By.ID, "line")
+    box.clear()
+    box.send_keys(line)
+    js(driver, "document.getElementById('answer').dataset.ok = 'waiting'")
+    box.send_keys(Keys.ENTER)
+    wait(driver, lambda d: js(d, "return document.getElementById('answer').dataset.ok") in ("true", "false"),
+         f"the answer to {line!r}")
+    return {
+        "ok": js(driver, "return document.getElementById('answer').dataset.ok") == "true",
+        "said": driver.find_element(By.ID, "answer-input").text,
+        "marked": js(driver, "const m = document.querySelector('#answer-input mark'); return m ? m.textContent : null"),
+        "text": driver.find_element(By.ID, "answer-text").text,
+    }
+
+
+def settled(driver, what):
+    """The trainer is ready and the page shows the newest graph."""
+    wait(driver, lambda d: status(d) == "ready" and graph_loaded(d), f"{what}: ready, with the graph drawn")
+
+
+def screenshot(driver, directory, name):
+    path = os.path.join(directory, name)
+    driver.save_screenshot(path)
+    with open(path, "rb") as f:
+        head = f.read(24)
+    width, height = struct.unpack(">II", head[16:24])
+    check((width, height) == (1280, 800), f"{name} is {width}x{height}, not 1280x800")
+    print(f"wrote {path}")
+
+
+def main(heed, args):
+    shots = args[args.index("--screenshots") + 1] if "--screenshots" in args else None
+    check(shots is not None, "usage: test_serve_browser.py HEED --screenshots DIR [--pace N]")
+    os.makedirs(shots, exist_ok=True)
+    pace = args[args.index("--pace") + 1] if "--pace" in args else "0"
+    profile = tempfile.mkdtemp(prefix="heed-chromium-")
+    s = Server(heed, "--seed", "1", "--pace", pace)
+    driver = None
+    try:
+        driver = browser(profile)
+        driver.get(s.base)
+        wait(driver, lambda d: len(d.find_elements(By.CSS_SELECTOR, "#examples li")) >= 3, "the manual's examples")
+        settled(driver, "the fresh page")
+        check(len(tiles(driver)) == 9, f"nine part tiles: {tiles(driver)}")
+        check(advice(driver) == [], "no advice on a fresh page")
+        examples = [e.text for e in driver.find_elements(By.CSS_SELECTOR, "#examples li button")]
+        check(any("yellow" in e for e in examples), f"the manual speaks of Cranfield's parts: {examples}")
+        screenshot(driver, shots, "web-start.png")
+
+        # The paper's participant 2, in order: each echo, the advice list, a new graph.
+        for i, sentence in enumerate(PARTICIPANT2):
+            before = graph_loaded(driver)
+            a = say(driver, sentence)
+            check(a["ok"] and "understood:" in a["text"], f"participant 2, sentence {i + 1}: {a}")
+            wait(driver, lambda d: [x[0] for x in advice(d)] == list(range(1, i + 2)), f"advice {i + 1} in the list")
+            settled(driver, f"participant 2, sentence {i + 1}")
+            check(graph_loaded(driver) != before, f"the graph was not drawn again after sentence {i + 1}")
+            if i == 0:
+                check("understood: one yellow faceplate (plate1) first" in a["text"], f"the first echo: {a}")
+                check(tiles(driver)[0] == "plate1", f"the plan starts with plate1: {tiles(driver)}")
+        plan = tiles(driver)
+        check(plan[0] == "plate1" and plan[-1] == "plate2", f"participant 2's plan: {plan}")
+        check(set(plan[1:6]) == {"round_peg1", "round_peg2", "square_peg1", "square_peg2", "shaft"},
+              f"red, blue and white before green and purple: {plan}")
+        driver.find_element(By.ID, "line").clear()
+        screenshot(driver, shots, "web-participant2.png")
+
+        # A contradiction: the error, its words marked, nothing changed.
+        shown = (advice(driver), tiles(driver), graph_loaded(driver))
+        a = say(driver, "Start with the shaft")
+        check(not a["ok"] and a["marked"], f"the contradiction's error, with its words marked: {a}")
+        check(js(driver, "return document.getElementById('answer').classList.contains('error')"), "the error's colour")
+        check((advice(driver), tiles(driver), graph_loaded(driver)) == shown, "the contradiction changed the page")
+        a = say(driver, "Put the flux capacitor on top")
+        check(not a["ok"] and a["marked"] == "flux", f"the word not understood, marked: {a}")
+        check((advice(driver), tiles(driver), graph_loaded(driver)) == shown, "the line not understood changed the page")
+        screenshot(driver, shots, "web-error.png")
+
+        # The input line's history.
+        box = driver.find_element(By.ID, "line")
+        box.clear()
+        box.send_keys(Keys.ARROW_UP)
+        check(box.get_attribute("value") == "Put the flux capacitor on top", "Up: the last line")
+        box.send_keys(Keys.ARROW_UP, Keys.ARROW_UP)
+        check(box.get_attribute("value") == PARTICIPANT2[2], "Up three times: the third line before")
+        box.send_keys(Keys.ARROW_DOWN, Keys.ARROW_DOWN, Keys.ARROW_DOWN)
+        check(box.get_attribute("value") == "", "Down back to the empty line")
+
+        # Undo, with the button of the last advice; then said again (advice 4).
+        driver.find_element(By.CSS_SELECTOR, "#advice-list li[data-id='3'] button.undo").click()
+        wait(driver, lambda d: advice(d)[2] == [3, True, PARTICIPANT2[2]], "advice 3 retracted")
+        settled(driver, "after undo")
+        a = say(driver, PARTICIPANT2[2])
+        check(a["ok"], f"said again: {a}")
+        wait(driver, lambda d: len(advice(d)) == 4, "advice 4 in the list")
+        settled(driver, "after saying it again")
+
+        # The primitive actions and the physical precedence, on demand.
+        driver.find_element(By.ID, "show-actions").click()
+        wait(driver, lambda d: d.find_element(By.CSS_SELECTOR, "#plan-tiles .tile .actions").is_displayed(), "the actions")
+        check("grasp" in driver.find_element(By.CSS_SELECTOR, "#plan-tiles .tile .actions").text.lower(), "the actions' names")
+        driver.find_element(By.ID, "show-physical").click()
+        wait(driver, lambda d: "physical=1" in graph_loaded(d), "the graph with the physical precedence")
+
+        # A second tab: the same state; its forget reaches the first tab live.
+        first = driver.current_window_handle
+        state = (advice(driver), tiles(driver))
+        driver.switch_to.new_window("tab")
+        driver.get(s.base)
+        wait(driver, lambda d: (advice(d), tiles(d)) == state, "the second tab shows the same state")
+        driver.find_element(By.CSS_SELECTOR, "#advice-list li[data-id='4'] button.forget").click()
+        wait(driver, lambda d: advice(d)[-1][1], "advice 4 retracted in the second tab")
+        driver.switch_to.window(first)
+        wait(driver, lambda d: advice(d)[-1][1], "advice 4 retracted in the first tab, live")
+        # A reload shows the current state.
+        shown = advice(driver)
+        driver.refresh()
+        wait(driver, lambda d: advice(d) == shown and len(tiles(d)) == 9, "the reloaded page")
+
+        errors = [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
+        check(not errors, f"the browser reported errors: {errors}")
+    finally:
+        if driver is not None:
+            driver.quit()
+        shutil.rmtree(profile, ignore_errors=True)
+        s.stop()
+
+
+if __name__ == "__main__":
+    run(main)
