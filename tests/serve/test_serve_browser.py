@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """heed serve's page in a real browser: Debian's chromium, headless, driven by selenium.
 
-Usage: test_serve_browser.py HEED --screenshots DIR [--pace N]
+Usage: test_serve_browser.py HEED --screenshots DIR [--pace N] [--method M]
 Loads the page, gives the paper's participant 2 dialogue and checks each answer, the plan
 tiles, the advice list and the graph; a contradiction shows the error with the offending
 words marked and changes nothing; the input line's history; undo; a second tab shows the
@@ -121,11 +121,12 @@ def screenshot(driver, directory, name):
 
 def main(heed, args):
     shots = args[args.index("--screenshots") + 1] if "--screenshots" in args else None
-    check(shots is not None, "usage: test_serve_browser.py HEED --screenshots DIR [--pace N]")
+    check(shots is not None, "usage: test_serve_browser.py HEED --screenshots DIR [--pace N] [--method M]")
     os.makedirs(shots, exist_ok=True)
     pace = args[args.index("--pace") + 1] if "--pace" in args else "0"
+    method = args[args.index("--method") + 1] if "--method" in args else "improved"
     profile = tempfile.mkdtemp(prefix="heed-chromium-")
-    s = Server(heed, "--seed", "1", "--pace", pace)
+    s = Server(heed, "--seed", "1", "--pace", pace, "--method", method)
     driver = None
     try:
         driver = browser(profile)
