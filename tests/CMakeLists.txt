@@ -99,6 +99,8 @@ heed_add_test(test_guard INTERNALS LIBS heed_serve)
 heed_add_test(test_dot_svg INTERNALS LIBS heed_serve)
 add_test(NAME Serve.Security
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_security.py $<TARGET_FILE:heed>)
+add_test(NAME Serve.Session
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_session.py $<TARGET_FILE:heed>)
 set(HEED_SOAK_ARGS --iterations 100)
 if(NOT HEED_SANITIZE)
   list(APPEND HEED_SOAK_ARGS --check-memory)  # sanitizers keep freed memory in quarantine
@@ -114,7 +116,7 @@ endif()
 add_test(NAME Serve.Browser
   COMMAND ${HEED_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_browser.py $<TARGET_FILE:heed>
           --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
-set_tests_properties(Serve.Security Serve.Soak Serve.Browser PROPERTIES TIMEOUT 600)
+set_tests_properties(Serve.Security Serve.Session Serve.Soak Serve.Browser PROPERTIES TIMEOUT 600)
 
 if(HEED_BUILD_BENCH)
   add_subdirectory(bench)
