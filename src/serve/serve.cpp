@@ -13,6 +13,7 @@
 #include <signal.h>
 #include <sys/eventfd.h>
 #include <sys/signalfd.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -446,6 +447,13 @@ int run_serve(const ServeOptions& o, std::ostream& out, std::ostream& err) {
     httplib::Server svr;
     svr.new_task_queue = [] { return new httplib::ThreadPool(kWorkers); };
     svr.set_payload_max_length(kMaxBody);
+    // SO_REUSEADDR only (a restart need not wait for old connections to time out): not
+    // cpp-httplib's default SO_REUSEPORT, with which a second server could bind the same port
+    // and silently take half of the connections.
+    svr.set_socket_options([](int sock) {
+      const int yes = 1;
+      ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
     svr.set_tcp_nodelay(true);  // the headers and the body are two writes: no 40 ms wait for an ACK between them
     svr.set_keep_alive_max_count(100);
     svr.set_keep_alive_timeout(2);

@@ -122,6 +122,11 @@ def loopback_server(heed, workdir):
         r = s.line("End with a yellow block")
         check(r["ok"] and r["advice_id"] == 2, f"good advice after the refusals: {r}")
 
+        # The port is taken: a second server says so (exit status 1).
+        import subprocess
+        p = subprocess.run([heed, "serve", "--port", str(s.port)], capture_output=True, text=True, timeout=90)
+        check(p.returncode == 1 and "cannot listen" in p.stderr, f"a taken port: {p.returncode} {p.stderr!r}")
+
         # One log line per request, with the sentence of a line.
         s.wait_line(r' POST /api/line 200 "End with a yellow block"')
         s.wait_line(r" GET /api/secrets 404")
