@@ -101,9 +101,13 @@ add_test(NAME Serve.Security
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_security.py $<TARGET_FILE:heed>)
 add_test(NAME Serve.Session
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_session.py $<TARGET_FILE:heed>)
-set(HEED_SOAK_ARGS --iterations 100)
-if(NOT HEED_SANITIZE)
-  list(APPEND HEED_SOAK_ARGS --check-memory)  # sanitizers keep freed memory in quarantine
+# 3 000 requests in the release build (about 5 s on two free cores), 1 200 under a sanitizer
+# (about 30 s under TSan on a loaded machine); sanitizers keep freed memory in quarantine, so
+# resident memory is checked in the release build only.
+if(HEED_SANITIZE)
+  set(HEED_SOAK_ARGS --iterations 50)
+else()
+  set(HEED_SOAK_ARGS --iterations 125 --check-memory)
 endif()
 add_test(NAME Serve.Soak
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_soak.py $<TARGET_FILE:heed> ${HEED_SOAK_ARGS})

@@ -8,7 +8,9 @@ iteration), each on its own keep-alive connection, while two pages follow the ev
 At the end: every request was answered 200, every piece of advice was recorded exactly once
 under the number its client was told (none lost, none duplicated), all of it is retracted, the
 event streams saw increasing versions, the server stops cleanly, and (--check-memory, the
-release build) its resident memory grew by less than 32 MiB over the second half of the run.
+release build) its resident memory grew by less than 12 MiB over the second half of the run
+(it grows only with the advice history, which the session keeps, as the REPL does: about
+4 MiB for the 250 sentences of the second half, their constraints and the larger state).
 """
 import json
 import threading
@@ -136,12 +138,13 @@ def main(heed, args):
             check(len(f.versions) >= 2 and f.versions == sorted(set(f.versions)), "the event stream's versions")
         if "--check-memory" in args:
             growth = rss["end"] - rss["half"]
-            check(growth < 32 * 1024, f"resident memory grew by {growth} KiB over the second half")
+            check(growth < 12 * 1024, f"resident memory grew by {growth} KiB over the second half")
     finally:
         stopping.set()
+        s.stop()  # ends the event streams too
         for f in followers:
+            f.join(DEADLINE)
             f.conn.close()
-        s.stop()
 
 
 if __name__ == "__main__":
