@@ -32,6 +32,14 @@
 #include "engine.hpp"
 #include "guard.hpp"
 
+#if defined(__SANITIZE_THREAD__)
+// cpp-httplib is Debian's compiled library, not built with ThreadSanitizer: its function-local
+// statics are initialised under a guard that TSan cannot see, so their first use on one worker
+// and a later use on another look like a race to the intercepted calls (memcpy, memcmp, send)
+// the library makes. Those calls from that library are not checked; Heed's own code is.
+extern "C" const char* __tsan_default_suppressions() { return "called_from_lib:libcpp-httplib.so\n"; }
+#endif
+
 namespace heed::serve {
 
 namespace detail {
@@ -354,10 +362,11 @@ void install_routes(httplib::Server& svr, Context& cx) {
         "text/event-stream",
         [&cx, last = std::uint64_t{0}](std::size_t, httplib::DataSink& sink) mutable {
           const auto state = cx.engine.wait_newer(last, kStreamPing);
-          if (cx.engine.streams_closed()) {
-            sink.done();
-            return true;
-          }
+          // The server is stopping: the stream ends by closing the connection (the page's
+          // EventSource would reconnect to a restarted server). Not by sink.done(): its
+          // end-of-chunks marker is a function-local static of the (uninstrumented) library,
+          // whose initialisation ThreadSanitizer cannot see and reports as a race.
+          if (cx.engine.streams_closed()) return false;
           std::string message;
           if (last == 0) message = "retry: 1000\n";
           if (state->version > last) {
