@@ -11,6 +11,7 @@ import json
 import os
 import re
 import socket
+import subprocess
 import tempfile
 
 from harness import Server, check, fail, run
@@ -123,7 +124,6 @@ def loopback_server(heed, workdir):
         check(r["ok"] and r["advice_id"] == 2, f"good advice after the refusals: {r}")
 
         # The port is taken: a second server says so (exit status 1).
-        import subprocess
         p = subprocess.run([heed, "serve", "--port", str(s.port)], capture_output=True, text=True, timeout=90)
         check(p.returncode == 1 and "cannot listen" in p.stderr, f"a taken port: {p.returncode} {p.stderr!r}")
 
