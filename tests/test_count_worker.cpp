@@ -28,6 +28,18 @@ std::vector<PartSet> chain(std::size_t n) {
   return pred;
 }
 
+/// Two chains of `len` parts, each part of the second after the first chain's part before
+/// its own position: about len^2/2 downsets, more than a quick count's budget for len 300.
+std::vector<PartSet> ladder(std::size_t len) {
+  std::vector<PartSet> pred(2 * len);
+  for (std::size_t i = 1; i < len; ++i) {
+    pred[i].insert(i - 1);
+    pred[len + i].insert(len + i - 1);
+    pred[len + i].insert(i - 1);
+  }
+  return pred;
+}
+
 /// 40 parts below, 40 above, each above part after two neighbours below: beyond the exact
 /// programme's budget, so it is estimated.
 std::vector<PartSet> crown() {
@@ -50,7 +62,24 @@ TEST(CountWorker, CountsBothRelationsExactly) {
   const auto again = w.get(CountQuery{std::vector<PartSet>(3), one_before});
   ASSERT_TRUE(again.has_value());
   EXPECT_EQ(again->both.text(), "3");
+  EXPECT_EQ(w.started(), 0u);  // small: counted at once on this thread, never on the worker
+}
+
+// A count beyond the quick budget is made on the worker and announced. (The ladder's count
+// passes 2^128, so the programme finishes in long double: an approximate count, not an
+// estimate.)
+TEST(CountWorker, ALargerCountIsMadeOnTheWorker) {
+  std::atomic<int> notified{0};
+  CountWorker w(CountOptions{}, [&] { ++notified; });
+  const CountQuery q{ladder(300), ladder(300)};
+  EXPECT_FALSE(w.get(q).has_value());
+  const CountPair c = w.wait(q);
+  const auto direct = count_sequences(q.advice);
+  ASSERT_EQ(direct.kind, SequenceCount::Kind::Approximate) << direct.text();
+  EXPECT_GT(direct.states, CountWorker::kQuickStates);
+  EXPECT_EQ(c.advice.text(), direct.text());
   EXPECT_EQ(w.started(), 1u);
+  EXPECT_TRUE(eventually([&] { return notified.load() == 1; }));
 }
 
 // A count is the same as counting directly with the same options and seed, however it was
@@ -77,16 +106,27 @@ TEST(CountWorker, AStaleCountIsCancelled) {
   const CountQuery endless{crown(), crown()};
   EXPECT_FALSE(w.get(endless).has_value());
   ASSERT_TRUE(eventually([&] { return w.started() == 1; }));
-  const CountQuery small{chain(4), chain(4)};
-  const CountPair c = w.wait(small);
-  EXPECT_EQ(c.advice.text(), "1");
+  // The new advice's count is beyond the quick budget but finishes within the full one.
+  const CountQuery next{ladder(300), ladder(300)};
+  const CountPair c = w.wait(next);
+  EXPECT_EQ(c.advice.text(), count_sequences(next.advice).text());
   EXPECT_EQ(w.cancelled(), 1u);
   EXPECT_EQ(w.started(), 2u);
   // The finished count is announced (after waiters are woken), the cancelled one never.
   EXPECT_TRUE(eventually([&] { return notified.load() == 1; }));
-  w.wait(small);
+  w.wait(next);
   EXPECT_EQ(notified.load(), 1);
-  EXPECT_FALSE(w.get(small) == std::nullopt);
+}
+
+// A count made at once also makes a running one stale.
+TEST(CountWorker, AQuickCountCancelsARunningOne) {
+  CountWorker w(CountOptions{.target_rel_error = 1e-6, .max_samples = std::size_t{1} << 40,
+                             .max_sample_steps = std::size_t{1} << 50});
+  EXPECT_FALSE(w.get(CountQuery{crown(), crown()}).has_value());
+  ASSERT_TRUE(eventually([&] { return w.started() == 1; }));
+  EXPECT_EQ(w.wait(CountQuery{chain(4), chain(4)}).advice.text(), "1");
+  EXPECT_TRUE(eventually([&] { return w.cancelled() == 1; }));
+  EXPECT_EQ(w.started(), 1u);
 }
 
 // A worker that is destroyed while it counts stops at once (the REPL quits without waiting

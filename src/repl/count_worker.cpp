@@ -28,6 +28,35 @@ std::optional<CountPair> CountWorker::cached(const CountQuery& q) const {
   return std::nullopt;
 }
 
+std::optional<CountPair> CountWorker::quick(const CountQuery& q) {
+  if (not_quick_ && *not_quick_ == q) return std::nullopt;
+  CountOptions o = options_;
+  o.max_states = kQuickStates;
+  o.max_samples = 0;  // no estimate: an unfinished count is left to the worker
+  auto done = [](const SequenceCount& c) { return c.kind != SequenceCount::Kind::UpperBound; };
+  CountPair pair;
+  pair.advice = count_sequences(q.advice, o);
+  if (done(pair.advice)) pair.both = q.both == q.advice ? pair.advice : count_sequences(q.both, o);
+  if (!done(pair.advice) || !done(pair.both)) {
+    not_quick_ = q;
+    return std::nullopt;
+  }
+  cache_.emplace_front(q, pair);
+  if (cache_.size() > kCacheEntries) cache_.pop_back();
+  return pair;
+}
+
+std::optional<CountPair> CountWorker::known(const CountQuery& q) {
+  if (auto c = cached(q)) return c;
+  auto c = quick(q);
+  if (c) {
+    // Known now, so nothing else is wanted: a count still running is stale.
+    wanted_ = q;
+    if (running_ && !(*running_ == q)) cancel_.store(true);
+  }
+  return c;
+}
+
 void CountWorker::request(const CountQuery& q) {
   if (wanted_ && *wanted_ == q) return;
   wanted_ = q;
@@ -37,14 +66,14 @@ void CountWorker::request(const CountQuery& q) {
 
 std::optional<CountPair> CountWorker::get(const CountQuery& q) {
   std::lock_guard lock(mutex_);
-  if (auto c = cached(q)) return c;
+  if (auto c = known(q)) return c;
   request(q);
   return std::nullopt;
 }
 
 std::optional<CountPair> CountWorker::get_within(const CountQuery& q, std::chrono::milliseconds wait) {
   std::unique_lock lock(mutex_);
-  if (auto c = cached(q)) return c;
+  if (auto c = known(q)) return c;
   request(q);
   std::optional<CountPair> found;
   finished_.wait_for(lock, wait, [&] { return (found = cached(q)).has_value(); });
@@ -53,7 +82,7 @@ std::optional<CountPair> CountWorker::get_within(const CountQuery& q, std::chron
 
 CountPair CountWorker::wait(const CountQuery& q) {
   std::unique_lock lock(mutex_);
-  if (auto c = cached(q)) return *c;
+  if (auto c = known(q)) return *c;
   request(q);
   std::optional<CountPair> found;
   finished_.wait(lock, [&] { return (found = cached(q)).has_value(); });

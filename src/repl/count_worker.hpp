@@ -44,7 +44,9 @@ class CountWorker {
   CountWorker& operator=(const CountWorker&) = delete;
 
   /// The counts of `q` if they are known, else nullopt, and then `q` is being counted: a
-  /// count of other relations still running is cancelled (its work is stale).
+  /// count of other relations still running is cancelled (its work is stale). Counts that
+  /// finish within a small budget of work (kQuickStates downsets) are made at once, on the
+  /// caller's thread: a small assembly's counts never wait for a thread to be scheduled.
   std::optional<CountPair> get(const CountQuery& q);
   /// Waits at most `wait` for the counts of `q` (requesting them as get() does).
   std::optional<CountPair> get_within(const CountQuery& q, std::chrono::milliseconds wait);
@@ -56,7 +58,13 @@ class CountWorker {
   std::uint64_t started() const;
   std::uint64_t cancelled() const;
 
+  /// The work of a count made at once: a few milliseconds at most.
+  static constexpr std::size_t kQuickStates = 20'000;
+
  private:
+  /// The counts of `q` if both finish exactly within kQuickStates (then cached); mutex held.
+  std::optional<CountPair> quick(const CountQuery& q);
+  std::optional<CountPair> known(const CountQuery& q);  // cached or quick; mutex held
   void run();
   std::optional<CountPair> cached(const CountQuery& q) const;  // mutex held
   void request(const CountQuery& q);                            // mutex held
@@ -69,6 +77,7 @@ class CountWorker {
   std::optional<CountQuery> wanted_;  // what the REPL asked for last (nullopt: nothing to do)
   std::optional<CountQuery> running_; // what the worker counts now
   std::list<std::pair<CountQuery, CountPair>> cache_;  // most recent first, a few entries
+  std::optional<CountQuery> not_quick_;  // the last query quick() could not finish
   std::atomic<bool> cancel_{false};
   bool stop_ = false;
   std::uint64_t started_ = 0;

@@ -692,7 +692,13 @@ Reply Session::why_command(const CommandCall& call, Reply r) {
 // :count: the sequences the advice leaves, and how many of them the physics allows.
 Reply Session::count_command(const CommandCall& /*call*/, Reply r) {
   r.text = sequences_line(*this);
-  add_physical(*this, r.json);
+  if (const auto c = counts()) {
+    put_count(r.json, "sequences", c->advice);
+    put_count(r.json, "physical_sequences", c->both);
+  } else {
+    r.json["sequences"] = nullptr, r.json["sequences_kind"] = "counting";
+    r.json["physical_sequences"] = nullptr, r.json["physical_sequences_kind"] = "counting";
+  }
   return r;
 }
 
