@@ -129,6 +129,8 @@ struct ReplTimes {
   double median_ms = 0;
   double max_ms = 0;
   std::size_t answers = 0;
+  std::vector<std::string> lines;
+  std::vector<double> each_ms;
 };
 
 Expected<ReplTimes> repl_times(std::size_t n, learn::Method m, const BenchOptions& o) {
@@ -160,6 +162,8 @@ Expected<ReplTimes> repl_times(std::size_t n, learn::Method m, const BenchOption
   ReplTimes out;
   out.startup_ms = t->startup_ms;
   out.answers = t->ms.size();
+  out.lines = lines;
+  out.each_ms = t->ms;
   out.median_ms = median(t->ms);
   out.max_ms = t->ms.empty() ? 0 : *std::max_element(t->ms.begin(), t->ms.end());
   return out;
@@ -272,7 +276,8 @@ int run_scale(const BenchOptions& o, Io& io) {
   std::vector<ScaleRow> rows;
   auto progress = progress_bar(io, "runs");
   const std::size_t total = sizes->size() * methods->size() * o.runs;
-  for (std::size_t n : *sizes)
+  std::vector<std::pair<std::size_t, double>> peak_after;  // parts, peak RSS after its runs
+  for (std::size_t n : *sizes) {
     for (learn::Method m : *methods)
       for (std::uint32_t r = 0; r < o.runs; ++r) {
         auto row = scale_run(n, m, r, o);
@@ -283,6 +288,8 @@ int run_scale(const BenchOptions& o, Io& io) {
         rows.push_back(*row);
         if (progress) progress(rows.size(), total);
       }
+    peak_after.emplace_back(n, peak_rss_mib());
+  }
   auto sum = summarise(rows);
   for (auto& s : sum) {
     auto t = repl_times(s.parts, s.method, o);
@@ -291,7 +298,8 @@ int run_scale(const BenchOptions& o, Io& io) {
       return 1;
     }
     s.repl = *t;
-    s.peak_rss_mib = peak_rss_mib();
+    for (const auto& [n, mib] : peak_after)
+      if (n == s.parts) s.peak_rss_mib = mib;
   }
   if (!o.csv.empty()) {
     if (o.csv == "-")
@@ -324,6 +332,8 @@ int run_scale(const BenchOptions& o, Io& io) {
                             {"repl_answer_ms", s.repl.max_ms},
                             {"repl_answer_median_ms", s.repl.median_ms},
                             {"repl_answers", s.repl.answers},
+                            {"repl_lines", s.repl.lines},
+                            {"repl_lines_ms", s.repl.each_ms},
                             {"count_seconds", s.count_ms / 1e3},
                             {"count_kind", s.count_kind},
                             {"peak_rss_mib", s.peak_rss_mib}});

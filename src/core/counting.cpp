@@ -409,8 +409,8 @@ void count_into(const std::vector<PartSet>& pred, const CountOptions& opt, Tally
     }
     return;
   }
-  // one connected, indecomposable piece
-  if (n <= 20) {
+  // one connected, indecomposable piece: every subset, when the budget allows them all
+  if (n <= 20 && t.states + (std::size_t{1} << n) <= opt.max_states) {
     std::uint64_t v = 0;
     dense_count(pred, v);  // at most 20! < 2^64
     t.states += std::size_t{1} << n;

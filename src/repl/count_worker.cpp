@@ -29,7 +29,7 @@ std::optional<CountPair> CountWorker::cached(const CountQuery& q) const {
 }
 
 std::optional<CountPair> CountWorker::quick(const CountQuery& q) {
-  if (not_quick_ && *not_quick_ == q) return std::nullopt;
+  if (q.advice.size() > kQuickParts || (not_quick_ && *not_quick_ == q)) return std::nullopt;
   CountOptions o = options_;
   o.max_states = kQuickStates;
   o.max_samples = 0;  // no estimate: an unfinished count is left to the worker
@@ -69,15 +69,6 @@ std::optional<CountPair> CountWorker::get(const CountQuery& q) {
   if (auto c = known(q)) return c;
   request(q);
   return std::nullopt;
-}
-
-std::optional<CountPair> CountWorker::get_within(const CountQuery& q, std::chrono::milliseconds wait) {
-  std::unique_lock lock(mutex_);
-  if (auto c = known(q)) return c;
-  request(q);
-  std::optional<CountPair> found;
-  finished_.wait_for(lock, wait, [&] { return (found = cached(q)).has_value(); });
-  return found;
 }
 
 CountPair CountWorker::wait(const CountQuery& q) {

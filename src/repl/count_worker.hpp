@@ -45,11 +45,9 @@ class CountWorker {
 
   /// The counts of `q` if they are known, else nullopt, and then `q` is being counted: a
   /// count of other relations still running is cancelled (its work is stale). Counts that
-  /// finish within a small budget of work (kQuickStates downsets) are made at once, on the
+  /// finish within a small budget of work (kQuickParts, kQuickStates) are made at once, on the
   /// caller's thread: a small assembly's counts never wait for a thread to be scheduled.
   std::optional<CountPair> get(const CountQuery& q);
-  /// Waits at most `wait` for the counts of `q` (requesting them as get() does).
-  std::optional<CountPair> get_within(const CountQuery& q, std::chrono::milliseconds wait);
   /// Waits for the counts of `q` however long the work budget takes (piped answers: the
   /// result depends on the relations and the seed only).
   CountPair wait(const CountQuery& q);
@@ -58,7 +56,9 @@ class CountWorker {
   std::uint64_t started() const;
   std::uint64_t cancelled() const;
 
-  /// The work of a count made at once: a few milliseconds at most.
+  /// The work of a count made at once, a few milliseconds at most: assemblies of at most
+  /// kQuickParts parts (the programme looks at every part in each downset), kQuickStates downsets.
+  static constexpr std::size_t kQuickParts = 64;
   static constexpr std::size_t kQuickStates = 20'000;
 
  private:

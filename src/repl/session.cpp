@@ -332,10 +332,10 @@ std::optional<CountPair> Session::counts() const {
 std::optional<CountPair> Session::counts_to_show() const {
   const CountQuery q = count_query();
   if (!interactive || options.json) return counter->wait(q);
-  // Waited for once already (an answer said "counting…"): no more waiting.
-  const bool owed = count_owed && *count_owed == q;
-  if (auto c = owed ? counter->get(q) : counter->get_within(q, kTerminalCountWait)) {
-    if (owed) count_owed.reset();  // shown now, so not announced
+  // Small counts are made at once (CountWorker::quick); a larger one would not finish in
+  // the time an answer may take, so it is owed.
+  if (auto c = counter->get(q)) {
+    if (count_owed && *count_owed == q) count_owed.reset();  // shown now, so not announced
     return c;
   }
   count_owed = q;

@@ -99,10 +99,9 @@ struct Session {
   std::unique_ptr<CountWorker> counter;
   /// A count an answer in a terminal said would follow: the loop shows it when it is ready.
   mutable std::optional<CountQuery> count_owed;
-  /// How long a terminal answer waits for the trainer to settle, and then for its count
-  /// before it says "counting…": together well inside the 50 ms an answer may take.
+  /// How long a terminal answer waits for the trainer to settle: well inside the 50 ms an
+  /// answer may take.
   static constexpr std::chrono::milliseconds kTerminalSettleWait{30};
-  static constexpr std::chrono::milliseconds kTerminalCountWait{10};
 
   /// Loads the assembly and checks the method; the error is for the user as it is.
   static Expected<std::unique_ptr<Session>> create(const ReplOptions& options, bool interactive,
@@ -151,8 +150,8 @@ struct Session {
   /// work budget, so the answer depends on the input and the seed only; in a terminal it
   /// returns them if they are known, else nullopt (and they are being counted).
   std::optional<CountPair> counts() const;
-  /// counts() for a line a person reads: in a terminal it waits kTerminalCountWait, and
-  /// otherwise owes them (take_count_announcement() shows them when they are ready).
+  /// counts() for a line a person reads: in a terminal, counts not known at once are owed
+  /// (take_count_announcement() shows them when they are ready).
   std::optional<CountPair> counts_to_show() const;
   /// The count line owed to the terminal, once it is ready (and the advice unchanged since).
   std::optional<std::string> take_count_announcement();
