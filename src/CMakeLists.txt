@@ -17,6 +17,7 @@ add_library(heed_core
   core/assembly.cpp
   core/closure.cpp
   core/constraints.cpp
+  core/costs.cpp
   core/counting.cpp
   core/edit_distance.cpp
   core/potential.cpp
@@ -50,6 +51,7 @@ add_library(heed_repl
   repl/session.cpp
   repl/commands.cpp
   repl/outcome_json.cpp
+  repl/cost_report.cpp
   repl/examples.cpp
   repl/line_editor.cpp
   repl/questions.cpp

@@ -56,7 +56,7 @@ TEST(Assembly, BuiltinsAreTheShippedFiles) {
     const Assembly b = test::builtin(name);
     EXPECT_EQ(to_toml(*file), to_toml(b)) << name;
   }
-  EXPECT_EQ(builtin_assembly_names(), (std::vector<std::string>{"cranfield", "gearbox", "pyramid"}));
+  EXPECT_EQ(builtin_assembly_names(), (std::vector<std::string>{"cranfield-cell", "cranfield", "gearbox", "pyramid"}));
 }
 
 TEST(Assembly, TomlRoundTrips) {
@@ -100,7 +100,7 @@ TEST(Assembly, ErrorsNameFileLineAndProblem) {
             "explicitly prohibited");
   EXPECT_EQ(error_of(std::string(kTwoParts) + "colur = 1\n"),
             "bad.toml:11:1: unknown key 'colur' in a [[part]] (expected one of 'id', 'colour', 'color', 'name', "
-            "'plural', 'synonyms', 'recipe')");
+            "'plural', 'synonyms', 'recipe', 'tool', 'feeder', 'failure')");
   EXPECT_EQ(error_of("[[part]]\nid = \"a\"\ncolour = \"red\"\nname = \"x\"\nrecipe = [\"grasp\", \"fly\"]\n"),
             "bad.toml:5:20: unknown action 'fly' in the recipe of part 'a' (expected grasp, transport, position, "
             "assemble or release)");
@@ -109,7 +109,7 @@ TEST(Assembly, ErrorsNameFileLineAndProblem) {
             "the part");
   EXPECT_EQ(error_of(std::string(kTwoParts) + "reference = [\"a\"]\n"),
             "bad.toml:11:1: unknown key 'reference' in a [[part]] (expected one of 'id', 'colour', 'color', "
-            "'name', 'plural', 'synonyms', 'recipe')");
+            "'name', 'plural', 'synonyms', 'recipe', 'tool', 'feeder', 'failure')");
   EXPECT_EQ(error_of("reference = [\"a\"]\n" + std::string(kTwoParts)),
             "bad.toml:1:13: the reference sequence lists 1 of the 2 parts; it must list every part once");
   EXPECT_EQ(error_of("[[part]]\nid = \"A b\"\ncolour = \"red\"\nname = \"x\"\n"),
@@ -193,7 +193,7 @@ TEST(Assembly, MissingFileAndUnknownBuiltin) {
   auto a = load_assembly("/nonexistent/x.toml");
   ASSERT_FALSE(a);
   EXPECT_EQ(format_as(a.error()),
-            "/nonexistent/x.toml: no such file, and not a built-in assembly (built-ins: cranfield, gearbox, pyramid)");
+            "/nonexistent/x.toml: no such file, and not a built-in assembly (built-ins: cranfield-cell, cranfield, gearbox, pyramid)");
   auto d = load_assembly_file("/");
   ASSERT_FALSE(d);
   EXPECT_EQ(format_as(d.error()), "/: is a directory, not an assembly file");
@@ -216,6 +216,61 @@ TEST(Actions, NamesAndPreconditions) {
   EXPECT_FALSE(action_allowed(Action::Release, false));
   EXPECT_TRUE(action_allowed(Action::Position, false));
   EXPECT_TRUE(action_allowed(Action::Assemble, true));
+}
+
+
+TEST(Assembly, CranfieldCellHasCosts) {
+  const Assembly a = test::builtin("cranfield-cell");
+  const Assembly plain = test::builtin("cranfield");
+  ASSERT_EQ(a.size(), plain.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a.parts[i].id, plain.parts[i].id);
+  EXPECT_EQ(a.physical, plain.physical);
+  EXPECT_EQ(a.reference, plain.reference);
+  ASSERT_TRUE(a.costs.present);
+  EXPECT_FALSE(plain.costs.present);
+  EXPECT_EQ(a.costs.duration[static_cast<std::size_t>(Action::Assemble)], 2.5);
+  EXPECT_EQ(a.costs.tool_change, 6.0);
+  EXPECT_EQ(a.costs.speed, 0.5);
+  ASSERT_EQ(a.costs.parts.size(), 9u);
+  const auto lever = *a.find("lever");
+  EXPECT_EQ(a.costs.tools[a.costs.parts[lever].tool], "flat_fingers");
+  EXPECT_EQ(a.costs.parts[lever].feeder, (std::array<double, 2>{-0.5, 0.0}));
+  EXPECT_EQ(a.costs.parts[lever].failure, 0.1);
+  EXPECT_EQ(a.costs.parts[*a.find("shaft")].failure, 0.0);
+}
+
+TEST(Assembly, CostsSurviveTheRoundTrip) {
+  const Assembly a = test::builtin("cranfield-cell");
+  auto b = parse_assembly(to_toml(a), "again.toml");
+  ASSERT_TRUE(b) << format_as(b.error());
+  EXPECT_EQ(b->costs.duration, a.costs.duration);
+  EXPECT_EQ(b->costs.tool_change, a.costs.tool_change);
+  EXPECT_EQ(b->costs.speed, a.costs.speed);
+  EXPECT_EQ(b->costs.home, a.costs.home);
+  ASSERT_EQ(b->costs.parts.size(), a.costs.parts.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(b->costs.tools[b->costs.parts[i].tool], a.costs.tools[a.costs.parts[i].tool]);
+    EXPECT_EQ(b->costs.parts[i].feeder, a.costs.parts[i].feeder);
+    EXPECT_EQ(b->costs.parts[i].failure, a.costs.parts[i].failure);
+  }
+  // Without costs the text has no [costs] table.
+  EXPECT_EQ(to_toml(test::builtin("cranfield")).find("[costs]"), std::string::npos);
+}
+
+TEST(Assembly, BadCostsAreRefusedWithTheirPlace) {
+  const std::string parts = std::string(kTwoParts);
+  EXPECT_EQ(error_of(parts + "tool = \"x\"\n"),
+            "bad.toml:11:8: part 'b' has 'tool', but the assembly has no [costs] table (durations, tool_change, speed): "
+            "add one to give the part costs");
+  EXPECT_EQ(error_of(parts + "failure = 0.95\n[costs]\n"),
+            "bad.toml:11:11: the failure probability of part 'b' must be between 0 and 0.9: 0.95");
+  EXPECT_EQ(error_of(parts + "[costs]\ntool_chnage = 3\n"),
+            "bad.toml:12:1: unknown key 'tool_chnage' in [costs] (expected one of 'durations', 'tool_change', 'speed', "
+            "'home', 'noise')");
+  EXPECT_EQ(error_of(parts + "[costs]\ndurations = { grasp = -1 }\n"),
+            "bad.toml:12:23: costs.durations.grasp (seconds) must be between 0 and 3600: -1");
+  EXPECT_EQ(error_of(parts + "feeder = [1]\n[costs]\n"), "bad.toml:11:10: the feeder of part 'b' must be a position [x, y] in metres");
+  EXPECT_EQ(error_of(parts + "[costs]\nspeed = \"fast\"\n"), "bad.toml:12:9: costs.speed (metres per second) must be a number");
 }
 
 }  // namespace

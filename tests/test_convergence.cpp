@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "heed/constraints.hpp"
+#include "heed/costs.hpp"
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
 #include "learn/rng.hpp"
@@ -98,6 +99,26 @@ TEST(Convergence, FinishedSetPotentialIsOnlyTransient) {
     invalid_at_end += l.greedy_plan().valid() ? 0 : 1;
   }
   EXPECT_GE(invalid_at_end, 2) << "seed " << kSeed;
+}
+
+
+// With costs whose figures are only estimates (each run's cell draws its durations within 30%
+// of them), the improved method measures the cell and plans again: within 200 episodes the
+// greedy plan is within 1% of the optimum for the true durations, in every run.
+TEST(Convergence, CostsImprovedFindsTheTrueOptimumFromEstimates) {
+  Assembly as = test::builtin("cranfield-cell");
+  as.costs.noise = 0.3;
+  for (std::uint64_t r = 0; r < 10; ++r) {
+    Learner l(as, {}, Method::Improved, run_seed(kSeed, r));
+    std::vector<PartSet> before(as.size());
+    for (auto [b, af] : as.physical) before[af].insert(b);
+    const Optimum truth = optimal_sequence(l.true_costs(), before, {});
+    ASSERT_TRUE(truth.exact());
+    for (int e = 0; e < 200; ++e) l.train_episode();
+    const Plan p = l.greedy_plan();
+    ASSERT_TRUE(p.valid()) << "run " << r;
+    EXPECT_LE(p.seconds, 1.01 * truth.seconds) << "run " << r;
+  }
 }
 
 }  // namespace

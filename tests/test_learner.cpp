@@ -8,6 +8,7 @@
 #include <bit>
 #include <vector>
 
+#include "heed/costs.hpp"
 #include "heed/generate.hpp"
 #include "heed/learn/environment.hpp"
 #include "heed/learn/learner.hpp"
@@ -270,6 +271,88 @@ TEST(Learner, SameSeedSameRunAndPersistence) {
   EXPECT_TRUE(x.import_state(wrong).has_value());
 }
 
+// ---- costs: rewards are minus seconds, the state carries the tool in hand ----------------
+
+/// The exact optimum under the physics and `advice` (all hard), in the learner's own cell.
+Optimum optimum_for(const Learner& l, const Assembly& a, const std::vector<Constraint>& advice) {
+  std::vector<PartSet> before(a.size());
+  for (auto [b, af] : a.physical) before[af].insert(b);
+  for (const Constraint& c : advice) before[c.after].insert(c.before);
+  return optimal_sequence(l.true_costs(), before, {});
+}
+
+TEST(Learner, CostsImprovedPlansTheOptimumAtOnce) {
+  const Assembly a = test::builtin("cranfield-cell");
+  for (const auto& advice : {std::vector<Constraint>{}, reference_constraints(a),
+                             std::vector<Constraint>{before(*a.find("lever"), *a.find("round_peg1"))}}) {
+    Learner l(a, Hyperparameters{}, Method::Improved, 1);
+    l.set_constraints(advice);
+    const Optimum o = optimum_for(l, a, advice);
+    ASSERT_TRUE(o.exact());
+    l.train_episode();
+    const Plan p = l.greedy_plan();
+    ASSERT_TRUE(p.valid());
+    EXPECT_NEAR(p.seconds, o.seconds, 1e-9);
+    EXPECT_NEAR(l.true_costs().sequence_seconds(p.parts), p.seconds, 1e-9);
+  }
+}
+
+TEST(Learner, CostsIrlPbrsLearnsTheOptimum) {
+  const Assembly a = test::builtin("cranfield-cell");
+  Learner l(a, Hyperparameters{}, Method::IrlPbrs, 3);
+  const Optimum o = optimum_for(l, a, {});
+  for (int e = 0; e < 20000; ++e) l.train_episode();
+  const Plan p = l.greedy_plan();
+  ASSERT_TRUE(p.valid());  // the physics holds: it is part of the cost-aware potential
+  EXPECT_LE(p.seconds, 1.01 * o.seconds);
+}
+
+TEST(Learner, CostsHardAdviceOutweighsAnySaving) {
+  // Advice against the time: the plates' vacuum gripper between the two round pegs.
+  const Assembly a = test::builtin("cranfield-cell");
+  const std::vector<Constraint> advice = {before(*a.find("round_peg1"), *a.find("spacer")),
+                                          before(*a.find("spacer"), *a.find("round_peg2"))};
+  for (Method m : {Method::Improved, Method::IrlPbrs}) {
+    Learner l(a, Hyperparameters{}, m, 2);
+    l.set_constraints(advice);
+    for (int e = 0; e < (m == Method::Improved ? 1 : 20000); ++e) l.train_episode();
+    const Plan p = l.greedy_plan();
+    EXPECT_TRUE(p.valid()) << to_string(m);
+    EXPECT_LE(p.seconds, 1.01 * optimum_for(l, a, advice).seconds) << to_string(m);
+  }
+}
+
+TEST(Learner, CostsStateRoundTripsWithTheContext) {
+  const Assembly a = test::builtin("cranfield-cell");
+  Learner l(a, Hyperparameters{}, Method::IrlPbrs, 5);
+  for (int e = 0; e < 300; ++e) l.train_episode();
+  const LearnerState st = l.export_state();
+  Learner back(a, Hyperparameters{}, Method::IrlPbrs, 5);
+  ASSERT_FALSE(back.import_state(st));
+  EXPECT_EQ(back.greedy_plan().parts, l.greedy_plan().parts);
+  EXPECT_EQ(back.greedy_plan().seconds, l.greedy_plan().seconds);
+  LearnerState bad = st;
+  bad.top_keys[2] = 99;  // a context the cell does not have
+  EXPECT_TRUE(back.import_state(bad));
+}
+
+TEST(Learner, CostsNeedGammaOne) {
+  Hyperparameters h;
+  h.gamma = 0.9;
+  auto l = Learner::create(test::builtin("cranfield-cell"), h, Method::Improved, 1);
+  ASSERT_FALSE(l);
+  EXPECT_NE(l.error().message.find("use gamma = 1"), std::string::npos);
+}
+
+TEST(Learner, CostsDrawTheCellFromTheSeed) {
+  Assembly a = test::builtin("cranfield-cell");
+  a.costs.noise = 0.2;
+  const Learner l1(a, Hyperparameters{}, Method::Improved, 1), l2(a, Hyperparameters{}, Method::Improved, 2);
+  EXPECT_EQ(l1.true_costs().manipulation(0), simulated_costs(a, 1).manipulation(0));
+  EXPECT_NE(l1.true_costs().manipulation(0), l2.true_costs().manipulation(0));
+}
+
+
 }  // namespace
 }  // namespace heed::learn
 
@@ -341,6 +424,7 @@ TEST(LearnerCache, FastNewlyViolatedWeightIsBitIdentical) {
     }
   }
 }
+
 
 }  // namespace
 }  // namespace heed

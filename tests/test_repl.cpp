@@ -430,5 +430,44 @@ TEST(ReplCommands, ExtraArgumentsAreRefusedAndUndoNMeansN) {
   EXPECT_FALSE(advice[1]["retracted"].get<bool>());
 }
 
+
+// ---- costs: the expected time, the optimum, the gap and :why for time ----
+
+TEST(Repl, CostsShowTheExpectedTimeAndTheOptimum) {
+  for (const char* method : {"improved", "irl-pbrs"}) {
+    auto r = run_heed({"--json", "--assembly", "cranfield-cell", "--method", method, "--seed", "3"},
+                      std::string(kParticipant2) + ":why shaft\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto lines = json_lines(r.out);
+    ASSERT_EQ(lines.size(), 4u);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto& j = lines[i];
+      ASSERT_TRUE(j.contains("expected_seconds")) << j.dump();
+      ASSERT_TRUE(j["optimum_seconds"].is_number()) << j.dump();
+      EXPECT_EQ(j["plan_violations"], 0) << j.dump();
+      EXPECT_EQ(j["optimum_plan"].size(), 9u);
+      if (std::string(method) == "improved") {  // it plans with the file's figures: optimal at once
+        EXPECT_NEAR(j["expected_seconds"].get<double>(), j["optimum_seconds"].get<double>(), 1e-9) << j.dump();
+        EXPECT_EQ(j["optimality_gap"].get<double>(), 0.0);
+      }
+    }
+    EXPECT_TRUE(lines[3]["time"].is_object()) << lines[3].dump();
+  }
+  // Without costs: none of the keys.
+  auto plain = run_heed({"--json"}, "Start with one yellow block\n");
+  ASSERT_EQ(plain.status, 0);
+  EXPECT_FALSE(json_lines(plain.out)[0].contains("expected_seconds"));
+}
+
+TEST(Repl, CostsInTheTextAnswers) {
+  auto r = run_heed({"--assembly", "cranfield-cell"}, "Start with one yellow block\n:why lever\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("expected time: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(", optimal"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("for time: "), std::string::npos) << r.out;
+  auto plain = run_heed({}, "Start with one yellow block\n");
+  EXPECT_EQ(plain.out.find("expected time"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace heed

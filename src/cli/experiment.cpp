@@ -24,6 +24,7 @@ struct ExperimentOptions {
   double epsilon = learn::Hyperparameters{}.epsilon;
   double weight = learn::Hyperparameters{}.weight;
   bool finished_only = false;
+  bool no_advice = false;
 };
 
 int run_experiment_cmd(const ExperimentOptions& o, Io& io) {
@@ -48,6 +49,7 @@ int run_experiment_cmd(const ExperimentOptions& o, Io& io) {
   cfg.hyper.epsilon = o.epsilon;
   cfg.hyper.weight = o.weight;
   cfg.hyper.sticky_violations = !o.finished_only;
+  cfg.no_advice = o.no_advice;
   if (auto d = learn::validate(cfg.hyper)) {
     fmt::print(io.err, "heed: {}\n", d->message);
     return 2;
@@ -92,6 +94,8 @@ Runner register_experiment(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--finished-only-potential", o->finished_only,
                "Evaluate the potential on the finished set only (paper-literal; telescopes away, see docs/learning.md)");
+  app.add_flag("--no-advice", o->no_advice,
+               "Give no advice (the physics only): with costs, the order is then free to save time");
   return [o](Io& io) { return run_experiment_cmd(*o, io); };
 }
 

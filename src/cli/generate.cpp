@@ -32,9 +32,9 @@ int run_generate(const GenerateCliOptions& o, Io& io) {
     fmt::print(io.err, "heed generate: {}\n", format_as(a.error()));
     return 2;
   }
-  const std::string text = fmt::format("# {}\n# Made by: heed generate --parts {} --kinds {} --seed {} --relations {}\n{}",
+  const std::string text = fmt::format("# {}\n# Made by: heed generate --parts {} --kinds {} --seed {} --relations {}{}\n{}",
                                        a->description, o.gen.parts, o.gen.kinds, o.gen.seed,
-                                       o.gen.relations_per_part, to_toml(*a));
+                                       o.gen.relations_per_part, o.gen.costs ? " --costs" : "", to_toml(*a));
   if (!to_file) {
     io.out << text;
     return 0;
@@ -60,6 +60,7 @@ Runner register_generate(CLI::App& app) {
   add_number(app, "-s,--seed", o->gen.seed, "Random seed", std::uint64_t{0}, UINT64_MAX)->capture_default_str();
   add_number(app, "--relations", o->gen.relations_per_part, "Physical precedence relations per part", 0.0, 16.0)
       ->capture_default_str();
+  app.add_flag("--costs", o->gen.costs, "Add a cost model: tools, feeders, failing insertions (docs/assemblies.md)");
   app.add_option("-o,--output", o->output, "Write to this file instead of standard output");
   app.add_flag("--force", o->force, "Overwrite an existing output file");
   return [o](Io& io) { return run_generate(*o, io); };

@@ -31,6 +31,7 @@ int run_plan(const PlanOptions& o, Io& io) {
     j["advice_in_force"] = active;
     j["checkpoint"] = s->checkpoint.has_value();
     j["checkpoint_current"] = s->current;
+    add_plan_cost(*s, j);
     io.out << j.dump() << '\n';
     return 0;
   }
@@ -54,6 +55,7 @@ int run_plan(const PlanOptions& o, Io& io) {
     fmt::print(io.out, "  {:>2}. {:<14} {}\n", ++step, a.parts[part].id, fmt::join(names, ", "));
   }
   fmt::print(io.out, "{} violation{}\n", s->plan.violations, s->plan.violations == 1 ? "" : "s");
+  if (const auto c = stored_plan_cost(*s)) fmt::print(io.out, "expected time: {}\n", c->text);
   for (const auto& c : s->plan.violated) fmt::print(io.out, "  violates {}\n", describe(a, c));
   return 0;
 }

@@ -146,6 +146,10 @@ int run_replay(const ReplayOptions& o, Io& io) {
       put_count(s, "sequences", prepared->sequences[i]);
       s["converged_after"] = a.converged_after ? nlohmann::json(*a.converged_after) : nlohmann::json(nullptr);
       s["episodes_until_next"] = a.episodes_until_next ? nlohmann::json(*a.episodes_until_next) : nlohmann::json(nullptr);
+      if (result->costed) {
+        s["optimal_after"] = a.optimal_after ? nlohmann::json(*a.optimal_after) : nlohmann::json(nullptr);
+        s["optimum_seconds"] = a.optimum_seconds ? nlohmann::json(*a.optimum_seconds) : nlohmann::json(nullptr);
+      }
       j["sentences"].push_back(s);
     }
     j["max_converged_after"] = all_converged && worst ? nlohmann::json(*worst) : nlohmann::json(nullptr);
@@ -156,18 +160,25 @@ int run_replay(const ReplayOptions& o, Io& io) {
   if (o.csv == "-") return 0;
   fmt::print(io.out, "Replay of {} on {}: method {}, {} runs x {} episodes, seed {}\n\n", o.file, loaded->name,
              learn::to_string(cfg.method), cfg.runs, cfg.episodes, cfg.seed);
-  fmt::print(io.out, "{:>8}  {:>10}  {:>15}  {:>10}  {}\n", "episode", "sequences", "converged after", "until next",
-             "sentence");
+  const bool costed = result->costed;
+  fmt::print(io.out, "{:>8}  {:>10}  {:>15}  {}{:>10}  {}\n", "episode", "sequences", "converged after",
+             costed ? fmt::format("{:>13}  {:>9}  ", "optimal after", "optimum") : "", "until next", "sentence");
   for (std::size_t i = 0; i < result->advice.size(); ++i) {
     const auto& a = result->advice[i];
-    fmt::print(io.out, "{:>8}  {:>10}  {:>15}  {:>10}  {}\n", a.episode, prepared->sequences[i].text(),
-               a.converged_after ? fmt::format("{}", *a.converged_after) : "never",
+    std::string opt;
+    if (costed)
+      opt = fmt::format("{:>13}  {:>9}  ", a.optimal_after ? fmt::format("{}", *a.optimal_after) : "never",
+                        a.optimum_seconds ? fmt::format("{:.2f} s", *a.optimum_seconds) : "?");
+    fmt::print(io.out, "{:>8}  {:>10}  {:>15}  {}{:>10}  {}\n", a.episode, prepared->sequences[i].text(),
+               a.converged_after ? fmt::format("{}", *a.converged_after) : "never", opt,
                a.episodes_until_next ? fmt::format("{}", *a.episodes_until_next) : "-", prepared->lines[i].sentence);
   }
   fmt::print(io.out, "\nmax episodes until convergence: {}\nmin episodes between sentences: {}\n",
              all_converged && worst ? fmt::format("{}", *worst) : "never (some sentence did not converge)",
              min_gap ? fmt::format("{}", *min_gap) : "-");
   fmt::print(io.out, "(convergence: the first episode from which at least 90% of runs have a complete, violation-free\n greedy plan until the next sentence; counted in training episodes after the sentence)\n");
+  if (costed)
+    fmt::print(io.out, "(optimal after: the same for a valid greedy plan within 1% of the exact optimum under the advice;\n optimum: its expected time in run 0's cell)\n");
   return 0;
 }
 

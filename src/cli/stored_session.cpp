@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "heed/learn/environment.hpp"
+
 namespace heed::cli {
 
 std::optional<StoredSession> read_stored_session(const std::string& path, Io& io, const char* command) {
@@ -38,6 +40,25 @@ nlohmann::json plan_json(const Assembly& a, const learn::Plan& p) {
   for (const auto& c : p.violated) j["violated"].push_back(describe(a, c));
   j["complete"] = p.complete;
   return j;
+}
+
+std::optional<PlanCost> stored_plan_cost(const StoredSession& s) {
+  const Assembly& a = s.db->assembly();
+  if (!a.costs.present) return std::nullopt;
+  OptimumOptions o;
+  o.weight = s.db->settings().hyper.weight;
+  return plan_cost(learn::simulated_costs(a, s.db->settings().seed), *s.kb, s.plan.parts, s.plan.seconds, s.plan.complete, o);
+}
+
+void add_plan_cost(const StoredSession& s, nlohmann::json& j) {
+  const auto c = stored_plan_cost(s);
+  if (!c) return;
+  j["expected_seconds"] = s.plan.complete ? nlohmann::json(c->seconds) : nlohmann::json(nullptr);
+  j["optimum_seconds"] = c->optimum.exact() ? nlohmann::json(c->optimum.seconds) : nlohmann::json(nullptr);
+  j["optimality_gap"] = c->has_gap ? nlohmann::json(c->gap) : nlohmann::json(nullptr);
+  nlohmann::json opt = nlohmann::json::array();
+  for (PartIndex t : c->optimum.sequence) opt.push_back(s.db->assembly().parts[t].id);
+  j["optimum_plan"] = opt;
 }
 
 }  // namespace heed::cli

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/cli.hpp"
+#include "heed/costs.hpp"
 #include "heed/learn/learner.hpp"
 #include "heed/store.hpp"
 
@@ -30,5 +31,11 @@ std::optional<StoredSession> read_stored_session(const std::string& path, Io& io
 
 /// The plan as JSON: "plan", "actions", "violations", "violated", "complete".
 nlohmann::json plan_json(const Assembly& a, const learn::Plan& p);
+
+/// With costs: the plan's expected time and the optimum under the stored advice, in the
+/// session's simulated cell (nullopt without costs).
+std::optional<PlanCost> stored_plan_cost(const StoredSession& s);
+/// Adds "expected_seconds", "optimum_seconds", "optimality_gap" and "optimum_plan" (costs only).
+void add_plan_cost(const StoredSession& s, nlohmann::json& j);
 
 }  // namespace heed::cli

@@ -201,10 +201,78 @@ struct Loader {
     return out;
   }
 
+  /// A number (integer or float) at `n`, within [lo, hi] (hi_open: below hi).
+  double number(const toml::node& n, std::string_view what, double lo, double hi, bool hi_open = false) const {
+    double v = 0.0;
+    if (const auto* f = n.as_floating_point()) v = f->get();
+    else if (const auto* i = n.as_integer()) v = static_cast<double>(i->get());
+    else fail(&n, fmt::format("{} must be a number", what));
+    if (!(v >= lo) || !(hi_open ? v < hi : v <= hi))
+      fail(&n, fmt::format("{} must be between {} and {}{}: {}", what, lo, hi, hi_open ? " (excluded)" : "", v));
+    return v;
+  }
+  std::array<double, 2> point(const toml::node& n, std::string_view what) const {
+    const toml::array* arr = n.as_array();
+    if (arr == nullptr || arr->size() != 2) fail(&n, fmt::format("{} must be a position [x, y] in metres", what));
+    return {number((*arr)[0], what, -1e6, 1e6), number((*arr)[1], what, -1e6, 1e6)};
+  }
+
+  /// The optional cost model: the [costs] table and the parts' tool, feeder and failure.
+  void load_costs(const toml::table& root, const toml::array& part_tables, Assembly& a) const {
+    const toml::node* cn = root.get("costs");
+    if (cn == nullptr) {
+      for (const auto& node : part_tables)
+        for (std::string_view key : {"tool", "feeder", "failure"})
+          if (const toml::node* v = node.as_table()->get(key))
+            fail(v, fmt::format("part '{}' has '{}', but the assembly has no [costs] table (durations, tool_change, "
+                                "speed): add one to give the part costs",
+                                node.as_table()->get("id")->value_or(std::string_view{}), key));
+      return;
+    }
+    const toml::table* ct = cn->as_table();
+    if (ct == nullptr) fail(cn, "'costs' must be a table");
+    check_keys(*ct, {"durations", "tool_change", "speed", "home", "noise"}, "[costs]");
+    Costs& c = a.costs;
+    c.present = true;
+    if (const toml::node* d = ct->get("durations")) {
+      const toml::table* dt = d->as_table();
+      if (dt == nullptr) fail(d, "costs.durations must be a table of seconds per action: { grasp = 1.0, ... }");
+      check_keys(*dt, {"grasp", "transport", "position", "assemble", "release"}, "costs.durations");
+      for (Action act : kAllActions)
+        if (const toml::node* v = dt->get(to_string(act)))
+          c.duration[static_cast<std::size_t>(act)] =
+              number(*v, fmt::format("costs.durations.{} (seconds)", to_string(act)), 0.0, 3600.0);
+    }
+    if (const toml::node* v = ct->get("tool_change")) c.tool_change = number(*v, "costs.tool_change (seconds)", 0.0, 3600.0);
+    if (const toml::node* v = ct->get("speed")) {
+      c.speed = number(*v, "costs.speed (metres per second)", 0.0, 100.0);
+      if (c.speed == 0.0) fail(v, "costs.speed must be above 0 (leave it out for no travel time)");
+    }
+    if (const toml::node* v = ct->get("home")) c.home = point(*v, "costs.home");
+    if (const toml::node* v = ct->get("noise")) c.noise = number(*v, "costs.noise (a share of each duration)", 0.0, 0.9);
+    c.tools.assign(1, std::string{});
+    for (const auto& node : part_tables) {
+      const toml::table& t = *node.as_table();
+      const std::string where = fmt::format("part '{}'", t.get("id")->value_or(std::string_view{}));
+      PartCost pc;
+      if (t.contains("tool")) {
+        const std::string tool = req_string(t, "tool", where);
+        if (!valid_id(tool)) fail(t.get("tool"), fmt::format("invalid tool '{}' of {}: use lower-case letters, digits and '_'", tool, where));
+        auto it = std::find(c.tools.begin() + 1, c.tools.end(), tool);
+        pc.tool = static_cast<std::uint16_t>(it - c.tools.begin());
+        if (it == c.tools.end()) c.tools.push_back(tool);
+      }
+      if (const toml::node* f = t.get("feeder")) pc.feeder = point(*f, fmt::format("the feeder of {}", where));
+      if (const toml::node* f = t.get("failure"))
+        pc.failure = number(*f, fmt::format("the failure probability of {}", where), 0.0, 0.9);
+      c.parts.push_back(pc);
+    }
+  }
+
   Assembly load(const toml::table& root) const {
     Assembly a;
     a.source = source;
-    check_keys(root, {"name", "description", "defaults", "part", "physical", "reference"}, "the assembly");
+    check_keys(root, {"name", "description", "defaults", "part", "physical", "reference", "costs"}, "the assembly");
     if (root.contains("name")) a.name = req_string(root, "name", "the assembly");
     else a.name = std::filesystem::path(source).stem().string();
     if (root.contains("description")) a.description = req_string(root, "description", "the assembly");
@@ -227,7 +295,7 @@ struct Loader {
     std::vector<Use> uses;
     for (const auto& node : *arr) {
       const toml::table& t = *node.as_table();
-      check_keys(t, {"id", "colour", "color", "name", "plural", "synonyms", "recipe"}, "a [[part]]");
+      check_keys(t, {"id", "colour", "color", "name", "plural", "synonyms", "recipe", "tool", "feeder", "failure"}, "a [[part]]");
       Part p;
       p.line = static_cast<int>(t.source().begin.line);
       p.id = req_string(t, "id", "a [[part]]");
@@ -262,6 +330,7 @@ struct Loader {
       a.parts.push_back(std::move(p));
     }
     check_vocabulary(a, uses);
+    load_costs(root, *arr, a);
 
     auto part_ref = [&](const std::pair<std::string, const toml::node*>& ref, std::string_view what) {
       auto idx = a.find(ref.first);
@@ -457,6 +526,12 @@ std::string toml_quote(std::string_view s) {
   }
   return out + "\"";
 }
+/// A TOML float that reads back as the same double.
+std::string toml_number(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
 }  // namespace
 
 std::string to_toml(const Assembly& a) {
@@ -468,8 +543,26 @@ std::string to_toml(const Assembly& a) {
     for (auto i : a.reference) q.push_back(toml_quote(a.parts[i].id));
     out += fmt::format("reference = [{}]\n", fmt::join(q, ", "));
   }
-  for (const auto& p : a.parts) {
+  const Costs& c = a.costs;
+  if (c.present) {
+    out += "\n[costs]\ndurations = { ";
+    for (std::size_t i = 0; i < kActionCount; ++i)
+      out += fmt::format("{}{} = {}", i == 0 ? "" : ", ", to_string(static_cast<Action>(i)), toml_number(c.duration[i]));
+    out += " }\n";
+    out += fmt::format("tool_change = {}\n", toml_number(c.tool_change));
+    if (c.speed > 0.0) out += fmt::format("speed = {}\n", toml_number(c.speed));
+    out += fmt::format("home = [{}, {}]\n", toml_number(c.home[0]), toml_number(c.home[1]));
+    if (c.noise > 0.0) out += fmt::format("noise = {}\n", toml_number(c.noise));
+  }
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    const Part& p = a.parts[i];
     out += fmt::format("\n[[part]]\nid = {}\ncolour = {}\nname = {}\n", toml_quote(p.id), toml_quote(p.colour), toml_quote(p.name));
+    if (c.present && i < c.parts.size()) {
+      const PartCost& pc = c.parts[i];
+      if (pc.tool != 0) out += fmt::format("tool = {}\n", toml_quote(c.tools[pc.tool]));
+      out += fmt::format("feeder = [{}, {}]\n", toml_number(pc.feeder[0]), toml_number(pc.feeder[1]));
+      if (pc.failure > 0.0) out += fmt::format("failure = {}\n", toml_number(pc.failure));
+    }
     if (p.plural != default_plural(p.name)) out += fmt::format("plural = {}\n", toml_quote(p.plural));
     if (!p.synonyms.empty()) {
       std::vector<std::string> q;

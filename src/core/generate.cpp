@@ -83,6 +83,24 @@ Expected<Assembly> generate_assembly(const GenerateOptions& opt) {
     ++added;
   }
   a.reference = order;
+  if (opt.costs) {
+    std::mt19937_64 crng(opt.seed ^ 0x636f737473ULL);
+    Costs& c = a.costs;
+    c.present = true;
+    c.duration = {1.2, 2.0, 1.5, 2.5, 0.6};
+    c.tool_change = 6.0;
+    c.speed = 0.5;
+    c.tools = {"", "tool_a", "tool_b", "tool_c"};
+    std::vector<PartCost> kind_cost(opt.kinds);
+    for (auto& kc : kind_cost) {
+      kc.tool = static_cast<std::uint16_t>(1 + below(crng, 3));
+      kc.feeder = {static_cast<double>(below(crng, 21)) / 10.0 - 1.0, static_cast<double>(below(crng, 21)) / 10.0 - 1.0};
+      kc.failure = below(crng, 4) == 0 ? 0.1 : 0.0;
+    }
+    // Parts were made kind by kind, count[k] of each.
+    for (std::size_t k = 0; k < opt.kinds; ++k)
+      for (std::size_t j = 0; j < count[k]; ++j) c.parts.push_back(kind_cost[k]);
+  }
   return a;
 }
 

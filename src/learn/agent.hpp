@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -45,6 +46,40 @@ struct Common {
   bool have_signature = false;
   bool last_valid = false;
   bool dirty = true;
+  bool costed = false;  // the assembly has costs: rewards are seconds, the state has a context
+  // The improved method with costs on a dense table plans with a model of the cell: the
+  // file's figures, replaced by what it measures (docs/learning.md, "Costs").
+  bool plans = false;
+  CostModel believed;
+  struct Observed {
+    std::array<double, kActionCount> seconds{};
+    std::array<std::uint32_t, kActionCount> count{};
+    double move_distance = 0.0, move_seconds = 0.0;      // setups without a tool change
+    double change_distance = 0.0, change_seconds = 0.0;  // setups with one
+    std::uint32_t changes = 0;
+  } observed;
+
+  /// The figures the observations give (the believed ones where nothing was observed).
+  CostModel measured() const {
+    std::array<double, kActionCount> d{};
+    for (Action a : kAllActions) {
+      const auto i = static_cast<std::size_t>(a);
+      d[i] = observed.count[i] > 0 ? observed.seconds[i] / observed.count[i] : believed.action(a);
+    }
+    const double speed = observed.move_distance > 0.0 && observed.move_seconds > 0.0
+                             ? observed.move_distance / observed.move_seconds
+                             : believed.speed();
+    double change = believed.tool_change_seconds();
+    if (observed.changes > 0)
+      change = (observed.change_seconds - (speed > 0.0 ? observed.change_distance / speed : 0.0)) / observed.changes;
+    return believed.with_figures(d, std::max(0.0, change), speed);
+  }
+  static bool differs(double a, double b) { return std::abs(a - b) > 1e-9 * std::max(1.0, std::abs(b)); }
+  bool model_changed(const CostModel& m) const {
+    for (Action a : kAllActions)
+      if (differs(m.action(a), believed.action(a))) return true;
+    return differs(m.tool_change_seconds(), believed.tool_change_seconds()) || differs(m.speed(), believed.speed());
+  }
 
   bool feedback() const { return uses_feedback(method); }
   bool improved() const { return method == Method::Improved; }
@@ -59,8 +94,34 @@ struct Common {
     return alpha[std::min<std::size_t>(count, kAlphaTable - 1)];
   }
   TopKey key(const TopState& s) const {
+    if (costed) return TopKey{s.finished, s.context};
     return TopKey{s.finished, hyper.gamma < 1.0 && hyper.sticky_violations ? std::bit_cast<std::uint64_t>(s.violated_weight) : 0};
   }
+  /// What the potential is compiled from: the constraints; with costs also the physics (a
+  /// time-optimal order must stay buildable), and hard constraints weighted so that one
+  /// violation costs more than any order can save (a power of two: weights stay exact sums).
+  std::vector<Constraint> shaping_constraints(const std::vector<Constraint>& cs) const {
+    if (!costed) return cs;
+    const double saving = std::max(env.estimates().max_saving(), env.truth().max_saving());
+    double scale = 1.0;
+    while (w() * scale < w() + saving) scale *= 2.0;
+    std::vector<Constraint> out;
+    for (Constraint k : cs) {
+      if (!k.soft) k.weight *= scale;
+      out.push_back(k);
+    }
+    for (const Constraint& p : physical_constraints(assembly)) {
+      const bool dup = std::any_of(cs.begin(), cs.end(), [&](const Constraint& k) {
+        return !k.soft && k.level == Constraint::Level::Part && k.before == p.before && k.after == p.after;
+      });
+      if (dup) continue;
+      Constraint k = p;
+      k.weight = scale;
+      out.push_back(k);
+    }
+    return out;
+  }
+  void compile_potential() { potential = Potential(assembly, shaping_constraints(constraints)); }
   /// Look-ahead advice on the top level (improved): the shaping of finishing t in s,
   /// gamma^len * Phi(s') - Phi(s), known before acting.
   double lookahead(const TopState& s, PartIndex t) const {
@@ -70,6 +131,7 @@ struct Common {
   TopState finish(const TopState& s, PartIndex t) const {
     TopState n = s;
     n.finished.insert(t);
+    if (costed) n.context = env.estimates().context_after(t);
     if (hyper.sticky_violations) {
       n.violated += static_cast<std::uint32_t>(potential.newly_violated(s.finished, t));
       n.violated_weight += w() * potential.newly_violated_weight(s.finished, t);
@@ -120,13 +182,21 @@ struct Common {
       std::vector<std::uint8_t> chain{kLowDefault};
       while (env.low(pt, chain.back()).next != kNoAction) chain.push_back(env.low(pt, chain.back()).after);
       double v_next = 0.0;  // V*(finished) = 0
+      const CostModel& m = believed;  // the file's figures, or what was measured: what the method plans with
       for (std::size_t k = chain.size() - 1; k-- > 0;) {
         const std::uint8_t s = chain[k];
         const LowInfo& i = env.low(pt, s);
-        const double q_next = (i.finishes ? 0.0 : -1.0) + hyper.gamma * v_next;
+        double q_next = (i.finishes ? 0.0 : -1.0) + hyper.gamma * v_next;
+        if (costed) {  // gamma = 1; a failed Assemble stays in s: V(s) = V(s') - d / (1 - p)
+          const auto next = static_cast<Action>(i.next);
+          q_next = v_next - (next == Action::Assemble ? m.action(next) / (1.0 - m.failure(pt)) : m.action(next));
+        }
         double* row = &f[(c * kLowStates + s) * kRow];
         for (std::size_t a = 0; a < kActionCount; ++a)
-          if ((i.legal >> a) & 1U) row[a] = a == i.next ? q_next : -1.0 + hyper.gamma * q_next;
+          if ((i.legal >> a) & 1U) {
+            const double wasted = costed ? -m.action(static_cast<Action>(a)) : -1.0;
+            row[a] = a == i.next ? q_next : wasted + hyper.gamma * q_next;
+          }
         v_next = q_next;
       }
     }
@@ -139,6 +209,64 @@ class Agent {
  public:
   Agent(Common c, Table table) : c_(std::move(c)), top_(std::move(table)), low_(c_.classes, kLowStates) {
     init_low();
+    if (c_.costed) {
+      c_.plans = c_.improved() && std::is_same_v<Table, DenseTopTable>;
+      c_.compile_potential();
+      model_init();
+    }
+  }
+
+  /// The model-based method after an episode: when the measured figures differ from the
+  /// believed ones, plan again with them (Manipulate's values and the root's).
+  void replan_if_measured() {
+    const CostModel m = c_.measured();
+    if (!c_.model_changed(m)) return;
+    c_.believed = m;
+    c_.fresh = c_.make_fresh();
+    std::copy(c_.fresh.begin(), c_.fresh.end(), low_.values(low_.row(0, 0, 0)));
+    refresh_v0();
+    model_init();
+    c_.dirty = true;
+  }
+
+  /// The improved method with costs plans with the file's figures: C(root, s, t) is set to the
+  /// exact completion values of the estimated model under the current potential (dynamic
+  /// programming over every finished set and context, from the full set down), so that the
+  /// initial values are a fixed point of the updates when the estimates are true. Dense
+  /// tables only (at most 12 parts); beyond, the neutral values stay and the method learns.
+  void model_init() {
+    if constexpr (std::is_same_v<Table, DenseTopTable>) {
+      if (!c_.improved() || !c_.costed) return;
+      const std::size_t n = c_.env.parts();
+      const std::size_t k = top_.contexts();
+      const CostModel& m = c_.believed;
+      const std::size_t sets = std::size_t{1} << n;
+      std::vector<double> v(sets * k, 0.0);
+      for (std::size_t f = sets; f-- > 0;) {
+        TopState s;
+        for (std::size_t i = 0; i < n; ++i)
+          if ((f >> i) & 1U) s.finished.insert(i);
+        if (!c_.hyper.sticky_violations) s.violated_weight = -c_.w() * c_.potential.phi(s.finished);
+        for (std::size_t ctx = 0; ctx < k; ++ctx) {
+          if (f == sets - 1) continue;
+          s.context = static_cast<std::uint16_t>(ctx);
+          double* row = top_.values(top_.slot(c_.key(s)));
+          double best = 0.0;
+          bool first = true;
+          for (std::size_t i = 0; i < n; ++i) {
+            if ((f >> i) & 1U) continue;
+            const auto t = static_cast<PartIndex>(i);
+            row[t] = -m.setup(s.context, t) + v[(f | (std::size_t{1} << i)) * k + m.context_after(t)];
+            const double q = top_decision(row, 0, s, t);
+            if (first || q > best) {
+              best = q;
+              first = false;
+            }
+          }
+          v[f * k + ctx] = best;
+        }
+      }
+    }
   }
 
   Common& common() { return c_; }
@@ -179,7 +307,7 @@ class Agent {
 
   void set_constraints(std::vector<Constraint> cs) {
     c_.constraints = std::move(cs);
-    c_.potential = Potential(c_.assembly, c_.constraints);
+    c_.compile_potential();
     std::size_t count = 0;
     auto cls = c_.compute_classes(count);
     if (cls != c_.part_class) {  // re-map Manipulate's tables, keeping each part's values
@@ -196,6 +324,7 @@ class Agent {
             std::copy_n(old.values(old.row(ctx, old_cls[t], s)), kRow, low_.values(low_.row(ctx, cls[t], s)));
     }
     refresh_v0();
+    model_init();
     top_.reset_counts();
     low_.reset_counts();
     c_.dirty = true;
@@ -281,6 +410,9 @@ class Agent {
     const bool pbrs = c_.method == Method::IrlPbrs;
     const bool improved = c_.improved();
     const bool action_advice = improved && c_.potential.has_action_constraints();
+    const bool costed = c_.costed;
+    const bool plans = c_.plans;  // values come from the model: measure, do not update
+    auto& obs = c_.observed;
     const std::uint32_t cap = env.step_cap();
     std::size_t ref_k = 0;
     TopState s;
@@ -296,6 +428,21 @@ class Agent {
       const std::uint16_t cls = c_.part_class[t];
       const std::size_t ctx = ctx_of(slot);
       const bool right_part = fb && ref_k < c_.reference.size() && c_.reference[ref_k] == t;
+      // With costs, the setup before t (travel, tool change): the reward of the root's choice.
+      const double setup = costed ? -env.truth().setup(s.context, t) : 0.0;
+      const std::uint64_t fails = costed ? env.failure_threshold(t) : 0;
+      if (costed) st.ret += setup;
+      if (plans) {
+        const double d = c_.believed.distance(s.context, t);
+        if (c_.believed.tool_change(s.context, t)) {
+          obs.change_distance += d;
+          obs.change_seconds -= setup;
+          ++obs.changes;
+        } else if (d > 0.0) {
+          obs.move_distance += d;
+          obs.move_seconds -= setup;
+        }
+      }
       // ---- Manipulate(t) ----
       // Rows of (ctx, cls, low) for low = 0..kLowStates-1 are contiguous.
       double* const rows = low_.values(low_.row(ctx, cls, 0));
@@ -324,7 +471,19 @@ class Agent {
                          : static_cast<std::uint8_t>(nth_member(static_cast<std::uint64_t>(li.legal),
                                                                 c_.rng.below(member_count(static_cast<std::uint64_t>(li.legal)))));
         }
-        const LowStep step = env.step(t, low, static_cast<Action>(a));
+        LowStep step = env.step(t, low, static_cast<Action>(a));
+        if (costed) {  // minus the true seconds; a failed insertion leaves the part as it was
+          step.reward = -env.seconds(static_cast<Action>(a));
+          if (fails != 0 && step.applied && a == static_cast<std::uint8_t>(Action::Assemble) && c_.rng.chance(fails)) {
+            step.low = low;
+            step.applied = false;
+            step.finished = false;
+          }
+        }
+        if (plans) {
+          obs.seconds[a] -= step.reward;
+          ++obs.count[a];
+        }
         double reward = step.reward;
         if (fb && !(right_part && a == li.next)) {
           reward -= c_.hyper.feedback;
@@ -334,7 +493,7 @@ class Agent {
         const double v_next = step.finished ? 0.0
                               : !fb      ? best_v_[cache + step.low]
                                          : low_value(rows + std::size_t{step.low} * kRow, info[step.low].legal);
-        update_low(row, counts, a, reward + gamma * v_next, cache + low);
+        if (!plans) update_low(row, counts, a, reward + gamma * v_next, cache + low);
         ++st.steps;
         ++n_steps;
         st.ret += step.reward;
@@ -358,12 +517,13 @@ class Agent {
       double shaping = 0.0;
       if (pbrs) shaping = g_n * next.phi() - s.phi();
       if (improved) shaping = (g_n * next.phi() - s.phi()) - c_.lookahead(s, t);
-      update(top_.values(slot)[t], top_.counts(slot)[t], shaping + g_n * v_next);
+      if (!plans) update(top_.values(slot)[t], top_.counts(slot)[t], shaping + setup + g_n * v_next);
       while (ref_k < c_.reference.size() && next.finished.contains(c_.reference[ref_k])) ++ref_k;
       s = next;
       slot = next_slot;
     }
     st.complete = s.finished == env.all();
+    if (plans) replan_if_measured();
     return st;
   }
 
@@ -386,6 +546,7 @@ class Agent {
         return top_decision(c_row, slot, s, static_cast<PartIndex>(i));
       }));
       sink.part(t);
+      if (c_.costed) p.seconds += env.truth().setup(s.context, t);
       std::uint8_t low = kLowDefault;
       bool finished = false;
       while (p.steps < cap) {
@@ -399,6 +560,10 @@ class Agent {
         sink.action(t, static_cast<Action>(a));
         sig = (sig ^ (std::uint64_t{t} << 8 | a)) * 0x100000001b3ULL;
         const LowStep step = env.step(t, low, static_cast<Action>(a));
+        if (c_.costed) {  // expected seconds: an insertion that fails with p is tried 1 / (1 - p) times
+          const double d = env.seconds(static_cast<Action>(a));
+          p.seconds += step.applied && a == static_cast<std::uint8_t>(Action::Assemble) ? d / (1.0 - env.truth().failure(t)) : d;
+        }
         ++p.steps;
         low = step.low;
         if (step.finished) {
@@ -420,6 +585,7 @@ class Agent {
     }
     p.complete = s.finished == env.all();
     p.shortest = p.complete && p.steps == env.shortest_episode();
+    p.penalty = s.violated_weight;
     p.signature = sig;
     return p;
   }

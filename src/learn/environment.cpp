@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "rng.hpp"
+
 namespace heed::learn {
 
 Expected<Environment> Environment::create(const Assembly& assembly, std::uint32_t step_cap) {
@@ -11,10 +13,13 @@ Expected<Environment> Environment::create(const Assembly& assembly, std::uint32_
   if (assembly.parts.empty()) return bad("the assembly has no parts");
   if (assembly.parts.size() > kMaxParts)
     return bad(fmt::format("the assembly has {} parts; the learner supports at most {}", assembly.parts.size(), kMaxParts));
+  if (assembly.costs.present && assembly.costs.parts.size() != assembly.size())
+    return bad("the assembly's costs do not list every part");
   Environment e;
   e.parts_ = assembly.parts.size();
   e.all_ = assembly.all();
   std::vector<const std::vector<Action>*> recipes;
+  std::vector<double> failures;  // per recipe class
   std::uint32_t total = 0;
   for (const Part& p : assembly.parts) {
     const auto& r = p.recipe;
@@ -31,12 +36,14 @@ Expected<Environment> Environment::create(const Assembly& assembly, std::uint32_
       if (a == Action::Release) holding = false;
     }
     if (holding) return bad(fmt::format("the recipe of {} never releases the part", p.id));
-    auto it = std::find_if(recipes.begin(), recipes.end(), [&](const auto* q) { return *q == r; });
-    if (it == recipes.end()) {
-      e.class_of_.push_back(static_cast<std::uint16_t>(recipes.size()));
+    // With costs, parts whose insertion fails with another probability have other dynamics.
+    const double fail = assembly.costs.present ? assembly.costs.parts[e.length_.size()].failure : 0.0;
+    std::size_t k = 0;
+    while (k < recipes.size() && !(*recipes[k] == r && failures[k] == fail)) ++k;
+    e.class_of_.push_back(static_cast<std::uint16_t>(k));
+    if (k == recipes.size()) {
       recipes.push_back(&r);
-    } else {
-      e.class_of_.push_back(static_cast<std::uint16_t>(it - recipes.begin()));
+      failures.push_back(fail);
     }
     e.length_.push_back(static_cast<std::uint32_t>(r.size()));
     total += static_cast<std::uint32_t>(r.size());
@@ -69,7 +76,25 @@ Expected<Environment> Environment::create(const Assembly& assembly, std::uint32_
       s = i.after;
     }
   }
+  e.costed_ = assembly.costs.present;
+  e.estimates_ = CostModel(assembly);
+  e.use_truth(e.estimates_);
   return e;
+}
+
+void Environment::draw_true_costs(std::uint64_t seed) { use_truth(estimates_.drawn(seed)); }
+
+void Environment::use_truth(CostModel truth) {
+  truth_ = std::move(truth);
+  failure_.assign(parts_, 0);
+  if (!costed_) return;
+  for (Action a : kAllActions) seconds_[static_cast<std::size_t>(a)] = truth_.action(a);
+  for (std::size_t t = 0; t < parts_; ++t) failure_[t] = probability_threshold(truth_.failure(static_cast<PartIndex>(t)));
+}
+
+CostModel simulated_costs(const Assembly& assembly, std::uint64_t seed) {
+  CostModel m(assembly);
+  return assembly.costs.present && assembly.costs.noise > 0.0 ? m.drawn(seed) : m;
 }
 
 std::vector<Constraint> reference_constraints(const Assembly& assembly) {

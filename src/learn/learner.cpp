@@ -34,9 +34,17 @@ Expected<Learner> Learner::create(const Assembly& assembly, const Hyperparameter
     return Diagnostic{assembly.source, 0, 0,
                       fmt::format("method {} needs the assembly's fully constrained reference sequence, and {} has none",
                                   to_string(method), assembly.name)};
+  if (assembly.costs.present && hyper.gamma != 1.0)
+    return Diagnostic{assembly.source, 0, 0,
+                      fmt::format("{} has costs, and the learner minimises the expected time, which is not discounted: "
+                                  "use gamma = 1 (not {})",
+                                  assembly.name, hyper.gamma)};
   Common c;
   c.assembly = assembly;
   c.env = std::move(*env);
+  c.costed = c.env.costed();
+  if (c.costed && assembly.costs.noise > 0.0) c.env.draw_true_costs(seed);
+  c.believed = c.env.estimates();
   c.hyper = hyper;
   c.method = method;
   c.rng.reseed(seed);
@@ -47,12 +55,25 @@ Expected<Learner> Learner::create(const Assembly& assembly, const Hyperparameter
   for (std::size_t n = 1; n < c.gamma_pow.size(); ++n) c.gamma_pow[n] = c.gamma_pow[n - 1] * hyper.gamma;
   c.reference = assembly.reference;
   c.part_class = c.compute_classes(c.classes);
-  std::vector<double> ret;
+  std::vector<double> ret, own;
   for (std::size_t t = 0; t < c.env.parts(); ++t) ret.push_back(c.env.optimal_return(static_cast<PartIndex>(t)));
-  NeutralInit init(std::move(ret));
+  if (c.costed) {
+    // A lower bound on each part's seconds (its recipe, and its cheapest setup), from the
+    // file's figures; the root's entry for t holds t's own setup (docs/learning.md, "Costs").
+    const CostModel& m = c.env.estimates();
+    for (std::size_t t = 0; t < c.env.parts(); ++t) {
+      const auto pt = static_cast<PartIndex>(t);
+      double least = m.setup(0, pt);
+      for (std::size_t k = 1; k < m.contexts(); ++k) least = std::min(least, m.setup(static_cast<std::uint16_t>(k), pt));
+      ret[t] = -(m.manipulation(pt) + least);
+      own.push_back(-least);
+    }
+  }
+  NeutralInit init = c.costed ? NeutralInit(std::move(ret), std::move(own)) : NeutralInit(std::move(ret));
+  const std::size_t contexts = c.costed ? c.env.estimates().contexts() : 1;
   auto impl = std::make_unique<Impl>(Impl{[&]() -> AnyAgent {
     if (assembly.size() <= DenseTopTable::kMaxParts && hyper.gamma == 1.0)
-      return AnyAgent(std::in_place_index<0>, std::move(c), DenseTopTable(init));
+      return AnyAgent(std::in_place_index<0>, std::move(c), DenseTopTable(init, contexts));
     HashedTopTable table(init);
     table.reserve(4096);
     return AnyAgent(std::in_place_index<1>, std::move(c), std::move(table));
@@ -128,6 +149,7 @@ Plan Learner::greedy_plan() const {
     plan.violations = s.violations;
     plan.complete = s.complete;
     plan.shortest = s.shortest;
+    plan.seconds = s.seconds;
     const auto& c = a.common();
     std::vector<int> pos(c.env.parts(), -1);
     for (std::size_t i = 0; i < plan.parts.size(); ++i) pos[plan.parts[i]] = static_cast<int>(i);
@@ -142,6 +164,10 @@ Plan Learner::greedy_plan() const {
 std::uint64_t Learner::episodes() const { return visit(*impl_, [](const auto& a) { return a.common().episodes; }); }
 bool Learner::converged(std::uint32_t k) const { return stable_episodes() >= k; }
 std::uint64_t Learner::stable_episodes() const { return visit(*impl_, [](const auto& a) { return a.common().stable; }); }
+bool Learner::costed() const { return visit(*impl_, [](const auto& a) { return a.common().costed; }); }
+const CostModel& Learner::true_costs() const {
+  return visit(*impl_, [](const auto& a) -> const CostModel& { return a.common().env.truth(); });
+}
 Method Learner::method() const { return visit(*impl_, [](const auto& a) { return a.common().method; }); }
 const Hyperparameters& Learner::hyperparameters() const {
   return visit(*impl_, [](const auto& a) -> const Hyperparameters& { return a.common().hyper; });
@@ -238,6 +264,9 @@ std::optional<Diagnostic> Learner::import_state(const LearnerState& st) {
       }
       if (!k.finished.subset_of(c.env.all())) return bad("the stored top-level table names parts the assembly lacks");
       k.record = st.top_keys[3 * i + 2];
+      if constexpr (requires { a.top().contexts(); }) {
+        if (k.record >= a.top().contexts()) return bad("the stored top-level table names a context the assembly lacks");
+      }
       const std::uint32_t s = a.top().slot(k);
       std::copy_n(&st.top_values[i * n], n, a.top().values(s));
       std::copy_n(&st.top_counts[i * n], n, a.top().counts(s));

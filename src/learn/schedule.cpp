@@ -7,6 +7,7 @@
 #include <cmath>
 #include <thread>
 
+#include "heed/costs.hpp"
 #include "heed/learn/learner.hpp"
 #include "rng.hpp"
 
@@ -28,6 +29,23 @@ Expected<ScheduleResult> run_schedule(const Assembly& assembly, const std::vecto
   std::vector<std::vector<std::uint32_t>> violations(cfg.runs, std::vector<std::uint32_t>(E)),
       greedy(cfg.runs, std::vector<std::uint32_t>(E)), interactions(cfg.runs, std::vector<std::uint32_t>(E));
   std::vector<std::vector<std::uint8_t>> valid(cfg.runs, std::vector<std::uint8_t>(E)), clean(cfg.runs, std::vector<std::uint8_t>(E));
+  const bool costed = assembly.costs.present;
+  std::vector<std::vector<double>> gap(costed ? cfg.runs : 0, std::vector<double>(E, 1.0));
+  // The optimum under each entry of the schedule, per run (each run may draw its own cell).
+  std::vector<std::vector<Optimum>> optima(costed ? cfg.runs : 0);
+  auto optimum_under = [&](const Learner& l, const std::vector<Constraint>& cs) {
+    std::vector<PartSet> before(assembly.size());
+    for (auto [b, af] : assembly.physical) before[af].insert(b);
+    std::vector<Constraint> soft;
+    for (const Constraint& c : cs) {
+      if (c.level != Constraint::Level::Part) continue;
+      if (c.soft) soft.push_back(c);
+      else before[c.after].insert(c.before);
+    }
+    OptimumOptions o;
+    o.weight = cfg.hyper.weight;
+    return optimal_sequence(l.true_costs(), before, soft, o);
+  };
   std::atomic<std::size_t> next{0}, done{0};
   auto worker = [&] {
     for (std::size_t run = next++; run < cfg.runs; run = next++) {
@@ -40,9 +58,16 @@ Expected<ScheduleResult> run_schedule(const Assembly& assembly, const std::vecto
           ++k;
           changed = true;
         }
-        if (changed) l.set_constraints(schedule[k - 1].constraints);
+        if (changed) {
+          l.set_constraints(schedule[k - 1].constraints);
+          if (costed) optima[run].push_back(optimum_under(l, schedule[k - 1].constraints));
+        }
         const EpisodeStats s = l.train_episode();
         const PlanSummary g = l.greedy_summary();
+        if (costed && !optima[run].empty() && optima[run].back().exact() && g.valid()) {
+          const double best = optima[run].back().objective;
+          gap[run][e] = std::min(1.0, std::max(0.0, (g.seconds + g.penalty - best) / best));
+        }
         violations[run][e] = s.violations;
         interactions[run][e] = s.interactions;
         clean[run][e] = s.violations == 0 ? 1 : 0;
@@ -88,7 +113,17 @@ Expected<ScheduleResult> run_schedule(const Assembly& assembly, const std::vecto
     }
     r.valid_share.push_back(ok / n);
     r.clean_share.push_back(cl / n);
+    if (costed) {
+      double within = 0, sum = 0;
+      for (std::size_t run = 0; run < cfg.runs; ++run) {
+        within += gap[run][e] <= kOptimalWithin ? 1 : 0;
+        sum += gap[run][e];
+      }
+      r.optimal_share.push_back(within / n);
+      r.gap_mean.push_back(sum / n);
+    }
   }
+  r.costed = costed;
   for (std::size_t i = 0; i < schedule.size(); ++i) {
     ScheduleResult::PerAdvice a;
     a.episode = schedule[i].episode;
@@ -103,6 +138,19 @@ Expected<ScheduleResult> run_schedule(const Assembly& assembly, const std::vecto
     // converged_after counts the episodes trained after the advice: 1 when the greedy plan
     // after the first episode is already valid.
     if (from) a.converged_after = static_cast<std::uint32_t>(*from - a.episode + 1);
+    if (costed) {
+      std::optional<std::size_t> opt_from;
+      for (std::size_t e = end; e-- > a.episode;) {
+        if (r.optimal_share[e] < 0.9) break;
+        opt_from = e;
+      }
+      if (opt_from) a.optimal_after = static_cast<std::uint32_t>(*opt_from - a.episode + 1);
+      // Entries stamped with the same episode reach the learner as one (the last of them).
+      std::size_t group = 0;
+      for (std::size_t j = 0; j < i; ++j) group += schedule[j + 1].episode != schedule[j].episode ? 1 : 0;
+      if (!optima.empty() && group < optima[0].size() && optima[0][group].exact())
+        a.optimum_seconds = optima[0][group].seconds;  // run 0's cell
+    }
     r.advice.push_back(a);
   }
   return r;

@@ -31,16 +31,22 @@ class NeutralInit {
  public:
   NeutralInit() = default;
   explicit NeutralInit(std::vector<double> part_return) : ret_(std::move(part_return)) {}
+  /// With costs the root's value of choosing t also holds the setup before t (travel, tool
+  /// change): `own[t]` is added to t's own entry (docs/learning.md, "Costs").
+  NeutralInit(std::vector<double> part_return, std::vector<double> own)
+      : ret_(std::move(part_return)), own_(std::move(own)) {}
   void operator()(const PartSet& finished, double* values) const {
     double rest = 0.0;
     for (std::size_t u = 0; u < ret_.size(); ++u)
       if (!finished.contains(u)) rest += ret_[u];
-    for (std::size_t t = 0; t < ret_.size(); ++t) values[t] = finished.contains(t) ? 0.0 : rest - ret_[t];
+    for (std::size_t t = 0; t < ret_.size(); ++t)
+      values[t] = finished.contains(t) ? 0.0 : rest - ret_[t] + (own_.empty() ? 0.0 : own_[t]);
   }
   std::size_t parts() const { return ret_.size(); }
 
  private:
   std::vector<double> ret_;
+  std::vector<double> own_;
 };
 
 template <class T>
@@ -57,23 +63,32 @@ concept TopTable = requires(T t, const T ct, const TopKey& k, std::uint32_t s) {
   t.clear();
 };
 
-/// One slot per finished set (2^parts slots): for small assemblies with the record unused.
+/// One slot per finished set (2^parts slots) and, with costs, per context (the key's record,
+/// below `contexts`): for small assemblies with the violation record unused.
 class DenseTopTable {
  public:
   static constexpr std::size_t kMaxParts = 12;
-  explicit DenseTopTable(NeutralInit init) : init_(std::move(init)), n_(init_.parts()) { clear(); }
+  explicit DenseTopTable(NeutralInit init, std::size_t contexts = 1)
+      : init_(std::move(init)), n_(init_.parts()), contexts_(contexts) {
+    clear();
+  }
 
-  std::uint32_t slot(const TopKey& k) { return static_cast<std::uint32_t>(k.finished.word(0)); }
-  std::uint32_t find(const TopKey& k) const { return static_cast<std::uint32_t>(k.finished.word(0)); }
+  std::uint32_t slot(const TopKey& k) { return find(k); }
+  std::uint32_t find(const TopKey& k) const {
+    return static_cast<std::uint32_t>(k.finished.word(0) * contexts_ + k.record);
+  }
   double* values(std::uint32_t s) { return &values_[std::size_t{s} * n_]; }
   const double* values(std::uint32_t s) const { return &values_[std::size_t{s} * n_]; }
   std::uint32_t* counts(std::uint32_t s) { return &counts_[std::size_t{s} * n_]; }
   const std::uint32_t* counts(std::uint32_t s) const { return &counts_[std::size_t{s} * n_]; }
-  std::size_t size() const { return std::size_t{1} << n_; }
+  std::size_t size() const { return (std::size_t{1} << n_) * contexts_; }
+  std::size_t contexts() const { return contexts_; }
   TopKey key(std::uint32_t s) const {
     TopKey k;
+    const std::size_t f = s / contexts_;
     for (std::size_t i = 0; i < n_; ++i)
-      if ((s >> i) & 1U) k.finished.insert(i);
+      if ((f >> i) & 1U) k.finished.insert(i);
+    k.record = s % contexts_;
     return k;
   }
   void initial(const PartSet& f, double* out) const { init_(f, out); }
@@ -89,6 +104,7 @@ class DenseTopTable {
  private:
   NeutralInit init_;
   std::size_t n_;
+  std::size_t contexts_ = 1;
   std::vector<double> values_;
   std::vector<std::uint32_t> counts_;
 };

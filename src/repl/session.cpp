@@ -19,6 +19,7 @@
 #include "heed/counting.hpp"
 #include "heed/graph.hpp"
 #include "commands.hpp"
+#include "cost_report.hpp"
 #include "examples.hpp"
 #include "repl/outcome_json.hpp"
 #include "sparkline.hpp"
@@ -64,6 +65,7 @@ void add_state(const Session& s, const Snapshot& snap, nlohmann::json& j) {
   j["converged"] = snap.converged;
   j["adapted_after"] = snap.adapted_after ? nlohmann::json(*snap.adapted_after) : nlohmann::json(nullptr);
   j["violation_rate"] = snap.violation_rate;
+  add_cost_json(s, snap.plan, j);
 }
 
 /// What sequences_line() says, for JSON: the physically possible count beside `sequences`.
@@ -93,8 +95,9 @@ std::string plan_line(const Session& s, const Snapshot& snap) {
   if (unmet > 0)
     violations += fmt::format(" ({} soft wish{} cannot be met, see the answer that accepted {})", unmet,
                               unmet == 1 ? "" : "es", unmet == 1 ? "it" : "them");
-  return fmt::format("plan: {}\n      {}; {}; episode {}; {:.1f}% of recent training episodes violate",
-                     plan_text(s.assembly, snap.plan), violations, when, snap.episodes, 100.0 * snap.violation_rate);
+  return fmt::format("plan: {}\n      {}; {}; episode {}; {:.1f}% of recent training episodes violate{}",
+                     plan_text(s.assembly, snap.plan), violations, when, snap.episodes, 100.0 * snap.violation_rate,
+                     cost_line(s, snap.plan));
 }
 
 std::string sequences_line(const KnowledgeBase& kb) {
@@ -630,6 +633,7 @@ Reply Session::why_command(const CommandCall& call, Reply r) {
                                                    : nlohmann::json(pos - sn->plan.parts.begin() + 1);
   r.json["physical"] = physical;
   if (t.empty()) t = "  no advice mentions it: the agent places it where it is cheapest, in the fixed tie-breaking order\n";
+  t += why_time(*this, sn->plan, *p, r.json);
   r.text = fmt::format("{} is {} in the current plan\n{}", call.arg,
                        pos == sn->plan.parts.end() ? std::string("not placed") : fmt::format("number {}", pos - sn->plan.parts.begin() + 1), t);
   r.json["part"] = call.arg;

@@ -54,6 +54,30 @@ struct Precedence {
   bool operator==(const Precedence&) const = default;
 };
 
+/// What a part costs beyond its recipe (docs/assemblies.md, "Costs"): the tool or gripper it
+/// needs, where its feeder is, and how likely its insertion fails (a failed Assemble is repeated).
+struct PartCost {
+  std::uint16_t tool = 0;           ///< index into Costs::tools
+  std::array<double, 2> feeder{};   ///< feeder position, metres
+  double failure = 0.0;             ///< probability that one Assemble of the part fails, in [0, 0.9]
+};
+
+/// The optional cost model of an assembly: seconds per primitive action, the time of a tool
+/// change, the travel speed between feeders. Without a [costs] table `present` is false and
+/// every sequence costs the same (one unit per primitive action), as before costs existed.
+struct Costs {
+  bool present = false;
+  std::array<double, kActionCount> duration{1.0, 1.0, 1.0, 1.0, 1.0};  ///< seconds, per Action
+  double tool_change = 0.0;         ///< seconds to change from one tool to another
+  double speed = 0.0;               ///< metres per second between feeders; 0: no travel time
+  std::array<double, 2> home{};     ///< where the arm starts, metres
+  /// The true durations of a simulated cell differ from these estimates by up to this share:
+  /// each run draws its own (docs/learning.md, "Costs"); 0: the estimates are exact.
+  double noise = 0.0;
+  std::vector<std::string> tools;   ///< tool names, in order of first use; index 0 is the default tool
+  std::vector<PartCost> parts;      ///< one per part when present
+};
+
 struct Assembly {
   std::string name;
   std::string description;
@@ -61,6 +85,7 @@ struct Assembly {
   std::vector<Part> parts;
   std::vector<Precedence> physical;              ///< pairwise, already expanded
   std::vector<PartIndex> reference;              ///< fully constrained order, may be empty
+  Costs costs;                                   ///< optional ([costs] and the parts' cost fields)
 
   std::size_t size() const { return parts.size(); }
   std::optional<PartIndex> find(std::string_view id) const;

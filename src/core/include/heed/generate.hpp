@@ -15,6 +15,10 @@ struct GenerateOptions {
   std::uint64_t seed = 1;
   /// Expected number of physical precedence relations per part (before transitive reduction).
   double relations_per_part = 1.0;
+  /// Also a cost model ([costs]): one of three tools and one feeder per kind, insertions that
+  /// fail now and then, the durations of cranfield-cell.toml. Drawn from its own engine, so
+  /// the rest of the assembly is the same with or without costs.
+  bool costs = false;
 };
 
 /// Deterministic for a given seed. Fails on out-of-range sizes.

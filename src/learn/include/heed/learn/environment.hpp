@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "heed/assembly.hpp"
+#include "heed/costs.hpp"
 #include "heed/diagnostic.hpp"
 #include "heed/partset.hpp"
 #include "heed/potential.hpp"
@@ -66,7 +67,22 @@ class Environment {
   /// Primitive steps of a shortest complete episode.
   std::uint32_t shortest_episode() const { return shortest_; }
 
+  // ---- costs (docs/learning.md, "Costs"): only when the assembly has a [costs] table ----
+  /// Rewards are minus the seconds taken, and the top-level state carries the context.
+  bool costed() const { return costed_; }
+  /// The file's figures (what a learner may plan with).
+  const CostModel& estimates() const { return estimates_; }
+  /// What the simulated cell really takes: the estimates, or a draw around them.
+  const CostModel& truth() const { return truth_; }
+  /// Draws the cell's true durations around the estimates (costs.noise; no-op without noise).
+  void draw_true_costs(std::uint64_t seed);
+  /// True seconds of one primitive action.
+  double seconds(Action a) const { return seconds_[static_cast<std::size_t>(a)]; }
+  /// Rng::chance() threshold of part t's Assemble failing (0: never fails).
+  std::uint64_t failure_threshold(PartIndex t) const { return failure_[t]; }
+
  private:
+  void use_truth(CostModel truth);
   std::size_t parts_ = 0;
   PartSet all_;
   std::vector<std::uint16_t> class_of_;
@@ -75,6 +91,10 @@ class Environment {
   std::vector<std::uint32_t> length_;
   std::uint32_t step_cap_ = 0;
   std::uint32_t shortest_ = 0;
+  bool costed_ = false;
+  CostModel estimates_, truth_;
+  std::array<double, kActionCount> seconds_{};
+  std::vector<std::uint64_t> failure_;
 };
 
 /// What a learner needs from an environment (Environment is the one model of it).
@@ -95,9 +115,15 @@ struct TopState {
   PartSet finished;
   double violated_weight = 0.0;  ///< w x sum of the recorded constraints' weights
   std::uint32_t violated = 0;    ///< number of recorded constraints
+  /// With costs: the tool in hand and the arm's position, as CostModel's context (0: start).
+  std::uint16_t context = 0;
   /// The potential of the state: Phi(s) = -violated_weight.
   double phi() const { return -violated_weight; }
 };
+
+/// The cost model of the cell a learner with this seed simulates: the file's estimates, or
+/// (costs.noise > 0) the durations drawn around them from the seed (Environment::draw_true_costs).
+CostModel simulated_costs(const Assembly& assembly, std::uint64_t seed);
 
 /// The part-level constraints of the fully constrained reference order: before(ref[i], ref[i+1]).
 std::vector<Constraint> reference_constraints(const Assembly& assembly);

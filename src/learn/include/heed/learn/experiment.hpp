@@ -21,6 +21,9 @@ struct ExperimentConfig {
   std::uint64_t seed = defaults::kSeed;
   std::uint32_t threads = 1;
   Hyperparameters hyper;
+  /// No advice at all (only the physics, which a cost-aware learner keeps): with costs, the
+  /// setting in which the order still has time to win. Default: the reference's constraints.
+  bool no_advice = false;
   /// Called on the calling thread, about ten times a second, with (runs done, runs total).
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -36,6 +39,11 @@ struct MethodSeries {
   std::optional<std::uint32_t> convergence;
   double interactions_per_episode = 0.0;  ///< mean over runs and episodes
   double interactions_total = 0.0;        ///< mean over runs of the run's total
+  /// With costs: share of runs whose greedy plan is valid and within 1% of the optimum, the
+  /// mean optimality gap (invalid plans count as 100%), and the first episode from which
+  /// >= 90% of runs are within 1% (to the end).
+  std::vector<double> optimal_share, gap_mean;
+  std::optional<std::uint32_t> optimal_convergence;
 };
 
 struct ExperimentResult {
@@ -43,6 +51,8 @@ struct ExperimentResult {
   std::uint32_t runs = 0, episodes = 0;
   std::uint64_t seed = 0;
   std::size_t constraints = 0;
+  bool costed = false;
+  std::optional<double> optimum_seconds;  ///< with costs: run 0's optimum under the advice
   std::vector<MethodSeries> series;
 };
 

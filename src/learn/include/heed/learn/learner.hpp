@@ -13,6 +13,7 @@
 
 #include "heed/assembly.hpp"
 #include "heed/constraints.hpp"
+#include "heed/costs.hpp"
 #include "heed/diagnostic.hpp"
 #include "heed/learn/hyperparameters.hpp"
 
@@ -36,6 +37,8 @@ struct Plan {
   std::vector<Constraint> violated;                   ///< the constraints the plan violates
   bool complete = false;                              ///< every part finished
   bool shortest = false;                              ///< complete with no wasted action
+  /// With costs: the expected seconds of the plan in the simulated cell (0 without costs).
+  double seconds = 0.0;
   bool valid() const { return complete && violations == 0; }
 };
 
@@ -46,6 +49,8 @@ struct PlanSummary {
   bool complete = false;
   bool shortest = false;
   std::uint64_t signature = 0;  ///< hash of the primitive action sequence
+  double seconds = 0.0;         ///< with costs: expected seconds of the plan (see Plan)
+  double penalty = 0.0;         ///< with costs: w x the weight of what the plan violates
   bool valid() const { return complete && violations == 0; }
 };
 
@@ -107,6 +112,11 @@ class Learner {
 
   Method method() const;
   const Hyperparameters& hyperparameters() const;
+  /// The assembly has costs: rewards are minus seconds, plans have an expected time.
+  bool costed() const;
+  /// The simulated cell's cost model: the file's estimates, or the durations this run drew
+  /// around them (costs.noise). Empty (present() false) without costs.
+  const CostModel& true_costs() const;
   /// Changes epsilon / omega mid-run; a bad value leaves the learner unchanged.
   std::optional<Diagnostic> set_epsilon(double epsilon);
   std::optional<Diagnostic> set_omega(double omega);

@@ -36,15 +36,27 @@ struct ScheduleResult {
   std::vector<double> clean_share;  ///< runs whose training episode e had no violation (the paper's Fig. 8 c, d)
   std::vector<double> greedy_mean, greedy_std;  ///< violations of the greedy plan after episode e
   std::vector<double> interactions_mean;        ///< simulated-human interactions (feedback baselines)
+  /// With costs (docs/experiments.md, "Costs"): the runs whose greedy plan is valid and within
+  /// 1% of the exact optimum under the advice in force, and the mean optimality gap (a plan
+  /// that is not valid counts as 100%).
+  bool costed = false;
+  std::vector<double> optimal_share, gap_mean;
   struct PerAdvice {
     std::uint32_t episode = 0;
     /// Episodes from the advice until the first episode from which >= 90% of runs have a
     /// valid greedy plan up to the next advice (0: already valid at once); nullopt: never.
     std::optional<std::uint32_t> converged_after;
     std::optional<std::uint32_t> episodes_until_next;  ///< nullopt for the last advice
+    /// With costs: as converged_after, for plans within 1% of the optimum.
+    std::optional<std::uint32_t> optimal_after;
+    /// With costs: the optimum's expected seconds (nullopt when beyond the DP's budget).
+    std::optional<double> optimum_seconds;
   };
   std::vector<PerAdvice> advice;
 };
+
+/// The share of the optimum a plan may be above it and still count as optimal.
+inline constexpr double kOptimalWithin = 0.01;
 
 /// Entries must be in non-decreasing episode order and within `episodes`. Runs use
 /// run_seed(seed, run); the result does not depend on the thread count.

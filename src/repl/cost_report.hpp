@@ -1,0 +1,41 @@
+#pragma once
+// What the REPL says about time when the assembly has costs (docs/repl.md, "Costs"): the
+// plan's expected seconds beside the exact optimum under the advice, in the plan line and in
+// JSON, and the time reasons of a part's place for :why. Without costs every function here
+// adds nothing.
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "heed/costs.hpp"
+#include "heed/learn/learner.hpp"
+
+namespace heed::repl {
+
+struct Session;
+
+/// The cost of `plan` under the session's simulated cell, or nullopt without costs.
+std::optional<PlanCost> session_plan_cost(const Session& s, const learn::Plan& plan);
+/// "      expected time: 44.0 s, 3.5% above the optimum 42.5 s" (with a leading newline), or "".
+std::string cost_line(const Session& s, const learn::Plan& plan);
+/// Adds "expected_seconds", "optimum_seconds", "optimality_gap" and "optimum_plan" (costs only).
+void add_cost_json(const Session& s, const learn::Plan& plan, nlohmann::json& j);
+/// Why part p sits where it is in the plan as far as time goes: what its best other place
+/// would cost more (tool changes, travel), or "" without costs or a complete plan.
+std::string why_time(const Session& s, const learn::Plan& plan, PartIndex p, nlohmann::json& j);
+
+/// The same reasons on a model, a precedence and an order (for tests and heed plan).
+struct TimeReason {
+  bool movable = false;          ///< p has another place the hard precedence allows
+  std::size_t best_position = 0; ///< 0-based index of p in the best other order
+  double extra_seconds = 0.0;    ///< how much longer the best other place takes
+  int extra_tool_changes = 0;    ///< tool changes it adds
+  double extra_travel = 0.0;     ///< seconds of travel it adds
+  std::vector<PartIndex> order;  ///< the best other order
+};
+TimeReason time_reason(const CostModel& model, const std::vector<PartSet>& before,
+                       const std::vector<PartIndex>& order, PartIndex p);
+
+}  // namespace heed::repl
