@@ -212,7 +212,8 @@ class Agent {
     if (c_.costed) {
       c_.plans = c_.improved() && std::is_same_v<Table, DenseTopTable>;
       c_.compile_potential();
-      model_init();
+      if (c_.plans) model_init();
+      else completion_init();
     }
   }
 
@@ -234,13 +235,20 @@ class Agent {
   /// programming over every finished set and context, from the full set down), so that the
   /// initial values are a fixed point of the updates when the estimates are true. Dense
   /// tables only (at most 12 parts); beyond, the neutral values stay and the method learns.
-  void model_init() {
+  void model_init() { dynamic_init(true); }
+  /// The other methods with costs: C(root, s, t) = the optimal completion of the task as the
+  /// file describes it (its figures and its physics, Manipulate as the recipe's expected
+  /// time) without any advice: the neutral value of docs/learning.md, now that the order
+  /// matters. Dense tables only; beyond, the lower bound of NeutralInit stays.
+  void completion_init() { dynamic_init(false); }
+  void dynamic_init(bool shaped) {
     if constexpr (std::is_same_v<Table, DenseTopTable>) {
-      if (!c_.improved() || !c_.costed) return;
+      if (!c_.costed || (shaped && !c_.plans)) return;
       const std::size_t n = c_.env.parts();
       const std::size_t k = top_.contexts();
       const CostModel& m = c_.believed;
       const std::size_t sets = std::size_t{1} << n;
+      const Potential physics(c_.assembly, c_.shaping_constraints({}));  // unshaped: the physics only
       std::vector<double> v(sets * k, 0.0);
       for (std::size_t f = sets; f-- > 0;) {
         TopState s;
@@ -256,8 +264,13 @@ class Agent {
           for (std::size_t i = 0; i < n; ++i) {
             if ((f >> i) & 1U) continue;
             const auto t = static_cast<PartIndex>(i);
-            row[t] = -m.setup(s.context, t) + v[(f | (std::size_t{1} << i)) * k + m.context_after(t)];
-            const double q = top_decision(row, 0, s, t);
+            const double after = v[(f | (std::size_t{1} << i)) * k + m.context_after(t)];
+            if (shaped) {  // the look-ahead advice holds this transition's shaping
+              row[t] = -m.setup(s.context, t) + after;
+            } else {       // C holds it (irl-pbrs's shaping is learned in C)
+              row[t] = -c_.w() * physics.newly_violated_weight(s.finished, t) + -m.setup(s.context, t) + after;
+            }
+            const double q = shaped ? top_decision(row, 0, s, t) : row[t] - m.manipulation(t);
             if (first || q > best) {
               best = q;
               first = false;
