@@ -59,26 +59,31 @@ struct Common {
     std::uint32_t changes = 0;
   } observed;
 
-  /// The figures the observations give (the believed ones where nothing was observed).
-  CostModel measured() const {
-    std::array<double, kActionCount> d{};
+  /// The figures the observations give (the believed ones where nothing was observed):
+  /// durations per action, then the tool change and the speed.
+  struct Figures {
+    std::array<double, kActionCount> duration{};
+    double tool_change = 0.0, speed = 0.0;
+  };
+  Figures measured() const {
+    Figures f;
     for (Action a : kAllActions) {
       const auto i = static_cast<std::size_t>(a);
-      d[i] = observed.count[i] > 0 ? observed.seconds[i] / observed.count[i] : believed.action(a);
+      f.duration[i] = observed.count[i] > 0 ? observed.seconds[i] / observed.count[i] : believed.action(a);
     }
-    const double speed = observed.move_distance > 0.0 && observed.move_seconds > 0.0
-                             ? observed.move_distance / observed.move_seconds
-                             : believed.speed();
-    double change = believed.tool_change_seconds();
+    f.speed = observed.move_distance > 0.0 && observed.move_seconds > 0.0 ? observed.move_distance / observed.move_seconds
+                                                                          : believed.speed();
+    f.tool_change = believed.tool_change_seconds();
     if (observed.changes > 0)
-      change = (observed.change_seconds - (speed > 0.0 ? observed.change_distance / speed : 0.0)) / observed.changes;
-    return believed.with_figures(d, std::max(0.0, change), speed);
+      f.tool_change = std::max(
+          0.0, (observed.change_seconds - (f.speed > 0.0 ? observed.change_distance / f.speed : 0.0)) / observed.changes);
+    return f;
   }
   static bool differs(double a, double b) { return std::abs(a - b) > 1e-9 * std::max(1.0, std::abs(b)); }
-  bool model_changed(const CostModel& m) const {
+  bool believed_differs(const Figures& f) const {
     for (Action a : kAllActions)
-      if (differs(m.action(a), believed.action(a))) return true;
-    return differs(m.tool_change_seconds(), believed.tool_change_seconds()) || differs(m.speed(), believed.speed());
+      if (differs(f.duration[static_cast<std::size_t>(a)], believed.action(a))) return true;
+    return differs(f.tool_change, believed.tool_change_seconds()) || differs(f.speed, believed.speed());
   }
 
   bool feedback() const { return uses_feedback(method); }
@@ -220,9 +225,9 @@ class Agent {
   /// The model-based method after an episode: when the measured figures differ from the
   /// believed ones, plan again with them (Manipulate's values and the root's).
   void replan_if_measured() {
-    const CostModel m = c_.measured();
-    if (!c_.model_changed(m)) return;
-    c_.believed = m;
+    const Common::Figures f = c_.measured();
+    if (!c_.believed_differs(f)) return;
+    c_.believed = c_.believed.with_figures(f.duration, f.tool_change, f.speed);
     c_.fresh = c_.make_fresh();
     std::copy(c_.fresh.begin(), c_.fresh.end(), low_.values(low_.row(0, 0, 0)));
     refresh_v0();
