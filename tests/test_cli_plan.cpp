@@ -201,5 +201,26 @@ TEST(PlanCli, ReadsWhileARunningReplWritesTheSameFile) {
   EXPECT_TRUE(j["checkpoint_current"].get<bool>());
 }
 
+TEST(PlanCli, WithCostsTheExpectedTimeAndTheOptimum) {
+  TempDir dir;
+  const auto db = dir.file("cell.heed");
+  auto r = run_heed({"--assembly", "cranfield-cell", "--db", db}, lines(kSentences));
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto p = run_heed({"plan", "--db", db, "--json"});
+  ASSERT_EQ(p.status, 0) << p.err;
+  const json j = last_json_line(p.out);
+  ASSERT_TRUE(j["expected_seconds"].is_number()) << j.dump();
+  ASSERT_TRUE(j["optimum_seconds"].is_number()) << j.dump();
+  EXPECT_NEAR(j["expected_seconds"].get<double>(), j["optimum_seconds"].get<double>(), 1e-9);  // improved: optimal
+  EXPECT_EQ(j["optimality_gap"].get<double>(), 0.0);
+  EXPECT_EQ(j["optimum_plan"].size(), 9u);
+  auto t = run_heed({"plan", "--db", db});
+  EXPECT_NE(t.out.find("expected time: "), std::string::npos) << t.out;
+  // Without costs the keys are not there.
+  const auto plain = dir.file("plain.heed");
+  ASSERT_EQ(run_heed({"--db", plain}, lines(kSentences)).status, 0);
+  EXPECT_FALSE(last_json_line(run_heed({"plan", "--db", plain, "--json"}).out).contains("expected_seconds"));
+}
+
 }  // namespace
 }  // namespace heed

@@ -128,5 +128,36 @@ TEST(Experiment, PlotFileNameWithQuotesRunsNothing) {
   EXPECT_NE(test::read_file(name).find("<svg"), std::string::npos);
 }
 
+TEST(Experiment, WithCostsValidAndOptimal) {
+  ExperimentConfig cfg;
+  cfg.methods = {Method::IrlPbrs, Method::Improved};
+  cfg.runs = 4;
+  cfg.episodes = 120;
+  cfg.no_advice = true;
+  auto r = run_experiment(test::builtin("cranfield-cell"), cfg);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_TRUE(r->costed);
+  ASSERT_TRUE(r->optimum_seconds);
+  EXPECT_EQ(r->constraints, 0u);
+  const MethodSeries& improved = r->series[1];
+  EXPECT_EQ(improved.optimal_convergence, 1u);
+  EXPECT_EQ(improved.gap_mean.back(), 0.0);
+  const MethodSeries& pbrs = r->series[0];
+  ASSERT_TRUE(pbrs.optimal_convergence);
+  EXPECT_GE(*pbrs.optimal_convergence, *pbrs.convergence);  // optimal implies valid
+  EXPECT_EQ(pbrs.gap_mean.front(), 1.0);                      // not valid after one episode: 100%
+  const std::string csv = experiment_csv(*r);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "method,episode,violations_mean,violations_std,greedy_violations_mean,greedy_violations_std,valid_share,"
+            "interactions_mean,optimal_share,gap_mean");
+  EXPECT_NE(experiment_summary(*r).find("optimal (1%)"), std::string::npos);
+  // Without costs none of it.
+  cfg.no_advice = false;
+  auto plain = run_experiment(test::builtin("cranfield"), cfg);
+  ASSERT_TRUE(plain);
+  EXPECT_FALSE(plain->costed);
+  EXPECT_TRUE(plain->series[0].gap_mean.empty());
+}
+
 }  // namespace
 }  // namespace heed::learn
