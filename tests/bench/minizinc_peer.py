@@ -45,9 +45,11 @@ def main():
         for n in [int(x) for x in args.sizes.split(",")]:
             out = subprocess.run([peer, str(n), str(lo), str(hi), tmp, args.relations], check=True,
                                  capture_output=True, text=True).stdout
-            dp_times, mzn_times = [], []
+            dp_times, mzn_times, count = [], [], 0
             for line in out.splitlines():
                 d = json.loads(line)
+                count += 1
+                dp_times.append(d["dp_seconds_median"])
                 t0 = time.monotonic()
                 r = subprocess.run(["minizinc", "--solver", args.solver, "--time-limit", str(int(args.time_limit * 1000)),
                                     model, d["dzn"]], capture_output=True, text=True)
@@ -65,16 +67,16 @@ def main():
                     agree += ok
                     disagree += not ok
                     status = "agree" if ok else "DISAGREE"
-                    dp_times.append(d["dp_seconds_median"])
                     mzn_times.append(wall)
                 print("n=%d seed=%d dp=%.3f s (%.3g s, %d states) minizinc=%s (%.2f s) %s" % (
                     n, d["seed"], d["seconds"], d["dp_seconds_median"], d["states"],
                     "%.3f s" % (total / 1000.0) if total is not None else "-", wall, status), flush=True)
-            summary.append((n, len(dp_times), statistics.median(dp_times) if dp_times else None,
+            summary.append((n, count, len(mzn_times), statistics.median(dp_times) if dp_times else None,
                             statistics.median(mzn_times) if mzn_times else None))
-    print("\nsize  both finished  DP median  MiniZinc+Gecode median (wall, with flattening)")
-    for n, k, dp, mz in summary:
-        print("%4d  %13d  %9s  %9s" % (n, k, "%.3g s" % dp if dp is not None else "-", "%.3g s" % mz if mz is not None else "-"))
+    print("\nsize  instances  MiniZinc proved  DP median (all)  MiniZinc+Gecode median (proved ones, wall)")
+    for n, c, k, dp, mz in summary:
+        print("%4d  %9d  %15d  %15s  %s" % (n, c, k, "%.3g s" % dp if dp is not None else "-",
+                                          "%.3g s" % mz if mz is not None else "- (none within the limit)"))
     print("\nagree: %d, disagree: %d, not finished by both: %d" % (agree, disagree, unfinished))
     return 1 if disagree else 0
 
