@@ -134,5 +134,28 @@ TEST(Replay, CsvAndBadArguments) {
   EXPECT_EQ(missing.err, "heed replay: /nonexistent: cannot open the transcript\n");
 }
 
+// With deterministic costs (cranfield-cell) both methods reach a plan within 1% of the exact
+// optimum under the advice before the next sentence of either dialogue; the improved method
+// within 2 episodes of every sentence.
+TEST(Replay, WithCostsBothMethodsAreOptimalBeforeTheNextSentence) {
+  for (const char* transcript : {"cranfield-participant2.txt", "cranfield-participant5.txt"})
+    for (const char* method : {"irl-pbrs", "improved"}) {
+      auto r = test::run_heed({"replay", test::source_path("assemblies/transcripts/") + transcript, "--json", "--method",
+                               method, "--threads", "2", "--assembly", "cranfield-cell"});
+      ASSERT_EQ(r.status, 0) << r.err;
+      const auto j = nlohmann::json::parse(r.out);
+      for (const auto& sentence : j["sentences"]) {
+        ASSERT_TRUE(sentence["optimal_after"].is_number()) << transcript << " " << method << " " << sentence.dump();
+        ASSERT_TRUE(sentence["optimum_seconds"].is_number()) << sentence.dump();
+        if (!sentence["episodes_until_next"].is_null()) {
+          EXPECT_LT(sentence["optimal_after"].get<int>(), sentence["episodes_until_next"].get<int>()) << sentence.dump();
+        }
+        if (std::string(method) == "improved") {
+          EXPECT_LE(sentence["optimal_after"].get<int>(), 2) << sentence.dump();
+        }
+      }
+    }
+}
+
 }  // namespace
 }  // namespace heed::repl
