@@ -119,5 +119,24 @@ TEST(Terminal, AtStartUpThePromptChangesInPlace) {
   EXPECT_EQ(t.wait_exit(), 0);
 }
 
+// On a big assembly the count takes seconds: the answer comes at once and says so, and the
+// count is printed above the prompt when it is ready, without a key pressed.
+TEST(Terminal, ACountThatTakesLongerIsPrintedWhenReady) {
+  test::TempDir state;
+  const std::string file = state.file("big.toml");
+  auto g = test::run_heed({"generate", "--parts", "128", "--kinds", "8", "--seed", "4", "--output", file});
+  ASSERT_EQ(g.status, 0) << g.err;
+  Pty t(state.path(), {"-a", file});
+  ASSERT_TRUE(t.wait_for("Type advice in plain English")) << t.screen();
+  ASSERT_TRUE(t.wait_prompt()) << t.screen();
+  ASSERT_TRUE(t.type("blue_plate1 before red_peg1\r"));
+  ASSERT_TRUE(t.wait_after("sequences left: counting\u2026", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.wait_after("sequences left: about ", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.wait_after("% at 95% confidence", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.wait_after("physically possible)", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.type(":quit\r"));
+  EXPECT_EQ(t.wait_exit(), 0);
+}
+
 }  // namespace
 }  // namespace heed

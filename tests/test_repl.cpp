@@ -471,3 +471,35 @@ TEST(Repl, CostsInTheTextAnswers) {
 
 }  // namespace
 }  // namespace heed
+
+namespace heed {
+namespace {
+
+// A 128-part assembly's counts are estimates (its pieces are beyond the exact programme's
+// budget): piped, every answer waits for its estimate, which depends on the advice and the
+// seed only, so two runs print the same, and the estimate says it is one.
+TEST(Repl, PipedAnswersWithEstimatedCountsAreTheSameEveryRun) {
+  test::TempDir dir;
+  const std::string file = dir.file("big.toml");
+  auto g = run_heed({"generate", "--parts", "128", "--kinds", "8", "--seed", "4", "--output", file});
+  ASSERT_EQ(g.status, 0) << g.err;
+  const std::string script = "blue_plate1 before red_peg1\n:count\n:undo\n:count\n";
+  auto a = run_heed({"-a", file}, script);
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_NE(a.out.find("physically possible"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("(\u2248 "), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("% at 95% confidence"), std::string::npos) << a.out;
+  EXPECT_EQ(a.out.find("counting\u2026"), std::string::npos) << a.out;
+  auto j1 = run_heed({"-a", file, "--json"}, script);
+  auto j2 = run_heed({"-a", file, "--json"}, script);
+  ASSERT_EQ(j1.status, 0) << j1.err;
+  EXPECT_EQ(j1.out, j2.out);
+  const auto lines = test::json_lines(j1.out);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[1]["physical_sequences_kind"], "estimate");
+  EXPECT_TRUE(lines[1]["physical_sequences_interval"].is_array());
+  EXPECT_EQ(lines[3]["physical_sequences_kind"], "estimate");
+}
+
+}  // namespace
+}  // namespace heed
