@@ -65,6 +65,16 @@ TEST(BenchCli, ScaleJsonAndCsv) {
     EXPECT_EQ(s["valid_runs"], 2);
     EXPECT_GT(s["table_mib"].get<double>(), 0.0);
     EXPECT_GT(s["top_states"].get<double>(), 0.0);
+    // the REPL's answers on this size: three sentences, a refused one, five commands
+    EXPECT_EQ(s["repl_answers"], 9);
+    EXPECT_EQ(s["repl_lines"].size(), 9u);
+    EXPECT_EQ(s["repl_lines"][4], ":plan");
+    EXPECT_GT(s["repl_answer_ms"].get<double>(), 0.0);
+    EXPECT_GE(s["repl_answer_ms"].get<double>(), s["repl_answer_median_ms"].get<double>());
+    EXPECT_GT(s["peak_rss_mib"].get<double>(), 0.0);
+    EXPECT_EQ(s["count_kind"], "exact");
+    EXPECT_GE(s["count_seconds"].get<double>(), 0.0);
+    EXPECT_EQ(s["advice_latency_ms"], s["ms_to_valid"]);
   }
   EXPECT_EQ(j["sizes"][0]["constraints"], 9.0);
   EXPECT_EQ(j["sizes"][1]["constraints"], 21.0);
@@ -72,7 +82,7 @@ TEST(BenchCli, ScaleJsonAndCsv) {
   ASSERT_EQ(csv.status, 0) << csv.err;
   EXPECT_EQ(csv.out.substr(0, csv.out.find('\n')),
             "parts,method,run,constraints,valid,episodes_to_valid,ms_to_valid,stable,episodes_to_stable,ms_to_stable,"
-            "top_states,table_mib,us_per_episode,count,count_ms");
+            "top_states,table_mib,us_per_episode,count,count_ms,repl_startup_ms,repl_answer_ms,peak_rss_mib");
   EXPECT_EQ(csv.out.rfind("6,improved,0,9,1,", csv.out.find('\n') + 1), csv.out.find('\n') + 1) << csv.out;
 }
 

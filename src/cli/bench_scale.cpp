@@ -40,6 +40,8 @@ struct ScaleRow {
   double us_per_episode = 0.0;  ///< after convergence (0 when it did not converge)
   std::string count_kind;
   double count_ms = 0.0;
+  // Of the size (one terminal session per size and method, after the runs):
+  double repl_startup_ms = 0.0, repl_answer_ms = 0.0, peak_rss_mib = 0.0;
 };
 
 std::optional<std::vector<std::size_t>> parse_sizes(const std::string& text) {
@@ -114,11 +116,12 @@ Expected<ScaleRow> scale_run(std::size_t n, learn::Method m, std::uint32_t run, 
 std::string scale_csv(const std::vector<ScaleRow>& rows) {
   std::string s =
       "parts,method,run,constraints,valid,episodes_to_valid,ms_to_valid,stable,episodes_to_stable,ms_to_stable,"
-      "top_states,table_mib,us_per_episode,count,count_ms\n";
+      "top_states,table_mib,us_per_episode,count,count_ms,repl_startup_ms,repl_answer_ms,peak_rss_mib\n";
   for (const auto& r : rows)
-    s += fmt::format("{},{},{},{},{},{},{:.3f},{},{},{:.3f},{},{:.3f},{:.3f},{},{:.3f}\n", r.parts, to_string(r.method), r.run,
-                     r.constraints, r.reached ? 1 : 0, r.episodes_valid, r.ms_valid, r.stable ? 1 : 0, r.episodes_stable,
-                     r.ms_stable, r.top_states, r.table_mib, r.us_per_episode, r.count_kind, r.count_ms);
+    s += fmt::format("{},{},{},{},{},{},{:.3f},{},{},{:.3f},{},{:.3f},{:.3f},{},{:.3f},{:.3f},{:.3f},{:.1f}\n", r.parts,
+                     to_string(r.method), r.run, r.constraints, r.reached ? 1 : 0, r.episodes_valid, r.ms_valid,
+                     r.stable ? 1 : 0, r.episodes_stable, r.ms_stable, r.top_states, r.table_mib, r.us_per_episode,
+                     r.count_kind, r.count_ms, r.repl_startup_ms, r.repl_answer_ms, r.peak_rss_mib);
   return s;
 }
 
@@ -226,23 +229,28 @@ std::string scale_gnuplot(const std::string& csv, const std::string& output, con
   const bool png = output.ends_with(".png");
   std::string s = fmt::format(
       "# Made by heed bench --scale; run: gnuplot {3}.gp\n"
-      "set terminal {1} size 900,420 {2}\nset output {0}\nset datafile separator ','\n"
-      "set multiplot layout 1,2 title 'heed: generated assemblies, 1.5 advice constraints per part (one core)'\n"
-      "set logscale y\nset key top left\nset xlabel 'parts'\nset grid\n"
-      "set ylabel 'ms to a violation-free greedy plan'\n",
+      "set terminal {1} size 1200,420 {2}\nset output {0}\nset datafile separator ','\n"
+      "set multiplot layout 1,3 title 'heed: generated assemblies, 1.5 advice constraints per part (one core)'\n"
+      "set logscale xy\nset key bottom right font ',9'\nset offsets graph 0.1, graph 0.1, graph 0.3, graph 0.1\n"
+      "set xlabel 'parts'\nset grid\n",
       gnuplot_string(output), png ? "pngcairo" : "svg", png ? "" : "dynamic background rgb 'white'", gnuplot_comment(output));
-  auto plots = [&](int col) {
-    std::string p = "plot ";
+  auto series = [&](int col, const std::string& what) {
+    std::string p;
     for (std::size_t i = 0; i < methods.size(); ++i) {
-      if (i) p += ", ";
-      p += fmt::format("{} using 1:(strcol(2) eq '{}' && ${} > 0 ? ${} : 1/0) with points pt 7 title '{}'", gnuplot_string(csv),
-                       to_string(methods[i]), col, col, to_string(methods[i]));
+      if (!p.empty()) p += ", ";
+      p += fmt::format("{} using 1:(strcol(2) eq '{}' && ${} > 0 ? ${} : 1/0) with points pt 7 title '{}{}'", gnuplot_string(csv),
+                       to_string(methods[i]), col, col, what, to_string(methods[i]));
     }
-    return p + "\n";
+    return p;
   };
-  s += plots(7);
-  s += "set ylabel 'fitness tables (MiB)'\n";
-  s += plots(12);
+  s += "set ylabel 'milliseconds'\n";
+  s += "plot " + series(7, "advice to a valid plan, ") + ", " + series(17, "slowest REPL answer, ") +
+       ", 50 with lines dt 2 lc 'grey' title '50 ms'\n";
+  s += "set ylabel 'MiB'\n";
+  s += "plot " + series(12, "fitness tables, ") + ", " + series(18, "peak RSS, ") +
+       ", 1024 with lines dt 2 lc 'grey' title '1 GiB'\n";
+  s += "set ylabel 'milliseconds to count the sequences'\n";
+  s += "plot " + series(15, "count (ms), ") + "\n";
   s += "unset multiplot\n";
   return s;
 }
@@ -300,6 +308,12 @@ int run_scale(const BenchOptions& o, Io& io) {
     s.repl = *t;
     for (const auto& [n, mib] : peak_after)
       if (n == s.parts) s.peak_rss_mib = mib;
+    for (auto& r : rows)
+      if (r.parts == s.parts && r.method == s.method) {
+        r.repl_startup_ms = s.repl.startup_ms;
+        r.repl_answer_ms = s.repl.max_ms;
+        r.peak_rss_mib = s.peak_rss_mib;
+      }
   }
   if (!o.csv.empty()) {
     if (o.csv == "-")
