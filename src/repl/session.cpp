@@ -517,7 +517,9 @@ Reply Session::quit_command(const CommandCall& /*call*/, Reply r) {
 
 // :plan: the greedy plan with its primitive actions per part, and what it violates.
 Reply Session::plan_command(const CommandCall& /*call*/, Reply r) {
-  const auto sn = settle();
+  // On a terminal the plan as it is now (its line says whether it is still adapting): a
+  // 500-part plan takes long enough to print without waiting for the trainer as well.
+  const auto sn = interactive ? trainer->snapshot() : settle();
   std::string t = plan_line(*this, *sn) + "\n";
   nlohmann::json actions = nlohmann::json::array();
   std::size_t step = 0;

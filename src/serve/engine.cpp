@@ -168,6 +168,11 @@ void Engine::run() {
     lock.unlock();
     try {
       refresh_trainer();
+      // The count of a big assembly follows its answer (the REPL's count worker wakes this
+      // thread as the trainer does): the page shows it when it is ready.
+      if (knowledge_view_.value("sequences_kind", std::string()) == "counting" ||
+          knowledge_view_.value("physical_sequences_kind", std::string()) == "counting")
+        refresh_knowledge();
       publish();
     } catch (const std::exception&) {
       // A state that cannot be built now is built again with the next snapshot or line.

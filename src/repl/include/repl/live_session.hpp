@@ -2,7 +2,8 @@
 // One teaching session for a front end other than the terminal loop (heed serve): the same
 // Session the REPL drives (src/repl/session.hpp), behind a small interface, so that a front
 // end never holds a second copy of the REPL's logic. Not thread-safe: one thread owns it and
-// makes every call; only the trainer's change callback runs on the trainer thread.
+// makes every call; only the change callback runs elsewhere (the trainer's and the count
+// worker's threads).
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -29,8 +30,9 @@ class LiveSession {
 
   /// Loads the assembly (or resumes options.db) and starts the trainer, as the interactive
   /// REPL does: an answer waits briefly for the trainer and then shows the plan as it is.
-  /// `on_change` is called on the trainer thread after each snapshot it publishes (it must
-  /// only wake the owner). The error is for the user as it is.
+  /// `on_change` is called on the trainer thread after each snapshot it publishes, and on the
+  /// count worker's thread when a count is ready (it must only wake the owner, and be safe to
+  /// call from both at once). The error is for the user as it is.
   static Expected<std::unique_ptr<LiveSession>> create(const ReplOptions& options, std::function<void()> on_change);
   ~LiveSession();
   LiveSession(const LiveSession&) = delete;
