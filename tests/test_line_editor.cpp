@@ -33,12 +33,14 @@ TEST(Terminal, TypeASentenceWithTabCompletionAndSeeThePlan) {
   ASSERT_TRUE(t.type("Start with one yel\t"));
   ASSERT_TRUE(t.wait_for("yellow")) << t.screen();
   ASSERT_TRUE(t.type("faceplate\r"));  // completion already added the space
-  ASSERT_TRUE(t.wait_for("plan: plate1")) << t.screen();
   ASSERT_TRUE(t.wait_for("sequences left: 40320")) << t.screen();
-  ASSERT_TRUE(t.wait_prompt()) << t.screen();
+  // The answer waits at most 30 ms for the trainer (on a loaded machine it may show the plan
+  // still adapting); the prompt says when it is ready, and :plan then shows the new plan.
+  ASSERT_TRUE(t.wait_after("heed [ready]> ", t.last_match())) << t.screen();
   ASSERT_TRUE(t.type(":pl\t"));
-  ASSERT_TRUE(t.wait_for(":plan")) << t.screen();
+  ASSERT_TRUE(t.wait_after(":plan", t.last_match())) << t.screen();
   ASSERT_TRUE(t.type("\r"));
+  ASSERT_TRUE(t.wait_after("plan: plate1", t.last_match())) << t.screen();
   ASSERT_TRUE(t.wait_for("grasp, transport, position, assemble, release")) << t.screen();
   ASSERT_TRUE(t.wait_prompt()) << t.screen();
   ASSERT_TRUE(t.type("\x04"));  // Ctrl-D
