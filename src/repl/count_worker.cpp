@@ -28,6 +28,11 @@ std::optional<CountPair> CountWorker::cached(const CountQuery& q) const {
   return std::nullopt;
 }
 
+void CountWorker::remember(const CountQuery& q, const CountPair& pair) {
+  cache_.emplace_front(q, pair);
+  if (cache_.size() > kCacheEntries) cache_.pop_back();
+}
+
 std::optional<CountPair> CountWorker::quick(const CountQuery& q) {
   if (q.advice.size() > kQuickParts || (not_quick_ && *not_quick_ == q)) return std::nullopt;
   CountOptions o = options_;
@@ -41,8 +46,7 @@ std::optional<CountPair> CountWorker::quick(const CountQuery& q) {
     not_quick_ = q;
     return std::nullopt;
   }
-  cache_.emplace_front(q, pair);
-  if (cache_.size() > kCacheEntries) cache_.pop_back();
+  remember(q, pair);
   return pair;
 }
 
@@ -112,8 +116,7 @@ void CountWorker::run() {
       ++cancelled_;
       continue;
     }
-    cache_.emplace_front(q, pair);
-    if (cache_.size() > kCacheEntries) cache_.pop_back();
+    remember(q, pair);
     finished_.notify_all();
     if (notify_) {
       lock.unlock();

@@ -67,6 +67,7 @@ class CountWorker {
   std::optional<CountPair> known(const CountQuery& q);  // cached or quick; mutex held
   void run();
   std::optional<CountPair> cached(const CountQuery& q) const;  // mutex held
+  void remember(const CountQuery& q, const CountPair& pair);    // mutex held
   void request(const CountQuery& q);                            // mutex held
 
   CountOptions options_;
