@@ -10,20 +10,42 @@ target_compile_definitions(heed_test_support PRIVATE
   HEED_BINARY="$<TARGET_FILE:heed>")
 target_link_libraries(heed_test_support PUBLIC heed_core GTest::gtest GTest::gmock nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 
-# heed_add_test(NAME [INTERNALS] [LIBS lib...]): tests/NAME.cpp becomes one GoogleTest
-# executable. INTERNALS: a white-box test of a library's private units, which it includes as
-# "learn/rng.hpp", "store/codec.hpp", "repl/session.hpp", "grammar/front.hpp".
+# heed_add_test(NAME [INTERNALS] [LIBS lib...]): tests/NAME.cpp, one file per unit, joins one
+# of two GoogleTest executables: heed_tests (black-box: only what the libraries export) or,
+# with INTERNALS, heed_tests_internals (white-box tests of a library's private units, which
+# they include as "learn/rng.hpp", "store/codec.hpp", "repl/session.hpp", "grammar/front.hpp").
+# Two executables instead of one per file, each built as a few unity batches: every test file
+# compiled GoogleTest and nlohmann/json again and linked its own executable, 53 links per
+# flavour, and that was a third of a cold CI run's compile time (docs/design.md "CI time").
+# ctest still runs every test in a process of its own (gtest_discover_tests).
 function(heed_add_test name)
   cmake_parse_arguments(ARG "INTERNALS" "" "LIBS" ${ARGN})
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE heed_test_support GTest::gtest_main heed_warnings ${ARG_LIBS})
+  set(kind heed_tests)
   if(ARG_INTERNALS)
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+    set(kind heed_tests_internals)
   endif()
-  add_dependencies(${name} heed)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
+  set_property(GLOBAL APPEND PROPERTY ${kind}_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+  set_property(GLOBAL APPEND PROPERTY ${kind}_LIBS ${ARG_LIBS})
 endfunction()
 include(GoogleTest)
+# heed_finish_tests(): builds the two executables from the files heed_add_test gathered.
+function(heed_finish_tests)
+  foreach(kind heed_tests heed_tests_internals)
+    get_property(sources GLOBAL PROPERTY ${kind}_SOURCES)
+    get_property(libs GLOBAL PROPERTY ${kind}_LIBS)
+    list(REMOVE_DUPLICATES libs)
+    add_executable(${kind} ${sources})
+    target_link_libraries(${kind} PRIVATE heed_test_support GTest::gtest_main heed_warnings ${libs})
+    if(kind STREQUAL heed_tests_internals)
+      target_include_directories(${kind} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+    endif()
+    # Batches of six files: the anonymous namespaces of a batch share one translation unit,
+    # so test files name their helpers apart (the build says so when two collide).
+    set_target_properties(${kind} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+    add_dependencies(${kind} heed)
+    gtest_discover_tests(${kind} DISCOVERY_TIMEOUT 120)
+  endforeach()
+endfunction()
 
 # One file per unit, named after it, grouped by the library the unit belongs to.
 
@@ -125,6 +147,8 @@ add_test(NAME Serve.Browser
   COMMAND ${HEED_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_browser.py $<TARGET_FILE:heed>
           --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
 set_tests_properties(Serve.Security Serve.Session Serve.Soak Serve.Browser PROPERTIES TIMEOUT 600)
+
+heed_finish_tests()
 
 if(HEED_BUILD_BENCH)
   add_subdirectory(bench)

@@ -14,8 +14,6 @@
 namespace heed {
 namespace {
 
-/// A deadline for an answer: only a hang may pass it, never a slow machine.
-constexpr int kWait = static_cast<int>(std::chrono::milliseconds(test::kChildDeadline).count());
 
 using nlohmann::json;
 using test::run_heed;
@@ -165,7 +163,7 @@ TEST(PlanCli, ReadsWhileARunningReplWritesTheSameFile) {
   test::HeedProcess repl({"--db", db, "--json", "--pace", "400"});
   ASSERT_TRUE(repl.running());
   ASSERT_TRUE(repl.write_line(kSentences[0]));
-  auto first = repl.read_line(kWait);
+  auto first = repl.read_line(test::kChildDeadlineMs);
   ASSERT_TRUE(first) << repl.err();
 
   std::atomic<bool> writing{true};
@@ -175,7 +173,7 @@ TEST(PlanCli, ReadsWhileARunningReplWritesTheSameFile) {
     for (int round = 0; round < 3; ++round)
       for (const auto& line : {kSentences[1], std::string(":undo"), kSentences[2], std::string(":undo")}) {
         if (!repl.write_line(line)) break;
-        if (repl.read_line(kWait)) ++acks;
+        if (repl.read_line(test::kChildDeadlineMs)) ++acks;
       }
     writing = false;
   });

@@ -16,8 +16,6 @@
 namespace heed {
 namespace {
 
-/// A deadline for an answer: only a hang may pass it, never a slow machine.
-constexpr int kWait = static_cast<int>(std::chrono::milliseconds(test::kChildDeadline).count());
 
 using nlohmann::json;
 
@@ -59,12 +57,12 @@ TEST(Durability, SigkillAtRandomMomentsLosesNoAcknowledgedAdvice) {
     ASSERT_TRUE(repl.running());
     // Resumed: the advice and the training are there.
     ASSERT_TRUE(repl.write_line(":status"));
-    auto status_line = repl.read_line(kWait);
+    auto status_line = repl.read_line(test::kChildDeadlineMs);
     ASSERT_TRUE(status_line) << "round " << round << ": no answer; stderr: " << repl.err();
     const json status = json::parse(*status_line);
     EXPECT_GE(status["episodes"].get<std::uint64_t>(), acked_episodes) << "round " << round << ": training was lost";
     ASSERT_TRUE(repl.write_line(":advice"));
-    auto advice_line = repl.read_line(kWait);
+    auto advice_line = repl.read_line(test::kChildDeadlineMs);
     ASSERT_TRUE(advice_line);
     std::set<std::string> resumed;
     const json listed = json::parse(*advice_line);
@@ -79,7 +77,7 @@ TEST(Durability, SigkillAtRandomMomentsLosesNoAcknowledgedAdvice) {
     for (int k = 0; k < sentences; ++k) {
       const std::string s = kPool[next++ % kPool.size()];
       ASSERT_TRUE(repl.write_line(s));
-      auto ack = repl.read_line(kWait);
+      auto ack = repl.read_line(test::kChildDeadlineMs);
       ASSERT_TRUE(ack) << repl.err();
       const json j = json::parse(*ack);
       if (j["ok"].get<bool>()) acknowledged.insert(s);

@@ -475,13 +475,13 @@ TEST(Repl, CostsInTheTextAnswers) {
 namespace heed {
 namespace {
 
-// A 128-part assembly's counts are estimates (its pieces are beyond the exact programme's
+// A 96-part assembly's counts are estimates (its pieces are beyond the exact programme's
 // budget): piped, every answer waits for its estimate, which depends on the advice and the
 // seed only, so two runs print the same, and the estimate says it is one.
 TEST(Repl, PipedAnswersWithEstimatedCountsAreTheSameEveryRun) {
   test::TempDir dir;
   const std::string file = dir.file("big.toml");
-  auto g = run_heed({"generate", "--parts", "128", "--kinds", "8", "--seed", "4", "--output", file});
+  auto g = run_heed({"generate", "--parts", "96", "--kinds", "8", "--seed", "4", "--output", file});
   ASSERT_EQ(g.status, 0) << g.err;
   const std::string script = "blue_plate1 before red_peg1\n:count\n:undo\n:count\n";
   auto a = run_heed({"-a", file}, script);

@@ -50,6 +50,8 @@ int wait_child(pid_t pid, std::chrono::milliseconds timeout);
 /// because under sanitizers on a loaded machine a child can be many times slower, and a
 /// deadline that passes is a failure, never a retry.
 inline constexpr std::chrono::seconds kChildDeadline{60};
+/// The same deadline in milliseconds, for the line readers that take an int.
+inline constexpr int kChildDeadlineMs = static_cast<int>(std::chrono::milliseconds(kChildDeadline).count());
 
 /// A program on a pseudo-terminal (forkpty): type keys, read the screen, wait for its exit.
 class PtyProcess {
