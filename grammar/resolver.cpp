@@ -235,6 +235,11 @@ class Resolver {
       kind = all_;
     }
     if (r.noun.kind == ast::kOne && r.colours.empty() && antecedent_) kind = *antecedent_;
+    // "the one before the shaft" with nothing said before that "one" could stand for (and no
+    // adjective such as "the left one" to pick it out): the part would be a guess, and a
+    // guessed part is worse than a refusal.
+    if (r.noun.kind == ast::kOne && r.colours.empty() && r.adjective.empty() && !antecedent_ && r.det != ast::Det::All)
+      fail(r, fmt::format("'{}': nothing was named before it that 'one' could stand for; name the part", m.text));
     if (r.noun.kind == ast::kOne && !r.colours.empty() && antecedent_ && !(kind & *antecedent_).empty())
       kind = kind & *antecedent_;
     if (kind.empty()) fail(r, fmt::format("'{}' names no part of {}", m.text, as().name));

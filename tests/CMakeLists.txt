@@ -168,7 +168,9 @@ function(heed_add_layering_test name source)
             ${CMAKE_CURRENT_SOURCE_DIR}/layering/${source}
     COMMAND_EXPAND_LISTS)
   if(ARG_MISSING)
-    set_tests_properties(Layering.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${ARG_MISSING}: No such file or directory")
+    # gcc: "learn/tables.hpp: No such file or directory"; clang: "'learn/tables.hpp' file not found"
+    set_tests_properties(Layering.${name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "${ARG_MISSING}: No such file or directory;'${ARG_MISSING}' file not found")
   endif()
 endfunction()
 heed_add_layering_test(APublicHeaderCompiles public_learn.cpp)

@@ -286,6 +286,135 @@ TEST(DocExamples, EveryPipedJsonCommandRuns) {
   EXPECT_GE(commands, 1U);
 }
 
+/// The prose of a Markdown file, without its code blocks and `code` spans, as one line with
+/// single spaces.
+std::string prose(const std::string& relative) {
+  std::string out;
+  bool fenced = false, indented = false, blank = true, code = false;
+  for (const auto& l : split_lines(test::read_file(test::source_path(relative)))) {
+    if (trim(l).rfind("```", 0) == 0) {
+      fenced = !fenced;
+      continue;
+    }
+    // An indented code block starts after a blank line (as code_blocks() reads it); an
+    // indented line right after text goes on a list item.
+    indented = l.rfind("    ", 0) == 0 && (indented || blank);
+    blank = trim(l).empty();
+    if (blank) code = false;  // a `code` span may go on to the next line, not past a paragraph
+    if (fenced || indented) continue;
+    for (char c : l) {
+      if (c == '`') code = !code;
+      else if (!code && (c != ' ' || (!out.empty() && out.back() != ' '))) out += c;
+    }
+    if (!out.empty() && out.back() != ' ') out += ' ';
+  }
+  return out;
+}
+
+/// Every "double-quoted" phrase of `text`, in order.
+std::vector<std::string> quoted(const std::string& text) {
+  std::vector<std::string> v;
+  for (std::size_t open = text.find('"'); open != std::string::npos; open = text.find('"', open)) {
+    const std::size_t close = text.find('"', open + 1);
+    if (close == std::string::npos) break;
+    std::string q = text.substr(open + 1, close - open - 1);
+    std::string one;  // line breaks and runs of spaces as one space
+    for (char c : q)
+      if (c != ' ' || (!one.empty() && one.back() != ' ')) one += c;
+    v.push_back(trim(one));
+    open = close + 1;
+  }
+  return v;
+}
+
+/// The assemblies docs/grammar.md's examples are about, in the order they are tried.
+std::vector<std::pair<std::string, Assembly>> grammar_assemblies() {
+  std::vector<std::pair<std::string, Assembly>> v;
+  v.emplace_back("cranfield", test::builtin("cranfield"));
+  v.emplace_back("gearbox", test::builtin(test::source_path("assemblies/gearbox.toml")));
+  v.emplace_back("pyramid", test::builtin("pyramid"));
+  return v;
+}
+
+/// What Heed makes of one sentence said alone: on the first assembly that understands it, its
+/// echo and predicates (or that it was answered as a question); else why Cranfield refused it.
+std::string reading(const std::vector<std::pair<std::string, Assembly>>& assemblies, const std::string& s) {
+  for (const auto& [name, a] : assemblies) {
+    const Translator tr(a);
+    KnowledgeBase kb(a);
+    Dialogue d(tr);
+    const AdviceOutcome o = give_advice(d, kb, s);
+    if (o.translation.intent == Intent::Question) return "answered as a question on " + name;
+    if (!o.ok() || o.translation.intent == Intent::Chat) continue;
+    std::string r = "on " + name + ": " + o.translation.echo;
+    for (const auto& p : o.predicates_text) r += "\n    " + p;
+    return r;
+  }
+  const Translator tr(assemblies.front().second);
+  KnowledgeBase kb(assemblies.front().second);
+  Dialogue d(tr);
+  const std::string m = give_advice(d, kb, s).message();
+  return "not understood alone: " + m.substr(0, m.find('\n'));
+}
+
+// Every example sentence quoted in docs/grammar.md's prose (three words or more, not a
+// pattern with X, Y or "..."), said alone: how Heed reads it is pinned in a golden file, so a
+// change in the grammar shows beside the sentence the page uses it for. Sentences that need
+// an earlier line ("the other one", corrections) are recorded as what they do alone.
+TEST(DocExamples, GrammarProseSentencesReadAsPinned) {
+  const auto assemblies = grammar_assemblies();
+  std::string out;
+  std::set<std::string> seen;
+  for (const auto& q : quoted(prose("docs/grammar.md"))) {
+    std::istringstream words(q);
+    std::vector<std::string> w;
+    for (std::string x; words >> x;) w.push_back(x);
+    const bool pattern = std::any_of(w.begin(), w.end(), [](const std::string& x) {
+      return x == "X" || x == "Y" || x == "A" || x == "B" || x == "Xs" || x.find("...") != std::string::npos ||
+             x.find("\u2026") != std::string::npos || x.find("**") != std::string::npos;
+    });
+    if (w.size() < 3 || pattern || !seen.insert(q).second) continue;
+    out += "\"" + q + "\"\n  " + reading(assemblies, q) + "\n";
+  }
+  EXPECT_GE(seen.size(), 40U);
+  test::expect_golden("grammar_prose_sentences.txt", out);
+}
+
+// docs/grammar.md says of many sentences that Heed reads them as another ("X" is "Y"): on
+// the assembly that understands the second, both give the same predicates.
+TEST(DocExamples, GrammarProseEquivalencesHold) {
+  const auto assemblies = grammar_assemblies();
+  const std::string text = prose("docs/grammar.md");
+  std::size_t pairs = 0;
+  std::string checked_pairs;
+  for (std::size_t at = text.find("\" is \""); at != std::string::npos; at = text.find("\" is \"", at + 1)) {
+    const std::size_t open = text.rfind('"', at - 1);
+    const std::size_t close = text.find('"', at + 6);
+    ASSERT_NE(open, std::string::npos);
+    ASSERT_NE(close, std::string::npos);
+    const auto said = quoted(text.substr(open, at + 1 - open)).front();
+    const auto meant = quoted(text.substr(at + 5, close + 1 - (at + 5))).front();
+    // Words and phrases ("teh" is "the", "plug of oil" is "oil plug"), not sentences.
+    if (std::count(meant.begin(), meant.end(), ' ') < 2) continue;
+    bool checked = false;
+    for (const auto& [name, a] : assemblies) {
+      const Translator tr(a);
+      KnowledgeBase kb1(a), kb2(a);
+      const AdviceOutcome m = give_advice(tr, kb1, meant);
+      if (!m.ok()) continue;
+      const AdviceOutcome o = give_advice(tr, kb2, said);
+      EXPECT_TRUE(o.ok()) << name << ": \"" << said << "\"\n" << o.message();
+      EXPECT_EQ(o.predicates_text, m.predicates_text) << name << ": \"" << said << "\" is \"" << meant << "\"";
+      checked = true;
+      break;
+    }
+    EXPECT_TRUE(checked) << "no assembly understands \"" << meant << "\"";
+    ++pairs;
+    checked_pairs += "\n  \"" + said + "\" is \"" + meant + "\"";
+  }
+  EXPECT_GE(pairs, 6U) << checked_pairs;
+}
+
 /// The quoted sentences of README.md's paragraph on how workers talk, in order.
 std::vector<std::string> readme_sentences() {
   const std::string readme = test::read_file(test::source_path("README.md"));

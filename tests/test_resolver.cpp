@@ -63,6 +63,19 @@ TEST_F(Dialog, NextFollowsTheEndOfThePreviousLine) {
             (Strings{"before({spacer}, {shaft})", "before({shaft}, {lever})"}));
 }
 
+// "the one" with nothing before it to stand for is refused: it used to become the first part
+// of the assembly ("the one before the shaft" was plate1 before the shaft).
+TEST_F(Dialog, TheOneWithNothingToStandForIsRefused) {
+  const AdviceOutcome o = outcome("the one before the shaft");
+  EXPECT_FALSE(o.ok());
+  EXPECT_NE(o.message().find("'the one': nothing was named before it that 'one' could stand for"), std::string::npos)
+      << o.message();
+  EXPECT_TRUE(kb.history().empty());
+  EXPECT_EQ(say("the blue one before the shaft"), Strings{"before({square_peg1}, {shaft})"});
+  EXPECT_EQ(say("one red peg before the lever, and the other one after the spacer"),
+            (Strings{"before({round_peg1}, {lever})", "before({spacer}, {round_peg2})"}));
+}
+
 TEST_F(Dialog, AFollowUpWithNothingBeforeItIsRefused) {
   const AdviceOutcome o = outcome("next, the shaft");
   EXPECT_FALSE(o.ok());
