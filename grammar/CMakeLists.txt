@@ -13,7 +13,7 @@ target_link_libraries(heed_grammar PUBLIC heed_core PRIVATE Boost::headers heed_
 
 if(HEED_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "HEED_BUILD_FUZZ needs clang++ (scripts/build fuzz)")
+    message(FATAL_ERROR "HEED_BUILD_FUZZ needs clang++ (scripts/build asan)")
   endif()
   # Coverage and sanitizers in the code under test, not only in the fuzz driver.
   set(HEED_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
