@@ -16,7 +16,8 @@ target_link_libraries(heed_test_support PUBLIC heed_core GTest::gtest GTest::gmo
 # they include as "learn/rng.hpp", "store/codec.hpp", "repl/session.hpp", "grammar/front.hpp").
 # Two executables instead of one per file, each built as a few unity batches: every test file
 # compiled GoogleTest and nlohmann/json again and linked its own executable, 53 links per
-# flavour, and that was a third of a cold CI run's compile time (docs/design.md "CI time").
+# flavour, which was more than half of a cold ASan build (640 of 1,147 CPU seconds;
+# docs/design.md "CI time").
 # ctest still runs every test in a process of its own (gtest_discover_tests).
 function(heed_add_test name)
   cmake_parse_arguments(ARG "INTERNALS" "" "LIBS" ${ARGN})

@@ -14,7 +14,6 @@
 namespace heed {
 namespace {
 
-
 using nlohmann::json;
 using test::run_heed;
 using test::TempDir;

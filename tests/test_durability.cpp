@@ -16,7 +16,6 @@
 namespace heed {
 namespace {
 
-
 using nlohmann::json;
 
 const std::vector<std::string> kPool = {

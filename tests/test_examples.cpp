@@ -357,34 +357,44 @@ std::string reading(const std::vector<std::pair<std::string, Assembly>>& assembl
   return "not understood alone: " + m.substr(0, m.find('\n'));
 }
 
-// Every example sentence quoted in docs/grammar.md's prose (three words or more, not a
-// pattern with X, Y or "..."), said alone: how Heed reads it is pinned in a golden file, so a
-// change in the grammar shows beside the sentence the page uses it for. Sentences that need
+// Every example sentence quoted in the prose of README.md and docs/*.md (three words or more,
+// not a pattern with X, Y or "..."), said alone: how Heed reads it is pinned in a golden file,
+// so a change in the grammar shows beside the sentence a page uses it for. Sentences that need
 // an earlier line ("the other one", corrections) are recorded as what they do alone.
-TEST(DocExamples, GrammarProseSentencesReadAsPinned) {
+TEST(DocExamples, ProseSentencesReadAsPinned) {
   const auto assemblies = grammar_assemblies();
   std::string out;
-  std::set<std::string> seen;
-  for (const auto& q : quoted(prose("docs/grammar.md"))) {
-    std::istringstream words(q);
-    std::vector<std::string> w;
-    for (std::string x; words >> x;) w.push_back(x);
-    const bool pattern = std::any_of(w.begin(), w.end(), [](const std::string& x) {
-      return x == "X" || x == "Y" || x == "A" || x == "B" || x == "Xs" || x.find("...") != std::string::npos ||
-             x.find("\u2026") != std::string::npos || x.find("**") != std::string::npos;
-    });
-    if (w.size() < 3 || pattern || !seen.insert(q).second) continue;
-    out += "\"" + q + "\"\n  " + reading(assemblies, q) + "\n";
+  std::size_t sentences = 0;
+  std::vector<std::string> docs(std::begin(kDocs), std::end(kDocs));
+  docs.emplace_back("docs/web.md");
+  for (const auto& doc : docs) {
+    std::set<std::string> seen;
+    std::string section;
+    for (const auto& q : quoted(prose(doc))) {
+      std::istringstream words(q);
+      std::vector<std::string> w;
+      for (std::string x; words >> x;) w.push_back(x);
+      const bool pattern = std::any_of(w.begin(), w.end(), [](const std::string& x) {
+        return x == "X" || x == "Y" || x == "A" || x == "B" || x == "Xs" || x == "N" || x.find("...") != std::string::npos ||
+               x.find("\u2026") != std::string::npos || x.find("**") != std::string::npos;
+      });
+      if (w.size() < 3 || pattern || !seen.insert(q).second) continue;
+      section += "\"" + q + "\"\n  " + reading(assemblies, q) + "\n";
+      ++sentences;
+    }
+    if (!section.empty()) out += "## " + doc + "\n" + section;
   }
-  EXPECT_GE(seen.size(), 40U);
-  test::expect_golden("grammar_prose_sentences.txt", out);
+  EXPECT_GE(sentences, 100U);
+  test::expect_golden("docs_prose_sentences.txt", out);
 }
 
 // docs/grammar.md says of many sentences that Heed reads them as another ("X" is "Y"): on
 // the assembly that understands the second, both give the same predicates.
-TEST(DocExamples, GrammarProseEquivalencesHold) {
+TEST(DocExamples, ProseEquivalencesHold) {
   const auto assemblies = grammar_assemblies();
-  const std::string text = prose("docs/grammar.md");
+  std::string text;
+  for (const char* doc : kDocs) text += prose(doc);
+  text += prose("docs/web.md");
   std::size_t pairs = 0;
   std::string checked_pairs;
   for (std::size_t at = text.find("\" is \""); at != std::string::npos; at = text.find("\" is \"", at + 1)) {
