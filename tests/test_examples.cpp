@@ -327,8 +327,8 @@ std::vector<std::string> quoted(const std::string& text) {
   return v;
 }
 
-/// The assemblies docs/grammar.md's examples are about, in the order they are tried.
-std::vector<std::pair<std::string, Assembly>> grammar_assemblies() {
+/// The assemblies the documentation's examples are about, in the order they are tried.
+std::vector<std::pair<std::string, Assembly>> doc_assemblies() {
   std::vector<std::pair<std::string, Assembly>> v;
   v.emplace_back("cranfield", test::builtin("cranfield"));
   v.emplace_back("gearbox", test::builtin(test::source_path("assemblies/gearbox.toml")));
@@ -362,7 +362,7 @@ std::string reading(const std::vector<std::pair<std::string, Assembly>>& assembl
 // so a change in the grammar shows beside the sentence a page uses it for. Sentences that need
 // an earlier line ("the other one", corrections) are recorded as what they do alone.
 TEST(DocExamples, ProseSentencesReadAsPinned) {
-  const auto assemblies = grammar_assemblies();
+  const auto assemblies = doc_assemblies();
   std::string out;
   std::size_t sentences = 0;
   std::vector<std::string> docs(std::begin(kDocs), std::end(kDocs));
@@ -388,10 +388,11 @@ TEST(DocExamples, ProseSentencesReadAsPinned) {
   test::expect_golden("docs_prose_sentences.txt", out);
 }
 
-// docs/grammar.md says of many sentences that Heed reads them as another ("X" is "Y"): on
-// the assembly that understands the second, both give the same predicates.
+// The documentation says of many sentences that Heed reads them as another ("X" is "Y", most
+// of them in docs/grammar.md): on the assembly that understands the second, both give the
+// same predicates.
 TEST(DocExamples, ProseEquivalencesHold) {
-  const auto assemblies = grammar_assemblies();
+  const auto assemblies = doc_assemblies();
   std::string text;
   for (const char* doc : kDocs) text += prose(doc);
   text += prose("docs/web.md");
