@@ -368,6 +368,8 @@ void expect_same(const learn::PlanSummary& a, const learn::PlanSummary& b) {
   EXPECT_EQ(a.violations, b.violations);
   EXPECT_EQ(a.complete, b.complete);
   EXPECT_EQ(a.shortest, b.shortest);
+  EXPECT_EQ(a.seconds, b.seconds);
+  EXPECT_EQ(a.penalty, b.penalty);
 }
 
 TEST(LearnerCache, SummaryEqualsRolloutAfterEveryEpisode) {
@@ -392,6 +394,25 @@ TEST(LearnerCache, SummaryEqualsRolloutAfterEveryEpisode) {
     k.set_constraints(full);
     ASSERT_FALSE(k.import_state(l.export_state()));
     expect_same(k.greedy_summary(), l.greedy_rollout());
+  }
+}
+
+// With costs and failing insertions a value on the greedy path moves in nearly every episode,
+// and the summary is kept when the plan's choices are still the greedy ones: it must still be
+// the summary a fresh rollout gives, in every episode, for every method.
+TEST(LearnerCache, SummaryEqualsRolloutAfterEveryEpisodeWithCosts) {
+  const Assembly a = test::builtin("cranfield-cell");
+  const auto full = learn::reference_constraints(a);
+  const std::vector<Constraint> half(full.begin(), full.begin() + 3);
+  for (Method m : learn::kAllMethods) {
+    Learner l(a, {}, m, 5);
+    l.set_constraints(half);
+    for (int e = 0; e < 3000; ++e) {
+      if (e == 1500) l.set_constraints(full);
+      l.train_episode();
+      expect_same(l.greedy_summary(), l.greedy_rollout());
+      ASSERT_FALSE(::testing::Test::HasFailure()) << to_string(m) << " episode " << e;
+    }
   }
 }
 

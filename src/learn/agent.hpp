@@ -4,10 +4,12 @@
 // the top-level table (dense or hashed). Private to heed_learn: Learner (learner.cpp) is its
 // public face.
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -311,6 +313,7 @@ class Agent {
     best_v_.assign(rows, 0.0);
     best_a_.assign(rows, 0);
     legal_.assign(rows, 0);
+    low_greedy_changed_ = true;
     if (c_.feedback()) return;
     for (std::size_t t = 0; t < c_.env.parts(); ++t)
       for (std::uint8_t l = 0; l < kLowStates; ++l)
@@ -319,6 +322,7 @@ class Agent {
   }
   void refresh_row(std::size_t r, const double* row) {
     const auto a = static_cast<std::uint8_t>(argmax_ordered(static_cast<std::uint64_t>(legal_[r]), [&](std::size_t i) { return row[i]; }));
+    if (best_a_[r] != a) low_greedy_changed_ = true;
     best_a_[r] = a;
     best_v_[r] = row[a];
   }
@@ -558,11 +562,8 @@ class Agent {
     bool stuck = false;
     while (s.finished != env.all() && p.steps < cap && !stuck) {
       const std::uint32_t slot = top_.find(c_.key(s));
-      const double* c_row = slot == kNoSlot ? (top_.initial(s.finished, scratch.data()), scratch.data()) : top_.values(slot);
-      const PartSet avail = env.all() - s.finished;
-      const auto t = static_cast<PartIndex>(argmax_ordered(avail, [&](std::size_t i) {
-        return top_decision(c_row, slot, s, static_cast<PartIndex>(i));
-      }));
+      const PartIndex t = root_greedy(s, slot, scratch);
+      if constexpr (requires { sink.state(s, t); }) sink.state(s, t);
       sink.part(t);
       if (c_.costed) p.seconds += env.truth().setup(s.context, t);
       std::uint8_t low = kLowDefault;
@@ -608,14 +609,48 @@ class Agent {
     return p;
   }
 
+  /// The root's greedy choice in s (slot: s's row, or kNoSlot): argmax_ordered of
+  /// top_decision over the unfinished parts, as the rollout chooses.
+  PartIndex root_greedy(const TopState& s, std::uint32_t slot, std::array<double, kMaxParts>& scratch) const {
+    const double* c_row = slot == kNoSlot ? (top_.initial(s.finished, scratch.data()), scratch.data()) : top_.values(slot);
+    const PartSet avail = c_.env.all() - s.finished;
+    return static_cast<PartIndex>(argmax_ordered(avail, [&](std::size_t i) {
+      return top_decision(c_row, slot, s, static_cast<PartIndex>(i));
+    }));
+  }
+
+  /// Whether a rollout now would make the same choices as the last one after_episode() made:
+  /// every low-level greedy action as it was (the cache's, where the rollout uses it) and the
+  /// root's greedy choice the same in each state the last plan passed through. Then its
+  /// summary is the same too: it depends on the choices only. An exact test, cheaper than the
+  /// rollout (no primitive steps); where the rollout does not use the cache, it says no.
+  bool greedy_path_unchanged() const {
+    if (!path_known_ || low_greedy_changed_) return false;
+    std::array<double, kMaxParts> scratch;
+    for (const auto& [s, t] : path_)
+      if (root_greedy(s, top_.find(c_.key(s)), scratch) != t) return false;
+    return true;
+  }
+
   void after_episode() {
     ++c_.episodes;
-    if (c_.dirty || !c_.have_signature) {
-      struct {
+    if (c_.dirty && c_.have_signature && greedy_path_unchanged()) {
+      c_.dirty = false;  // the plan, and so its summary, is the last one
+      if (c_.last_valid) ++c_.stable;
+      else c_.stable = 0;
+    } else if (c_.dirty || !c_.have_signature) {
+      // The plan again; where the low level's greedy actions come from the cache, its path is
+      // kept for greedy_path_unchanged().
+      struct Recorder {
+        std::vector<std::pair<TopState, PartIndex>>* path;
+        void state(const TopState& s, PartIndex t) { path->emplace_back(s, t); }
         void part(PartIndex) {}
         void action(PartIndex, Action) {}
-      } none;
-      const PlanSummary p = rollout(none);
+      } record{&path_};
+      path_.clear();
+      low_greedy_changed_ = false;
+      path_known_ = !c_.feedback() && !(c_.improved() && c_.potential.has_action_constraints());
+      const PlanSummary p = rollout(record);
       if (p.valid() && c_.have_signature && c_.last_valid && p.signature == c_.last_signature)
         ++c_.stable;
       else
@@ -639,6 +674,11 @@ class Agent {
   std::vector<double> best_v_;
   std::vector<std::uint8_t> best_a_;
   std::vector<std::uint8_t> legal_;
+  // The last after_episode() rollout's root states and choices, and whether a greedy action
+  // of the cache changed since (greedy_path_unchanged()).
+  std::vector<std::pair<TopState, PartIndex>> path_;
+  bool path_known_ = false;
+  bool low_greedy_changed_ = true;
 };
 
 // Compiled once, in agent.cpp.
