@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -150,12 +151,12 @@ TEST(TranslateCli, HugeLineGivesAClearMessage) {
 
 // Counts in JSON used to drop their kind (an approximation became a bare number) and turn
 // exact counts above 2^64 into doubles. Now each count has its kind next to it, and an exact
-// count above 2^53 is a string of its digits.
+// count above 2^53 is a string of its digits (with its log10), however many there are.
 TEST(TranslateCli, CountsCarryTheirKindAndBigExactCountsAllTheirDigits) {
   test::TempDir dir;
   for (const auto& [parts, expected, kind] :
        {std::tuple<std::string, std::string, std::string>{"25", "15511210043330985984000000", "exact"},
-        {"40", "", "approximate"}}) {
+        {"40", "815915283247897734345611269596115894272000000000", "exact"}}) {
     const auto file = dir.file("a" + parts + ".toml");
     ASSERT_EQ(run_heed({"generate", "--parts", parts, "--kinds", "4", "--seed", "3", "-o", file}).status, 0);
     auto r = run_heed({"translate", "--json", "--assembly", file}, "xyzzy\n");
@@ -163,12 +164,8 @@ TEST(TranslateCli, CountsCarryTheirKindAndBigExactCountsAllTheirDigits) {
     auto j = json_lines(r.out);
     ASSERT_EQ(j.size(), 1u);
     EXPECT_EQ(j[0]["sequences_kind"], kind) << j[0];
-    if (kind == "exact") {
-      EXPECT_EQ(j[0]["sequences"], expected) << j[0];  // 25!: exactly, as digits
-    } else {
-      ASSERT_TRUE(j[0]["sequences"].is_number_float()) << j[0];
-      EXPECT_NEAR(j[0]["sequences"].get<double>() / 8.159152832478977e47, 1.0, 1e-9);  // about 40!
-    }
+    EXPECT_EQ(j[0]["sequences"], expected) << j[0];  // 25! and 40! (beyond 128 bits): exactly, as digits
+    EXPECT_NEAR(j[0]["sequences_log10"].get<double>(), std::log10(std::stod(expected)), 1e-9) << j[0];
   }
   auto small = json_lines(run_heed({"translate", "--json"}, "Start with the yellow faceplate.\n").out);
   ASSERT_EQ(small.size(), 1u);

@@ -29,7 +29,7 @@ std::vector<PartSet> chain(std::size_t n) {
 }
 
 /// Two chains of `len` parts, each part of the second after the first chain's part before
-/// its own position: about len^2/2 downsets, more than a quick count's budget for len 300.
+/// its own position: about len^2/2 downsets, more than a quick count's budget for len 100.
 std::vector<PartSet> ladder(std::size_t len) {
   std::vector<PartSet> pred(2 * len);
   for (std::size_t i = 1; i < len; ++i) {
@@ -40,14 +40,12 @@ std::vector<PartSet> ladder(std::size_t len) {
   return pred;
 }
 
-/// 40 parts below, 40 above, each above part after two neighbours below: beyond the exact
-/// programme's budget, so it is estimated.
+/// 40 parts below, 40 above, each above part after three neighbours below (in a ring):
+/// beyond the exact recursion's budget, so it is estimated.
 std::vector<PartSet> crown() {
   std::vector<PartSet> pred(80);
-  for (std::size_t i = 0; i < 40; ++i) {
-    pred[40 + i].insert(i);
-    pred[40 + i].insert((i + 1) % 40);
-  }
+  for (std::size_t i = 0; i < 40; ++i)
+    for (std::size_t d = 0; d < 3; ++d) pred[40 + i].insert((i + d) % 40);
   return pred;
 }
 
@@ -66,16 +64,15 @@ TEST(CountWorker, CountsBothRelationsExactly) {
 }
 
 // A count beyond the quick budget is made on the worker and announced. (The ladder's count
-// passes 2^128, so the programme finishes in long double: an approximate count, not an
-// estimate.)
+// passes 2^128 and is still exact.)
 TEST(CountWorker, ALargerCountIsMadeOnTheWorker) {
   std::atomic<int> notified{0};
   CountWorker w(CountOptions{}, [&] { ++notified; });
-  const CountQuery q{ladder(300), ladder(300)};
+  const CountQuery q{ladder(100), ladder(100)};
   EXPECT_FALSE(w.get(q).has_value());
   const CountPair c = w.wait(q);
   const auto direct = count_sequences(q.advice);
-  ASSERT_EQ(direct.kind, SequenceCount::Kind::Approximate) << direct.text();
+  ASSERT_TRUE(direct.exact() && direct.big) << direct.text();
   EXPECT_GT(direct.states, CountWorker::kQuickStates);
   EXPECT_EQ(c.advice.text(), direct.text());
   EXPECT_EQ(w.started(), 1u);
@@ -86,8 +83,8 @@ TEST(CountWorker, ALargerCountIsMadeOnTheWorker) {
 // waited for: the worker changes when a count is known, never what it is.
 TEST(CountWorker, AnEstimateIsTheSameAsCountingDirectly) {
   const CountQuery q{crown(), crown()};
-  const auto direct = count_sequences(q.advice, CountOptions{.seed = 5});
-  CountWorker w(CountOptions{.seed = 5});
+  const auto direct = count_sequences(q.advice, CountOptions{.max_states = 20'000, .seed = 5});
+  CountWorker w(CountOptions{.max_states = 20'000, .seed = 5});
   const CountPair c = w.wait(q);
   ASSERT_EQ(c.advice.kind, SequenceCount::Kind::Estimate);
   EXPECT_EQ(c.advice.log10, direct.log10);
@@ -107,7 +104,7 @@ TEST(CountWorker, AStaleCountIsCancelled) {
   EXPECT_FALSE(w.get(endless).has_value());
   ASSERT_TRUE(eventually([&] { return w.started() == 1; }));
   // The new advice's count is beyond the quick budget but finishes within the full one.
-  const CountQuery next{ladder(300), ladder(300)};
+  const CountQuery next{ladder(100), ladder(100)};
   const CountPair c = w.wait(next);
   EXPECT_EQ(c.advice.text(), count_sequences(next.advice).text());
   EXPECT_EQ(w.cancelled(), 1u);

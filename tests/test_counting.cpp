@@ -1,8 +1,12 @@
 #include "heed/counting.hpp"
 
+#include <boost/multiprecision/cpp_int.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <unordered_map>
 
 #include "heed/generate.hpp"
 #include "support/test_support.hpp"
@@ -114,7 +118,7 @@ TEST(Counting, BeyondTheLimitIsALabelledBound) {
     pred[40 + i].insert(i);
     pred[40 + i].insert((i + 1) % 40);
   }
-  auto c = count_sequences(pred, CountOptions{.max_states_per_layer = 10'000, .max_samples = 0});
+  auto c = count_sequences(pred, CountOptions{.max_states = 10'000, .max_samples = 0});
   EXPECT_EQ(c.kind, SequenceCount::Kind::UpperBound);
   EXPECT_EQ(c.text().rfind("at most ", 0), 0u) << c.text();
   // chains of two (a lower and an upper part): the bound is 80! / 2^40
@@ -124,27 +128,49 @@ TEST(Counting, BeyondTheLimitIsALabelledBound) {
   EXPECT_NE(c.text().find(" and at least "), std::string::npos) << c.text();
 }
 
-// The same crown with sampling allowed (the default): an estimate with its interval, the same
-// for the same seed and different for another.
-TEST(Counting, BeyondTheBudgetIsASeededEstimate) {
+// The crown with sampling allowed (the default) is counted exactly: the recursion splits it
+// into paths, which it counts in few sets of parts.
+TEST(Counting, TheCrownIsCountedExactlyByTheRecursion) {
   std::vector<PartSet> pred(80);
   for (std::size_t i = 0; i < 40; ++i) {
     pred[40 + i].insert(i);
     pred[40 + i].insert((i + 1) % 40);
   }
   const auto c = count_sequences(pred);
+  ASSERT_TRUE(c.exact()) << c.text();
+  EXPECT_LT(c.states, 400'000u);
+  // between the bounds
+  EXPECT_LT(c.log10, (std::lgamma(81.0) - 40 * std::log(2.0)) / std::log(10.0));
+  EXPECT_GT(c.log10, 2 * std::lgamma(41.0) / std::log(10.0));
+}
+
+/// 40 parts below, 40 above, each above part after three neighbours below (in a ring): too
+/// many sets of parts for the exact recursion's budget.
+std::vector<PartSet> crown_of_three() {
+  std::vector<PartSet> pred(80);
+  for (std::size_t i = 0; i < 40; ++i)
+    for (std::size_t d = 0; d < 3; ++d) pred[40 + i].insert((i + d) % 40);
+  return pred;
+}
+
+// Beyond the budget: an estimate with its interval, the same for the same seed and different
+// for another.
+TEST(Counting, BeyondTheBudgetIsASeededEstimate) {
+  const auto pred = crown_of_three();
+  const CountOptions small{.max_states = 20'000};  // the budget spent sooner: the same kind of answer
+  const auto c = count_sequences(pred, small);
   ASSERT_EQ(c.kind, SequenceCount::Kind::Estimate) << c.text();
-  EXPECT_LE(c.rel_error, 0.05);
+  EXPECT_LE(c.rel_error, 0.15);
   EXPECT_GE(c.samples, 1000u);
   EXPECT_EQ(c.text().rfind("\u2248 ", 0), 0u) << c.text();
   EXPECT_NE(c.text().find("% at 95% confidence"), std::string::npos) << c.text();
-  // between the proven bounds
+  // between the proven bounds: 40! 40! (all lower parts first) and 80! / 2^40 (the crown of two)
   EXPECT_LT(c.log10, (std::lgamma(81.0) - 40 * std::log(2.0)) / std::log(10.0));
   EXPECT_GT(c.log10, 2 * std::lgamma(41.0) / std::log(10.0));
-  const auto again = count_sequences(pred);
+  const auto again = count_sequences(pred, small);
   EXPECT_EQ(again.log10, c.log10);
   EXPECT_EQ(again.samples, c.samples);
-  const auto other = count_sequences(pred, CountOptions{.seed = 2});
+  const auto other = count_sequences(pred, CountOptions{.max_states = 20'000, .seed = 2});
   EXPECT_NE(other.log10, c.log10);
   EXPECT_NEAR(other.log10, c.log10, 0.05);
 }
@@ -184,10 +210,84 @@ TEST(Counting, DecompositionKeepsLargeSimpleCasesExact) {
   EXPECT_LT(s.states, 1000u);
 }
 
-TEST(Counting, OverflowIsApproximateNotWrong) {
+// Counts beyond 128 bits are exact too: every digit, and a short text that says so.
+TEST(Counting, BeyondOneHundredTwentyEightBitsTheCountIsStillExact) {
   auto c = count_sequences(std::vector<PartSet>(40));  // 40! > 2^128
-  EXPECT_EQ(c.kind, SequenceCount::Kind::Approximate);
+  ASSERT_TRUE(c.exact()) << c.text();
+  EXPECT_TRUE(c.big);
+  EXPECT_FALSE(c.fits_u64());
+  EXPECT_EQ(c.digits, "815915283247897734345611269596115894272000000000");
+  EXPECT_EQ(c.text(), "8.159e+47 (exact, 48 digits)");
   EXPECT_NEAR(c.approx / 8.159152832478977e47, 1.0, 1e-9);
+  EXPECT_NEAR(c.log10, 47.9116450682, 1e-9);
+}
+
+// Independent chains of 1, 2, ..., 30 parts (465 in all) interleave freely: the count is the
+// multinomial 465! / (1! 2! ... 30!), computed here on its own. (A first version read a
+// factorial table while it grew and divided by garbage, or by zero, on big assemblies.)
+TEST(Counting, IndependentChainsGiveTheMultinomialExactly) {
+  std::vector<PartSet> pred;
+  boost::multiprecision::cpp_int expected = 1;
+  std::size_t placed = 0;
+  for (std::size_t len = 1; len <= 30; ++len) {
+    for (std::size_t k = 0; k < len; ++k) {
+      pred.emplace_back();
+      if (k > 0) pred.back().insert(pred.size() - 2);
+      ++placed;
+      expected = expected * placed / (k + 1);  // C(placed, len) built up a factor at a time
+    }
+  }
+  const auto c = count_sequences(pred);
+  ASSERT_TRUE(c.exact()) << c.text();
+  EXPECT_EQ(c.digits, expected.str());
+}
+
+// A fence (p1 < p2 > p3 < p4 ...) is connected and has no part before or after all others,
+// so only the recursion over sets counts it: its sequences are the alternating permutations,
+// Euler's zigzag numbers (OEIS A000111): 61 for 6 parts, and for 50 a number of 55 digits.
+TEST(Counting, AFenceHasEulersZigzagNumberOfSequences) {
+  auto fence = [](std::size_t n) {
+    std::vector<PartSet> pred(n);
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      if (i % 2 == 0) pred[i + 1].insert(i);
+      else pred[i].insert(i + 1);
+    }
+    return pred;
+  };
+  EXPECT_EQ(count_sequences(fence(6)).digits, "61");
+  EXPECT_EQ(count_sequences(fence(9)).digits, "7936");
+  const auto c = count_sequences(fence(50));
+  ASSERT_TRUE(c.exact()) << c.text();
+  EXPECT_EQ(c.digits, "6053285248188621896314383785111649088103498225146815121");
+  EXPECT_GT(c.states, 0u);
+  EXPECT_LT(c.states, 5000u);  // sets of parts counted: a fence splits into two fences
+}
+
+// The recursion against a plain programme over downsets (written here, in 128 bits) on random
+// relations of 21 to 24 parts (two per part): the same number every time.
+TEST(Counting, TheRecursionAgreesWithAProgrammeOverDownsets) {
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 30; ++trial) {
+    const std::size_t n = 21 + static_cast<std::size_t>(rng() % 4);
+    std::vector<PartSet> pred(n);
+    for (std::size_t k = 0; k < 2 * n; ++k) {
+      const std::size_t i = rng() % n, j = rng() % n;
+      if (i < j) pred[j].insert(i);  // from lower to higher index: acyclic
+    }
+    std::unordered_map<std::uint64_t, u128> layer{{0, 1}}, next;
+    for (std::size_t step = 0; step < n; ++step) {
+      next.clear();
+      for (const auto& [set, ways] : layer)
+        for (std::size_t x = 0; x < n; ++x) {
+          const std::uint64_t bit = std::uint64_t{1} << x;
+          if ((set & bit) == 0 && (pred[x].word(0) & ~set) == 0) next[set | bit] += ways;
+        }
+      std::swap(layer, next);
+    }
+    const auto c = count_sequences(pred);
+    ASSERT_TRUE(c.exact()) << c.text();
+    EXPECT_EQ(to_decimal(layer.begin()->second), c.digits) << "trial " << trial << ", " << n << " parts";
+  }
 }
 
 TEST(Counting, TopologicalSequencePrefersLowIndices) {

@@ -133,7 +133,8 @@ TEST(Terminal, ACountThatTakesLongerIsPrintedWhenReady) {
   ASSERT_TRUE(t.wait_prompt()) << t.screen();
   ASSERT_TRUE(t.type("blue_plate1 before red_peg1\r"));
   ASSERT_TRUE(t.wait_after("sequences left: counting\u2026", t.last_match())) << t.screen();
-  ASSERT_TRUE(t.wait_after("sequences left: about ", t.last_match())) << t.screen();
+  // the advice alone leaves a number of 216 digits, counted exactly; with physics, an estimate
+  ASSERT_TRUE(t.wait_after("sequences left: 1.928e+215 (exact, 216 digits) (\u2248 ", t.last_match())) << t.screen();
   ASSERT_TRUE(t.wait_after("% at 95% confidence", t.last_match())) << t.screen();
   ASSERT_TRUE(t.wait_after("physically possible)", t.last_match())) << t.screen();
   ASSERT_TRUE(t.type(":quit\r"));

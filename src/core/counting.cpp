@@ -1,9 +1,11 @@
 #include "heed/counting.hpp"
 
+#include <boost/multiprecision/cpp_int.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <random>
 #include <unordered_map>
 
@@ -34,8 +36,10 @@ std::string scientific(double log10_value, int digits) {
 
 std::string SequenceCount::text() const {
   switch (kind) {
-    case Kind::Exact: return to_decimal(value);
-    case Kind::Approximate: return fmt::format("about {}", scientific(log10));
+    case Kind::Exact:
+      // A number of more digits than anyone reads is shown rounded, and says it is exact.
+      if (digits.size() <= 40) return digits;
+      return fmt::format("{} (exact, {} digits)", scientific(log10), digits.size());
     case Kind::Estimate: {
       const double pct = 100.0 * rel_error;
       return fmt::format("\u2248 {}, \u00b1{}% at 95% confidence (estimated from {} random sequences)", scientific(log10, 3),
@@ -56,43 +60,6 @@ struct Cancelled {};
 void check_cancel(const std::atomic<bool>* cancel) {
   if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) throw Cancelled{};
 }
-
-template <class Num>
-struct Layered {
-  // Returns false when a layer exceeds the limit.
-  static bool run(const std::vector<PartSet>& pred, std::size_t limit, std::size_t budget, Num& result,
-                  std::size_t& states, bool& overflow, const std::atomic<bool>* cancel) {
-    const std::size_t n = pred.size();
-    std::unordered_map<PartSet, Num, PartSetHash> layer{{PartSet{}, Num{1}}}, next;
-    overflow = false;
-    states = 1;
-    std::size_t visited = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      next.clear();
-      for (const auto& [s, count] : layer) {
-        for (std::size_t x = 0; x < n; ++x) {
-          if (s.contains(x) || !pred[x].subset_of(s)) continue;
-          Num& slot = next[s.with(x)];
-          if constexpr (std::is_same_v<Num, u128>) {
-            if (__builtin_add_overflow(slot, count, &slot)) overflow = true;
-          } else {
-            slot += count;
-          }
-        }
-        if (next.size() > limit || states + next.size() > budget) return false;
-        if ((++visited & 1023) == 0) check_cancel(cancel);
-      }
-      states += next.size();
-      std::swap(layer, next);
-      if (layer.empty()) {  // a cycle: no sequence at all
-        result = Num{0};
-        return true;
-      }
-    }
-    result = layer.empty() ? Num{0} : layer.begin()->second;
-    return true;
-  }
-};
 
 /// Upper bound: split the parts into chains of the relation (greedy longest paths); every
 /// sequence keeps each chain in order, so there are at most n! / prod(|chain|!) of them.
@@ -206,24 +173,158 @@ std::vector<std::vector<PartIndex>> components(const std::vector<PartSet>& pred)
 
 namespace {
 
-/// A count in progress: exact while it fits in 128 bits, its logarithm always.
+// Without expression templates: an expression is a value at once, never a view of operands
+// that a container may have moved.
+using Big = boost::multiprecision::number<boost::multiprecision::cpp_int_backend<>, boost::multiprecision::et_off>;
+
+/// The natural logarithm of a positive integer of any size.
+long double big_log(const Big& v) {
+  if (v <= 0) return -INFINITY;
+  const std::size_t top = boost::multiprecision::msb(v);
+  if (top < 64) return std::log(static_cast<long double>(static_cast<std::uint64_t>(v)));
+  const auto head = static_cast<std::uint64_t>(v >> (top - 63));  // the top 64 bits
+  return std::log(static_cast<long double>(head)) + static_cast<long double>(top - 63) * 0.693147180559945309417L;
+}
+
+/// n! for n = 0 .. up to what was asked, kept between calls of one count. A deque: a
+/// reference it gave stays valid when it grows.
+class Factorials {
+ public:
+  const Big& operator[](std::size_t n) {
+    if (table_.empty()) table_.emplace_back(1);
+    while (table_.size() <= n) {
+      Big next = table_.back() * table_.size();
+      table_.push_back(std::move(next));
+    }
+    return table_[n];
+  }
+
+ private:
+  std::deque<Big> table_;
+};
+
+/// A count in progress: exact (in integers of any size) while every factor is, its
+/// logarithm always.
 struct Tally {
   bool exact = true;
-  bool estimated = false;
   bool bounded = false;
-  u128 value = 1;
+  Big value = 1;
   long double log_value = 0;
   long double log_lower = 0;  ///< a proven lower bound, where a factor is only bounded
   double rel_var = 0;         ///< squared relative standard errors of the estimated factors
   std::size_t samples = 0;
   std::size_t states = 0;
   std::uint64_t seed = 1;     ///< for the next estimated factor
+  Factorials fact;
 
-  void times(u128 f, long double log_f) {
+  void times(const Big& f) {
+    const long double log_f = big_log(f);
     log_value += log_f;
     log_lower += log_f;
-    if (exact && __builtin_mul_overflow(value, f, &value)) exact = false;
+    if (exact) value *= f;
   }
+};
+
+/// The smallest member of a set that is not empty.
+std::size_t first_member(const PartSet& s) {
+  std::size_t w = 0;
+  while (s.word(w) == 0) ++w;
+  return 64 * w + static_cast<std::size_t>(std::countr_zero(s.word(w)));
+}
+
+/// Exact counting of one piece by recursion over its subsets, the first algorithm of Kangas,
+/// Hankala, Niinimäki and Koivisto (IJCAI 2016): every subproblem (a set S of parts, with the
+/// order among them) is decomposed before it is split. A part comparable with all others of S
+/// has one place and is set aside; independent components are counted apart and interleaved
+/// (|S|! / prod |C|!); a connected rest is split by the part that comes first (or last,
+/// whichever has fewer candidates): e(S) = sum over the minimal x of e(S - x). Each set is
+/// counted once. On sparse relations the components split off early, and the sets counted
+/// are far fewer than the downsets a programme over downsets visits.
+class SplitCounter {
+ public:
+  SplitCounter(const std::vector<PartSet>& below, std::size_t budget, Factorials& fact, const std::atomic<bool>* cancel)
+      : below_(below), above_(below.size()), cancel_(cancel), budget_(budget), fact_(fact) {
+    for (std::size_t x = 0; x < below.size(); ++x) below[x].for_each([&](std::size_t p) { above_[p].insert(x); });
+    related_.resize(below.size());
+    for (std::size_t x = 0; x < below.size(); ++x) related_[x] = below_[x] | above_[x];
+    memo_.reserve(std::min<std::size_t>(budget, std::size_t{1} << 16));
+  }
+  /// The count of all parts, or nothing when it needs more than `budget` sets.
+  std::optional<Big> run() {
+    try {
+      return Big(count(PartSet::first_n(below_.size())));
+    } catch (const OverBudget&) {
+      return std::nullopt;
+    }
+  }
+  std::size_t states() const { return memo_.size(); }
+
+ private:
+  struct OverBudget {};
+
+  /// e(set): a reference into the memo (whose elements do not move), or to one_.
+  const Big& count(const PartSet& set) {
+    const std::size_t m = set.size();
+    if (m <= 1) return one_;
+    if (const auto it = memo_.find(set); it != memo_.end()) return it->second;
+    PartSet rest = set;
+    set.for_each([&](std::size_t x) {
+      if ((related_[x] & set).size() == m - 1) rest.erase(x);
+    });
+    if (rest.size() != m) return count(rest);
+    Big result = 0;
+    std::vector<PartSet> parts = split(rest);
+    if (parts.size() > 1) {
+      result = fact_[m];
+      for (const PartSet& c : parts) {
+        result /= fact_[c.size()];  // exact: the partial quotients are multinomial coefficients
+        result *= count(c);
+      }
+    } else {
+      PartSet first, last;
+      set.for_each([&](std::size_t x) {
+        if (!below_[x].intersects(set)) first.insert(x);
+        if (!above_[x].intersects(set)) last.insert(x);
+      });
+      const PartSet& ends = first.size() <= last.size() ? first : last;
+      ends.for_each([&](std::size_t x) {
+        PartSet smaller = set;
+        smaller.erase(x);
+        result += count(smaller);
+      });
+    }
+    if (memo_.size() >= budget_) throw OverBudget{};
+    if ((memo_.size() & 1023) == 0) check_cancel(cancel_);
+    return memo_.emplace(set, std::move(result)).first->second;
+  }
+
+  /// The connected components of `set` (parts related by the order are connected).
+  std::vector<PartSet> split(const PartSet& set) const {
+    std::vector<PartSet> out;
+    PartSet left = set;
+    while (!left.empty()) {
+      PartSet comp, frontier;
+      frontier.insert(first_member(left));
+      while (!frontier.empty()) {
+        comp = comp | frontier;
+        PartSet next;
+        frontier.for_each([&](std::size_t x) { next = next | related_[x]; });
+        frontier = (next & set) - comp;
+      }
+      out.push_back(comp);
+      left = left - comp;
+      if (out.size() == 1 && left.empty()) break;
+    }
+    return out;
+  }
+
+  const std::vector<PartSet>& below_;
+  std::vector<PartSet> above_, related_;
+  const std::atomic<bool>* cancel_;
+  std::size_t budget_;
+  std::unordered_map<PartSet, Big, PartSetHash> memo_;
+  Factorials& fact_;
+  const Big one_ = 1;
 };
 
 /// The estimate: sequential importance sampling (Knuth's estimator on the sequences). A
@@ -352,19 +453,8 @@ long double layered_lower_bound(const std::vector<PartSet>& pred) {
 }
 
 /// Multiplies t by C(placed + m, m).
-void times_binomial(Tally& t, std::size_t placed, std::size_t m) {
-  const long double log_b = std::lgamma(static_cast<long double>(placed + m) + 1) -
-                            std::lgamma(static_cast<long double>(placed) + 1) -
-                            std::lgamma(static_cast<long double>(m) + 1);
-  u128 binom = 1;
-  bool ok = true;
-  for (std::size_t k = 1; k <= m && ok; ++k) {
-    u128 next = 0;
-    if (__builtin_mul_overflow(binom, static_cast<u128>(placed + k), &next)) ok = false;
-    binom = next / k;  // C(placed+k, k) = C(placed+k-1, k-1) * (placed+k) / k, integral
-  }
-  if (!ok) t.exact = false;
-  t.times(ok ? binom : 1, log_b);
+void times_binomial(Tally& t, Factorials& fact, std::size_t placed, std::size_t m) {
+  t.times(fact[placed + m] / (fact[placed] * fact[m]));
 }
 
 std::vector<PartSet> induced(const std::vector<PartSet>& pred, const std::vector<std::size_t>& keep) {
@@ -404,7 +494,7 @@ void count_into(const std::vector<PartSet>& pred, const CountOptions& opt, Tally
     for (const auto& comp : comps) {
       std::vector<std::size_t> idx(comp.begin(), comp.end());
       count_into(induced(pred, idx), opt, t);
-      times_binomial(t, placed, comp.size());
+      times_binomial(t, t.fact, placed, comp.size());
       placed += comp.size();
     }
     return;
@@ -414,27 +504,17 @@ void count_into(const std::vector<PartSet>& pred, const CountOptions& opt, Tally
     std::uint64_t v = 0;
     dense_count(pred, v);  // at most 20! < 2^64
     t.states += std::size_t{1} << n;
-    t.times(v, std::log(static_cast<long double>(v)));
+    t.times(Big{v});
     return;
   }
-  u128 e = 0;
-  bool overflow = false;
-  std::size_t states = 0;
   const std::size_t budget = opt.max_states > t.states ? opt.max_states - t.states : 0;
-  if (Layered<u128>::run(pred, opt.max_states_per_layer, budget, e, states, overflow, opt.cancel)) {
-    t.states += states;
-    if (!overflow) {
-      t.times(e, std::log(static_cast<long double>(e)));
-      return;
-    }
-    long double approx = 0;
-    Layered<long double>::run(pred, opt.max_states_per_layer, budget, approx, states, overflow, opt.cancel);
-    t.exact = false;
-    t.log_value += std::log(approx);
-    t.log_lower += std::log(approx);
+  SplitCounter split(below, budget, t.fact, opt.cancel);
+  const auto e = split.run();
+  t.states += split.states();
+  if (e) {
+    t.times(*e);
     return;
   }
-  t.states += states;
   t.exact = false;
   if (opt.max_samples == 0) {
     t.bounded = true;
@@ -444,13 +524,33 @@ void count_into(const std::vector<PartSet>& pred, const CountOptions& opt, Tally
   }
   const Sampled est = sample_count(pred, opt, t.seed);
   t.seed = t.seed * 0x9e3779b97f4a7c15ULL + 1;  // the next piece draws other numbers
-  t.estimated = true;
   t.log_value += est.log_mean;
   t.log_lower += est.log_mean;
   t.rel_var += (est.half_width / 1.96) * (est.half_width / 1.96);
   t.samples += est.samples;
 }
 
+}  // namespace
+
+namespace {
+/// An exact count of `v` sequences, with every field as count_sequences() sets it.
+SequenceCount exact_count(const Big& v) {
+  SequenceCount c;
+  c.digits = v.str();
+  c.big = v > 0 && boost::multiprecision::msb(v) >= 128;
+  if (!c.big) {
+    const auto low = static_cast<std::uint64_t>(v & UINT64_MAX);
+    const auto high = static_cast<std::uint64_t>(v >> 64);
+    c.value = u128{high} << 64 | low;
+    c.approx = static_cast<double>(c.value);
+    c.log10 = std::log10(c.approx);
+  } else {
+    constexpr long double kLn10 = 2.302585092994045684L;
+    c.log10 = static_cast<double>(big_log(v) / kLn10);
+    c.approx = c.log10 < 308 ? std::pow(10.0, c.log10) : INFINITY;
+  }
+  return c;
+}
 }  // namespace
 
 SequenceCount count_sequences(const std::vector<PartSet>& pred, CountOptions opt) {
@@ -469,20 +569,26 @@ SequenceCount count_sequences(const std::vector<PartSet>& pred, CountOptions opt
   c.log10 = static_cast<double>(t.log_value / kLn10);
   c.approx = static_cast<double>(std::exp(t.log_value));  // inf beyond a double: log10 has it
   if (t.exact) {
-    c.value = t.value;
-    c.approx = static_cast<double>(t.value);
-    c.log10 = std::log10(c.approx);
+    SequenceCount e = exact_count(t.value);
+    e.states = c.states;
+    return e;
   } else if (t.bounded) {
     c.kind = SequenceCount::Kind::UpperBound;
     c.lower_log10 = static_cast<double>(t.log_lower / kLn10);
-  } else if (t.estimated) {
+  } else {
     c.kind = SequenceCount::Kind::Estimate;
     c.rel_error = 1.96 * std::sqrt(t.rel_var);
     c.samples = t.samples;
-  } else {
-    c.kind = SequenceCount::Kind::Approximate;
   }
   return c;
+}
+
+
+std::optional<SequenceCount> exact_difference(const SequenceCount& a, const SequenceCount& b) {
+  if (!a.exact() || !b.exact()) return std::nullopt;
+  const Big d = Big(a.digits) - Big(b.digits);
+  if (d < 0) return std::nullopt;
+  return exact_count(d);
 }
 
 SequenceCount count_sequences(const KnowledgeBase& kb, bool with_physical, CountOptions opt) {

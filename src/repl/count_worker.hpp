@@ -56,10 +56,10 @@ class CountWorker {
   std::uint64_t started() const;
   std::uint64_t cancelled() const;
 
-  /// The work of a count made at once, a few milliseconds at most: assemblies of at most
-  /// kQuickParts parts (the programme looks at every part in each downset), kQuickStates downsets.
+  /// The work of a count made at once, a few milliseconds at most (1-2 µs a set on 60 parts):
+  /// assemblies of at most kQuickParts parts, kQuickStates sets of parts counted.
   static constexpr std::size_t kQuickParts = 64;
-  static constexpr std::size_t kQuickStates = 20'000;
+  static constexpr std::size_t kQuickStates = 2'000;
 
  private:
   /// The counts of `q` if both finish exactly within kQuickStates (then cached); mutex held.

@@ -110,7 +110,7 @@ Answer answer(const Question& q, const KnowledgeBase& kb, const std::vector<Part
   auto count_line = [&] {
     return fmt::format("{} sequence{} meet the advice and the physical precedence ({} physically possible without "
                        "advice)",
-                       with.text(), with.exact() && with.value == 1 ? "" : "s", physics.text());
+                       with.text(), with.exact() && with.digits == "1" ? "" : "s", physics.text());
   };
   switch (q.kind) {
     case K::Count:
@@ -252,7 +252,7 @@ Answer answer(const Question& q, const KnowledgeBase& kb, const std::vector<Part
             under.push_back(fmt::format("{} before {}", as.parts[j].id, as.parts[i].id));
         }
       std::string ruled_out = "none";
-      if (with.exact() && physics.exact()) ruled_out = fmt::format("{}", static_cast<std::uint64_t>(physics.value - with.value));
+      if (const auto d = exact_difference(physics, with)) ruled_out = d->text();
       r.text = fmt::format("{}\nover-constraining: the advice rules out {} of {} physically valid sequences{}\n"
                            "under-constraining: {}",
                            count_line(), ruled_out, physics.text(),

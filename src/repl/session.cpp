@@ -109,7 +109,7 @@ std::string plan_line(const Session& s, const Snapshot& snap) {
 std::string sequences_line(const CountPair& c) {
   const auto& advice = c.advice;
   const auto& both = c.both;
-  if (advice.exact() && both.exact() && advice.value == both.value)
+  if (advice.exact() && both.exact() && advice.digits == both.digits)
     return fmt::format("sequences left: {}", advice.text());
   return fmt::format("sequences left: {} ({} of them physically possible)", advice.text(), both.text());
 }

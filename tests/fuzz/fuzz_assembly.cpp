@@ -20,8 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!again || heed::to_toml(*again) != heed::to_toml(*a)) std::abort();
   heed::KnowledgeBase kb(*a);
   heed::CountOptions small;
-  small.max_states_per_layer = 20000;
+  small.max_states = 20000;
   const auto c = heed::count_sequences(kb, true, small);
-  if (c.exact() && c.value == 0) std::abort();  // the loader refuses cyclic physics
+  if (c.exact() && c.digits == "0") std::abort();  // the loader refuses cyclic physics
   return 0;
 }

@@ -11,11 +11,10 @@
 
 namespace heed {
 
-/// "exact", "approximate", "estimate" or "upper_bound".
+/// "exact", "estimate" or "upper_bound".
 inline const char* count_kind(const SequenceCount& c) {
   switch (c.kind) {
     case SequenceCount::Kind::Exact: return "exact";
-    case SequenceCount::Kind::Approximate: return "approximate";
     case SequenceCount::Kind::Estimate: return "estimate";
     case SequenceCount::Kind::UpperBound: return "upper_bound";
   }
@@ -30,7 +29,8 @@ inline nlohmann::json json_of_log10(double log10_value) {
 }
 
 /// Sets j[key] to the count and j[key + "_kind"] to its kind. An exact count is exact: a JSON
-/// integer up to 2^53 (what every JSON reader holds exactly), above it a string of digits.
+/// integer up to 2^53 (what every JSON reader holds exactly), above it a string of all its
+/// digits (with its log10 in j[key + "_log10"]).
 /// Any other count is a number (a double; beyond a double's range, a string in scientific
 /// notation), with its log10 in j[key + "_log10"]. An estimate also has its 95% confidence
 /// interval (j[key + "_interval"], low and high), the relative half-width
@@ -39,8 +39,12 @@ inline nlohmann::json json_of_log10(double log10_value) {
 inline void put_count(nlohmann::json& j, const std::string& key, const SequenceCount& c) {
   constexpr u128 kExactInJson = u128{1} << 53;
   if (c.exact()) {
-    if (c.value <= kExactInJson) j[key] = static_cast<std::uint64_t>(c.value);
-    else j[key] = to_decimal(c.value);
+    if (c.fits_u128() && c.value <= kExactInJson) {
+      j[key] = static_cast<std::uint64_t>(c.value);
+    } else {
+      j[key] = c.digits;
+      j[key + "_log10"] = c.log10;
+    }
   } else {
     j[key] = json_of_log10(c.log10);
     j[key + "_log10"] = c.log10;
