@@ -277,7 +277,7 @@ class SplitCounter {
     if (parts.size() > 1) {
       result = fact_[m];
       for (const PartSet& c : parts) {
-        result /= fact_[c.size()];  // exact: the partial quotients are multinomial coefficients
+        result /= fact_[c.size()];  // exact: what is left of |S|! still holds |C|! for each C to come
         result *= count(c);
       }
     } else {
