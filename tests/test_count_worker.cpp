@@ -40,14 +40,8 @@ std::vector<PartSet> ladder(std::size_t len) {
   return pred;
 }
 
-/// 40 parts below, 40 above, each above part after three neighbours below (in a ring):
-/// beyond the exact recursion's budget, so it is estimated.
-std::vector<PartSet> crown() {
-  std::vector<PartSet> pred(80);
-  for (std::size_t i = 0; i < 40; ++i)
-    for (std::size_t d = 0; d < 3; ++d) pred[40 + i].insert((i + d) % 40);
-  return pred;
-}
+/// The crown of three: beyond the exact recursion's budget, so it is estimated.
+std::vector<PartSet> crown() { return test::crown(40, 3); }
 
 TEST(CountWorker, CountsBothRelationsExactly) {
   CountWorker w;

@@ -112,12 +112,8 @@ TEST(Counting, GeneratedTwentyFiveWithAdviceIsExact) {
 
 TEST(Counting, BeyondTheLimitIsALabelledBound) {
   // 80 parts as a crown: each upper part rests on two neighbours below; connected, with no
-  // part before or after all others, and far too many downsets to enumerate.
-  std::vector<PartSet> pred(80);
-  for (std::size_t i = 0; i < 40; ++i) {
-    pred[40 + i].insert(i);
-    pred[40 + i].insert((i + 1) % 40);
-  }
+  // part before or after all others, and more sets of parts than a budget of 10 000.
+  const auto pred = test::crown(40, 2);
   auto c = count_sequences(pred, CountOptions{.max_states = 10'000, .max_samples = 0});
   EXPECT_EQ(c.kind, SequenceCount::Kind::UpperBound);
   EXPECT_EQ(c.text().rfind("at most ", 0), 0u) << c.text();
@@ -131,11 +127,7 @@ TEST(Counting, BeyondTheLimitIsALabelledBound) {
 // The crown with sampling allowed (the default) is counted exactly: the recursion splits it
 // into paths, which it counts in few sets of parts.
 TEST(Counting, TheCrownIsCountedExactlyByTheRecursion) {
-  std::vector<PartSet> pred(80);
-  for (std::size_t i = 0; i < 40; ++i) {
-    pred[40 + i].insert(i);
-    pred[40 + i].insert((i + 1) % 40);
-  }
+  const auto pred = test::crown(40, 2);
   const auto c = count_sequences(pred);
   ASSERT_TRUE(c.exact()) << c.text();
   EXPECT_LT(c.states, 400'000u);
@@ -144,19 +136,10 @@ TEST(Counting, TheCrownIsCountedExactlyByTheRecursion) {
   EXPECT_GT(c.log10, 2 * std::lgamma(41.0) / std::log(10.0));
 }
 
-/// 40 parts below, 40 above, each above part after three neighbours below (in a ring): too
-/// many sets of parts for the exact recursion's budget.
-std::vector<PartSet> crown_of_three() {
-  std::vector<PartSet> pred(80);
-  for (std::size_t i = 0; i < 40; ++i)
-    for (std::size_t d = 0; d < 3; ++d) pred[40 + i].insert((i + d) % 40);
-  return pred;
-}
-
 // Beyond the budget: an estimate with its interval, the same for the same seed and different
 // for another.
 TEST(Counting, BeyondTheBudgetIsASeededEstimate) {
-  const auto pred = crown_of_three();
+  const auto pred = test::crown(40, 3);  // too many sets of parts for the exact recursion's budget
   const CountOptions small{.max_states = 20'000};  // the budget spent sooner: the same kind of answer
   const auto c = count_sequences(pred, small);
   ASSERT_EQ(c.kind, SequenceCount::Kind::Estimate) << c.text();

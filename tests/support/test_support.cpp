@@ -54,6 +54,13 @@ Assembly builtin(const std::string& name) {
   return std::move(a).value();
 }
 
+std::vector<PartSet> crown(std::size_t half, std::size_t below) {
+  std::vector<PartSet> pred(2 * half);
+  for (std::size_t i = 0; i < half; ++i)
+    for (std::size_t d = 0; d < below; ++d) pred[half + i].insert((i + d) % half);
+  return pred;
+}
+
 std::vector<nlohmann::json> json_lines(const std::string& out) {
   std::vector<nlohmann::json> v;
   std::istringstream in(out);

@@ -29,6 +29,10 @@ void expect_golden(const std::string& name, const std::string& actual);
 /// A built-in assembly, loaded or failing the test.
 Assembly builtin(const std::string& name);
 
+/// A crown of 2 x `half` parts: upper part i (half + i) comes after the `below` lower parts
+/// i, i+1, ... (in a ring). Connected, with no part before or after all others.
+std::vector<PartSet> crown(std::size_t half, std::size_t below);
+
 /// One JSON object per non-empty line of `out` (the REPL's and translate's --json output).
 std::vector<nlohmann::json> json_lines(const std::string& out);
 
