@@ -243,7 +243,7 @@ TEST(Counting, AFenceHasEulersZigzagNumberOfSequences) {
   ASSERT_TRUE(c.exact()) << c.text();
   EXPECT_EQ(c.digits, "6053285248188621896314383785111649088103498225146815121");
   EXPECT_GT(c.states, 0u);
-  EXPECT_LT(c.states, 5000u);  // sets of parts counted: a fence splits into two fences
+  EXPECT_LT(c.states, 10'000u);  // a fence splits into two fences: its sets are its intervals
 }
 
 // The recursion against a plain programme over downsets (written here, in 128 bits) on random

@@ -236,10 +236,18 @@ std::size_t first_member(const PartSet& s) {
 /// Hankala, Niinimäki and Koivisto (IJCAI 2016): every subproblem (a set S of parts, with the
 /// order among them) is decomposed before it is split. A part comparable with all others of S
 /// has one place and is set aside; independent components are counted apart and interleaved
-/// (|S|! / prod |C|!); a connected rest is split by the part that comes first (or last,
-/// whichever has fewer candidates): e(S) = sum over the minimal x of e(S - x). Each set is
+/// (|S|! / prod |C|!); a connected rest is split by the part that comes first,
+/// e(S) = sum over the minimal x of e(S - x), or by the part that comes last. Each set is
 /// counted once. On sparse relations the components split off early, and the sets counted
 /// are far fewer than the downsets a programme over downsets visits.
+///
+/// The direction is kept through a turn: choosing it afresh at each set visits convex sets,
+/// many more than either direction's (48 times more on a generated assembly of 60 parts).
+/// Which direction needs fewer sets depends on the relation (on six generated assemblies of
+/// 60 and 128 parts with advice, either won, by up to 70 times), so the two take turns with a
+/// doubling allowance of new sets, sharing what they counted (a set's count does not depend
+/// on the direction), until one finishes or the budget is spent: the better one gets about
+/// half the budget, whichever it is.
 class SplitCounter {
  public:
   SplitCounter(const std::vector<PartSet>& below, std::size_t budget, Factorials& fact, const std::atomic<bool>* cancel)
@@ -251,10 +259,17 @@ class SplitCounter {
   }
   /// The count of all parts, or nothing when it needs more than `budget` sets.
   std::optional<Big> run() {
-    try {
-      return Big(count(PartSet::first_n(below_.size())));
-    } catch (const OverBudget&) {
-      return std::nullopt;
+    const PartSet all = PartSet::first_n(below_.size());
+    for (std::size_t allowance = 1024;; allowance *= 2) {
+      for (const bool from_first : {true, false}) {
+        from_first_ = from_first;
+        stop_at_ = std::min(budget_, memo_.size() + allowance);
+        try {
+          return Big(count(all));
+        } catch (const OverBudget&) {
+          if (memo_.size() >= budget_) return std::nullopt;
+        }
+      }
     }
   }
   std::size_t states() const { return memo_.size(); }
@@ -281,19 +296,15 @@ class SplitCounter {
         result *= count(c);
       }
     } else {
-      PartSet first, last;
+      const std::vector<PartSet>& before = from_first_ ? below_ : above_;
       set.for_each([&](std::size_t x) {
-        if (!below_[x].intersects(set)) first.insert(x);
-        if (!above_[x].intersects(set)) last.insert(x);
-      });
-      const PartSet& ends = first.size() <= last.size() ? first : last;
-      ends.for_each([&](std::size_t x) {
+        if (before[x].intersects(set)) return;  // not first (not last)
         PartSet smaller = set;
         smaller.erase(x);
         result += count(smaller);
       });
     }
-    if (memo_.size() >= budget_) throw OverBudget{};
+    if (memo_.size() >= stop_at_) throw OverBudget{};
     if ((memo_.size() & 1023) == 0) check_cancel(cancel_);
     return memo_.emplace(set, std::move(result)).first->second;
   }
@@ -322,6 +333,8 @@ class SplitCounter {
   std::vector<PartSet> above_, related_;
   const std::atomic<bool>* cancel_;
   std::size_t budget_;
+  std::size_t stop_at_ = 0;  ///< this turn's limit on the sets counted
+  bool from_first_ = true;   ///< this turn's direction
   std::unordered_map<PartSet, Big, PartSetHash> memo_;
   Factorials& fact_;
   const Big one_ = 1;
