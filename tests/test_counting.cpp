@@ -124,8 +124,8 @@ TEST(Counting, BeyondTheLimitIsALabelledBound) {
   EXPECT_NE(c.text().find(" and at least "), std::string::npos) << c.text();
 }
 
-// The crown with sampling allowed (the default) is counted exactly: the recursion splits it
-// into paths, which it counts in few sets of parts.
+// With the default budget the crown is counted exactly: once its first part is placed, the
+// ring is a path, and a path keeps splitting into shorter ones.
 TEST(Counting, TheCrownIsCountedExactlyByTheRecursion) {
   const auto pred = test::crown(40, 2);
   const auto c = count_sequences(pred);
@@ -226,8 +226,9 @@ TEST(Counting, IndependentChainsGiveTheMultinomialExactly) {
 }
 
 // A fence (p1 < p2 > p3 < p4 ...) is connected and has no part before or after all others,
-// so only the recursion over sets counts it: its sequences are the alternating permutations,
-// Euler's zigzag numbers (OEIS A000111): 61 for 6 parts, and for 50 a number of 55 digits.
+// so beyond 20 parts only the recursion over sets counts it: its sequences are the alternating
+// permutations, Euler's zigzag numbers (OEIS A000111): 61 for 6 parts, and for 50 a number of
+// 55 digits.
 TEST(Counting, AFenceHasEulersZigzagNumberOfSequences) {
   auto fence = [](std::size_t n) {
     std::vector<PartSet> pred(n);
