@@ -102,7 +102,7 @@ TEST_F(Cranfield, SoftAdviceNeverContradictsAndIsReportedWhenImpossible) {
   ASSERT_EQ(r.unsatisfiable.size(), 1u);
   EXPECT_EQ(describe(a, r.unsatisfiable[0]), "before(spacer, shaft) [soft, w=0.25]");
   // soft advice does not change the count
-  EXPECT_EQ(to_decimal(count_sequences(kb, true).value), "756");  // 840 with shaft before spacer (brute force)
+  EXPECT_EQ(count_sequences(kb, true).digits, "756");  // 840 with shaft before spacer (brute force)
   EXPECT_EQ(kb.part_constraint_count(), 2u);
 }
 

@@ -68,17 +68,18 @@ TEST(Terminal, CtrlCClearsTheLine) {
 // When the trainer settled, the new prompt was written after the
 // half-typed line ("heed [adapting]> red befheed [ready]> red bef"), and at start-up after
 // the old prompt ("heed [adapting]> heed [ready]>"). The prompt changes in place. At 4
-// episodes a second the trainer needs seconds to settle, long after the keys are typed; and
-// whenever it settles, the screen must end the same way, so the test waits on output only.
+// episodes a second the trainer needs about 5 s to settle (21 episodes), long after the keys
+// are typed; and whenever it settles, the screen must end the same way, so the test waits on
+// output only.
 TEST(Terminal, ThePromptChangesInPlaceKeepingTheHalfTypedLine) {
   test::TempDir state;
-  // Start-up first (it may settle before the first prompt shows, if the machine is slow),
-  // then new advice at 2 episodes a second: the trainer settles more than 10 s after the
-  // advice, so "red bef" is on the line when it does, however loaded the machine is.
-  Pty t(state.path(), {"--pace", "4"});
+  // Start-up at full speed, then new advice at 4 episodes a second: the trainer settles about
+  // 5 s after the advice, and "red bef" is typed as soon as the prompt after the answer shows
+  // (its echo takes milliseconds), so it is on the line when the trainer settles.
+  Pty t(state.path());
   ASSERT_TRUE(t.wait_for("heed [ready]> ")) << t.screen();
-  ASSERT_TRUE(t.type(":pace 2\r"));
-  ASSERT_TRUE(t.wait_after("training at 2 episodes per second", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.type(":pace 4\r"));
+  ASSERT_TRUE(t.wait_after("training at 4 episodes per second", t.last_match())) << t.screen();
   ASSERT_TRUE(t.type("the spacer before the lever\r"));
   ASSERT_TRUE(t.wait_after("understood:", t.last_match())) << t.screen();
   ASSERT_TRUE(t.wait_after("heed [adapting]> ", t.last_match())) << t.screen();
@@ -109,9 +110,9 @@ TEST(Terminal, ThePromptChangesInPlaceKeepingTheHalfTypedLine) {
 
 TEST(Terminal, AtStartUpThePromptChangesInPlace) {
   test::TempDir state;
-  // At one episode a second the trainer settles 21 s after it starts: long after the first
-  // prompt shows, even on a loaded machine.
-  Pty t(state.path(), {"--pace", "1"});
+  // At 4 episodes a second the trainer settles about 5 s after it starts: long after the first
+  // prompt shows (0.11-0.14 s under ASan with the machine loaded, 2026-12-15).
+  Pty t(state.path(), {"--pace", "4"});
   ASSERT_TRUE(t.wait_for("heed [adapting]> ")) << t.screen();
   ASSERT_TRUE(t.wait_after("heed [ready]> ", t.last_match())) << t.screen();
   const auto screen = test::render_terminal(t.screen());
@@ -121,22 +122,26 @@ TEST(Terminal, AtStartUpThePromptChangesInPlace) {
   EXPECT_EQ(t.wait_exit(), 0);
 }
 
-// On a big assembly the count takes seconds: the answer comes at once and says so, and the
-// count is printed above the prompt when it is ready, without a key pressed.
+// On a big assembly (more parts than a count made at once may have) the answer comes at once
+// and says "counting…", and the count is printed above the prompt when it is ready, without a
+// key pressed. Here the count is exact and takes milliseconds on the worker (0.26 s for the
+// whole session under ASan), so the test is about the announcement: the estimate it counted
+// before took 13 to 18 s under ASan, a large part of a wait's minute on a loaded machine.
 TEST(Terminal, ACountThatTakesLongerIsPrintedWhenReady) {
   test::TempDir state;
   const std::string file = state.file("big.toml");
-  auto g = test::run_heed({"generate", "--parts", "128", "--kinds", "8", "--seed", "4", "--output", file});
+  auto g = test::run_heed({"generate", "--parts", "128", "--kinds", "8", "--seed", "4", "--relations", "0.5", "--output", file});
   ASSERT_EQ(g.status, 0) << g.err;
   Pty t(state.path(), {"-a", file});
   ASSERT_TRUE(t.wait_for("Type advice in plain English")) << t.screen();
   ASSERT_TRUE(t.wait_prompt()) << t.screen();
   ASSERT_TRUE(t.type("blue_plate1 before red_peg1\r"));
   ASSERT_TRUE(t.wait_after("sequences left: counting\u2026", t.last_match())) << t.screen();
-  // the advice alone leaves a number of 216 digits, counted exactly; with physics, an estimate
-  ASSERT_TRUE(t.wait_after("sequences left: 1.928e+215 (exact, 216 digits) (\u2248 ", t.last_match())) << t.screen();
-  ASSERT_TRUE(t.wait_after("% at 95% confidence", t.last_match())) << t.screen();
-  ASSERT_TRUE(t.wait_after("physically possible)", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.wait_after("sequences left: 1.928e+215 (exact, 216 digits) (1.031e+196 (exact, 197 digits) of them "
+                           "physically possible)",
+                           t.last_match()))
+      << t.screen();
+  ASSERT_TRUE(t.wait_prompt()) << t.screen();
   ASSERT_TRUE(t.type(":quit\r"));
   EXPECT_EQ(t.wait_exit(), 0);
 }
