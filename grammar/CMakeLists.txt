@@ -1,8 +1,39 @@
 # heed_grammar: the Constraint Translator (Boost.Spirit X3). Nothing outside this folder
 # includes Spirit headers: the one public header is include/grammar/translator.hpp.
 # advice.cpp is the only translation unit that instantiates the grammar.
+
+# The English lexicon (english.hpp), generated at build time from WordNet (wordnet-base) and
+# Hunspell's en_US dictionary (hunspell-en-us) into two sorted tables: nothing is loaded when
+# Heed starts, and nothing of either package is needed to run it.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(HEED_WORDNET_DIR /usr/share/wordnet CACHE PATH "WordNet's dictionary files (index.noun, verb.exc, ...)")
+set(HEED_HUNSPELL_DIC /usr/share/hunspell/en_US.dic CACHE FILEPATH "Hunspell's en_US word list")
+foreach(needed ${HEED_WORDNET_DIR}/index.noun ${HEED_WORDNET_DIR}/data.noun ${HEED_HUNSPELL_DIC})
+  if(NOT EXISTS ${needed})
+    message(FATAL_ERROR "${needed} is missing: the English lexicon is made from Debian's wordnet-base and "
+                        "hunspell-en-us (scripts/install-deps installs them)")
+  endif()
+endforeach()
+set(HEED_WORDNET_FILES)
+foreach(pos noun verb adj adv)
+  list(APPEND HEED_WORDNET_FILES ${HEED_WORDNET_DIR}/index.${pos} ${HEED_WORDNET_DIR}/${pos}.exc)
+endforeach()
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/english_data.cpp
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_english.py ${HEED_WORDNET_DIR}
+          ${HEED_HUNSPELL_DIC} ${CMAKE_CURRENT_BINARY_DIR}/english_data.cpp
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_english.py ${HEED_WORDNET_FILES} ${HEED_WORDNET_DIR}/data.noun
+          ${HEED_HUNSPELL_DIC}
+  COMMENT "Making the English lexicon from WordNet and Hunspell"
+  VERBATIM)
+# Its word list is one long string literal (longer than the 65,536 characters the standard
+# promises; gcc and clang take it).
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/english_data.cpp PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
+
 add_library(heed_grammar
   advice.cpp
+  english.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/english_data.cpp
   front.cpp
   normalise.cpp
   paraphrase.cpp

@@ -188,6 +188,19 @@ Vocabulary make_vocabulary(const Assembly& a) {
     }
     v.kinds[static_cast<std::size_t>(h)].parts = v.kinds[static_cast<std::size_t>(h)].parts | v.kinds[k].parts;
   }
+  const std::size_t part_kinds = v.kinds.size();
+  // Collective names ([[group]]): every part listed, in the singular too ("the hardware",
+  // "the electronics"). Declared, so they win over a plural made from a head noun.
+  for (const Group& g : a.groups) {
+    PartSet members;
+    for (auto i : g.parts) members.insert(i);
+    std::vector<std::string> names{clean_phrase(g.name)};
+    for (const auto& syn : g.synonyms) names.push_back(clean_phrase(syn));
+    for (const auto& name : names) {
+      v.kinds.push_back({name, name, members});
+      add_noun(name, {static_cast<int>(v.kinds.size() - 1), true});
+    }
+  }
   for (std::size_t k = 0; k < v.kinds.size(); ++k) {
     // A name for a group ("the bottom row") means all its parts, as a plural does.
     const auto sp = v.kinds[k].singular.rfind(' ');
@@ -197,7 +210,7 @@ Vocabulary make_vocabulary(const Assembly& a) {
   }
   // "the small one", "the round ones", "the big": the first word of a two-word name, when it
   // is no colour and names one kind only.
-  const std::size_t with_heads = v.kinds.size();
+  const std::size_t with_heads = part_kinds;  // not the groups: "the mounting" is no part
   for (std::size_t k = 0; k < with_heads; ++k) {
     const auto sp = v.kinds[k].singular.find(' ');
     if (sp == std::string::npos) continue;
@@ -241,35 +254,6 @@ Vocabulary make_vocabulary(const Assembly& a) {
   add_table(v.known_words, lexicon::kActionVerbs);
   add_table(v.known_words, lexicon::kActionGerunds);
   add_table(v.known_words, lexicon::kOtherWords);
-  // Verb forms: placing, placed, places -> place; fitted -> fit.
-  auto regular_forms = [](const std::string& b) {
-    std::vector<std::string> f;
-    auto vowel = [](char c) { return std::string_view("aeiou").find(c) != std::string_view::npos; };
-    const std::size_t n = b.size();
-    const bool ends_y = n >= 2 && b[n - 1] == 'y' && !vowel(b[n - 2]);
-    const bool ends_e = n >= 2 && b[n - 1] == 'e' && b[n - 2] != 'e';
-    std::size_t vowel_groups = 0;
-    for (std::size_t i = 0; i < n; ++i) vowel_groups += vowel(b[i]) && (i == 0 || !vowel(b[i - 1]));
-    const bool cvc = n >= 3 && !vowel(b[n - 1]) && vowel(b[n - 2]) && !vowel(b[n - 3]) && vowel_groups == 1 &&
-                     std::string_view("wxy").find(b[n - 1]) == std::string_view::npos;
-    const std::string stem = cvc ? b + b[n - 1] : b;
-    const bool sibilant = b.ends_with("s") || b.ends_with("x") || b.ends_with("z") || b.ends_with("ch") || b.ends_with("sh");
-    f.push_back(ends_y ? b.substr(0, n - 1) + "ies" : sibilant ? b + "es" : b + "s");
-    f.push_back(ends_y ? b.substr(0, n - 1) + "ied" : ends_e ? b + "d" : stem + "ed");
-    f.push_back(ends_e ? b.substr(0, n - 1) + "ing" : stem + "ing");
-    if (cvc) {
-      f.push_back(b + "ed");
-      f.push_back(b + "ing");
-    }
-    return f;
-  };
-  for (std::string_view base : phrases::kVerbs)
-    for (const auto& form : regular_forms(std::string(base))) v.forms.emplace(form, std::string(base));
-  for (const auto& [form, base] : phrases::kIrregular) v.forms[std::string(form)] = std::string(base);
-  for (const auto& [form, base] : v.forms) {
-    (void)base;
-    v.known_words.push_back(form);
-  }
   for (std::string_view base : phrases::kVerbs) v.known_words.emplace_back(base);
   for (const auto& [british, american] : phrases::kSpellings) {
     v.known_words.emplace_back(british);
@@ -294,6 +278,9 @@ Vocabulary make_vocabulary(const Assembly& a) {
   std::stable_sort(v.rewrites.begin(), v.rewrites.end(),
                    [](const auto& x, const auto& y) { return x.first.size() > y.first.size(); });
   for (std::size_t i = 0; i < v.rewrites.size(); ++i) v.rewrites_by_first[v.rewrites[i].first.front()].push_back(i);
+  for (const auto& [pattern, replacement] : v.rewrites) v.pattern_words.insert(pattern.begin(), pattern.end());
+  for (std::string_view b : phrases::kVerbs) v.base_verbs.emplace(b);
+  for (std::string_view q : phrases::kQuietWords) v.base_verbs.emplace(q);
   for (std::string_view q : phrases::kQuietWords) v.quiet.emplace(q);
   for (std::string_view q : phrases::kReportedWords) v.quiet.emplace(q);
   // The assembly's own words are never dropped or rewritten.

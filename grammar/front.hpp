@@ -3,6 +3,7 @@
 // normalisation of a sentence (lower case, one space between words, columns kept), and
 // parse_advice(), which runs the Spirit X3 parser compiled in advice.cpp. No Spirit here.
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -40,13 +41,13 @@ struct Vocabulary {
   std::vector<std::string> known_words;
   /// The assembly's own words (colours, names): preferred in suggestions.
   std::vector<std::string> assembly_words;
-  /// Every lexicon word and inflected form (kVerbs, kIrregular) -> the word the rules read.
-  std::unordered_map<std::string, std::string> forms;
   /// The phrase rewrites, longest first: pattern words -> replacement words.
   std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> rewrites;
   /// First word of a pattern -> the rewrites that start with it, longest first.
   std::unordered_map<std::string, std::vector<std::size_t>> rewrites_by_first;
   std::unordered_set<std::string> quiet;  ///< words dropped without comment
+  std::unordered_set<std::string> pattern_words;  ///< every word of a phrase rewrite, as written there
+  std::unordered_set<std::string> base_verbs;     ///< kVerbs and the quiet words: inflections are read as these
   std::size_t part_count = 0;
   /// "say for example '...'", in this assembly's own words (for sentences not understood).
   std::string example_hint;
@@ -68,6 +69,7 @@ struct Word {
   bool known = true;               ///< a word of the lexicon or the assembly (after correction)
   bool canonical = false;          ///< produced by a phrase rewrite: never dropped
   bool adjective = false;          ///< an instance adjective before a part ("the top plate")
+  std::uint8_t english = 0;        ///< an English word the grammar does not read: its english::Flag bits
 };
 
 /// A lexed sentence: its words, and what lexing read differently ("read 'purpel' as 'purple'").
@@ -94,6 +96,10 @@ struct Normalised {
   std::vector<std::string> ignored;   ///< original words dropped as carrying no ordering meaning
   std::vector<std::string> readings;  ///< words read as another known word
   std::vector<Word> unknown;          ///< words neither the lexicon nor the assembly knows
+  /// Words that change what a sentence means but that the grammar cannot read where they
+  /// stand ("immediately after": adjacency, which Heed does not represent), with the reason:
+  /// the line is refused, never read without them.
+  std::vector<std::pair<Word, std::string>> unread;
 
   /// The original words behind text[begin, end).
   std::string original_slice(std::size_t begin, std::size_t end) const {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 
+#include "english.hpp"
 #include "front.hpp"
 #include "lexicon.hpp"
 #include "phrases.hpp"
@@ -206,6 +207,33 @@ std::size_t typo_limit(std::size_t length) { return length <= 2 ? 0 : length <= 
 
 }  // namespace
 
+/// The one part or colour word of the assembly that `word`, an English word standing where a
+/// reference does (after a determiner, a number, an instance adjective or a colour, or before a
+/// part noun or "ones"), is one edit from; nothing when there is none or more than one.
+std::optional<std::string> typo_in_reference(const std::string& word, const std::vector<Word>& before,
+                                             const std::string* next, const Vocabulary& v) {
+  if (word.size() < 3) return std::nullopt;
+  static constexpr std::string_view kBefore[] = {"the", "a", "an", "one", "all", "both", "each", "every", "two",
+                                                 "three", "four", "five", "six", "other", "another"};
+  const std::string prev = before.empty() ? std::string() : before.back().text;
+  const std::string nx = next == nullptr ? std::string() : lower_ascii(*next);
+  const bool in_reference = contains(kBefore, prev) || contains(phrases::kInstanceAdjectives, prev) ||
+                            std::find(v.colours.begin(), v.colours.end(), prev) != v.colours.end() ||
+                            is_assembly_word(v, nx) || nx == "one" || nx == "ones";
+  if (!in_reference) return std::nullopt;
+  std::vector<std::string> found;
+  for (const auto& a : v.assembly_words) {
+    if (a.size() < 3 || a == word || a.size() + 1 < word.size() || word.size() + 1 < a.size()) continue;
+    if (edit_distance(word, a) != 1) continue;
+    if (std::find(found.begin(), found.end(), a) == found.end()) found.push_back(a);
+  }
+  if (found.size() == 2 && (found[0] + "s" == found[1] || found[1] + "s" == found[0]))
+    found = {word.back() == 's' ? (found[0].size() > found[1].size() ? found[0] : found[1])
+                                : (found[0].size() < found[1].size() ? found[0] : found[1])};
+  if (found.size() != 1) return std::nullopt;
+  return found.front();
+}
+
 Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
   if (s.size() > kMaxSentenceBytes) {
     Diagnostic d;
@@ -236,13 +264,31 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
           x = *sp;
           if (is_assembly_word(v, x)) return true;
         }
-        if (auto f = v.forms.find(x); f != v.forms.end()) {
-          x = f->second;
-          return true;
-        }
+        // An inflected form of a verb the rules name: "placing", "fitted", "went", "has"
+        // (WordNet's morphology), unless a phrase rule names the form itself ("in the beginning").
+        if (!v.pattern_words.count(x) && !v.quiet.count(x))
+          for (const auto& base : english::bases(x, english::kVerb))
+            if (base != x && v.base_verbs.count(base)) {
+              x = base;
+              return true;
+            }
         return is_known(v, x);
       };
-      if (!read(word.text)) {
+      // An ordinary English word (WordNet, Hunspell) that the grammar does not read: a common
+      // one is taken as it is; a rare one may still be a typo of a word with meaning.
+      const bool read_as_known = read(word.text);
+      const std::uint8_t english_flags = read_as_known ? 0 : english::classify(word.text);
+      if ((english_flags & english::kCommon) && !read_as_known) {
+        // In a reference ("top plat last", "the bleu ones") a word one letter from a part or
+        // colour of the assembly is a typo of it, though English: it is said as a reading.
+        const std::string* next = (&r + 1 < raw->data() + raw->size()) ? &(&r + 1)->text : nullptr;
+        if (auto typo = typo_in_reference(word.text, out.words, next, v)) {
+          out.readings.push_back(fmt::format("read '{}' as '{}'", w, *typo));
+          word.text = *typo;
+        } else {
+          word.english = english_flags;
+        }
+      } else if (!read_as_known) {
         // A typo: the one known word it is close to, preferring words with meaning, and a
         // swap of two neighbouring letters ("teh", "frist") over other edits.
         const std::size_t limit = typo_limit(word.text.size());
@@ -275,7 +321,7 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
         std::vector<std::string> meaningful;
         for (const auto& c : candidates) {
           std::string base = c;
-          if (auto f = v.forms.find(c); f != v.forms.end()) base = f->second;
+          read(base);
           if (is_meaningful(v, base) && std::find(meaningful.begin(), meaningful.end(), base) == meaningful.end())
             meaningful.push_back(base);
         }
@@ -310,7 +356,9 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
                                       join_quoted(meaningful, " or ")));
         }
         std::string chosen = meaningful.empty() ? (candidates.empty() ? std::string() : candidates.front()) : meaningful[0];
-        if (chosen.empty()) {
+        if (english_flags != 0 && meaningful.empty()) {
+          word.english = english_flags;  // a rare English word, not a typo of a word that matters
+        } else if (chosen.empty()) {
           word.known = false;
         } else {
           out.readings.push_back(fmt::format("read '{}' as '{}'", w, chosen));
@@ -328,6 +376,65 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
   }
   return out;
 }
+
+namespace {
+
+/// Open-class words that change what a sentence means (adjacency, time, exclusivity,
+/// position): never skipped. If the grammar does not read them where they stand, the line is
+/// refused rather than read without them.
+constexpr std::string_view kNeverSkipped[] = {
+    "immediately", "directly", "straight", "adjacent", "adjacently", "consecutive", "consecutively", "together",
+    "simultaneously", "previous", "previously", "preceding", "subsequent", "subsequently", "former", "latter",
+    "opposite", "alone", "unless", "without", "instead", "neither", "nor", "alternately", "alternating",
+    "alternate", "early", "earliest", "late", "latest", "soon", "soonest", "eventually", "finally", "initially",
+    "lastly", "firstly", "secondly", "thirdly", "half", "single", "none", "nothing", "nobody", "several", "few",
+    "many", "most", "some", "any", "more", "less", "fewer", "least", "twice", "reversed", "backwards",
+    "backward", "swapped", "inverse", "sequentially", "beside", "besides", "near", "far", "middle", "halfway",
+    "meanwhile", "during", "while", "whilst", "whenever", "wherever", "whichever", "upper", "lower", "outer",
+    "inner", "penultimate", "ultimate", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
+    "ninth", "tenth", "last", "next", "nearest", "furthest", "beforehand", "afterwards", "afterward", "later",
+    "earlier", "prior", "forward", "forwards", "ahead", "behind", "beyond", "below", "above", "under", "over",
+};
+
+enum class EnglishRole { Skipped, MaybeAPart, ChangesTheMeaning };
+
+/// What an English word the grammar does not read ("tiny", "regarding", "installation") is to
+/// the sentence: skipped, with the other words without ordering meaning; perhaps a part the
+/// assembly does not have (a colour, or a noun at the head of a reference: "the magenta peg",
+/// "the tiny spring"), which the translator refuses next to a reference; or a word that
+/// changes the meaning (kNeverSkipped), which it always refuses.
+EnglishRole english_role(const std::vector<Word>& out, std::size_t at, const Vocabulary& v) {
+  const Word& x = out[at];
+  if (contains(kNeverSkipped, x.text)) return EnglishRole::ChangesTheMeaning;
+  if (x.english & english::kColour) return EnglishRole::MaybeAPart;
+  if (!(x.english & english::kNoun)) return EnglishRole::Skipped;
+  // A noun inside a reference: after a determiner, a number, a colour or an adjective.
+  // Back over other English words of the same phrase ("the flux capacitor").
+  std::size_t prev = at;
+  while (prev > 0 && (out[prev - 1].text.empty() || (out[prev - 1].english != 0 &&
+                                                     (out[prev - 1].english & (english::kNoun | english::kAdjective)))))
+    --prev;
+  if (prev == 0) return EnglishRole::Skipped;
+  const Word& p = out[prev - 1];
+  static constexpr std::string_view kDeterminers[] = {"the", "a", "an", "one", "all", "every", "each", "both", "this",
+                                                      "that", "these", "those", "other", "another", "two", "three",
+                                                      "four", "five", "six", "seven", "eight", "nine", "ten"};
+  const bool in_reference = contains(kDeterminers, p.text) || is_digits(p.text) ||
+                            std::find(v.colours.begin(), v.colours.end(), p.text) != v.colours.end();
+  if (!in_reference) return EnglishRole::Skipped;
+  std::size_t next = at + 1;
+  while (next < out.size() && out[next].text.empty()) ++next;
+  if (next == out.size()) return EnglishRole::MaybeAPart;
+  const Word& y = out[next];
+  // A modifier before a noun ("the metal washer", "the rubber seal"), or a noun with "of" after
+  // it ("the installation of the shaft"), is no part of its own.
+  const bool noun_follows = y.word && ((y.english & english::kNoun) || is_assembly_word(v, y.text) ||
+                                       y.text == "one" || y.text == "ones");
+  if (noun_follows || y.text == "of") return EnglishRole::Skipped;
+  return EnglishRole::MaybeAPart;
+}
+
+}  // namespace
 
 Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::size_t last, const Vocabulary& v) {
   std::vector<Word> w(lexed.words.begin() + static_cast<std::ptrdiff_t>(first),
@@ -382,6 +489,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     static constexpr std::string_view kAfterThePart[] = {"left", "right", "middle", "centre", "center", "top", "bottom"};
     if (w[i].adjective || !contains(kAfterThePart, t) || is_assembly_word(v, t)) continue;
     if (i + 1 < w.size() && is_noun_start(i + 1)) continue;
+    if (i + 1 < w.size() && (w[i + 1].text == "before" || w[i + 1].text == "after")) continue;  // "right before"
     std::size_t k = i;  // the last word of the part before the adjective
     if (w[k - 1].text == "the" && k >= 2) --k;
     if (k >= 1 && (w[k - 1].text == "of" || w[k - 1].text == "on" || w[k - 1].text == "at")) --k;
@@ -556,6 +664,12 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
         } else if (replacement.front() == "@soft") {
           n.soft = true;
           n.soft_words.push_back(slice(i, e));
+        } else if (replacement.front() == "@adjacent") {
+          n.unread.emplace_back(span, fmt::format("'{}' asks for two parts side by side in the sequence, with nothing "
+                                                  "in between, and Heed cannot promise that (it orders parts, it does "
+                                                  "not keep them together); say plain 'before' or 'after' if that is "
+                                                  "what you need",
+                                                  slice(i, e)));
         } else {
           for (const auto& r : replacement) {
             Word x = span;
@@ -870,7 +984,8 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     if (!run.empty()) n.ignored.push_back(run);
     run.clear();
   };
-  for (const Word& x : out) {
+  for (std::size_t at = 0; at < out.size(); ++at) {
+    const Word& x = out[at];
     if (x.text.empty()) continue;
     if (x.canonical || !x.word) {
       if (x.word || x.text != ",") flush();
@@ -879,6 +994,23 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     }
     if (!x.known) {
       n.unknown.push_back(x);
+      flush();
+      continue;
+    }
+    if (x.english != 0) {
+      switch (english_role(out, at, v)) {
+        case EnglishRole::Skipped:
+          run += run.empty() ? "" : " ";
+          run += lexed.original.substr(x.begin, x.end - x.begin);
+          continue;
+        case EnglishRole::MaybeAPart:
+          n.unknown.push_back(x);
+          break;
+        case EnglishRole::ChangesTheMeaning:
+          n.unread.emplace_back(x, fmt::format("'{}' may change what this means, and Heed cannot read it here",
+                                               lexed.original.substr(x.begin, x.end - x.begin)));
+          break;
+      }
       flush();
       continue;
     }

@@ -29,7 +29,8 @@ inline constexpr std::string_view kIsHosts[] = {"it", "that", "what", "there", "
                                                  "he", "she", "this", "everything", "nothing", "which", "one",
                                                  "whatever", "order", "sequence", "plan"};
 
-/// Base forms of the verbs that are inflected regularly (placing, placed, places, fitted).
+/// Verbs the rules name in their base form (their other forms are read by WordNet's
+/// morphology, english.hpp: placing, placed, fitted, went).
 inline constexpr std::string_view kVerbs[] = {
     "place",    "fit",     "mount",  "insert", "install", "add",     "attach",  "assemble", "slide",  "push",
     "press",    "seat",    "stack",  "load",   "torque",  "tighten", "screw",   "fasten",   "fix",    "join",
@@ -42,24 +43,8 @@ inline constexpr std::string_view kVerbs[] = {
     "clip",     "snap",    "plug",   "settle", "touch",   "deal",    "order",   "sequence", "stay",   "happen",
     "fancy",    "suit",    "care",   "ask",    "mean",    "misspeak", "change", "correct",  "check",  "insist",
     "explain",  "walk",    "define", "specify", "let",     "enter",   "stand",    "try",    "thank",
-};
-
-/// Irregular forms and the base form they stand for.
-inline constexpr std::pair<std::string_view, std::string_view> kIrregular[] = {
-    {"goes", "go"},     {"went", "go"},       {"gone", "go"},      {"going", "go"},     {"came", "come"},
-    {"comes", "come"},  {"coming", "come"},   {"puts", "put"},     {"putting", "put"},  {"sets", "set"},
-    {"setting", "set"}, {"built", "build"},   {"builds", "build"}, {"building", "build"}, {"did", "do"},
-    {"does", "do"},     {"done", "do"},       {"doing", "do"},     {"had", "have"},     {"has", "have"},
-    {"having", "have"}, {"got", "get"},       {"gotten", "get"},   {"gets", "get"},     {"getting", "get"},
-    {"took", "take"},   {"taken", "take"},    {"takes", "take"},   {"taking", "take"},  {"made", "make"},
-    {"makes", "make"},  {"making", "make"},   {"laid", "lay"},     {"lays", "lay"},     {"laying", "lay"},
-    {"held", "hold"},   {"brought", "bring"}, {"brings", "bring"}, {"bringing", "bring"}, {"stuck", "stick"},
-    {"sat", "sit"},     {"sitting", "sit"},   {"sits", "sit"},        {"meant", "mean"},
-    {"said", "say"},    {"says", "say"},      {"saying", "say"},   {"forgot", "forget"}, {"forgotten", "forget"},
-    {"misspoke", "misspeak"}, {"lets", "let"}, {"letting", "let"}, {"stood", "stand"},  {"fits", "fit"},
-    {"fitted", "fit"},  {"fitting", "fit"},   {"began", "begin"},  {"begun", "begin"},  {"begins", "begin"},  {"beginning", "beginning"},
-    {"drops", "drop"},  {"dropped", "drop"},  {"dropping", "drop"}, {"plugged", "plug"}, {"snapped", "snap"},
-    {"clipped", "clip"}, {"scrapped", "scrap"}, {"tries", "try"},  {"tried", "try"},
+    "begin",    "say",     "stick",  "lay",    "come",    "go",      "get",     "put",      "set",    "build",
+    "do",       "have",    "take",   "make",   "bring",   "misspeak",
 };
 
 /// British and American spellings: either form is read as the one the assembly uses.
@@ -135,10 +120,15 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     // relations
     {"in front of", "before"}, {"prior to", "before"}, {"ahead of", "before"}, {"earlier than", "before"},
     {"sooner than", "before"}, {"later than", "after"}, {"before than", "before"}, {"before of", "before"}, {"after of", "after"},
-    {"after than", "after"}, {"on top of", "after"}, {"right before", "before"}, {"just before", "before"},
-    {"directly before", "before"}, {"immediately before", "before"}, {"straight after", "after"},
-    {"right after", "after"}, {"just after", "after"}, {"directly after", "after"},
-    {"immediately after", "after"}, {"depend on", "after"}, {"underneath", "before"}, {"beneath", "before"},
+    {"after than", "after"}, {"on top of", "after"},
+    // adjacency, which Heed does not represent: refused with that reason (docs/grammar.md)
+    {"right before", "@adjacent"}, {"just before", "@adjacent"}, {"directly before", "@adjacent"},
+    {"immediately before", "@adjacent"}, {"straight after", "@adjacent"}, {"right after", "@adjacent"},
+    {"just after", "@adjacent"}, {"directly after", "@adjacent"}, {"immediately after", "@adjacent"},
+    {"straight before", "@adjacent"}, {"immediately followed by", "@adjacent"}, {"directly followed by", "@adjacent"},
+    {"back to back", "@adjacent"},
+    {"one after the other", "@adjacent"}, {"in a row", "@adjacent"}, {"with nothing in between", "@adjacent"},
+    {"nothing in between", "@adjacent"}, {"no gap", "@adjacent"}, {"depend on", "after"}, {"underneath", "before"}, {"beneath", "before"},
     {"below", "before"}, {"under", "before"}, {"above", "after"}, {"follow by", "then"},
     {"after which", "then"}, {"then after that", "then"}, {"and after that", "then"}, {"after this", "after that"},
     {"before this", "before that"}, {"till", "until"}, {"til", "until"}, {"untill", "until"},

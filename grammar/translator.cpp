@@ -3,6 +3,8 @@
 // the reference semantics in resolver.cpp. docs/grammar.md describes the whole pipeline.
 #include "grammar/translator.hpp"
 
+#include "english.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -245,8 +247,8 @@ Frame frame_of(const Lexed& lx) {
     std::size_t b = i;
     for (;;) {
       const auto t = at(b);
-      if (t == "i" && one_of(at(b + 1), {"meant", "mean", "misspeak", "say"})) {
-        b += at(b + 1) == "misspeak" ? 2 : 2;
+      if (t == "i" && one_of(at(b + 1), {"meant", "mean", "misspeak", "misspoke", "say"})) {
+        b += 2;
         if (at(b) == "wrong") ++b;
         if (at(b) == "about") {  // "I misspoke about the oil plug; it should go ..."
           f.spec_begin = b + 1;
@@ -310,7 +312,8 @@ const Word* unknown_in_reference(const Normalised& n, const Vocabulary& v) {
   for (const Word& u : n.unknown) {
     std::size_t k = 0;
     while (k < starts.size() && starts[k] < u.begin) ++k;
-    if (k < words.size() && names_one_part(words[k])) continue;
+    // A colour the assembly does not have is refused even before a noun that names one part.
+    if (k < words.size() && names_one_part(words[k]) && !(u.english & grammar::english::kColour)) continue;
     const bool next_ref = k < words.size() && is_ref_word(words[k]) && words[k] != "the" && words[k] != "a";
     const bool prev_ref = k > 0 && is_ref_word(words[k - 1]);
     if (next_ref || prev_ref) return &u;
@@ -357,6 +360,11 @@ Translation translate_advice(const grammar::Vocabulary& v, const grammar::Lexed&
   }
   t.ignored = norm->ignored;
   t.readings = norm->readings;
+  if (!norm->unread.empty()) {
+    const auto& [w, why] = norm->unread.front();
+    t.error = point_at(norm->original, w.column, w.end_column - w.column, why);
+    return t;
+  }
   if (!has_content(*norm, v)) {
     if (!norm->unknown.empty()) {
       t.error = unknown_word(*norm, norm->unknown.front(), v);

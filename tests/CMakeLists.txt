@@ -66,6 +66,7 @@ heed_add_test(test_gnuplot)
 heed_add_test(test_edit_distance)
 
 # heed_grammar
+heed_add_test(test_english INTERNALS LIBS heed_grammar)
 heed_add_test(test_normalise INTERNALS LIBS heed_grammar)
 heed_add_test(test_front INTERNALS LIBS heed_grammar)
 heed_add_test(test_resolver LIBS heed_grammar)
@@ -80,6 +81,14 @@ add_test(NAME Language.DevelopmentCorpus
 add_test(NAME Language.MeasuringOnlyCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
           ${CMAKE_CURRENT_SOURCE_DIR}/corpus/measure --max-wrong 0.03)
+# The broad corpus (tests/corpus/README.md): eight assemblies, 29 writers split by writer. Its
+# figures are far from the issue's goal (docs/grammar.md); these floors only stop them falling.
+add_test(NAME Language.BroadDevelopmentCorpus
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/dev --need 0.52 --max-wrong 0.025)
+add_test(NAME Language.BroadMeasuringOnlyCorpus
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/measure --need 0.49 --max-wrong 0.03)
 
 # heed_learn
 heed_add_test(test_rng INTERNALS LIBS heed_learn)

@@ -56,7 +56,9 @@ TEST(Assembly, BuiltinsAreTheShippedFiles) {
     const Assembly b = test::builtin(name);
     EXPECT_EQ(to_toml(*file), to_toml(b)) << name;
   }
-  EXPECT_EQ(builtin_assembly_names(), (std::vector<std::string>{"cranfield-cell", "cranfield", "gearbox", "pyramid"}));
+  EXPECT_EQ(builtin_assembly_names(),
+            (std::vector<std::string>{"bookshelf", "control-board", "cranfield-cell", "cranfield", "gearbox", "pyramid",
+                                      "shipping-box", "sink-unit", "wheel-hub"}));
 }
 
 TEST(Assembly, TomlRoundTrips) {
@@ -65,6 +67,40 @@ TEST(Assembly, TomlRoundTrips) {
   ASSERT_TRUE(again) << format_as(again.error());
   EXPECT_EQ(to_toml(*again), to_toml(a));
   EXPECT_EQ(again->physical, a.physical);
+}
+
+TEST(Assembly, GroupsNameSeveralPartsAndRoundTrip) {
+  const std::string text = std::string(kTwoParts) + "[[group]]\nname = \"Kit\"\nsynonyms = [\"whole kit\"]\nparts = [\"b\", \"a\"]\n";
+  auto a = parse_assembly(text, "g.toml");
+  ASSERT_TRUE(a) << format_as(a.error());
+  ASSERT_EQ(a->groups.size(), 1u);
+  EXPECT_EQ(a->groups[0].name, "kit");
+  EXPECT_EQ(a->groups[0].synonyms, std::vector<std::string>{"whole kit"});
+  EXPECT_EQ(a->groups[0].parts, (std::vector<PartIndex>{1, 0}));
+  auto again = parse_assembly(to_toml(*a), "again");
+  ASSERT_TRUE(again) << format_as(again.error());
+  EXPECT_EQ(to_toml(*again), to_toml(*a));
+  EXPECT_EQ(again->groups[0].parts, a->groups[0].parts);
+}
+
+TEST(Assembly, GroupsThatCouldBeReadTwoWaysAreRefused) {
+  const std::string two(kTwoParts);
+  EXPECT_EQ(error_of(two + "[[group]]\nname = \"peg\"\nparts = [\"a\"]\n"),
+            "bad.toml:12:8: the name 'peg' of group 'peg' is also the name of part 'a' (bad.toml:6:8): \"the peg\" could "
+            "mean either; choose another name");
+  EXPECT_EQ(error_of(two + "[[group]]\nname = \"red\"\nparts = [\"a\"]\n"),
+            "bad.toml:12:8: the name 'red' of group 'red' is also the colour of part 'a' (bad.toml:5:10): \"the red\" could "
+            "mean either; choose another name");
+  EXPECT_EQ(error_of(two + "[[group]]\nname = \"kit\"\nparts = [\"a\"]\n[[group]]\nname = \"set\"\nsynonyms = [\"kit\"]\nparts = [\"b\"]\n"),
+            "bad.toml:16:13: the name 'kit' of group 'set' is already a group name (bad.toml:12:8); choose another name");
+  EXPECT_EQ(error_of(two + "[[group]]\nname = \"after kit\"\nparts = [\"a\"]\n"),
+            "bad.toml:12:8: the name 'after kit' of group 'after kit' uses 'after', a word of the advice grammar: a "
+            "sentence could not tell them apart; choose another name");
+  EXPECT_EQ(error_of(two + "[[group]]\nname = \"kit\"\nparts = [\"z\"]\n"), "bad.toml:13:10: unknown part id 'z' in group 'kit'");
+  EXPECT_EQ(error_of(two + "[[group]]\nname = \"kit\"\nparts = [\"a\", \"a\"]\n"),
+            "bad.toml:13:15: part 'a' is listed twice in group 'kit'");
+  EXPECT_EQ(error_of(two + "[[group]]\nname = \"kit\"\nparts = []\n"), "bad.toml:13:9: group 'kit' lists no parts");
+  EXPECT_EQ(error_of(two + "[[group]]\nname = \"kit\"\n"), "bad.toml:11:1: group 'kit' is missing the field 'parts'");
 }
 
 TEST(Assembly, ControlCharactersInStringsRoundTrip) {
@@ -193,7 +229,8 @@ TEST(Assembly, MissingFileAndUnknownBuiltin) {
   auto a = load_assembly("/nonexistent/x.toml");
   ASSERT_FALSE(a);
   EXPECT_EQ(format_as(a.error()),
-            "/nonexistent/x.toml: no such file, and not a built-in assembly (built-ins: cranfield-cell, cranfield, gearbox, pyramid)");
+            "/nonexistent/x.toml: no such file, and not a built-in assembly (built-ins: bookshelf, control-board, "
+            "cranfield-cell, cranfield, gearbox, pyramid, shipping-box, sink-unit, wheel-hub)");
   auto d = load_assembly_file("/");
   ASSERT_FALSE(d);
   EXPECT_EQ(format_as(d.error()), "/: is a directory, not an assembly file");

@@ -349,5 +349,88 @@ TEST_F(Translate, ExpectationMessagesNameWhatWasExpectedInWords) {
   }
 }
 
+/// One sentence said alone to a fresh translator of a built-in assembly.
+struct Said {
+  bool ok = false;
+  std::vector<std::string> predicates, ignored;
+  std::string error;
+};
+Said say(const std::string& assembly, const std::string& sentence) {
+  const Assembly a = test::builtin(assembly);
+  KnowledgeBase kb{a};
+  Translator tr{a};
+  const AdviceOutcome o = give_advice(tr, kb, sentence);
+  Said out;
+  out.ok = o.ok();
+  out.predicates = o.predicates_text;
+  out.ignored = o.translation.ignored;
+  out.error = o.translation.error ? o.translation.error->message : "";
+  return out;
+}
+
+// Class 1 of issue 22: an ordinary English word no list names is skipped by its class (an
+// adjective or a modifier inside a reference, a verb, a frame word) and said as ignored; a
+// noun at the head of a reference, or a colour, that the assembly does not have is refused.
+TEST(EnglishWords, AdjectivesInsideAReferenceAreSkippedAndSaid) {
+  const Said c = say("cranfield", "the thick white shaft before the purple lever");
+  ASSERT_TRUE(c.ok) << c.error;
+  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({shaft}, {lever})"});
+  EXPECT_EQ(c.ignored, std::vector<std::string>{"thick"});
+  const Said g = say("gearbox", "the shiny drive shaft before the tiny pinion");
+  ASSERT_TRUE(g.ok) << g.error;
+  EXPECT_EQ(g.predicates, std::vector<std::string>{"before({shaft}, {gear_small})"});
+  EXPECT_EQ(g.ignored, (std::vector<std::string>{"shiny", "tiny"}));
+}
+
+TEST(EnglishWords, FrameWordsAndVerbsAreSkipped) {
+  const Said c = say("cranfield", "I'd be grateful if the shaft went in before the lever");
+  ASSERT_TRUE(c.ok) << c.error;
+  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({shaft}, {lever})"});
+  const Said w = say("wheel-hub", "hey, the bearing goes in prior to the hub, cheers");
+  ASSERT_TRUE(w.ok) << w.error;
+  EXPECT_EQ(w.predicates, std::vector<std::string>{"before({bearing}, {hub})"});
+}
+
+TEST(EnglishWords, APartOrColourTheAssemblyLacksIsRefused) {
+  const Said spring = say("cranfield", "the tiny spring before the lever");
+  EXPECT_FALSE(spring.ok);
+  EXPECT_NE(spring.error.find("unknown word 'spring'"), std::string::npos) << spring.error;
+  const Said magenta = say("gearbox", "the magenta gasket before the cover");
+  EXPECT_FALSE(magenta.ok);
+  EXPECT_NE(magenta.error.find("unknown word 'magenta'"), std::string::npos) << magenta.error;
+  EXPECT_NE(magenta.error.find("the colours here are"), std::string::npos) << magenta.error;
+}
+
+// Class 7: a word that changes the meaning is understood or the line is refused; adjacency,
+// which Heed does not represent, is refused with that reason.
+TEST(EnglishWords, AdjacencyIsRefusedWithTheReason) {
+  for (const auto& [assembly, sentence] : std::vector<std::pair<std::string, std::string>>{
+           {"cranfield", "the spacer immediately after the shaft"},
+           {"wheel-hub", "the caliper right before the wheel"},
+           {"sink-unit", "the trap straight after the waste outlet"}}) {
+    const Said s = say(assembly, sentence);
+    EXPECT_FALSE(s.ok) << sentence;
+    EXPECT_NE(s.error.find("side by side"), std::string::npos) << s.error;
+  }
+}
+
+TEST(EnglishWords, MeaningfulWordsThatCannotBeReadAreNotDropped) {
+  const Said s = say("cranfield", "the spacer before the lever, alternately");
+  EXPECT_FALSE(s.ok);
+  EXPECT_NE(s.error.find("'alternately' may change what this means"), std::string::npos) << s.error;
+}
+
+// Class 4: a collective name of the assembly means every part it lists, in the singular too.
+TEST(Groups, ACollectiveNameMeansEveryPartOfTheGroup) {
+  const Said h = say("control-board", "the hardware before the processor");
+  ASSERT_TRUE(h.ok) << h.error;
+  EXPECT_EQ(h.predicates, std::vector<std::string>{"before({standoff1, standoff2, standoff3, standoff4}, {chip})"});
+  const Said b = say("wheel-hub", "the brakes before the bearing");
+  EXPECT_FALSE(b.ok);  // the disc comes after the hub, which comes after the bearing
+  const Said f = say("shipping-box", "the paperwork before the accessories");
+  ASSERT_TRUE(f.ok) << f.error;
+  EXPECT_EQ(f.predicates, std::vector<std::string>{"before({manual, card}, {charger, cable})"});
+}
+
 }  // namespace
 }  // namespace heed

@@ -269,10 +269,72 @@ struct Loader {
     }
   }
 
+  /// The [[group]] tables: collective names of several parts. A group's names obey the rules of
+  /// part names (letters, no word of the grammar) and may not be a word of any part or of
+  /// another group, so that "the hardware" reads one way only.
+  void load_groups(const toml::table& root, Assembly& a, const std::vector<Use>& uses) const {
+    const toml::node* g = root.get("group");
+    if (g == nullptr) return;
+    const toml::array* arr = g->as_array();
+    if (arr == nullptr || !arr->is_array_of_tables()) fail(g, "'group' must be an array of tables ([[group]])");
+    std::vector<std::pair<std::string, const toml::node*>> names;  // every group name so far
+    for (const auto& node : *arr) {
+      const toml::table& t = *node.as_table();
+      check_keys(t, {"name", "synonyms", "parts"}, "a [[group]]");
+      Group grp;
+      grp.line = static_cast<int>(t.source().begin.line);
+      grp.name = lower(req_string(t, "name", "a [[group]]"));
+      std::vector<std::pair<std::string, const toml::node*>> own{{grp.name, t.get("name")}};
+      if (const toml::node* s = t.get("synonyms"))
+        for (auto& [syn, at] : string_list(*s, fmt::format("the synonyms of group '{}'", grp.name))) {
+          grp.synonyms.push_back(lower(syn));
+          own.emplace_back(grp.synonyms.back(), at);
+        }
+      for (const auto& [phrase, at] : own) check_group_name(a, uses, names, grp.name, phrase, at);
+      names.insert(names.end(), own.begin(), own.end());
+      const toml::node* ps = t.get("parts");
+      if (ps == nullptr) fail(&t, fmt::format("group '{}' is missing the field 'parts'", grp.name));
+      for (auto& [id, at] : string_list(*ps, fmt::format("the parts of group '{}'", grp.name))) {
+        auto idx = a.find(id);
+        if (!idx) fail(at, fmt::format("unknown part id '{}' in group '{}'", id, grp.name));
+        if (std::find(grp.parts.begin(), grp.parts.end(), *idx) != grp.parts.end())
+          fail(at, fmt::format("part '{}' is listed twice in group '{}'", id, grp.name));
+        grp.parts.push_back(*idx);
+      }
+      if (grp.parts.empty()) fail(ps, fmt::format("group '{}' lists no parts", grp.name));
+      a.groups.push_back(std::move(grp));
+    }
+  }
+
+  void check_group_name(const Assembly& a, const std::vector<Use>& uses,
+                        const std::vector<std::pair<std::string, const toml::node*>>& earlier, const std::string& group,
+                        const std::string& phrase, const toml::node* at) const {
+    if (!valid_words(phrase)) fail(at, fmt::format("the name '{}' of group '{}' must be words made of letters", phrase, group));
+    std::size_t start = 0;
+    while (start < phrase.size()) {
+      const std::size_t sp = std::min(phrase.find(' ', start), phrase.size());
+      const std::string_view word = std::string_view(phrase).substr(start, sp - start);
+      if (is_reserved_word(word))
+        fail(at, fmt::format("the name '{}' of group '{}' uses '{}', a word of the advice grammar: a sentence could not "
+                             "tell them apart; choose another name",
+                             phrase, group, word));
+      start = sp + 1;
+    }
+    for (const Use& u : uses)
+      if (u.phrase == phrase)
+        fail(at, fmt::format("the name '{}' of group '{}' is also the {} of part '{}' ({}): \"the {}\" could mean either; "
+                             "choose another name",
+                             phrase, group, u.label(), a.parts[u.part].id, where_text(u.at), phrase));
+    for (const auto& [other, where] : earlier)
+      if (other == phrase)
+        fail(at, fmt::format("the name '{}' of group '{}' is already a group name ({}); choose another name", phrase, group,
+                             where_text(where)));
+  }
+
   Assembly load(const toml::table& root) const {
     Assembly a;
     a.source = source;
-    check_keys(root, {"name", "description", "defaults", "part", "physical", "reference", "costs"}, "the assembly");
+    check_keys(root, {"name", "description", "defaults", "part", "group", "physical", "reference", "costs"}, "the assembly");
     if (root.contains("name")) a.name = req_string(root, "name", "the assembly");
     else a.name = std::filesystem::path(source).stem().string();
     if (root.contains("description")) a.description = req_string(root, "description", "the assembly");
@@ -331,6 +393,7 @@ struct Loader {
     }
     check_vocabulary(a, uses);
     load_costs(root, *arr, a);
+    load_groups(root, a, uses);
 
     auto part_ref = [&](const std::pair<std::string, const toml::node*>& ref, std::string_view what) {
       auto idx = a.find(ref.first);
@@ -574,6 +637,14 @@ std::string to_toml(const Assembly& a) {
       for (Action act : p.recipe) q.push_back(toml_quote(to_string(act)));
       out += fmt::format("recipe = [{}]\n", fmt::join(q, ", "));
     }
+  }
+  for (const Group& g : a.groups) {
+    std::vector<std::string> q, ids;
+    for (const auto& syn : g.synonyms) q.push_back(toml_quote(syn));
+    for (auto i : g.parts) ids.push_back(toml_quote(a.parts[i].id));
+    out += fmt::format("\n[[group]]\nname = {}\n", toml_quote(g.name));
+    if (!q.empty()) out += fmt::format("synonyms = [{}]\n", fmt::join(q, ", "));
+    out += fmt::format("parts = [{}]\n", fmt::join(ids, ", "));
   }
   if (!a.physical.empty()) {
     out += "\n[physical]\nprecedence = [\n";

@@ -2,7 +2,8 @@
 """Scores heed's language understanding on a corpus with the shared judge.
 
 Usage: score.py HEED SET [--need SHARE] [--max-wrong SHARE] [--show]
-SET is tests/corpus/dev or tests/corpus/measure (one JSON Lines file per assembly, named after it).
+SET is tests/corpus/dev or tests/corpus/measure: JSON Lines files named after their assembly,
+ASSEMBLY.jsonl or ASSEMBLY.BATCH.jsonl (tests/corpus/README.md).
 Runs ../shared/language-scoring/score_translate.py on every file, adds the lines up, prints one line
 per file and a total, and exits 1 when the share right is below --need or the share accepted with a
 wrong meaning is above --max-wrong. The measuring-only set (measure/) is never used for tuning.
@@ -22,7 +23,7 @@ total = right = wrong = 0
 for name in sorted(os.listdir(corpus)):
     if not name.endswith(".jsonl"):
         continue
-    assembly = name[:-len(".jsonl")]
+    assembly = name[:-len(".jsonl")].split(".")[0]
     args = [sys.executable, judge, heed, os.path.join(corpus, name), "--assembly", assembly, "--need", "0", "--max-wrong", "1"]
     if "--show" in sys.argv:
         args.append("--show")

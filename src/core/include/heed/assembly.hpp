@@ -47,6 +47,15 @@ struct Part {
   int line = 0;                       ///< where it was declared (0 for generated parts)
 };
 
+/// A collective name ([[group]] in the file): "the fasteners", "the electronics". It always
+/// means every part it lists, in the singular too; its parts may be of several kinds.
+struct Group {
+  std::string name;                   ///< e.g. "fasteners"
+  std::vector<std::string> synonyms;  ///< other names of the same group, e.g. "hardware"
+  std::vector<PartIndex> parts;       ///< in file order, at least one, no repeats
+  int line = 0;                       ///< where it was declared
+};
+
 /// A physical precedence relation: `before` must be finished before `after` can be.
 struct Precedence {
   PartIndex before = 0;
@@ -86,6 +95,7 @@ struct Assembly {
   std::vector<Precedence> physical;              ///< pairwise, already expanded
   std::vector<PartIndex> reference;              ///< fully constrained order, may be empty
   Costs costs;                                   ///< optional ([costs] and the parts' cost fields)
+  std::vector<Group> groups;                     ///< optional collective names ([[group]])
 
   std::size_t size() const { return parts.size(); }
   std::optional<PartIndex> find(std::string_view id) const;
