@@ -164,7 +164,7 @@ def main(heed, args):
         check(js(driver, "return document.getElementById('answer').classList.contains('error')"), "the error's colour")
         check((advice(driver), tiles(driver), graph_loaded(driver)) == shown, "the contradiction changed the page")
         a = say(driver, "Put the flux capacitor on top")
-        check(not a["ok"] and a["marked"] == "flux", f"the word not understood, marked: {a}")
+        check(not a["ok"] and a["marked"] == "capacitor", f"the word not understood, marked: {a}")
         check((advice(driver), tiles(driver), graph_loaded(driver)) == shown, "the line not understood changed the page")
         screenshot(driver, shots, "web-error.png")
 
