@@ -2,6 +2,8 @@
 // with suggestions, and the caret-line diagnostics.
 #include "front.hpp"
 
+#include "english.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -130,6 +132,13 @@ bool collective(std::string_view noun) {
 }
 }  // namespace
 
+std::optional<std::string> verb_base(const std::string& word, const Vocabulary& v) {
+  if (v.closed_words.count(word)) return std::nullopt;
+  for (const auto& base : english::bases(word, english::kVerb))
+    if (base != word && v.base_verbs.count(base)) return base;
+  return std::nullopt;
+}
+
 Vocabulary make_vocabulary(const Assembly& a) {
   Vocabulary v;
   v.part_count = a.size();
@@ -224,6 +233,7 @@ Vocabulary make_vocabulary(const Assembly& a) {
     add_noun(m, {static_cast<int>(k), false});
     add_noun(m + " one", {static_cast<int>(k), false});
     add_noun(m + " ones", {static_cast<int>(k), true});
+    add_noun(pluralise(m), {static_cast<int>(k), true});  // "the squares", "the spacers"
   }
   v.named_kinds = v.kinds.size();
   // An engineer's names: every part id names that one part ("bearing1", "bolt3", and
@@ -268,19 +278,34 @@ Vocabulary make_vocabulary(const Assembly& a) {
   add_table(v.known_words, phrases::kQuietWords);
   add_table(v.known_words, phrases::kReportedWords);
   add_table(v.known_words, phrases::kQuestionWords);
+  for (std::string_view b : phrases::kVerbs) v.base_verbs.emplace(b);
+  for (std::string_view q : phrases::kQuietWords) v.base_verbs.emplace(q);
+  {
+    // The grammar's own words are never read as another word's inflection ("left", "remaining").
+    std::vector<std::string> closed;
+    add_table(closed, lexicon::kDeterminers);
+    add_table(closed, lexicon::kNumbers);
+    add_table(closed, lexicon::kGenericNouns);
+    add_table(closed, phrases::kIsHosts);
+    add_table(closed, phrases::kInstanceAdjectives);
+    add_table(closed, phrases::kReportedWords);
+    add_table(closed, phrases::kQuestionWords);
+    v.closed_words.insert(closed.begin(), closed.end());
+  }
   for (const auto& [pattern, replacement] : phrases::kRewrites) {
     std::vector<std::string> p, r;
     add_words(p, pattern);
     add_words(r, replacement);
+    // A pattern reads words as lex() leaves them: "which one goes first" is "which one go first".
+    for (auto& word : p)
+      if (std::find(std::begin(phrases::kQuietWords), std::end(phrases::kQuietWords), word) == std::end(phrases::kQuietWords))
+        if (auto base = verb_base(word, v)) word = *base;
     v.known_words.insert(v.known_words.end(), p.begin(), p.end());
     v.rewrites.emplace_back(std::move(p), std::move(r));
   }
   std::stable_sort(v.rewrites.begin(), v.rewrites.end(),
                    [](const auto& x, const auto& y) { return x.first.size() > y.first.size(); });
   for (std::size_t i = 0; i < v.rewrites.size(); ++i) v.rewrites_by_first[v.rewrites[i].first.front()].push_back(i);
-  for (const auto& [pattern, replacement] : v.rewrites) v.pattern_words.insert(pattern.begin(), pattern.end());
-  for (std::string_view b : phrases::kVerbs) v.base_verbs.emplace(b);
-  for (std::string_view q : phrases::kQuietWords) v.base_verbs.emplace(q);
   for (std::string_view q : phrases::kQuietWords) v.quiet.emplace(q);
   for (std::string_view q : phrases::kReportedWords) v.quiet.emplace(q);
   // The assembly's own words are never dropped or rewritten.

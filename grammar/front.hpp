@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -46,8 +47,8 @@ struct Vocabulary {
   /// First word of a pattern -> the rewrites that start with it, longest first.
   std::unordered_map<std::string, std::vector<std::size_t>> rewrites_by_first;
   std::unordered_set<std::string> quiet;  ///< words dropped without comment
-  std::unordered_set<std::string> pattern_words;  ///< every word of a phrase rewrite, as written there
   std::unordered_set<std::string> base_verbs;     ///< kVerbs and the quiet words: inflections are read as these
+  std::unordered_set<std::string> closed_words;   ///< the grammar's closed classes: never read as inflections
   std::size_t part_count = 0;
   /// "say for example '...'", in this assembly's own words (for sentences not understood).
   std::string example_hint;
@@ -55,6 +56,9 @@ struct Vocabulary {
 };
 
 Vocabulary make_vocabulary(const Assembly& assembly);
+/// The base form of an inflected verb that the rules name ("placing" -> "place", "went" -> "go",
+/// "has" -> "have"; WordNet's morphology), if `word` is one.
+std::optional<std::string> verb_base(const std::string& word, const Vocabulary& vocabulary);
 /// Builds the x3::symbols tables of a vocabulary (advice.cpp).
 std::shared_ptr<const CompiledSymbols> compile_symbols(const Vocabulary& vocabulary);
 

@@ -265,13 +265,12 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
           if (is_assembly_word(v, x)) return true;
         }
         // An inflected form of a verb the rules name: "placing", "fitted", "went", "has"
-        // (WordNet's morphology), unless a phrase rule names the form itself ("in the beginning").
-        if (!v.pattern_words.count(x) && !v.quiet.count(x))
-          for (const auto& base : english::bases(x, english::kVerb))
-            if (base != x && v.base_verbs.count(base)) {
-              x = base;
-              return true;
-            }
+        // (WordNet's morphology; the phrase rules are read the same way).
+        if (!v.quiet.count(x))
+          if (auto base = verb_base(x, v)) {
+            x = *base;
+            return true;
+          }
         return is_known(v, x);
       };
       // An ordinary English word (WordNet, Hunspell) that the grammar does not read: a common
@@ -396,6 +395,74 @@ constexpr std::string_view kNeverSkipped[] = {
     "earlier", "prior", "forward", "forwards", "ahead", "behind", "beyond", "below", "above", "under", "over",
 };
 
+bool orders(const std::string& t) {
+  static constexpr std::string_view kOrderWords[] = {"before", "after", "until", "first", "last", "then", "start",
+                                                     "begin", "end", "finish", "precede", "follow", "between"};
+  return contains(kOrderWords, t);
+}
+
+/// A checklist's marker at the start of a line ("Step 3:", "3)", "3.", "#3"): the first step
+/// is first; a later one follows the step before ("then"), when the line says nothing of order
+/// itself; otherwise the marker is only dropped. "2 bolts before the cover" has no marker.
+void read_list_marker(std::vector<Word>& w, const std::string& original) {
+  std::size_t at = 0;
+  if (w.size() > 2 && w[0].text == "step" && is_digits(w[1].text)) at = 1;
+  else if (w.size() < 2 || !is_digits(w[0].text)) return;
+  const std::size_t after = w[at].end;
+  const bool marked = at == 1 || (after < original.size() && (original[after] == ')' || original[after] == '.' ||
+                                                              original[after] == ':'));
+  if (!marked) return;
+  const bool first_step = w[at].text == "1";
+  const bool says_order = std::any_of(w.begin() + static_cast<std::ptrdiff_t>(at + 1), w.end(),
+                                      [](const Word& x) { return orders(x.text); });
+  Word marker = w[0];
+  marker.end = w[at].end;
+  marker.end_column = w[at].end_column;
+  marker.text = first_step ? "first" : "then";
+  marker.canonical = true;
+  w.erase(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(at + 1));
+  while (!w.empty() && !w.front().word) w.erase(w.begin());
+  if (!says_order && !w.empty()) w.insert(w.begin(), marker);
+}
+
+/// "seal, lid, then all the fasteners": a list of parts said with commas before a "then" is
+/// the start of the chain, not one set (a comma with a part on each side, before the first
+/// "then" of a clause that says nothing else of order).
+void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v) {
+  std::size_t begin = 0;
+  while (begin < w.size()) {
+    std::size_t end = begin;
+    while (end < w.size() && w[end].text != ";") ++end;
+    std::size_t then = end;
+    bool other_order = false;
+    for (std::size_t k = begin; k < end; ++k) {
+      if (w[k].text == "then" && then == end) then = k;
+      else if (orders(w[k].text)) other_order = true;
+    }
+    auto has_part = [&](std::size_t b, std::size_t e) {
+      for (std::size_t k = b; k < e; ++k)
+        if (is_assembly_word(v, w[k].text)) return true;
+      return false;
+    };
+    if (then < end && !other_order) {
+      std::vector<std::size_t> commas;
+      for (std::size_t k = begin; k < then; ++k)
+        if (w[k].text == ",") commas.push_back(k);
+      std::size_t from = begin;
+      for (std::size_t c = 0; c < commas.size(); ++c) {
+        const std::size_t to = c + 1 < commas.size() ? commas[c + 1] : then;
+        if (has_part(from, commas[c]) && has_part(commas[c] + 1, to)) {
+          w[commas[c]].text = "then";
+          w[commas[c]].word = true;
+          w[commas[c]].canonical = true;
+        }
+        from = commas[c] + 1;
+      }
+    }
+    begin = end + 1;
+  }
+}
+
 enum class EnglishRole { Skipped, MaybeAPart, ChangesTheMeaning };
 
 /// What an English word the grammar does not read ("tiny", "regarding", "installation") is to
@@ -442,6 +509,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   Normalised n;
   n.original = lexed.original;
   n.readings = lexed.readings;
+  read_list_marker(w, lexed.original);
   auto slice = [&](std::size_t b, std::size_t e) {  // original text of words [b, e)
     if (b >= e) return std::string();
     return lexed.original.substr(w[b].begin, w[e - 1].end - w[b].begin);
@@ -489,10 +557,14 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     static constexpr std::string_view kAfterThePart[] = {"left", "right", "middle", "centre", "center", "top", "bottom"};
     if (w[i].adjective || !contains(kAfterThePart, t) || is_assembly_word(v, t)) continue;
     if (i + 1 < w.size() && is_noun_start(i + 1)) continue;
-    if (i + 1 < w.size() && (w[i + 1].text == "before" || w[i + 1].text == "after")) continue;  // "right before"
     std::size_t k = i;  // the last word of the part before the adjective
     if (w[k - 1].text == "the" && k >= 2) --k;
     if (k >= 1 && (w[k - 1].text == "of" || w[k - 1].text == "on" || w[k - 1].text == "at")) --k;
+    // An adverb, not a part's side: "the valves right at the end", "the block left over".
+    static constexpr std::string_view kAdverbial[] = {"at", "away", "now", "here", "there", "then", "next", "on", "in",
+                                                      "into", "onto", "up", "down", "off", "over", "behind", "before",
+                                                      "after", "to", "from", "by", "until"};
+    if (i + 1 < w.size() && contains(kAdverbial, w[i + 1].text)) continue;
     if (k == 0 || !is_colour_or_noun(k - 1)) continue;
     std::size_t start = k - 1;  // back over the part's colour and noun words
     while (start > 0 && is_colour_or_noun(start - 1)) --start;
@@ -685,6 +757,8 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
     }
     if (!matched) out.push_back(w[i++]);
   }
+
+  chain_comma_lists(out, v);
 
   // A part put in front and taken up again by a pronoun ("the drain plug, wait for the bolts
   // before that", "base faceplate, it has to be first"): the part takes the pronoun's place.

@@ -21,7 +21,7 @@ inline constexpr std::pair<std::string_view, std::string_view> kContractions[] =
     {"hows", "how is"},     {"its", "it is"},         {"lets", "let us"},       {"theres", "there is"},
     {"wheres", "where is"}, {"whos", "who is"},       {"itll", "it will"},      {"youll", "you will"},
     {"shant", "shall not"}, {"b4", "before"},         {"thx", "thanks"},        {"pls", "please"},
-    {"plz", "please"},      {"obvs", "obviously"},    {"k", "ok"},              {"ta", "thanks"},
+    {"plz", "please"},       {"em", "them"},      {"obvs", "obviously"},    {"k", "ok"},              {"ta", "thanks"},
 };
 
 /// Hosts of "'s" that make it "is" (otherwise "'s" is a possessive and is dropped).
@@ -70,6 +70,13 @@ inline constexpr std::string_view kInstanceAdjectives[] = {
 inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     // preferences: the whole sentence is soft advice
     {"if possible", "@soft"}, {"if at all possible", "@soft"}, {"where possible", "@soft"},
+    {"if that is possible", "@soft"}, {"if it is possible", "@soft"}, {"if poss", "@soft"}, {"where poss", "@soft"},
+    {"if that is ok", "@soft"}, {"if that is okay", "@soft"}, {"if that is alright", "@soft"}, {"if it is okay", "@soft"},
+    {"if that is ok with you", "@soft"}, {"if that is okay with you", "@soft"}, {"if that works", "@soft"},
+    {"if that works for you", "@soft"}, {"if ok", "@soft"}, {"if okay", "@soft"}, {"but it is not a rule", "@soft"},
+    {"it is not a rule", "@soft"}, {"not a rule", "@soft"}, {"but it is not a big deal", "@soft"},
+    {"it is not a big deal", "@soft"}, {"not a big deal", "@soft"}, {"no big deal", "@soft"},
+    {"is how i like it", "@soft"}, {"that is how i like it", "@soft"},
     {"when possible", "@soft"}, {"if you can", "@soft"}, {"if you could", "@soft"}, {"if feasible", "@soft"},
     {"where feasible", "@soft"}, {"ideally", "@soft"}, {"preferably", "@soft"}, {"optionally", "@soft"},
     {"i would prefer", "@soft"}, {"i prefer", "@soft"}, {"prefer", "@soft"}, {"i would rather have", "@soft"},
@@ -136,6 +143,9 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"only after", "after"}, {"once", "after"}, {"when", "after"}, {"ahead", "before"},
     // the start and the end
     {"to start with", "first"}, {"to begin with", "first"}, {"to start", "first"}, {"to begin", "first"},
+    {"the first thing is", "first"}, {"first thing is", "first"}, {"first thing", "first"},
+    {"to finish", "last"}, {"to finish off", "last"}, {"to finish up", "last"}, {"to end", "last"},
+    {"to end with", "last"}, {"to wrap up", "last"}, {"to close up", "last"},
     {"for starters", "first"}, {"in the beginning", "first"}, {"for the beginning", "first"},
     {"at the very beginning", "first"}, {"at the very start", "first"}, {"right at the start", "first"},
     {"at the begin", "first"}, {"as the first part", "first"}, {"as the first one", "first"}, {"as first", "first"},
@@ -189,6 +199,8 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"in any order", "anyorder"}, {"any order", "anyorder"}, {"in any sequence", "anyorder"},
     {"any sequence", "anyorder"}, {"in whatever order", "anyorder"}, {"whatever order", "anyorder"},
     {"in whichever order", "anyorder"}, {"whichever order", "anyorder"}, {"in either order", "anyorder"},
+    {"which one goes first", "~"}, {"which goes first", "~"}, {"which one goes in first", "~"},
+    {"they are all the same", "~"}, {"they are the same", "~"}, {"they look the same", "~"},
     {"either order", "anyorder"}, {"either way round", "anyorder"}, {"either way", "anyorder"},
     {"in no particular order", "anyorder"}, {"no particular order", "anyorder"}, {"whenever you want", "anyorder"},
     {"whenever you like", "anyorder"}, {"whenever", "anyorder"}, {"at any point", "anyorder"},

@@ -210,6 +210,20 @@ Frame frame_of(const Lexed& lx) {
     std::size_t e = s;
     while (e < w.size() && w[e].text != ";") ++e;
     f.body = e < w.size() ? e + 1 : e;
+    // "scrap that, do the top before the shelves": after a comma, what says an order is the new
+    // advice, not more of what to take back.
+    for (std::size_t j = s; j + 1 < e; ++j) {
+      if (w[j].text != ",") continue;
+      bool says_order = false;
+      for (std::size_t q = j + 1; q < e && !says_order; ++q)
+        says_order = one_of(w[q].text, {"before", "after", "until", "first", "last", "then", "start", "begin", "end",
+                                        "finish", "precede", "follow"});
+      if (says_order) {
+        f.body = j + 1;
+        e = j;
+        break;
+      }
+    }
     // "... about X ...": X is what to take back, wherever "about" stands.
     std::size_t about = w.size();
     for (std::size_t j = i; j < e; ++j)
