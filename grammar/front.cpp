@@ -248,6 +248,8 @@ Vocabulary make_vocabulary(const Assembly& a) {
     add_noun(std::string(w), {w == "one" || w == "ones" ? ast::kOne : ast::kGeneric, plural});
 
   for (const auto& c : v.colours) add_words(v.assembly_words, c);
+  for (const auto& [noun, n] : v.nouns)
+    if (n.kind >= 0) add_words(v.assembly_words, noun);  // "squares", "small": the nouns made from names
   for (const auto& k : v.kinds) {
     add_words(v.assembly_words, k.singular);
     add_words(v.assembly_words, k.plural);

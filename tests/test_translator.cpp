@@ -432,5 +432,94 @@ TEST(Groups, ACollectiveNameMeansEveryPartOfTheGroup) {
   EXPECT_EQ(f.predicates, std::vector<std::string>{"before({manual, card}, {charger, cable})"});
 }
 
+/// Several lines said in order to one translator (a dialogue); what the last one did.
+Said say_all(const std::string& assembly, const std::vector<std::string>& lines, std::vector<std::string>* advice = nullptr) {
+  const Assembly a = test::builtin(assembly);
+  KnowledgeBase kb{a};
+  Dialogue dialogue{a};
+  Said out;
+  for (const auto& line : lines) {
+    const AdviceOutcome o = give_advice(dialogue, kb, line);
+    out.ok = o.ok();
+    out.predicates = o.predicates_text;
+    out.ignored = o.translation.ignored;
+    out.error = o.translation.error ? o.translation.error->message : "";
+  }
+  if (advice != nullptr)
+    for (const Advice* h : kb.active()) advice->push_back(h->text);
+  return out;
+}
+
+// Class 3: lists. A comma list before "then" is a chain; a checklist's marker makes the first
+// step first and a later one a follow-up of the step before.
+TEST(Lists, ACommaListBeforeThenIsAChain) {
+  const Said g = say("gearbox", "seal, lid, then all the fasteners");
+  ASSERT_TRUE(g.ok) << g.error;
+  EXPECT_EQ(g.predicates, (std::vector<std::string>{"before({gasket}, {cover})", "before({cover}, {bolt1, bolt2, bolt3, bolt4})"}));
+  const Said s = say("sink-unit", "the seal, the waste outlet, then the trap");
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_EQ(s.predicates, (std::vector<std::string>{"before({seal}, {waste})", "before({waste}, {trap})"}));
+  // Without a "then" a comma list stays one set.
+  const Said c = say("cranfield", "the shaft, the spacer and the lever before the red pegs");
+  ASSERT_TRUE(c.ok) << c.error;
+  EXPECT_EQ(c.predicates.size(), 1u);
+}
+
+TEST(Lists, ChecklistMarkersMakeSteps) {
+  const Said first = say("control-board", "Step 1: housing");
+  ASSERT_TRUE(first.ok) << first.error;
+  EXPECT_EQ(first.predicates,
+            std::vector<std::string>{"before({enclosure}, {standoff1, standoff2, standoff3, standoff4, board, chip, heatsink, fan, cable, lid})"});
+  const Said next = say_all("cranfield", {"the shaft before the spacer", "2) the lever"});
+  ASSERT_TRUE(next.ok) << next.error;
+  EXPECT_EQ(next.predicates, std::vector<std::string>{"before({spacer}, {lever})"});
+  // A marker on a line that says its own order is only dropped; a count is no marker.
+  const Said own = say("gearbox", "3. the gasket before the cover");
+  ASSERT_TRUE(own.ok) << own.error;
+  EXPECT_EQ(own.predicates, std::vector<std::string>{"before({gasket}, {cover})"});
+  const Said count = say("gearbox", "4 bolts after the cover");
+  ASSERT_TRUE(count.ok) << count.error;
+  EXPECT_EQ(count.predicates, std::vector<std::string>{"before({cover}, {bolt1, bolt2, bolt3, bolt4})"});
+}
+
+// Class 5: dialogue. New advice after "scrap that," is applied, not read as what to take back.
+TEST(Dialogue, ARetractionFollowedByNewAdviceAppliesIt) {
+  std::vector<std::string> advice;
+  const Said b = say_all("bookshelf", {"the shelves before the top panel", "scrap that, the top panel before the shelves"}, &advice);
+  ASSERT_TRUE(b.ok) << b.error;
+  EXPECT_EQ(b.predicates, std::vector<std::string>{"before({top_panel}, {shelf1, shelf2})"});
+  EXPECT_EQ(advice.size(), 1u);
+  advice.clear();
+  const Said c = say_all("cranfield", {"the shaft before the spacer", "cancel that, the spacer before the shaft"}, &advice);
+  ASSERT_TRUE(c.ok) << c.error;
+  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({spacer}, {shaft})"});
+  EXPECT_EQ(advice.size(), 1u);
+}
+
+// Class 4 and the references: the first word of a two-word name has a plural of its own.
+TEST(Groups, TheFirstWordOfANameHasAPlural) {
+  const Said c = say("cranfield", "the spacer after the squares");
+  ASSERT_TRUE(c.ok) << c.error;
+  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({square_peg1, square_peg2}, {spacer})"});
+  const Said b = say("control-board", "the board after the spacers");
+  ASSERT_TRUE(b.ok) << b.error;
+  EXPECT_EQ(b.predicates, std::vector<std::string>{"before({standoff1, standoff2, standoff3, standoff4}, {board})"});
+}
+
+// Preferences said as hedges are soft advice.
+TEST(EnglishWords, HedgesMakeAPreference) {
+  for (const auto& [assembly, sentence] : std::vector<std::pair<std::string, std::string>>{
+           {"shipping-box", "the extras before the paperwork if poss"},
+           {"cranfield", "the shaft before the spacer if that's ok"},
+           {"sink-unit", "the tap before the seal, not a big deal though"}}) {
+    const Assembly a = test::builtin(assembly);
+    KnowledgeBase kb{a};
+    Translator tr{a};
+    const AdviceOutcome o = give_advice(tr, kb, sentence);
+    ASSERT_TRUE(o.ok()) << sentence << ": " << o.message();
+    EXPECT_TRUE(o.translation.soft) << sentence;
+  }
+}
+
 }  // namespace
 }  // namespace heed
