@@ -501,642 +501,734 @@ EnglishRole english_role(const std::vector<Word>& out, std::size_t at, const Voc
   return EnglishRole::MaybeAPart;
 }
 
+/// The stages of canonicalise(), in order, over one sentence's words: each is one kind of
+/// wording read into the grammar's canonical words (docs/grammar.md, "Pipeline"). Before the
+/// phrase rewrites the words are `w`; from the rewrites on, `out`.
+class Canonicaliser {
+ public:
+  Canonicaliser(const Lexed& sentence, std::size_t first, std::size_t last, const Vocabulary& vocabulary)
+      : lexed(sentence),
+        v(vocabulary),
+        w(sentence.words.begin() + static_cast<std::ptrdiff_t>(first),
+          sentence.words.begin() + static_cast<std::ptrdiff_t>(std::min(last, sentence.words.size()))) {
+    n.original = sentence.original;
+    n.readings = sentence.readings;
+  }
+
+  void read_list_marker() { heed::grammar::read_list_marker(w, lexed.original); }
+  void chain_lists() { chain_comma_lists(out, v); }
+
+  void mark_instance_adjectives() {
+    // Instance adjectives: "the top plate", "the second faceplate", "the left red block".
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+      const std::string& t = w[i].text;
+      const bool ordinal = t == "first" || t == "last";
+      if (!contains(phrases::kInstanceAdjectives, t) && !ordinal && t != "close" && t != "other") continue;
+      if (t == "other") continue;
+      if (ordinal && (i == 0 || (w[i - 1].text != "the" && w[i - 1].text != "one"))) continue;
+      if (ordinal && i + 1 < w.size() && (w[i + 1].text == "part" || w[i + 1].text == "one" || w[i + 1].text == "thing" ||
+                                          w[i + 1].text == "piece" || w[i + 1].text == "parts"))
+        continue;
+      if (!is_noun_start(i + 1)) continue;
+      if (is_assembly_word(v, t)) continue;
+      w[i].adjective = true;
+      w[i].canonical = true;
+    }
+  }
+
+  void move_adjectives_after_the_part() {
+    // After the part, as non-native speakers put it: "the red block of the left", "the red of
+    // the middle", "blue left", "the blue one on the right": the adjective moves before the part.
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      const std::string t = w[i].text;
+      static constexpr std::string_view kAfterThePart[] = {"left", "right", "middle", "centre", "center", "top", "bottom"};
+      if (w[i].adjective || !contains(kAfterThePart, t) || is_assembly_word(v, t)) continue;
+      if (i + 1 < w.size() && is_noun_start(i + 1)) continue;
+      std::size_t k = i;  // the last word of the part before the adjective
+      if (w[k - 1].text == "the" && k >= 2) --k;
+      if (k >= 1 && (w[k - 1].text == "of" || w[k - 1].text == "on" || w[k - 1].text == "at")) --k;
+      // An adverb, not a part's side: "the valves right at the end", "the block left over".
+      static constexpr std::string_view kAdverbial[] = {"at", "away", "now", "here", "there", "then", "next", "on", "in",
+                                                        "into", "onto", "up", "down", "off", "over", "behind", "before",
+                                                        "after", "to", "from", "by", "until"};
+      if (i + 1 < w.size() && contains(kAdverbial, w[i + 1].text)) continue;
+      if (k == 0 || !is_colour_or_noun(k - 1)) continue;
+      std::size_t start = k - 1;  // back over the part's colour and noun words
+      while (start > 0 && is_colour_or_noun(start - 1)) --start;
+      Word adj = w[i];
+      adj.adjective = true;
+      adj.canonical = true;
+      for (std::size_t j = k; j <= i; ++j) w[j].text = "";
+      w.insert(w.begin() + static_cast<std::ptrdiff_t>(start), adj);
+      ++i;
+    }
+    std::erase_if(w, [](const Word& x) { return x.text.empty(); });
+  }
+
+  void share_adjectives() {
+    // "the centre and left reds": each adjective takes the part words.
+    for (std::size_t i = 0; i + 3 < w.size(); ++i) {
+      if (w[i].adjective || !contains(phrases::kInstanceAdjectives, w[i].text) || is_assembly_word(v, w[i].text)) continue;
+      if (w[i + 1].text != "and" || !w[i + 2].adjective) continue;
+      std::size_t e = i + 3;
+      while (e < w.size() && is_colour_or_noun(e)) ++e;
+      if (e == i + 3) continue;
+      w[i].adjective = true;
+      w[i].canonical = true;
+      std::vector<Word> part(w.begin() + static_cast<std::ptrdiff_t>(i + 3), w.begin() + static_cast<std::ptrdiff_t>(e));
+      w.insert(w.begin() + static_cast<std::ptrdiff_t>(i + 1), part.begin(), part.end());
+      i = e + part.size();
+    }
+  }
+
+  void keep_action_verbs() {
+    // Action level ("grasp the block before transporting it"): keep the action verbs there.
+    action_mode = false;
+    for (std::size_t r = 1; r + 1 < w.size() && !action_mode; ++r) {
+      if (w[r].text != "before" && w[r].text != "after") continue;
+      const bool next = contains(lexicon::kActionVerbs, w[r + 1].text);
+      bool earlier = false;
+      for (std::size_t i = 0; i < r; ++i) earlier = earlier || contains(lexicon::kActionVerbs, w[i].text);
+      action_mode = next && earlier;
+    }
+    if (action_mode)
+      for (auto& x : w)
+        if (contains(lexicon::kActionVerbs, x.text) || x.text == "it" || x.text == "them") x.canonical = true;
+  }
+
+  void read_demonstratives_and_of() {
+    // "those two red ones" is a reference, "those two" alone a pronoun; "the others bolts" is
+    // "the other bolts"; "the plug of oil" is "the oil plug"; "reverse the gear order" says
+    // nothing the rest of the line does not.
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      std::string& t = w[i].text;
+      if (w[i].canonical) continue;
+      if (t == "those" || t == "these") {
+        std::size_t j = i + 1;
+        if (j < w.size() && (w[j].text == "two" || w[j].text == "three" || w[j].text == "four")) ++j;
+        t = is_noun_start(j) ? "the" : "them";
+        if (t == "them" && j > i + 1) w[i + 1].text = "";
+      } else if (t == "others" && is_noun_start(i + 1)) {
+        t = "other";
+      } else if ((t == "reverse" || t == "swap" || t == "flip") && !action_mode) {
+        std::size_t j = i;
+        while (j < w.size() && j < i + 6 && w[j].text != "order" && w[j].text != "," && w[j].text != ";") ++j;
+        if (j < w.size() && w[j].text == "order") {
+          n.ignored.push_back(slice(i, j + 1));
+          for (std::size_t k = i; k <= j; ++k) w[k].text = "";
+        }
+      } else if (t == "of" && i > 0 && i + 1 < w.size()) {
+        // "plug of oil" -> "oil plug", when that is a name of the assembly
+        std::size_t j = i + 1;
+        if (w[j].text == "the" && j + 1 < w.size()) ++j;
+        const std::string joined = w[j].text + " " + w[i - 1].text;
+        const bool name = std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) { return x.first == joined; });
+        if (name) {
+          w[i].text = w[i - 1].text;  // "plug of the oil" -> "oil plug"
+          w[i - 1].text = w[j].text;
+          for (std::size_t k = i + 1; k <= j; ++k) w[k].text = "";
+        }
+      }
+    }
+  }
+
+  void drop_labels() {
+    // "Constraint two: ...", "Final constraint: ...", "Rule 3: ...": a label, not advice.
+    {
+      std::size_t k = 0;
+      if (k < w.size() && (w[k].text == "final" || w[k].text == "next" || w[k].text == "soft" || w[k].text == "hard")) ++k;
+      if (k < w.size() && (w[k].text == "constraint" || w[k].text == "rule" || w[k].text == "step" ||
+                           w[k].text == "requirement" || w[k].text == "item" || w[k].text == "point")) {
+        std::size_t c = k + 1;
+        while (c < w.size() && c <= k + 2 && w[c].text != ",") ++c;
+        if (c < w.size() && w[c].text == ",") {
+          if (w[0].text == "soft") n.soft = true;
+          n.ignored.push_back(slice(0, c));
+          for (std::size_t j = 0; j <= c; ++j) w[j].text = "";
+        }
+      }
+    }
+    std::erase_if(w, [](const Word& x) { return x.text.empty(); });
+  }
+
+  void read_scope() {
+    // A scope in front: "among the bolts, one goes in before all the others" is "one bolt
+    // before all the other bolts"; "within the bottom row, the centre block ..." only sets the scene.
+    if (w.size() > 3 && (w[0].text == "among" || w[0].text == "amongst" || w[0].text == "within")) {
+      std::size_t c = 1;
+      while (c < w.size() && w[c].word) ++c;
+      std::vector<Word> scope;  // its colour and noun words
+      bool names = false;
+      for (std::size_t k = 1; k < c; ++k) {
+        names = names || is_noun_start(k);
+        if (w[k].text != "the" && w[k].text != "all" && w[k].text != "both") scope.push_back(w[k]);
+      }
+      if (c < w.size() && w[c].text == "," && names && !scope.empty()) {
+        bool used = false;
+        std::vector<Word> next;
+        for (std::size_t k = c + 1; k < w.size(); ++k) {
+          next.push_back(w[k]);
+          const bool bare_one = w[k].text == "one" && !is_noun_start(k + 1) && !(k + 1 < w.size() && w[k + 1].text == "of");
+          const bool others = (w[k].text == "others" || w[k].text == "rest") && k > c + 1 && w[k - 1].text == "the" &&
+                              !(k + 1 < w.size() && w[k + 1].text == "of");
+          if (others) next.back().text = "other";
+          if (bare_one || others) {
+            next.insert(next.end(), scope.begin(), scope.end());
+            used = true;
+          }
+        }
+        if (!used) n.ignored.push_back(slice(0, c));
+        w = std::move(next);
+      }
+    }
+  }
+
+  void read_purpose() {
+    // "to put the red pegs you need the spacer first": what is needed comes before.
+    {
+      std::size_t s = 0;
+      if (w.size() > 4 && w[0].text == "for" && w[1].text == "to") s = 1;
+      std::size_t need = w.size();
+      if (w.size() > 3 && w[s].text == "to" && (contains(phrases::kVerbs, w[s + 1].text) || v.quiet.count(w[s + 1].text)))
+        for (std::size_t k = s + 2; k < w.size() && need == w.size(); ++k)
+          if (w[k].text == "need" || w[k].text == "require") need = k;
+      std::size_t x_end = need;  // the subject before "need": "you", "we", "it"
+      while (x_end > s + 2 && (w[x_end - 1].text == "you" || w[x_end - 1].text == "we" || w[x_end - 1].text == "i" ||
+                               w[x_end - 1].text == "it" || w[x_end - 1].text == "," || w[x_end - 1].text == "do"))
+        --x_end;
+      bool x_names = false, y_names = false;
+      for (std::size_t k = s + 2; k < x_end; ++k) x_names = x_names || is_noun_start(k) || w[k].text == "it" || w[k].text == "them";
+      for (std::size_t k = need + 1; k < w.size(); ++k) y_names = y_names || is_noun_start(k);
+      if (need < w.size() && x_names && y_names) {
+        std::vector<Word> next;
+        for (std::size_t k = need + 1; k < w.size(); ++k)
+          if (w[k].text != "first" && w[k].text != "before") next.push_back(w[k]);
+        Word before = w[need];
+        before.text = "before";
+        before.canonical = true;
+        next.push_back(before);
+        next.insert(next.end(), w.begin() + static_cast<std::ptrdiff_t>(s + 2), w.begin() + static_cast<std::ptrdiff_t>(x_end));
+        w = std::move(next);
+      }
+    }
+  }
+
+  void rewrite_phrases() {
+    // Phrase rewrites, longest first.
+    for (std::size_t i = 0; i < w.size();) {
+      bool matched = false;
+      const auto candidates = w[i].canonical ? v.rewrites_by_first.end() : v.rewrites_by_first.find(w[i].text);
+      if (candidates != v.rewrites_by_first.end()) {
+        for (std::size_t index : candidates->second) {
+          const auto& [pattern, replacement] = v.rewrites[index];
+          if (i + pattern.size() > w.size()) continue;
+          bool ok = true;
+          for (std::size_t k = 0; k < pattern.size() && ok; ++k) ok = !w[i + k].canonical && w[i + k].text == pattern[k];
+          if (!ok) continue;
+          const std::size_t e = i + pattern.size();
+          Word span = w[i];
+          span.end = w[e - 1].end;
+          span.end_column = w[e - 1].end_column;
+          span.canonical = true;
+          span.word = true;
+          span.known = true;
+          if (replacement.empty()) {
+            n.ignored.push_back(slice(i, e));
+          } else if (replacement.front() == "~") {
+            // dropped without comment
+          } else if (replacement.front() == "@soft") {
+            n.soft = true;
+            n.soft_words.push_back(slice(i, e));
+          } else if (replacement.front() == "@adjacent") {
+            n.unread.emplace_back(span, fmt::format("'{}' asks for two parts side by side in the sequence, with nothing "
+                                                    "in between, and Heed cannot promise that (it orders parts, it does "
+                                                    "not keep them together); say plain 'before' or 'after' if that is "
+                                                    "what you need",
+                                                    slice(i, e)));
+          } else {
+            for (const auto& r : replacement) {
+              Word x = span;
+              x.text = r;
+              x.word = r != "," && r != ";";
+              out.push_back(std::move(x));
+            }
+          }
+          i = e;
+          matched = true;
+          break;
+        }
+      }
+      if (!matched) out.push_back(w[i++]);
+    }
+  }
+
+  void move_fronted_part() {
+    // A part put in front and taken up again by a pronoun ("the drain plug, wait for the bolts
+    // before that", "base faceplate, it has to be first"): the part takes the pronoun's place.
+    auto rel_word = [](const std::string& t) {
+      return t == "before" || t == "after" || t == "first" || t == "last" || t == "then" || t == "until" ||
+             t == "wait" || t == "start" || t == "end" || t == "finish" || t == "begin";
+    };
+    {
+      std::size_t comma = 0;
+      while (comma < out.size() && out[comma].word) ++comma;
+      bool fronted = comma > 0 && comma < out.size() && out[comma].text == ",";
+      bool noun = false;
+      for (std::size_t k = 0; k < comma && fronted; ++k) {
+        const std::string& t = out[k].text;
+        if (out[k].adjective || noun_start_in(out, k) || t == "one" || t == "ones") noun = true;
+        else if (rel_word(t) || t == "anyorder" || t == "it" || t == "them" || t == "same" || t == "every" ||
+                 t == "except" || t == "between" || t == "not" || t == "never" || t == "no" || out[k].canonical)
+          fronted = false;
+        else if (!(t == "the" || t == "a" || t == "both" || t == "all" || t == "and" || t == "two" || t == "three" ||
+                   t == "four" || v.quiet.count(t) || is_assembly_word(v, t)))
+          fronted = false;
+      }
+      std::size_t pronoun = out.size();
+      if (fronted && noun) {
+        for (std::size_t k = comma + 1; k < out.size() && out[k].text != ";"; ++k) {
+          const std::string& t = out[k].text;
+          if (t != "it" && t != "them" && t != "that") continue;
+          std::size_t p = k, q = k + 1;
+          while (p > comma + 1 && v.quiet.count(out[p - 1].text) && !out[p - 1].canonical) --p;
+          while (q < out.size() && v.quiet.count(out[q].text) && !out[q].canonical) ++q;
+          const bool beside_rel = (p > comma + 1 && rel_word(out[p - 1].text)) || (q < out.size() && rel_word(out[q].text)) ||
+                                  q == out.size() || !out[q].word;
+          if (beside_rel) pronoun = k;
+          break;
+        }
+      }
+      if (pronoun < out.size()) {
+        std::vector<Word> moved(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(comma));
+        std::vector<Word> next(out.begin() + static_cast<std::ptrdiff_t>(comma + 1),
+                               out.begin() + static_cast<std::ptrdiff_t>(pronoun));
+        next.insert(next.end(), moved.begin(), moved.end());
+        next.insert(next.end(), out.begin() + static_cast<std::ptrdiff_t>(pronoun + 1), out.end());
+        out = std::move(next);
+      }
+    }
+  }
+
+  void read_fronted_relation() {
+    // "after the round pegs are done, close it up with the other plate": the plate after the
+    // pegs, not last of all; "when the blue blocks go on, either one first is fine" is a freedom.
+    if (!out.empty() && (out[0].text == "after" || out[0].text == "before")) {
+      std::size_t c = 1;
+      while (c < out.size() && out[c].word) ++c;
+      std::size_t k = c + 1;
+      while (k < out.size() && v.quiet.count(out[k].text) && !out[k].canonical) ++k;
+      if (c < out.size() && out[c].text == "," && k + 1 < out.size() && out[k + 1].text == "with" &&
+          (out[k].text == "end" || out[k].text == "finish" || out[k].text == "start" || out[k].text == "begin")) {
+        out[k].text = "";
+        out[k + 1].text = "";
+        std::erase_if(out, [](const Word& x) { return x.text.empty(); });
+      }
+      const bool free = std::any_of(out.begin(), out.end(), [](const Word& x) { return x.text == "anyorder"; });
+      if (free && out[0].text == "after" && out[0].canonical && c < out.size()) out.erase(out.begin());
+    }
+  }
+
+  void read_quantifier_clauses() {
+    // A quantifier in a clause of its own: "blue peg before green spacer, both of them" and
+    // "bottom row first, all of it, then the rest" say the kind means all of its parts, as it
+    // does anyway; "red peg before the shaft, only one of them" makes the first part said one
+    // of its kind.
+    for (std::size_t comma = 1; comma < out.size(); ++comma) {
+      if (out[comma].text != ",") continue;
+      std::size_t end = comma + 1;
+      while (end < out.size() && out[end].word) ++end;
+      std::array<const std::string*, 3> tail{};  // the clause's words that are not quiet, up to three
+      std::size_t said = 0;
+      for (std::size_t k = comma + 1; k < end && said < tail.size(); ++k)
+        if (out[k].canonical || !v.quiet.count(out[k].text)) tail[said++] = &out[k].text;
+      const bool all = said == 1 && *tail[0] == "them";
+      const bool one = said == 2 && *tail[0] == "one" && *tail[1] == "them" && end == out.size();
+      if (!all && !one) continue;
+      std::size_t ref = 0;
+      while (ref < comma && !(out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all" ||
+                              out[ref].adjective || noun_start_in(out, ref)))
+        ++ref;
+      if (!(all || one) || ref >= comma) continue;
+      if (all) n.ignored.push_back(lexed.original.substr(out[comma + 1].begin, out[end - 1].end - out[comma + 1].begin));
+      out.erase(out.begin() + static_cast<std::ptrdiff_t>(comma), out.begin() + static_cast<std::ptrdiff_t>(end));
+      --comma;
+      if (one) {
+        if (out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all") {
+          out[ref].text = "one";
+          out[ref].canonical = true;
+        } else {
+          Word x = out[ref];
+          x.text = "one";
+          x.canonical = true;
+          x.adjective = false;
+          out.insert(out.begin() + static_cast<std::ptrdiff_t>(ref), x);
+        }
+      }
+    }
+  }
+
+  void read_until_and_wait() {
+    // "until": "don't put the lever on until the shaft is in" is "the lever after the shaft",
+    // whatever the negation; "wait for X before Y" at the start of a clause is "X before Y",
+    // "the lever has to wait for the shaft" is "the lever after the shaft".
+    std::size_t clause_start = 0;
+    for (std::size_t i = 0; i <= out.size(); ++i) {
+      if (i < out.size() && out[i].text != ";") continue;
+      bool until = false;
+      for (std::size_t k = clause_start; k < i; ++k) until = until || out[k].text == "until";
+      if (until) {
+        for (std::size_t k = clause_start; k < i; ++k) {
+          if (out[k].text == "until") {
+            out[k].text = "after";
+            out[k].canonical = true;
+            if (k + 1 < i && out[k + 1].text == "after") out[k + 1].text = "";
+          } else if (out[k].text == "not" || out[k].text == "never") {
+            out[k].text = "";
+          }
+        }
+      }
+      for (std::size_t k = clause_start; k < i; ++k) {
+        if (out[k].text != "wait" || out[k].canonical) continue;
+        bool first_content = true;
+        for (std::size_t j = clause_start; j < k; ++j)
+          first_content = first_content && (v.quiet.count(out[j].text) > 0 || out[j].text == "," || out[j].text.empty());
+        const bool with_for = k + 1 < i && (out[k + 1].text == "for" || out[k + 1].text == "on");
+        if (first_content) {
+          out[k].text = "";
+          if (with_for) out[k + 1].text = "";
+        } else {
+          out[k].text = "after";
+          out[k].canonical = true;
+          if (with_for) out[k + 1].text = "";
+        }
+      }
+      clause_start = i + 1;
+    }
+  }
+
+  void drop_question_words_of_freedoms() {
+    // Freedom: "whether you do the shaft or the spacer first is up to you".
+    if (std::any_of(out.begin(), out.end(), [](const Word& x) { return x.text == "anyorder"; })) {
+      for (std::size_t k = 0; k < out.size(); ++k) {
+        const std::string& t = out[k].text;
+        if (t != "which" && t != "who" && t != "whether" && t != "what") continue;
+        out[k].text = "";
+        for (std::size_t j = k + 1; j < out.size() && j < k + 12; ++j)
+          if (out[j].text == "first" || out[j].text == "last") out[j].text = "";
+      }
+    }
+  }
+
+  void read_clauses() {
+    // Clause by clause (',' and ';' segments): freedom words beside an order say nothing ("the
+    // spacer can go on at any point after the square pegs, up to you"); ", not after" and
+    // ", not the blue ones" only restate; a reason ("so it passes through the bore") is not advice.
+    auto is_separator = [](const Word& x) { return !x.word; };
+    for (std::size_t b = 0; b < out.size();) {
+      std::size_t e = b;
+      while (e < out.size() && !is_separator(out[e])) ++e;
+      bool rel = false, free = false, other = false;
+      for (std::size_t k = b; k < e; ++k) {
+        if (out[k].text.empty()) continue;
+        if (is_rel(out[k].text)) rel = true;
+        else if (out[k].text == "anyorder") free = true;
+        else if (!v.quiet.count(out[k].text) || out[k].canonical) other = true;
+      }
+      // The whole clause (up to ';'): does it order anything?
+      std::size_t cb = b, ce = e;
+      while (cb > 0 && out[cb - 1].text != ";") --cb;
+      while (ce < out.size() && out[ce].text != ";") ++ce;
+      bool clause_rel = false;
+      for (std::size_t k = cb; k < ce; ++k) clause_rel = clause_rel || is_rel(out[k].text);
+      if (free && (rel || (!other && clause_rel))) {
+        for (std::size_t k = b; k < e; ++k)
+          if (out[k].text == "anyorder") {
+            n.ignored.push_back(lexed.original.substr(out[k].begin, out[k].end - out[k].begin));
+            out[k].text = "";
+          }
+      }
+      // ", left and right," after "the other two reds": an apposition that names nothing new
+      bool only_adjectives = e > b;
+      for (std::size_t k = b; k < e && only_adjectives; ++k)
+        only_adjectives = out[k].text.empty() || out[k].text == "and" || contains(phrases::kInstanceAdjectives, out[k].text);
+      if (only_adjectives && b > 0 && e > b) {
+        n.ignored.push_back(lexed.original.substr(out[b].begin, out[e - 1].end - out[b].begin));
+        for (std::size_t k = b; k < e; ++k) out[k].text = "";
+      }
+      // ", i.e. the red round pegs,": an apposition that says again what was just named
+      {
+        std::size_t f = b;
+        while (f < e && out[f].text.empty()) ++f;
+        if (b > 0 && f < e && (out[f].text == "ie" || out[f].text == "namely")) {
+          n.ignored.push_back(lexed.original.substr(out[f].begin, out[e - 1].end - out[f].begin));
+          for (std::size_t k = b; k < e; ++k) out[k].text = "";
+        }
+      }
+      // ", not after" / ", not the blue ones" after something was said
+      std::size_t first_word = b;
+      while (first_word < e && (out[first_word].text.empty() || (v.quiet.count(out[first_word].text) && !out[first_word].canonical)))
+        ++first_word;
+      const bool restates = b > 0 && first_word < e && (out[first_word].text == "not" || out[first_word].text == "never") &&
+                            (e - first_word <= 2 || !std::any_of(out.begin() + static_cast<std::ptrdiff_t>(first_word),
+                                                                 out.begin() + static_cast<std::ptrdiff_t>(e),
+                                                                 [&](const Word& x) { return is_rel(x.text); }));
+      if (restates) {
+        n.ignored.push_back(lexed.original.substr(out[first_word].begin, out[e - 1].end - out[first_word].begin));
+        for (std::size_t k = b; k < e; ++k) out[k].text = "";
+      }
+      b = e + 1;
+    }
+  }
+
+  void drop_reasons() {
+    for (std::size_t k = 1; k < out.size(); ++k) {
+      static constexpr std::string_view kReasons[] = {"because", "since", "otherwise", "cos", "cause"};
+      const std::string& t = out[k].text;
+      const bool reason = contains(kReasons, t) || (t == "so" && k + 1 < out.size() && (out[k + 1].text == "that" ||
+                                                     out[k + 1].text == "it" || out[k + 1].text == "them")) ||
+                          (t == "to" && k + 1 < out.size() &&
+                           (out[k + 1].text == "lock" || out[k + 1].text == "secure" || out[k + 1].text == "keep" ||
+                            out[k + 1].text == "hold" || out[k + 1].text == "stop" || out[k + 1].text == "make"));
+      if (!reason || out[k].canonical) continue;
+      std::size_t e = k;
+      while (e < out.size() && out[e].text != ";") ++e;
+      n.ignored.push_back(lexed.original.substr(out[k].begin, out[e - 1].end - out[k].begin));
+      for (std::size_t j = k; j < e; ++j) out[j].text = "";
+      k = e;
+    }
+  }
+
+  void read_onto_and_into() {
+    // "the lever goes onto it": onto and into a part put it after that part.
+    auto ref_word = [&](std::size_t j) {
+      if (j >= out.size()) return false;
+      const std::string& t = out[j].text;
+      return t == "the" || t == "a" || t == "one" || t == "both" || t == "all" || out[j].adjective || noun_start_in(out, j);
+    };
+    for (std::size_t k = 0; k + 1 < out.size(); ++k) {
+      if (out[k].text != "onto" && out[k].text != "into" && out[k].text != "on") continue;
+      std::size_t j = k + 1;
+      while (j < out.size() && out[j].text.empty()) ++j;
+      const bool ref = j < out.size() && (out[j].text == "it" || out[j].text == "them" || out[j].text == "the" ||
+                                          noun_start_in(out, j));
+      bool other_rel = false;
+      for (std::size_t c = 0; c < out.size() && out[c].text != ";"; ++c)
+        other_rel = other_rel || (c != k && is_rel(out[c].text) && out[c].text != "then" && out[c].text != "next");
+      if (ref && !other_rel) {
+        out[k].text = "after";
+        out[k].canonical = true;
+      } else if (ref && (out[j].text == "it" || out[j].text == "them")) {
+        out[j].text = "";
+      } else if (ref && other_rel) {
+        // "mount the gear wheel on the drive shaft before the pinion": where, not when.
+        std::size_t e = j;
+        while (ref_word(e)) ++e;
+        n.ignored.push_back(lexed.original.substr(out[k].begin, out[e - 1].end - out[k].begin));
+        for (std::size_t x = k; x < e; ++x) out[x].text = "";
+      }
+    }
+  }
+
+  void drop_repeated_pronouns() {
+    // A pronoun right after the part it repeats ("the shaft it goes before"), and a floating
+    // quantifier ("the reds all have to", "those two both go") add nothing.
+    auto is_noun_word = [&](const Word& x) {
+      if (x.text == "ones" || x.text == "one") return true;
+      return std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& nn) {
+        return nn.second.kind >= 0 && (nn.first == x.text || nn.first.ends_with(" " + x.text));
+      });
+    };
+    for (std::size_t k = 1; k < out.size(); ++k) {
+      std::size_t p = k - 1;
+      while (p > 0 && out[p].text.empty()) --p;
+      const bool after_noun = is_noun_word(out[p]) || out[p].text == "them";
+      if (!after_noun) continue;
+      if ((out[k].text == "it" || out[k].text == "them") && out[p].text != "them") {
+        std::size_t nx = k + 1;
+        while (nx < out.size() && out[nx].text.empty()) ++nx;
+        if (nx < out.size() && (is_rel(out[nx].text) || v.quiet.count(out[nx].text))) out[k].text = "";
+      } else if ((out[k].text == "all" || out[k].text == "both" || out[k].text == "each")) {
+        std::size_t nx = k + 1;
+        while (nx < out.size() && (out[nx].text.empty() || (v.quiet.count(out[nx].text) && !out[nx].canonical))) ++nx;
+        if (nx >= out.size() || is_rel(out[nx].text) || !out[nx].word) out[k].text = "";
+      }
+    }
+  }
+
+  void read_same_goes_for() {
+    // "the same goes for the round pegs: after the shaft" is "the round pegs after the shaft".
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      if (out[k].text != "same") continue;
+      bool rel = false;
+      for (std::size_t j = k + 1; j < out.size() && out[j].text != ";"; ++j) {
+        if (out[j].text == "," && j + 1 < out.size() && (out[j + 1].text == "it" || out[j + 1].text == "them")) break;
+        rel = rel || is_rel(out[j].text);
+      }
+      if (!rel) continue;
+      out[k].text = "";
+      for (std::size_t j = k + 1; j < out.size() && out[j].text != ";"; ++j)
+        if (out[j].text == ",") {
+          out[j].text = "";
+          break;
+        }
+    }
+  }
+
+  void drop_meaningless() {
+    // Drop what carries no ordering meaning.
+    std::string run;  // consecutive ignored words, reported as one phrase
+    auto flush = [&] {
+      if (!run.empty()) n.ignored.push_back(run);
+      run.clear();
+    };
+    for (std::size_t at = 0; at < out.size(); ++at) {
+      const Word& x = out[at];
+      if (x.text.empty()) continue;
+      if (x.canonical || !x.word) {
+        if (x.word || x.text != ",") flush();
+        kept.push_back(x);
+        continue;
+      }
+      if (!x.known) {
+        n.unknown.push_back(x);
+        flush();
+        continue;
+      }
+      if (x.english != 0) {
+        switch (english_role(out, at, v)) {
+          case EnglishRole::Skipped:
+            run += run.empty() ? "" : " ";
+            run += lexed.original.substr(x.begin, x.end - x.begin);
+            continue;
+          case EnglishRole::MaybeAPart:
+            n.unknown.push_back(x);
+            break;
+          case EnglishRole::ChangesTheMeaning:
+            n.unread.emplace_back(x, fmt::format("'{}' may change what this means, and Heed cannot read it here",
+                                                 lexed.original.substr(x.begin, x.end - x.begin)));
+            break;
+        }
+        flush();
+        continue;
+      }
+      if (v.quiet.count(x.text)) {
+        if (contains(phrases::kReportedWords, x.text)) {
+          run += run.empty() ? "" : " ";
+          run += lexed.original.substr(x.begin, x.end - x.begin);
+        }
+        continue;
+      }
+      flush();
+      kept.push_back(x);
+    }
+    flush();
+  }
+
+  Expected<Normalised> write_text() {
+    // Separators at the ends, and doubled, carry nothing.
+    std::vector<Word> tidy;
+    for (const Word& x : kept) {
+      if (!tidy.empty() && x.text == tidy.back().text && (x.text == "first" || x.text == "last")) {
+        tidy.back().end = x.end;  // "last ... at the very end"
+        continue;
+      }
+      if (!x.word && (tidy.empty() || !tidy.back().word)) {
+        if (!tidy.empty() && x.text == ";") tidy.back().text = ";";
+        continue;
+      }
+      tidy.push_back(x);
+    }
+    while (!tidy.empty() && !tidy.back().word) tidy.pop_back();
+    if (tidy.empty()) {
+      Diagnostic d;
+      d.message = "nothing in this says what should come before what";
+      return d;
+    }
+    for (const Word& x : tidy) {
+      if (!n.text.empty()) {
+        n.text += ' ';
+        n.column.push_back(x.column);
+        n.source.push_back(x.begin);
+        n.source_end.push_back(x.begin);
+      }
+      const std::string shown = x.adjective ? "^" + x.text : x.text;
+      n.text += shown;
+      n.column.insert(n.column.end(), shown.size(), x.column);
+      n.source.insert(n.source.end(), shown.size(), x.begin);
+      n.source_end.insert(n.source_end.end(), shown.size(), x.end);
+    }
+    // The end of the text is the end of the last word said, dropped or not: "start with" is
+    // missing a part after "with".
+    n.column.push_back(std::max(tidy.back().end_column, w.empty() ? 0 : w.back().end_column));
+    n.source.push_back(std::max(tidy.back().end, w.empty() ? std::size_t{0} : w.back().end));
+    n.source_end.push_back(n.source.back());
+    return n;
+  }
+
+ private:
+  const Lexed& lexed;
+  const Vocabulary& v;
+  Normalised n;
+  std::vector<Word> w;     ///< the words before the phrase rewrites
+  std::vector<Word> out;   ///< the words from the phrase rewrites on
+  std::vector<Word> kept;  ///< what drop_meaningless() keeps
+  bool action_mode = false;
+
+  std::string slice(std::size_t b, std::size_t e) const {  // original text of words [b, e)
+    if (b >= e) return std::string();
+    return lexed.original.substr(w[b].begin, w[e - 1].end - w[b].begin);
+  }
+  /// Does a colour or a noun of the assembly (or "one") start at word i of `ws`?
+  bool noun_start_in(const std::vector<Word>& ws, std::size_t i) const {
+      if (i >= ws.size() || !ws[i].word) return false;
+      const std::string& t = ws[i].text;
+      for (const auto& c : v.colours)
+        if (c == t || c.rfind(t + " ", 0) == 0) return true;
+      for (const auto& [noun, nn] : v.nouns)
+        if (noun == t || noun.rfind(t + " ", 0) == 0) return nn.kind >= 0 || t == "one" || t == "ones" || t == "block";
+      return false;
+  }
+  bool is_noun_start(std::size_t i) const { return noun_start_in(w, i); }
+  bool is_colour_or_noun(std::size_t i) const {
+      if (i >= w.size()) return false;
+      const std::string& t = w[i].text;
+      if (std::find(v.colours.begin(), v.colours.end(), t) != v.colours.end()) return true;
+      return std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) {
+        return x.first == t || x.first.ends_with(" " + t);
+      });
+  }
+  static bool is_rel(const std::string& t) {
+      return t == "before" || t == "after" || t == "first" || t == "last" || t == "then" || t == "between" ||
+             t == "start" || t == "begin" || t == "end" || t == "finish" || t == "next";
+  }
+};
 }  // namespace
 
 Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::size_t last, const Vocabulary& v) {
-  std::vector<Word> w(lexed.words.begin() + static_cast<std::ptrdiff_t>(first),
-                      lexed.words.begin() + static_cast<std::ptrdiff_t>(std::min(last, lexed.words.size())));
-  Normalised n;
-  n.original = lexed.original;
-  n.readings = lexed.readings;
-  read_list_marker(w, lexed.original);
-  auto slice = [&](std::size_t b, std::size_t e) {  // original text of words [b, e)
-    if (b >= e) return std::string();
-    return lexed.original.substr(w[b].begin, w[e - 1].end - w[b].begin);
-  };
-  // Does a colour or a noun of the assembly (or "one") start at word i of `ws`?
-  auto noun_start_in = [&](const std::vector<Word>& ws, std::size_t i) {
-    if (i >= ws.size() || !ws[i].word) return false;
-    const std::string& t = ws[i].text;
-    for (const auto& c : v.colours)
-      if (c == t || c.rfind(t + " ", 0) == 0) return true;
-    for (const auto& [noun, nn] : v.nouns)
-      if (noun == t || noun.rfind(t + " ", 0) == 0) return nn.kind >= 0 || t == "one" || t == "ones" || t == "block";
-    return false;
-  };
-  auto is_noun_start = [&](std::size_t i) { return noun_start_in(w, i); };
-
-  // Instance adjectives: "the top plate", "the second faceplate", "the left red block".
-  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
-    const std::string& t = w[i].text;
-    const bool ordinal = t == "first" || t == "last";
-    if (!contains(phrases::kInstanceAdjectives, t) && !ordinal && t != "close" && t != "other") continue;
-    if (t == "other") continue;
-    if (ordinal && (i == 0 || (w[i - 1].text != "the" && w[i - 1].text != "one"))) continue;
-    if (ordinal && i + 1 < w.size() && (w[i + 1].text == "part" || w[i + 1].text == "one" || w[i + 1].text == "thing" ||
-                                        w[i + 1].text == "piece" || w[i + 1].text == "parts"))
-      continue;
-    if (!is_noun_start(i + 1)) continue;
-    if (is_assembly_word(v, t)) continue;
-    w[i].adjective = true;
-    w[i].canonical = true;
-  }
-
-  // After the part, as non-native speakers put it: "the red block of the left", "the red of
-  // the middle", "blue left", "the blue one on the right": the adjective moves before the part.
-  auto is_colour_or_noun = [&](std::size_t i) {
-    if (i >= w.size()) return false;
-    const std::string& t = w[i].text;
-    if (std::find(v.colours.begin(), v.colours.end(), t) != v.colours.end()) return true;
-    return std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) {
-      return x.first == t || x.first.ends_with(" " + t);
-    });
-  };
-  for (std::size_t i = 1; i < w.size(); ++i) {
-    const std::string t = w[i].text;
-    static constexpr std::string_view kAfterThePart[] = {"left", "right", "middle", "centre", "center", "top", "bottom"};
-    if (w[i].adjective || !contains(kAfterThePart, t) || is_assembly_word(v, t)) continue;
-    if (i + 1 < w.size() && is_noun_start(i + 1)) continue;
-    std::size_t k = i;  // the last word of the part before the adjective
-    if (w[k - 1].text == "the" && k >= 2) --k;
-    if (k >= 1 && (w[k - 1].text == "of" || w[k - 1].text == "on" || w[k - 1].text == "at")) --k;
-    // An adverb, not a part's side: "the valves right at the end", "the block left over".
-    static constexpr std::string_view kAdverbial[] = {"at", "away", "now", "here", "there", "then", "next", "on", "in",
-                                                      "into", "onto", "up", "down", "off", "over", "behind", "before",
-                                                      "after", "to", "from", "by", "until"};
-    if (i + 1 < w.size() && contains(kAdverbial, w[i + 1].text)) continue;
-    if (k == 0 || !is_colour_or_noun(k - 1)) continue;
-    std::size_t start = k - 1;  // back over the part's colour and noun words
-    while (start > 0 && is_colour_or_noun(start - 1)) --start;
-    Word adj = w[i];
-    adj.adjective = true;
-    adj.canonical = true;
-    for (std::size_t j = k; j <= i; ++j) w[j].text = "";
-    w.insert(w.begin() + static_cast<std::ptrdiff_t>(start), adj);
-    ++i;
-  }
-  std::erase_if(w, [](const Word& x) { return x.text.empty(); });
-  // "the centre and left reds": each adjective takes the part words.
-  for (std::size_t i = 0; i + 3 < w.size(); ++i) {
-    if (w[i].adjective || !contains(phrases::kInstanceAdjectives, w[i].text) || is_assembly_word(v, w[i].text)) continue;
-    if (w[i + 1].text != "and" || !w[i + 2].adjective) continue;
-    std::size_t e = i + 3;
-    while (e < w.size() && is_colour_or_noun(e)) ++e;
-    if (e == i + 3) continue;
-    w[i].adjective = true;
-    w[i].canonical = true;
-    std::vector<Word> part(w.begin() + static_cast<std::ptrdiff_t>(i + 3), w.begin() + static_cast<std::ptrdiff_t>(e));
-    w.insert(w.begin() + static_cast<std::ptrdiff_t>(i + 1), part.begin(), part.end());
-    i = e + part.size();
-  }
-
-  // Action level ("grasp the block before transporting it"): keep the action verbs there.
-  bool action_mode = false;
-  for (std::size_t r = 1; r + 1 < w.size() && !action_mode; ++r) {
-    if (w[r].text != "before" && w[r].text != "after") continue;
-    const bool next = contains(lexicon::kActionVerbs, w[r + 1].text);
-    bool earlier = false;
-    for (std::size_t i = 0; i < r; ++i) earlier = earlier || contains(lexicon::kActionVerbs, w[i].text);
-    action_mode = next && earlier;
-  }
-  if (action_mode)
-    for (auto& x : w)
-      if (contains(lexicon::kActionVerbs, x.text) || x.text == "it" || x.text == "them") x.canonical = true;
-
-  // "those two red ones" is a reference, "those two" alone a pronoun; "the others bolts" is
-  // "the other bolts"; "the plug of oil" is "the oil plug"; "reverse the gear order" says
-  // nothing the rest of the line does not.
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    std::string& t = w[i].text;
-    if (w[i].canonical) continue;
-    if (t == "those" || t == "these") {
-      std::size_t j = i + 1;
-      if (j < w.size() && (w[j].text == "two" || w[j].text == "three" || w[j].text == "four")) ++j;
-      t = is_noun_start(j) ? "the" : "them";
-      if (t == "them" && j > i + 1) w[i + 1].text = "";
-    } else if (t == "others" && is_noun_start(i + 1)) {
-      t = "other";
-    } else if ((t == "reverse" || t == "swap" || t == "flip") && !action_mode) {
-      std::size_t j = i;
-      while (j < w.size() && j < i + 6 && w[j].text != "order" && w[j].text != "," && w[j].text != ";") ++j;
-      if (j < w.size() && w[j].text == "order") {
-        n.ignored.push_back(slice(i, j + 1));
-        for (std::size_t k = i; k <= j; ++k) w[k].text = "";
-      }
-    } else if (t == "of" && i > 0 && i + 1 < w.size()) {
-      // "plug of oil" -> "oil plug", when that is a name of the assembly
-      std::size_t j = i + 1;
-      if (w[j].text == "the" && j + 1 < w.size()) ++j;
-      const std::string joined = w[j].text + " " + w[i - 1].text;
-      const bool name = std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) { return x.first == joined; });
-      if (name) {
-        w[i].text = w[i - 1].text;  // "plug of the oil" -> "oil plug"
-        w[i - 1].text = w[j].text;
-        for (std::size_t k = i + 1; k <= j; ++k) w[k].text = "";
-      }
-    }
-  }
-  // "Constraint two: ...", "Final constraint: ...", "Rule 3: ...": a label, not advice.
-  {
-    std::size_t k = 0;
-    if (k < w.size() && (w[k].text == "final" || w[k].text == "next" || w[k].text == "soft" || w[k].text == "hard")) ++k;
-    if (k < w.size() && (w[k].text == "constraint" || w[k].text == "rule" || w[k].text == "step" ||
-                         w[k].text == "requirement" || w[k].text == "item" || w[k].text == "point")) {
-      std::size_t c = k + 1;
-      while (c < w.size() && c <= k + 2 && w[c].text != ",") ++c;
-      if (c < w.size() && w[c].text == ",") {
-        if (w[0].text == "soft") n.soft = true;
-        n.ignored.push_back(slice(0, c));
-        for (std::size_t j = 0; j <= c; ++j) w[j].text = "";
-      }
-    }
-  }
-  std::erase_if(w, [](const Word& x) { return x.text.empty(); });
-
-  // A scope in front: "among the bolts, one goes in before all the others" is "one bolt
-  // before all the other bolts"; "within the bottom row, the centre block ..." only sets the scene.
-  if (w.size() > 3 && (w[0].text == "among" || w[0].text == "amongst" || w[0].text == "within")) {
-    std::size_t c = 1;
-    while (c < w.size() && w[c].word) ++c;
-    std::vector<Word> scope;  // its colour and noun words
-    bool names = false;
-    for (std::size_t k = 1; k < c; ++k) {
-      names = names || is_noun_start(k);
-      if (w[k].text != "the" && w[k].text != "all" && w[k].text != "both") scope.push_back(w[k]);
-    }
-    if (c < w.size() && w[c].text == "," && names && !scope.empty()) {
-      bool used = false;
-      std::vector<Word> next;
-      for (std::size_t k = c + 1; k < w.size(); ++k) {
-        next.push_back(w[k]);
-        const bool bare_one = w[k].text == "one" && !is_noun_start(k + 1) && !(k + 1 < w.size() && w[k + 1].text == "of");
-        const bool others = (w[k].text == "others" || w[k].text == "rest") && k > c + 1 && w[k - 1].text == "the" &&
-                            !(k + 1 < w.size() && w[k + 1].text == "of");
-        if (others) next.back().text = "other";
-        if (bare_one || others) {
-          next.insert(next.end(), scope.begin(), scope.end());
-          used = true;
-        }
-      }
-      if (!used) n.ignored.push_back(slice(0, c));
-      w = std::move(next);
-    }
-  }
-  // "to put the red pegs you need the spacer first": what is needed comes before.
-  {
-    std::size_t s = 0;
-    if (w.size() > 4 && w[0].text == "for" && w[1].text == "to") s = 1;
-    std::size_t need = w.size();
-    if (w.size() > 3 && w[s].text == "to" && (contains(phrases::kVerbs, w[s + 1].text) || v.quiet.count(w[s + 1].text)))
-      for (std::size_t k = s + 2; k < w.size() && need == w.size(); ++k)
-        if (w[k].text == "need" || w[k].text == "require") need = k;
-    std::size_t x_end = need;  // the subject before "need": "you", "we", "it"
-    while (x_end > s + 2 && (w[x_end - 1].text == "you" || w[x_end - 1].text == "we" || w[x_end - 1].text == "i" ||
-                             w[x_end - 1].text == "it" || w[x_end - 1].text == "," || w[x_end - 1].text == "do"))
-      --x_end;
-    bool x_names = false, y_names = false;
-    for (std::size_t k = s + 2; k < x_end; ++k) x_names = x_names || is_noun_start(k) || w[k].text == "it" || w[k].text == "them";
-    for (std::size_t k = need + 1; k < w.size(); ++k) y_names = y_names || is_noun_start(k);
-    if (need < w.size() && x_names && y_names) {
-      std::vector<Word> next;
-      for (std::size_t k = need + 1; k < w.size(); ++k)
-        if (w[k].text != "first" && w[k].text != "before") next.push_back(w[k]);
-      Word before = w[need];
-      before.text = "before";
-      before.canonical = true;
-      next.push_back(before);
-      next.insert(next.end(), w.begin() + static_cast<std::ptrdiff_t>(s + 2), w.begin() + static_cast<std::ptrdiff_t>(x_end));
-      w = std::move(next);
-    }
-  }
-
-  // Phrase rewrites, longest first.
-  std::vector<Word> out;
-  for (std::size_t i = 0; i < w.size();) {
-    bool matched = false;
-    const auto candidates = w[i].canonical ? v.rewrites_by_first.end() : v.rewrites_by_first.find(w[i].text);
-    if (candidates != v.rewrites_by_first.end()) {
-      for (std::size_t index : candidates->second) {
-        const auto& [pattern, replacement] = v.rewrites[index];
-        if (i + pattern.size() > w.size()) continue;
-        bool ok = true;
-        for (std::size_t k = 0; k < pattern.size() && ok; ++k) ok = !w[i + k].canonical && w[i + k].text == pattern[k];
-        if (!ok) continue;
-        const std::size_t e = i + pattern.size();
-        Word span = w[i];
-        span.end = w[e - 1].end;
-        span.end_column = w[e - 1].end_column;
-        span.canonical = true;
-        span.word = true;
-        span.known = true;
-        if (replacement.empty()) {
-          n.ignored.push_back(slice(i, e));
-        } else if (replacement.front() == "~") {
-          // dropped without comment
-        } else if (replacement.front() == "@soft") {
-          n.soft = true;
-          n.soft_words.push_back(slice(i, e));
-        } else if (replacement.front() == "@adjacent") {
-          n.unread.emplace_back(span, fmt::format("'{}' asks for two parts side by side in the sequence, with nothing "
-                                                  "in between, and Heed cannot promise that (it orders parts, it does "
-                                                  "not keep them together); say plain 'before' or 'after' if that is "
-                                                  "what you need",
-                                                  slice(i, e)));
-        } else {
-          for (const auto& r : replacement) {
-            Word x = span;
-            x.text = r;
-            x.word = r != "," && r != ";";
-            out.push_back(std::move(x));
-          }
-        }
-        i = e;
-        matched = true;
-        break;
-      }
-    }
-    if (!matched) out.push_back(w[i++]);
-  }
-
-  chain_comma_lists(out, v);
-
-  // A part put in front and taken up again by a pronoun ("the drain plug, wait for the bolts
-  // before that", "base faceplate, it has to be first"): the part takes the pronoun's place.
-  auto rel_word = [](const std::string& t) {
-    return t == "before" || t == "after" || t == "first" || t == "last" || t == "then" || t == "until" ||
-           t == "wait" || t == "start" || t == "end" || t == "finish" || t == "begin";
-  };
-  {
-    std::size_t comma = 0;
-    while (comma < out.size() && out[comma].word) ++comma;
-    bool fronted = comma > 0 && comma < out.size() && out[comma].text == ",";
-    bool noun = false;
-    for (std::size_t k = 0; k < comma && fronted; ++k) {
-      const std::string& t = out[k].text;
-      if (out[k].adjective || noun_start_in(out, k) || t == "one" || t == "ones") noun = true;
-      else if (rel_word(t) || t == "anyorder" || t == "it" || t == "them" || t == "same" || t == "every" ||
-               t == "except" || t == "between" || t == "not" || t == "never" || t == "no" || out[k].canonical)
-        fronted = false;
-      else if (!(t == "the" || t == "a" || t == "both" || t == "all" || t == "and" || t == "two" || t == "three" ||
-                 t == "four" || v.quiet.count(t) || is_assembly_word(v, t)))
-        fronted = false;
-    }
-    std::size_t pronoun = out.size();
-    if (fronted && noun) {
-      for (std::size_t k = comma + 1; k < out.size() && out[k].text != ";"; ++k) {
-        const std::string& t = out[k].text;
-        if (t != "it" && t != "them" && t != "that") continue;
-        std::size_t p = k, q = k + 1;
-        while (p > comma + 1 && v.quiet.count(out[p - 1].text) && !out[p - 1].canonical) --p;
-        while (q < out.size() && v.quiet.count(out[q].text) && !out[q].canonical) ++q;
-        const bool beside_rel = (p > comma + 1 && rel_word(out[p - 1].text)) || (q < out.size() && rel_word(out[q].text)) ||
-                                q == out.size() || !out[q].word;
-        if (beside_rel) pronoun = k;
-        break;
-      }
-    }
-    if (pronoun < out.size()) {
-      std::vector<Word> moved(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(comma));
-      std::vector<Word> next(out.begin() + static_cast<std::ptrdiff_t>(comma + 1),
-                             out.begin() + static_cast<std::ptrdiff_t>(pronoun));
-      next.insert(next.end(), moved.begin(), moved.end());
-      next.insert(next.end(), out.begin() + static_cast<std::ptrdiff_t>(pronoun + 1), out.end());
-      out = std::move(next);
-    }
-  }
-
-  // "after the round pegs are done, close it up with the other plate": the plate after the
-  // pegs, not last of all; "when the blue blocks go on, either one first is fine" is a freedom.
-  if (!out.empty() && (out[0].text == "after" || out[0].text == "before")) {
-    std::size_t c = 1;
-    while (c < out.size() && out[c].word) ++c;
-    std::size_t k = c + 1;
-    while (k < out.size() && v.quiet.count(out[k].text) && !out[k].canonical) ++k;
-    if (c < out.size() && out[c].text == "," && k + 1 < out.size() && out[k + 1].text == "with" &&
-        (out[k].text == "end" || out[k].text == "finish" || out[k].text == "start" || out[k].text == "begin")) {
-      out[k].text = "";
-      out[k + 1].text = "";
-      std::erase_if(out, [](const Word& x) { return x.text.empty(); });
-    }
-    const bool free = std::any_of(out.begin(), out.end(), [](const Word& x) { return x.text == "anyorder"; });
-    if (free && out[0].text == "after" && out[0].canonical && c < out.size()) out.erase(out.begin());
-  }
-
-  // A quantifier in a clause of its own: "blue peg before green spacer, both of them" and
-  // "bottom row first, all of it, then the rest" say the kind means all of its parts, as it
-  // does anyway; "red peg before the shaft, only one of them" makes the first part said one
-  // of its kind.
-  for (std::size_t comma = 1; comma < out.size(); ++comma) {
-    if (out[comma].text != ",") continue;
-    std::size_t end = comma + 1;
-    while (end < out.size() && out[end].word) ++end;
-    std::array<const std::string*, 3> tail{};  // the clause's words that are not quiet, up to three
-    std::size_t said = 0;
-    for (std::size_t k = comma + 1; k < end && said < tail.size(); ++k)
-      if (out[k].canonical || !v.quiet.count(out[k].text)) tail[said++] = &out[k].text;
-    const bool all = said == 1 && *tail[0] == "them";
-    const bool one = said == 2 && *tail[0] == "one" && *tail[1] == "them" && end == out.size();
-    if (!all && !one) continue;
-    std::size_t ref = 0;
-    while (ref < comma && !(out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all" ||
-                            out[ref].adjective || noun_start_in(out, ref)))
-      ++ref;
-    if (!(all || one) || ref >= comma) continue;
-    if (all) n.ignored.push_back(lexed.original.substr(out[comma + 1].begin, out[end - 1].end - out[comma + 1].begin));
-    out.erase(out.begin() + static_cast<std::ptrdiff_t>(comma), out.begin() + static_cast<std::ptrdiff_t>(end));
-    --comma;
-    if (one) {
-      if (out[ref].text == "the" || out[ref].text == "both" || out[ref].text == "all") {
-        out[ref].text = "one";
-        out[ref].canonical = true;
-      } else {
-        Word x = out[ref];
-        x.text = "one";
-        x.canonical = true;
-        x.adjective = false;
-        out.insert(out.begin() + static_cast<std::ptrdiff_t>(ref), x);
-      }
-    }
-  }
-
-  // "until": "don't put the lever on until the shaft is in" is "the lever after the shaft",
-  // whatever the negation; "wait for X before Y" at the start of a clause is "X before Y",
-  // "the lever has to wait for the shaft" is "the lever after the shaft".
-  std::size_t clause_start = 0;
-  for (std::size_t i = 0; i <= out.size(); ++i) {
-    if (i < out.size() && out[i].text != ";") continue;
-    bool until = false;
-    for (std::size_t k = clause_start; k < i; ++k) until = until || out[k].text == "until";
-    if (until) {
-      for (std::size_t k = clause_start; k < i; ++k) {
-        if (out[k].text == "until") {
-          out[k].text = "after";
-          out[k].canonical = true;
-          if (k + 1 < i && out[k + 1].text == "after") out[k + 1].text = "";
-        } else if (out[k].text == "not" || out[k].text == "never") {
-          out[k].text = "";
-        }
-      }
-    }
-    for (std::size_t k = clause_start; k < i; ++k) {
-      if (out[k].text != "wait" || out[k].canonical) continue;
-      bool first_content = true;
-      for (std::size_t j = clause_start; j < k; ++j)
-        first_content = first_content && (v.quiet.count(out[j].text) > 0 || out[j].text == "," || out[j].text.empty());
-      const bool with_for = k + 1 < i && (out[k + 1].text == "for" || out[k + 1].text == "on");
-      if (first_content) {
-        out[k].text = "";
-        if (with_for) out[k + 1].text = "";
-      } else {
-        out[k].text = "after";
-        out[k].canonical = true;
-        if (with_for) out[k + 1].text = "";
-      }
-    }
-    clause_start = i + 1;
-  }
-  // Freedom: "whether you do the shaft or the spacer first is up to you".
-  if (std::any_of(out.begin(), out.end(), [](const Word& x) { return x.text == "anyorder"; })) {
-    for (std::size_t k = 0; k < out.size(); ++k) {
-      const std::string& t = out[k].text;
-      if (t != "which" && t != "who" && t != "whether" && t != "what") continue;
-      out[k].text = "";
-      for (std::size_t j = k + 1; j < out.size() && j < k + 12; ++j)
-        if (out[j].text == "first" || out[j].text == "last") out[j].text = "";
-    }
-  }
-
-  // Clause by clause (',' and ';' segments): freedom words beside an order say nothing ("the
-  // spacer can go on at any point after the square pegs, up to you"); ", not after" and
-  // ", not the blue ones" only restate; a reason ("so it passes through the bore") is not advice.
-  auto is_rel = [](const std::string& t) {
-    return t == "before" || t == "after" || t == "first" || t == "last" || t == "then" || t == "between" ||
-           t == "start" || t == "begin" || t == "end" || t == "finish" || t == "next";
-  };
-  auto is_separator = [](const Word& x) { return !x.word; };
-  for (std::size_t b = 0; b < out.size();) {
-    std::size_t e = b;
-    while (e < out.size() && !is_separator(out[e])) ++e;
-    bool rel = false, free = false, other = false;
-    for (std::size_t k = b; k < e; ++k) {
-      if (out[k].text.empty()) continue;
-      if (is_rel(out[k].text)) rel = true;
-      else if (out[k].text == "anyorder") free = true;
-      else if (!v.quiet.count(out[k].text) || out[k].canonical) other = true;
-    }
-    // The whole clause (up to ';'): does it order anything?
-    std::size_t cb = b, ce = e;
-    while (cb > 0 && out[cb - 1].text != ";") --cb;
-    while (ce < out.size() && out[ce].text != ";") ++ce;
-    bool clause_rel = false;
-    for (std::size_t k = cb; k < ce; ++k) clause_rel = clause_rel || is_rel(out[k].text);
-    if (free && (rel || (!other && clause_rel))) {
-      for (std::size_t k = b; k < e; ++k)
-        if (out[k].text == "anyorder") {
-          n.ignored.push_back(lexed.original.substr(out[k].begin, out[k].end - out[k].begin));
-          out[k].text = "";
-        }
-    }
-    // ", left and right," after "the other two reds": an apposition that names nothing new
-    bool only_adjectives = e > b;
-    for (std::size_t k = b; k < e && only_adjectives; ++k)
-      only_adjectives = out[k].text.empty() || out[k].text == "and" || contains(phrases::kInstanceAdjectives, out[k].text);
-    if (only_adjectives && b > 0 && e > b) {
-      n.ignored.push_back(lexed.original.substr(out[b].begin, out[e - 1].end - out[b].begin));
-      for (std::size_t k = b; k < e; ++k) out[k].text = "";
-    }
-    // ", i.e. the red round pegs,": an apposition that says again what was just named
-    {
-      std::size_t f = b;
-      while (f < e && out[f].text.empty()) ++f;
-      if (b > 0 && f < e && (out[f].text == "ie" || out[f].text == "namely")) {
-        n.ignored.push_back(lexed.original.substr(out[f].begin, out[e - 1].end - out[f].begin));
-        for (std::size_t k = b; k < e; ++k) out[k].text = "";
-      }
-    }
-    // ", not after" / ", not the blue ones" after something was said
-    std::size_t first_word = b;
-    while (first_word < e && (out[first_word].text.empty() || (v.quiet.count(out[first_word].text) && !out[first_word].canonical)))
-      ++first_word;
-    const bool restates = b > 0 && first_word < e && (out[first_word].text == "not" || out[first_word].text == "never") &&
-                          (e - first_word <= 2 || !std::any_of(out.begin() + static_cast<std::ptrdiff_t>(first_word),
-                                                               out.begin() + static_cast<std::ptrdiff_t>(e),
-                                                               [&](const Word& x) { return is_rel(x.text); }));
-    if (restates) {
-      n.ignored.push_back(lexed.original.substr(out[first_word].begin, out[e - 1].end - out[first_word].begin));
-      for (std::size_t k = b; k < e; ++k) out[k].text = "";
-    }
-    b = e + 1;
-  }
-  for (std::size_t k = 1; k < out.size(); ++k) {
-    static constexpr std::string_view kReasons[] = {"because", "since", "otherwise", "cos", "cause"};
-    const std::string& t = out[k].text;
-    const bool reason = contains(kReasons, t) || (t == "so" && k + 1 < out.size() && (out[k + 1].text == "that" ||
-                                                   out[k + 1].text == "it" || out[k + 1].text == "them")) ||
-                        (t == "to" && k + 1 < out.size() &&
-                         (out[k + 1].text == "lock" || out[k + 1].text == "secure" || out[k + 1].text == "keep" ||
-                          out[k + 1].text == "hold" || out[k + 1].text == "stop" || out[k + 1].text == "make"));
-    if (!reason || out[k].canonical) continue;
-    std::size_t e = k;
-    while (e < out.size() && out[e].text != ";") ++e;
-    n.ignored.push_back(lexed.original.substr(out[k].begin, out[e - 1].end - out[k].begin));
-    for (std::size_t j = k; j < e; ++j) out[j].text = "";
-    k = e;
-  }
-  // "the lever goes onto it": onto and into a part put it after that part.
-  auto ref_word = [&](std::size_t j) {
-    if (j >= out.size()) return false;
-    const std::string& t = out[j].text;
-    return t == "the" || t == "a" || t == "one" || t == "both" || t == "all" || out[j].adjective || noun_start_in(out, j);
-  };
-  for (std::size_t k = 0; k + 1 < out.size(); ++k) {
-    if (out[k].text != "onto" && out[k].text != "into" && out[k].text != "on") continue;
-    std::size_t j = k + 1;
-    while (j < out.size() && out[j].text.empty()) ++j;
-    const bool ref = j < out.size() && (out[j].text == "it" || out[j].text == "them" || out[j].text == "the" ||
-                                        noun_start_in(out, j));
-    bool other_rel = false;
-    for (std::size_t c = 0; c < out.size() && out[c].text != ";"; ++c)
-      other_rel = other_rel || (c != k && is_rel(out[c].text) && out[c].text != "then" && out[c].text != "next");
-    if (ref && !other_rel) {
-      out[k].text = "after";
-      out[k].canonical = true;
-    } else if (ref && (out[j].text == "it" || out[j].text == "them")) {
-      out[j].text = "";
-    } else if (ref && other_rel) {
-      // "mount the gear wheel on the drive shaft before the pinion": where, not when.
-      std::size_t e = j;
-      while (ref_word(e)) ++e;
-      n.ignored.push_back(lexed.original.substr(out[k].begin, out[e - 1].end - out[k].begin));
-      for (std::size_t x = k; x < e; ++x) out[x].text = "";
-    }
-  }
-  // A pronoun right after the part it repeats ("the shaft it goes before"), and a floating
-  // quantifier ("the reds all have to", "those two both go") add nothing.
-  auto is_noun_word = [&](const Word& x) {
-    if (x.text == "ones" || x.text == "one") return true;
-    return std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& nn) {
-      return nn.second.kind >= 0 && (nn.first == x.text || nn.first.ends_with(" " + x.text));
-    });
-  };
-  for (std::size_t k = 1; k < out.size(); ++k) {
-    std::size_t p = k - 1;
-    while (p > 0 && out[p].text.empty()) --p;
-    const bool after_noun = is_noun_word(out[p]) || out[p].text == "them";
-    if (!after_noun) continue;
-    if ((out[k].text == "it" || out[k].text == "them") && out[p].text != "them") {
-      std::size_t nx = k + 1;
-      while (nx < out.size() && out[nx].text.empty()) ++nx;
-      if (nx < out.size() && (is_rel(out[nx].text) || v.quiet.count(out[nx].text))) out[k].text = "";
-    } else if ((out[k].text == "all" || out[k].text == "both" || out[k].text == "each")) {
-      std::size_t nx = k + 1;
-      while (nx < out.size() && (out[nx].text.empty() || (v.quiet.count(out[nx].text) && !out[nx].canonical))) ++nx;
-      if (nx >= out.size() || is_rel(out[nx].text) || !out[nx].word) out[k].text = "";
-    }
-  }
-  // "the same goes for the round pegs: after the shaft" is "the round pegs after the shaft".
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    if (out[k].text != "same") continue;
-    bool rel = false;
-    for (std::size_t j = k + 1; j < out.size() && out[j].text != ";"; ++j) {
-      if (out[j].text == "," && j + 1 < out.size() && (out[j + 1].text == "it" || out[j + 1].text == "them")) break;
-      rel = rel || is_rel(out[j].text);
-    }
-    if (!rel) continue;
-    out[k].text = "";
-    for (std::size_t j = k + 1; j < out.size() && out[j].text != ";"; ++j)
-      if (out[j].text == ",") {
-        out[j].text = "";
-        break;
-      }
-  }
-
-  // Drop what carries no ordering meaning.
-  std::vector<Word> kept;
-  std::string run;  // consecutive ignored words, reported as one phrase
-  auto flush = [&] {
-    if (!run.empty()) n.ignored.push_back(run);
-    run.clear();
-  };
-  for (std::size_t at = 0; at < out.size(); ++at) {
-    const Word& x = out[at];
-    if (x.text.empty()) continue;
-    if (x.canonical || !x.word) {
-      if (x.word || x.text != ",") flush();
-      kept.push_back(x);
-      continue;
-    }
-    if (!x.known) {
-      n.unknown.push_back(x);
-      flush();
-      continue;
-    }
-    if (x.english != 0) {
-      switch (english_role(out, at, v)) {
-        case EnglishRole::Skipped:
-          run += run.empty() ? "" : " ";
-          run += lexed.original.substr(x.begin, x.end - x.begin);
-          continue;
-        case EnglishRole::MaybeAPart:
-          n.unknown.push_back(x);
-          break;
-        case EnglishRole::ChangesTheMeaning:
-          n.unread.emplace_back(x, fmt::format("'{}' may change what this means, and Heed cannot read it here",
-                                               lexed.original.substr(x.begin, x.end - x.begin)));
-          break;
-      }
-      flush();
-      continue;
-    }
-    if (v.quiet.count(x.text)) {
-      if (contains(phrases::kReportedWords, x.text)) {
-        run += run.empty() ? "" : " ";
-        run += lexed.original.substr(x.begin, x.end - x.begin);
-      }
-      continue;
-    }
-    flush();
-    kept.push_back(x);
-  }
-  flush();
-  // Separators at the ends, and doubled, carry nothing.
-  std::vector<Word> tidy;
-  for (const Word& x : kept) {
-    if (!tidy.empty() && x.text == tidy.back().text && (x.text == "first" || x.text == "last")) {
-      tidy.back().end = x.end;  // "last ... at the very end"
-      continue;
-    }
-    if (!x.word && (tidy.empty() || !tidy.back().word)) {
-      if (!tidy.empty() && x.text == ";") tidy.back().text = ";";
-      continue;
-    }
-    tidy.push_back(x);
-  }
-  while (!tidy.empty() && !tidy.back().word) tidy.pop_back();
-  if (tidy.empty()) {
-    Diagnostic d;
-    d.message = "nothing in this says what should come before what";
-    return d;
-  }
-  for (const Word& x : tidy) {
-    if (!n.text.empty()) {
-      n.text += ' ';
-      n.column.push_back(x.column);
-      n.source.push_back(x.begin);
-      n.source_end.push_back(x.begin);
-    }
-    const std::string shown = x.adjective ? "^" + x.text : x.text;
-    n.text += shown;
-    n.column.insert(n.column.end(), shown.size(), x.column);
-    n.source.insert(n.source.end(), shown.size(), x.begin);
-    n.source_end.insert(n.source_end.end(), shown.size(), x.end);
-  }
-  // The end of the text is the end of the last word said, dropped or not: "start with" is
-  // missing a part after "with".
-  n.column.push_back(std::max(tidy.back().end_column, w.empty() ? 0 : w.back().end_column));
-  n.source.push_back(std::max(tidy.back().end, w.empty() ? std::size_t{0} : w.back().end));
-  n.source_end.push_back(n.source.back());
-  return n;
+  Canonicaliser c(lexed, first, last, v);
+  c.read_list_marker();
+  c.mark_instance_adjectives();
+  c.move_adjectives_after_the_part();
+  c.share_adjectives();
+  c.keep_action_verbs();
+  c.read_demonstratives_and_of();
+  c.drop_labels();
+  c.read_scope();
+  c.read_purpose();
+  c.rewrite_phrases();
+  c.chain_lists();
+  c.move_fronted_part();
+  c.read_fronted_relation();
+  c.read_quantifier_clauses();
+  c.read_until_and_wait();
+  c.drop_question_words_of_freedoms();
+  c.read_clauses();
+  c.drop_reasons();
+  c.read_onto_and_into();
+  c.drop_repeated_pronouns();
+  c.read_same_goes_for();
+  c.drop_meaningless();
+  return c.write_text();
 }
 
 Expected<Normalised> normalise(std::string_view sentence, const Vocabulary& vocabulary) {
