@@ -205,7 +205,6 @@ std::string join_quoted(const std::vector<std::string>& v, std::string_view last
 
 std::size_t typo_limit(std::size_t length) { return length <= 2 ? 0 : length <= 5 ? 1 : 2; }
 
-}  // namespace
 
 /// The one part or colour word of the assembly that `word`, an English word standing where a
 /// reference does (after a determiner, a number, an instance adjective or a colour, or before a
@@ -234,6 +233,130 @@ std::optional<std::string> typo_in_reference(const std::string& word, const std:
   return found.front();
 }
 
+/// A word as the rules read it, if they do: a number, an assembly word (a spelling variant
+/// read as the assembly's), an inflected form of a verb the rules name ("placing", "fitted",
+/// "went", "has": WordNet's morphology; the phrase rules are read the same way), or a word of
+/// the grammar. Rewrites `x` to the word read.
+bool read_known(std::string& x, const Vocabulary& v) {
+  if (is_digits(x) || is_assembly_word(v, x)) return true;
+  if (auto sp = spelling(v, x)) {
+    x = *sp;
+    if (is_assembly_word(v, x)) return true;
+  }
+  if (!v.quiet.count(x))
+    if (auto base = verb_base(x, v)) {
+      x = *base;
+      return true;
+    }
+  return is_known(v, x);
+}
+
+/// The known words a typo is closest to (within typo_limit()), a swap of two neighbouring
+/// letters ("teh", "frist") preferred over other edits.
+std::vector<std::string> typo_candidates(const std::string& word, const Vocabulary& v) {
+  const std::size_t limit = typo_limit(word.size());
+  std::size_t best = limit + 1;
+  std::vector<std::string> candidates;
+  if (limit == 0) return candidates;
+  for (const auto& k : v.known_words) {
+    if (k.size() < 3 || k.size() + limit < word.size() || word.size() + limit < k.size()) continue;
+    const std::size_t d = edit_distance(word, k);
+    if (d > limit || d > best) continue;
+    if (d >= 2 && k[0] != word[0]) continue;  // two edits and another first letter: another word
+    if (d < best) candidates.clear();
+    best = d;
+    candidates.push_back(k);
+  }
+  auto swap_of = [&](const std::string& k) {
+    if (k.size() != word.size()) return false;
+    std::size_t diff = 0, at = 0;
+    for (std::size_t c = 0; c < k.size(); ++c)
+      if (k[c] != word[c]) {
+        if (diff == 0) at = c;
+        ++diff;
+      }
+    return diff == 2 && at + 1 < k.size() && k[at] == word[at + 1] && k[at + 1] == word[at];
+  };
+  if (candidates.size() > 1 && std::count_if(candidates.begin(), candidates.end(), swap_of) == 1)
+    std::erase_if(candidates, [&](const std::string& k) { return !swap_of(k); });
+  return candidates;
+}
+
+/// Of a typo's candidates, those with ordering meaning (read as the rules read them): a noun
+/// and its plural are one ("bolst": the plural only when the typo ends in 's'); of two, the one
+/// that completes a phrase with the word before ("dont mater" is "do not matter").
+std::vector<std::string> meaningful_candidates(const std::vector<std::string>& candidates, const std::string& word,
+                                               const std::vector<Word>& before, const Vocabulary& v) {
+  std::vector<std::string> meaningful;
+  for (const auto& c : candidates) {
+    std::string base = c;
+    read_known(base, v);
+    if (is_meaningful(v, base) && std::find(meaningful.begin(), meaningful.end(), base) == meaningful.end())
+      meaningful.push_back(base);
+  }
+  if (meaningful.size() == 2 && (meaningful[1] == meaningful[0] + "s" || meaningful[0] == meaningful[1] + "s")) {
+    const bool plural = word.back() == 's';
+    const std::string& longer = meaningful[0].size() > meaningful[1].size() ? meaningful[0] : meaningful[1];
+    const std::string& shorter = meaningful[0].size() > meaningful[1].size() ? meaningful[1] : meaningful[0];
+    meaningful = {plural ? longer : shorter};
+  }
+  if (meaningful.size() > 1 && !before.empty()) {
+    const std::string& prev = before.back().text;
+    std::vector<std::string> fits;
+    for (const auto& c : meaningful)
+      for (const auto& [pattern, replacement] : v.rewrites) {
+        (void)replacement;
+        bool hit = false;
+        for (std::size_t q = 0; q + 1 < pattern.size() && !hit; ++q) hit = pattern[q] == prev && pattern[q + 1] == c;
+        if (hit) {
+          if (std::find(fits.begin(), fits.end(), c) == fits.end()) fits.push_back(c);
+          break;
+        }
+      }
+    if (fits.size() == 1) meaningful = fits;
+  }
+  return meaningful;
+}
+
+/// Reads one word of a raw token (`said` as written) into `out`: a word the rules read, an
+/// ordinary English word (a common one as it is, unless it is a one-letter slip of a part or
+/// colour where a reference stands; a rare one may be a typo of a word with meaning), a typo,
+/// or unknown. Fails when a typo is as close to two words with meaning.
+std::optional<Diagnostic> read_word(Word word, const std::string& said, const std::string* next, std::string_view s,
+                                    Lexed& out, const Vocabulary& v) {
+  const bool known = read_known(word.text, v);
+  const std::uint8_t english_flags = known ? 0 : english::classify(word.text);
+  if (!known && (english_flags & english::kCommon)) {
+    if (auto typo = typo_in_reference(word.text, out.words, next, v)) {
+      out.readings.push_back(fmt::format("read '{}' as '{}'", said, *typo));
+      word.text = *typo;
+    } else {
+      word.english = english_flags;
+    }
+  } else if (!known) {
+    const std::vector<std::string> candidates = typo_candidates(word.text, v);
+    const std::vector<std::string> meaningful = meaningful_candidates(candidates, word.text, out.words, v);
+    if (meaningful.size() > 1)
+      return point_at(s, word.column, word.end_column - word.column,
+                      fmt::format("unknown word '{}' at column {}: did you mean {}?", said, word.column,
+                                  join_quoted(meaningful, " or ")));
+    const std::string chosen = meaningful.empty() ? (candidates.empty() ? std::string() : candidates.front()) : meaningful[0];
+    if (english_flags != 0 && meaningful.empty()) {
+      word.english = english_flags;  // a rare English word, not a typo of a word that matters
+    } else if (chosen.empty()) {
+      word.known = false;
+    } else {
+      out.readings.push_back(fmt::format("read '{}' as '{}'", said, chosen));
+      word.text = chosen;
+      read_known(word.text, v);
+    }
+  }
+  out.words.push_back(std::move(word));
+  return std::nullopt;
+}
+
+}  // namespace
+
 Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
   if (s.size() > kMaxSentenceBytes) {
     Diagnostic d;
@@ -245,7 +368,8 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
   out.original = std::string(s);
   auto raw = split(s, out.question_mark);
   if (!raw) return raw.error();
-  for (const Raw& r : *raw) {
+  for (std::size_t i = 0; i < raw->size(); ++i) {
+    const Raw& r = (*raw)[i];
     if (!r.word) {
       out.words.push_back({r.text, r.begin, r.end, r.column, r.end_column, false, true, false, false});
       continue;
@@ -256,116 +380,10 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
       const std::string stem = parts[0].substr(0, parts[0].size() - 1);
       if (std::find(v.colours.begin(), v.colours.end(), stem) != v.colours.end()) parts = {stem, "ones"};
     }
-    for (std::string w : parts) {
+    const std::string* next = i + 1 < raw->size() ? &(*raw)[i + 1].text : nullptr;
+    for (const std::string& w : parts) {
       Word word{w, r.begin, r.end, r.column, r.end_column, true, true, false, false};
-      auto read = [&](std::string& x) {
-        if (is_digits(x) || is_assembly_word(v, x)) return true;
-        if (auto sp = spelling(v, x)) {
-          x = *sp;
-          if (is_assembly_word(v, x)) return true;
-        }
-        // An inflected form of a verb the rules name: "placing", "fitted", "went", "has"
-        // (WordNet's morphology; the phrase rules are read the same way).
-        if (!v.quiet.count(x))
-          if (auto base = verb_base(x, v)) {
-            x = *base;
-            return true;
-          }
-        return is_known(v, x);
-      };
-      // An ordinary English word (WordNet, Hunspell) that the grammar does not read: a common
-      // one is taken as it is; a rare one may still be a typo of a word with meaning.
-      const bool read_as_known = read(word.text);
-      const std::uint8_t english_flags = read_as_known ? 0 : english::classify(word.text);
-      if ((english_flags & english::kCommon) && !read_as_known) {
-        // In a reference ("top plat last", "the bleu ones") a word one letter from a part or
-        // colour of the assembly is a typo of it, though English: it is said as a reading.
-        const std::string* next = (&r + 1 < raw->data() + raw->size()) ? &(&r + 1)->text : nullptr;
-        if (auto typo = typo_in_reference(word.text, out.words, next, v)) {
-          out.readings.push_back(fmt::format("read '{}' as '{}'", w, *typo));
-          word.text = *typo;
-        } else {
-          word.english = english_flags;
-        }
-      } else if (!read_as_known) {
-        // A typo: the one known word it is close to, preferring words with meaning, and a
-        // swap of two neighbouring letters ("teh", "frist") over other edits.
-        const std::size_t limit = typo_limit(word.text.size());
-        std::size_t best = limit + 1;
-        std::vector<std::string> candidates;
-        if (limit > 0) {
-          for (const auto& k : v.known_words) {
-            if (k.size() < 3 || k.size() + limit < word.text.size() || word.text.size() + limit < k.size()) continue;
-            const std::size_t d = edit_distance(word.text, k);
-            if (d > limit || d > best) continue;
-            if (d >= 2 && k[0] != word.text[0]) continue;  // two edits and another first letter: another word
-            if (d < best) candidates.clear();
-            best = d;
-            candidates.push_back(k);
-          }
-        }
-        auto swap_of = [&](const std::string& k) {
-          if (k.size() != word.text.size()) return false;
-          std::size_t diff = 0, at = 0;
-          for (std::size_t c = 0; c < k.size(); ++c)
-            if (k[c] != word.text[c]) {
-              if (diff == 0) at = c;
-              ++diff;
-            }
-          return diff == 2 && at + 1 < k.size() && k[at] == word.text[at + 1] && k[at + 1] == word.text[at];
-        };
-        if (candidates.size() > 1 && std::count_if(candidates.begin(), candidates.end(), swap_of) == 1)
-          candidates.erase(std::remove_if(candidates.begin(), candidates.end(), [&](const std::string& k) { return !swap_of(k); }),
-                           candidates.end());
-        std::vector<std::string> meaningful;
-        for (const auto& c : candidates) {
-          std::string base = c;
-          read(base);
-          if (is_meaningful(v, base) && std::find(meaningful.begin(), meaningful.end(), base) == meaningful.end())
-            meaningful.push_back(base);
-        }
-        // A noun and its plural ("bolst": "bolt", "bolts") are one candidate: take the plural
-        // only when the typo ends in 's'.
-        if (meaningful.size() == 2 && (meaningful[1] == meaningful[0] + "s" || meaningful[0] == meaningful[1] + "s")) {
-          const bool plural = word.text.back() == 's';
-          const std::string& longer = meaningful[0].size() > meaningful[1].size() ? meaningful[0] : meaningful[1];
-          const std::string& shorter = meaningful[0].size() > meaningful[1].size() ? meaningful[1] : meaningful[0];
-          meaningful = {plural ? longer : shorter};
-        }
-        // Still two: the one that completes a phrase with the word before ("dont mater" is
-        // "do not matter", not "do not later").
-        if (meaningful.size() > 1 && !out.words.empty()) {
-          const std::string& prev = out.words.back().text;
-          std::vector<std::string> fits;
-          for (const auto& c : meaningful)
-            for (const auto& [pattern, replacement] : v.rewrites) {
-              (void)replacement;
-              bool hit = false;
-              for (std::size_t q = 0; q + 1 < pattern.size() && !hit; ++q) hit = pattern[q] == prev && pattern[q + 1] == c;
-              if (hit) {
-                if (std::find(fits.begin(), fits.end(), c) == fits.end()) fits.push_back(c);
-                break;
-              }
-            }
-          if (fits.size() == 1) meaningful = fits;
-        }
-        if (meaningful.size() > 1) {
-          return point_at(s, r.column, r.end_column - r.column,
-                          fmt::format("unknown word '{}' at column {}: did you mean {}?", w, r.column,
-                                      join_quoted(meaningful, " or ")));
-        }
-        std::string chosen = meaningful.empty() ? (candidates.empty() ? std::string() : candidates.front()) : meaningful[0];
-        if (english_flags != 0 && meaningful.empty()) {
-          word.english = english_flags;  // a rare English word, not a typo of a word that matters
-        } else if (chosen.empty()) {
-          word.known = false;
-        } else {
-          out.readings.push_back(fmt::format("read '{}' as '{}'", w, chosen));
-          word.text = chosen;
-          read(word.text);
-        }
-      }
-      out.words.push_back(std::move(word));
+      if (auto failed = read_word(std::move(word), w, next, s, out, v)) return *failed;
     }
   }
   if (out.words.empty()) {

@@ -468,6 +468,479 @@ const Advice* latest_about(const KnowledgeBase& kb, const grammar::Vocabulary& v
   return nullptr;
 }
 
+/// One sentence as Translator::translate() reads it, once lexed and framed: a question, a
+/// retraction or a correction, each read by its own member; plain advice is translate_advice().
+class Reading {
+ public:
+  Reading(const Translator& self, const grammar::Vocabulary& vocabulary, const KnowledgeBase& knowledge,
+          const DialogueContext& context, std::string_view said, const grammar::Lexed& lexed, const grammar::Frame& frame)
+      : translator(self), v(vocabulary), kb(knowledge), ctx(context), sentence(said), lx(lexed), f(frame) {}
+
+  /// A question: its kind and the parts it names (answered in src/repl/questions.cpp).
+  Translation question() const {
+    using namespace grammar;
+    Translation t;
+    t.intent = Intent::Question;
+    t.readings = lx.readings;
+    // What it asks about: the kind of question and the parts it names.
+    auto has = [&](std::initializer_list<std::string_view> ws) {
+      return std::any_of(lx.words.begin(), lx.words.end(), [&](const Word& w) {
+        return std::find(ws.begin(), ws.end(), w.text) != ws.end();
+      });
+    };
+    auto norm = canonicalise(lx, 0, lx.words.size(), v);
+    std::vector<PartSet> groups = norm ? groups_named(*norm, v, ctx) : std::vector<PartSet>{};
+    auto add = [&](std::vector<PartIndex>& to, const PartSet& g) {
+      g.for_each([&](std::size_t i) { to.push_back(static_cast<PartIndex>(i)); });
+    };
+    if (!groups.empty()) add(t.question.a, groups[0]);
+    if (groups.size() > 1) add(t.question.b, groups[1]);
+    using K = Question::Kind;
+    if (has({"why"})) t.question.kind = K::Why;
+    else if (has({"many", "much", "count", "cardinality", "possibilities", "ways", "options"})) t.question.kind = K::Count;
+    else if (has({"free", "open", "undecided", "unordered", "decide", "unconstrained", "undetermined"})) t.question.kind = K::Free;
+    else if (has({"strict", "enough", "cycle", "pin", "over", "under", "constrain", "correct", "everything", "right", "happen"}))
+      t.question.kind = K::Judge;
+    else if (has({"plan", "sequence", "order"}) && groups.empty()) t.question.kind = K::Plan;
+    else if (has({"after"}) && !groups.empty()) t.question.kind = K::After;
+    else if (has({"before"}) && !groups.empty()) t.question.kind = K::Before;
+    else if (has({"first", "start", "begin"})) t.question.kind = K::First;
+    else if (has({"last", "end", "finish"})) t.question.kind = K::Last;
+    else if (has({"plan", "sequence", "order"})) t.question.kind = K::Plan;
+    t.context = ctx;
+    return t;
+  }
+
+  /// "cancel that", "forget what I said about the shaft", "delete constraint five": takes back
+  /// earlier advice, then (after ';' or a comma before an order) maybe says something new.
+  Translation retraction() const {
+    using namespace grammar;
+    Translation t;
+    // Take back earlier advice, then (after ';') maybe say something new.
+    t.intent = Intent::Correction;
+    t.readings = lx.readings;
+    const Advice* target = nullptr;
+    const auto active = kb.active();
+    if (active.empty()) {
+      t.error = Diagnostic{"", 0, 0, "there is no advice to take back yet"};
+      return t;
+    }
+    std::string about;
+    std::vector<PartSet> about_groups;  // what the retraction names: "it" in the next line
+    if (f.target == Frame::Target::Number) {
+      // "delete constraint five": the advice the worker labelled so, else advice number 5.
+      for (const Advice* a : active) {
+        auto al = lex(a->text, v);
+        if (!al || al->words.size() < 2) continue;
+        const auto& w0 = al->words[0].text;
+        if (one_of(w0, {"constraint", "rule", "step", "requirement", "item", "point"}) &&
+            number_word(al->words[1].text) == f.number)
+          target = a;
+      }
+      if (!target) target = kb.find(f.number);
+      if (!target || target->retracted) {
+        t.error = Diagnostic{"", 0, 0, fmt::format("there is no advice {} to take back (see :advice)", f.number)};
+        return t;
+      }
+    } else if (f.target == Frame::Target::About) {
+      auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
+      std::vector<PartSet> groups = spec ? groups_named(*spec, v, ctx) : std::vector<PartSet>{};
+      about_groups = groups;
+      if (groups.empty()) {
+        target = active.back();
+      } else {
+        target = latest_about(kb, v, groups);
+        std::vector<std::string> names;
+        for (const auto& g : groups) names.push_back(name_parts(kb.assembly(), g));
+        about = fmt::format("{}", fmt::join(names, " and "));
+        if (!target) {
+          t.error = Diagnostic{"", 0, 0, fmt::format("no advice in force mentions {}, so nothing was taken back", about)};
+          return t;
+        }
+      }
+    } else {
+      target = active.back();
+    }
+    t.retract.push_back(target->id);
+    KnowledgeBase scratch = kb;
+    scratch.retract(target->id);
+    if (f.body < lx.words.size()) {
+      DialogueContext about_ctx = ctx;
+      if (f.target == Frame::Target::About) {
+        auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
+        if (spec) {
+          about_ctx.mentions.clear();
+          for (const auto& g : groups_named(*spec, v, ctx))
+            about_ctx.mentions.push_back({g, true, name_parts(kb.assembly(), g)});
+        }
+      }
+      Translation body = translate_advice(v, lx, f.body, lx.words.size(), scratch, about_ctx);
+      if (!body.ok && body.intent != Intent::Chat) {
+        body.intent = Intent::Correction;
+        body.retract.clear();
+        return body;
+      }
+      if (body.ok) {
+        body.intent = Intent::Correction;
+        body.retract = t.retract;
+        body.readings = lx.readings;
+        return body;
+      }
+    }
+    t.ok = true;
+    // What was taken back cannot be referred to, but the parts the line named can ("take
+    // that back, the plug one" / "it can go in at the very end instead").
+    t.context.adjectives = ctx.adjectives;
+    for (const auto& g : about_groups) t.context.mentions.push_back({g, true, name_parts(kb.assembly(), g)});
+    t.echo = fmt::format("take back advice {} (\"{}\")", target->id, target->text);
+    return t;
+  }
+
+  /// "no, I meant X", "actually, the lever last": X said anew in place of the advice it corrects.
+  Translation replacement() const {
+    using namespace grammar;
+    const DialogueContext about_ctx = about_context();
+    if (auto again = instead_of()) return *again;
+    if (auto again = turned_round()) return *again;
+    Translation body = translate_advice(v, lx, f.body, lx.words.size(), kb, about_ctx);
+    const Advice* target = corrected_target(body);
+    if (!target && !body.ok && !ctx.after_refusal && !kb.active().empty())
+      if (auto again = parts_said_instead()) return *again;
+    if (target) {
+      KnowledgeBase scratch = kb;
+      scratch.retract(target->id);
+      Translation again = translate_advice(v, lx, f.body, lx.words.size(), scratch, about_ctx);
+      if (again.ok) {
+        again.intent = Intent::Correction;
+        again.retract = {target->id};
+        again.readings = lx.readings;
+        again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", target->id, target->text));
+        return again;
+      }
+      return again;
+    }
+    body.readings = lx.readings;
+    return body;
+  }
+
+ private:
+  const Translator& translator;
+  const grammar::Vocabulary& v;
+  const KnowledgeBase& kb;
+  const DialogueContext& ctx;
+  std::string_view sentence;
+  const grammar::Lexed& lx;
+  const grammar::Frame& f;
+
+  /// "I misspoke about the oil plug; it should go ...": "it" is what the line is about.
+  DialogueContext about_context() const {
+    using namespace grammar;
+    DialogueContext about_ctx = ctx;
+    if (f.target == Frame::Target::About) {
+      auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
+      if (spec) {
+        about_ctx.mentions.clear();
+        for (const auto& g : groups_named(*spec, v, ctx)) about_ctx.mentions.push_back({g, true, name_parts(kb.assembly(), g)});
+      }
+    }
+    return about_ctx;
+  }
+
+  /// Said again in other words, in place of `old`: the translation of `text` (a sentence that
+  /// stands on its own, so that it is what the session records).
+  std::optional<Translation> restate(const Advice& old, const std::string& text) const {
+    KnowledgeBase scratch = kb;
+    scratch.retract(old.id);
+    Translation again = translator.translate(text, scratch, ctx.previous ? *ctx.previous : DialogueContext{});
+    if (!again.ok || again.intent != Intent::Advice) return std::nullopt;
+    again.intent = Intent::Correction;
+    again.retract = {old.id};
+    again.readings = lx.readings;
+    again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", old.id, old.text));
+    again.restated = text;
+    return again;
+  }
+
+  /// "wait for the spacer instead of the lever before the red pegs": the advice about the
+  /// lever, said again with the spacer.
+  std::optional<Translation> instead_of() const {
+    using namespace grammar;
+    for (std::size_t k = f.body; k + 2 < lx.words.size(); ++k) {
+      if (lx.words[k].text != "instead" || lx.words[k + 1].text != "of") continue;
+      std::size_t e = k + 2;
+      while (e < lx.words.size() && lx.words[e].word && !one_of(lx.words[e].text, {"before", "after", "until", "then", "first", "last"}))
+        ++e;
+      auto old_spec = canonicalise(lx, k + 2, e, v);
+      if (!old_spec || e == k + 2) break;
+      const Advice* old = latest_about(kb, v, groups_named(*old_spec, v, ctx));
+      if (!old) break;
+      const std::size_t from = lx.words[f.body].begin;
+      std::string text = lx.original.substr(from, lx.words[k].begin - from);
+      if (e < lx.words.size()) text += lx.original.substr(lx.words[e].begin);
+      while (!text.empty() && (text.back() == ' ' || text.back() == ',')) text.pop_back();
+      return restate(*old, text);
+    }
+    return std::nullopt;
+  }
+
+  /// "I meant after the lever, not before": the last advice about the lever, turned round.
+  std::optional<Translation> turned_round() const {
+    using namespace grammar;
+      std::size_t k = f.body;
+      while (k < lx.words.size() && (discourse(lx.words[k].text) || !lx.words[k].word)) ++k;
+      std::size_t not_at = k + 1;
+      while (not_at < lx.words.size() && lx.words[not_at].text != "not") ++not_at;
+      const std::string rel = k < lx.words.size() ? lx.words[k].text : "";
+      const std::string other = not_at + 1 < lx.words.size() ? lx.words[not_at + 1].text : "";
+      bool tail = not_at + 2 >= lx.words.size();  // nothing, or only "it" / "them", after the relation
+      for (std::size_t j = not_at + 2; j < lx.words.size(); ++j)
+        tail = !lx.words[j].word || one_of(lx.words[j].text, {"it", "them", "that"});
+      if ((rel == "before" || rel == "after") && (other == "before" || other == "after") && rel != other && tail &&
+          not_at > k + 1) {
+        auto spec = canonicalise(lx, k + 1, not_at, v);
+        const auto groups = spec ? groups_named(*spec, v, ctx) : std::vector<PartSet>{};
+        const Advice* old = groups.empty() ? nullptr : latest_about(kb, v, groups);
+        if (old) {
+          PartSet x;
+          for (const auto& g : groups) x = x | g;
+          // Only the named parts change sides: "the red pegs before the lever and the shaft",
+          // then "I meant after the lever": the shaft stays after the pegs.
+          std::vector<Predicate> turned;
+          for (const auto& p : old->predicates)
+            std::visit(
+                [&](const auto& q) {
+                  using T = std::decay_t<decltype(q)>;
+                  if constexpr (std::is_same_v<T, Before>) {
+                    turned.push_back(x.contains(q.a) || x.contains(q.b) ? Before{q.b, q.a} : q);
+                  } else if constexpr (std::is_same_v<T, SetBefore>) {
+                    const PartSet e = q.earlier & x, l = q.later & x;
+                    if (!e.empty() && !l.empty()) {
+                      turned.push_back(SetBefore{q.later, q.earlier});
+                    } else if (!l.empty()) {
+                      if (!(q.later - x).empty()) turned.push_back(SetBefore{q.earlier, q.later - x});
+                      turned.push_back(SetBefore{l, q.earlier});
+                    } else if (!e.empty()) {
+                      if (!(q.earlier - x).empty()) turned.push_back(SetBefore{q.earlier - x, q.later});
+                      turned.push_back(SetBefore{q.later, e});
+                    } else {
+                      turned.push_back(q);
+                    }
+                  } else if constexpr (std::is_same_v<T, First>) {
+                    turned.push_back(x.contains(q.x) ? Predicate{Last{q.x}} : Predicate{q});
+                  } else if constexpr (std::is_same_v<T, Last>) {
+                    turned.push_back(x.contains(q.x) ? Predicate{First{q.x}} : Predicate{q});
+                  } else {
+                    turned.push_back(q);
+                  }
+                },
+                p);
+          return restate(*old, paraphrase(kb.assembly(), turned, old->soft));
+        }
+      }
+    return std::nullopt;
+  }
+
+  /// The advice a correction replaces: the one it names, the one it contradicts, or the one it
+  /// most resembles.
+  const Advice* corrected_target(const Translation& body) const {
+    using namespace grammar;
+    const auto active = kb.active();
+    if (active.empty()) return nullptr;
+    const Advice* target = nullptr;
+      if (f.target == Frame::Target::About) {
+        auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
+        if (spec) target = latest_about(kb, v, groups_named(*spec, v, ctx));
+      }
+      if (!target && body.conflict) {
+        // The advice it contradicts, latest first.
+        AdviceId latest = 0;
+        for (const auto& link : body.conflict->path)
+          if (link.advice && *link.advice > latest) latest = *link.advice;
+        if (latest != 0) target = kb.find(latest);
+      }
+      if (!target && body.ok) {
+        PartSet mine;
+        for (const auto& p : body.predicates) {
+          const auto cs = expand(kb.assembly(), {p}, kDefaultWeight, false);
+          for (const auto& c : cs) {
+            mine.insert(c.before);
+            mine.insert(c.after);
+          }
+        }
+        // The advice it most resembles: the most parts in common for the parts they name
+        // together; the latest of equals.
+        double best = 0;
+        for (auto it = active.rbegin(); it != active.rend(); ++it) {
+          const PartSet theirs = grammar::parts_of(**it);
+          const double common = static_cast<double>((theirs & mine).size());
+          const double score = common / static_cast<double>(std::max<std::size_t>(1, (theirs | mine).size()));
+          if (common > 0 && score > best + 1e-9) {
+            best = score;
+            target = *it;
+          }
+        }
+      }
+    return target;
+  }
+
+  /// "no, I meant the square pegs": the parts said instead, in the last advice.
+  std::optional<Translation> parts_said_instead() const {
+    using namespace grammar;
+    const auto active = kb.active();
+    // "no, I meant the square pegs": the parts said instead, in the last advice (not
+    // when the line before was refused: that is the line the worker corrects).
+    // "X, not Y" or "not Y, X": Y is what X replaces; split on the lexed words.
+    std::size_t not_at = lx.words.size();
+    for (std::size_t k = f.body; k < lx.words.size(); ++k)
+      if (lx.words[k].text == "not") not_at = k;
+    std::size_t new_b = f.body, new_e = lx.words.size(), old_b = 0, old_e = 0;
+    if (not_at < lx.words.size()) {
+      bool leading = true;  // nothing but discourse before "not"
+      for (std::size_t k = f.body; k < not_at; ++k) leading = leading && discourse(lx.words[k].text);
+      if (leading) {
+        old_b = not_at + 1;
+        old_e = old_b;
+        while (old_e < lx.words.size() && lx.words[old_e].text != ",") ++old_e;
+        new_b = old_e;
+      } else {
+        new_e = not_at;
+        old_b = not_at + 1;
+        old_e = lx.words.size();
+      }
+    }
+    auto frag = canonicalise(lx, new_b, new_e, v);
+    std::optional<std::vector<PartSet>> old_groups;
+    if (old_e > old_b) {
+      auto old_frag = canonicalise(lx, old_b, old_e, v);
+      if (old_frag) old_groups = groups_named(*old_frag, v, ctx);
+    }
+    if (frag) {
+      const auto words = grammar::tokens(frag->text);
+      const Advice* last = active.back();
+      std::string old_text = last->text;
+      auto old_norm = normalise(old_text, v);
+      auto old_tree = old_norm ? parse_advice(*old_norm, v) : Expected<ast::Sentence>(Diagnostic{});
+      if (old_tree) {
+        const std::vector<const ast::Ref*> refs = refs_of(*old_tree);
+        // The byte range of the new words in the original sentence.
+        std::size_t off = 0, b = std::string::npos, e = 0;
+        for (std::size_t k = 0; k < words.size(); ++k) {
+          if (words[k] != ",") {
+            b = std::min(b, frag->source[off]);
+            e = std::max(e, frag->source_end[off]);
+          }
+          off += words[k].size() + 1;
+        }
+        std::string new_words = b == std::string::npos ? std::string() : std::string(sentence.substr(b, e - b));
+        const ast::Ref* victim = victim_of(refs, old_groups, new_words, *old_norm);
+        if (victim && !new_words.empty()) {
+          const std::size_t vb = old_norm->source[victim->begin];
+          const std::size_t ve = old_norm->source_end[std::max(victim->begin, victim->end) - 1];
+          std::string text = old_text.substr(0, vb) + new_words + old_text.substr(ve);
+          // "red peg before the shaft, only one of them", then "I mean both red pegs": the
+          // quantifier at the end went with the reference, and goes with it.
+          if (const auto comma = text.rfind(','); comma != std::string::npos && comma > vb + new_words.size()) {
+            bool quantifier = true;
+            std::string tail = grammar::detail::lower_ascii(text.substr(comma + 1));
+            std::erase_if(tail, [](char c) { return c == '.' || c == '!' || c == '?'; });
+            for (const auto& word : tokens(tail))
+              quantifier = quantifier && one_of(word, {"only", "just", "one", "of", "them", "both", "all", "each"});
+            if (quantifier) text.erase(comma);
+          }
+          KnowledgeBase scratch = kb;
+          scratch.retract(last->id);
+          Translation again =
+              translator.translate(text, scratch, ctx.previous ? *ctx.previous : DialogueContext{});
+          if (again.ok && again.intent == Intent::Advice) {
+            again.intent = Intent::Correction;
+            again.retract = {last->id};
+            again.readings = lx.readings;
+            again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", last->id, last->text));
+            again.restated = text;
+            return again;
+          }
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  /// Every reference of a parsed sentence, in order.
+  static std::vector<const grammar::ast::Ref*> refs_of(const grammar::ast::Sentence& tree) {
+    using namespace grammar;
+    std::vector<const ast::Ref*> refs;
+    for (const auto& c : tree.clauses)
+      std::visit(
+          [&](const auto& body_) {
+            using T = std::decay_t<decltype(body_)>;
+            if constexpr (std::is_same_v<T, ast::Precedence>) {
+              for (const auto& r : body_.lhs) refs.push_back(&r);
+              for (const auto& r : body_.rhs) refs.push_back(&r);
+            } else if constexpr (std::is_same_v<T, ast::Fronted>) {
+              for (const auto& r : body_.subject) refs.push_back(&r);
+              for (const auto& r : body_.anchor) refs.push_back(&r);
+            } else if constexpr (std::is_same_v<T, ast::Edge> || std::is_same_v<T, ast::AnyOrder> ||
+                                 std::is_same_v<T, ast::Same> || std::is_same_v<T, ast::FollowUp>) {
+              for (const auto& r : body_.refs) refs.push_back(&r);
+            } else if constexpr (std::is_same_v<T, ast::Chain>) {
+              for (const auto& item : body_.items)
+                for (const auto& r : item) refs.push_back(&r);
+            }
+          },
+          c.body);
+    return refs;
+  }
+
+  /// Which reference of the old advice the new words replace: the one naming the replaced
+  /// parts, else the only one, else the one with the same head noun as the new words.
+  const grammar::ast::Ref* victim_of(const std::vector<const grammar::ast::Ref*>& refs,
+                                     const std::optional<std::vector<PartSet>>& old_groups, const std::string& new_words,
+                                     const grammar::Normalised& old_norm_) const {
+    using namespace grammar;
+    const Normalised* old_norm = &old_norm_;
+    const ast::Ref* victim = nullptr;
+    // Which old reference to replace: the one naming the replaced parts, else the
+    // one with the same noun as the new words, else the first.
+    auto kind_of = [&](const ast::Ref& r) {
+      PartSet nouns = r.noun.kind >= 0 ? v.kinds[static_cast<std::size_t>(r.noun.kind)].parts : kb.assembly().all();
+      PartSet k;
+      if (r.colours.empty()) return nouns;
+      for (int c : r.colours) k = k | (v.colour_parts[static_cast<std::size_t>(c)] & nouns);
+      return k;
+    };
+    if (old_groups && !old_groups->empty())
+      for (const auto* r : refs)
+        if (!victim && r->pronoun == 0 && !(kind_of(*r) & old_groups->front()).empty()) victim = r;
+    auto new_norm = normalise(new_words, v);
+    auto new_groups = new_norm ? groups_named(*new_norm, v, ctx) : std::vector<PartSet>{};
+    // An advice with one part named: that is the part meant instead.
+    if (!victim && refs.size() == 1 && refs.front()->pronoun == 0 && !new_groups.empty()) victim = refs.front();
+    if (!victim && !new_groups.empty()) {
+      for (const auto* r : refs) {
+        const std::string old_words = old_norm->original_slice(r->begin, r->end);
+        auto on = normalise(old_words, v);
+        // Same head noun: compare the last canonical word.
+        if (!victim && on && new_norm) {
+          const auto ow = grammar::tokens(on->text), nw = grammar::tokens(new_norm->text);
+          if (!ow.empty() && !nw.empty()) {
+            std::string oh = ow.back(), nh = nw.back();
+            for (const auto& [noun, nn] : v.nouns) {
+              if (noun == oh && nn.kind >= 0) oh = v.kinds[static_cast<std::size_t>(nn.kind)].singular;
+              if (noun == nh && nn.kind >= 0) nh = v.kinds[static_cast<std::size_t>(nn.kind)].singular;
+            }
+            auto head = [](const std::string& s) {
+              const auto sp = s.rfind(' ');
+              return sp == std::string::npos ? s : s.substr(sp + 1);
+            };
+            if (head(oh) == head(nh)) victim = r;
+          }
+        }
+      }
+    }
+    return victim;
+  }
+};
+
 }  // namespace
 
 Translation Translator::translate(std::string_view sentence, const KnowledgeBase& kb) const {
@@ -486,402 +959,10 @@ Translation Translator::translate(std::string_view sentence, const KnowledgeBase
     }
     const Lexed& lx = *lexed;
     const Frame f = frame_of(lx);
-    if (f.intent == Intent::Question) {
-      t.intent = Intent::Question;
-      t.readings = lx.readings;
-      // What it asks about: the kind of question and the parts it names.
-      auto has = [&](std::initializer_list<std::string_view> ws) {
-        return std::any_of(lx.words.begin(), lx.words.end(), [&](const Word& w) {
-          return std::find(ws.begin(), ws.end(), w.text) != ws.end();
-        });
-      };
-      auto norm = canonicalise(lx, 0, lx.words.size(), v);
-      std::vector<PartSet> groups = norm ? groups_named(*norm, v, ctx) : std::vector<PartSet>{};
-      auto add = [&](std::vector<PartIndex>& to, const PartSet& g) {
-        g.for_each([&](std::size_t i) { to.push_back(static_cast<PartIndex>(i)); });
-      };
-      if (!groups.empty()) add(t.question.a, groups[0]);
-      if (groups.size() > 1) add(t.question.b, groups[1]);
-      using K = Question::Kind;
-      if (has({"why"})) t.question.kind = K::Why;
-      else if (has({"many", "much", "count", "cardinality", "possibilities", "ways", "options"})) t.question.kind = K::Count;
-      else if (has({"free", "open", "undecided", "unordered", "decide", "unconstrained", "undetermined"})) t.question.kind = K::Free;
-      else if (has({"strict", "enough", "cycle", "pin", "over", "under", "constrain", "correct", "everything", "right", "happen"}))
-        t.question.kind = K::Judge;
-      else if (has({"plan", "sequence", "order"}) && groups.empty()) t.question.kind = K::Plan;
-      else if (has({"after"}) && !groups.empty()) t.question.kind = K::After;
-      else if (has({"before"}) && !groups.empty()) t.question.kind = K::Before;
-      else if (has({"first", "start", "begin"})) t.question.kind = K::First;
-      else if (has({"last", "end", "finish"})) t.question.kind = K::Last;
-      else if (has({"plan", "sequence", "order"})) t.question.kind = K::Plan;
-      t.context = ctx;
-      return t;
-    }
-    if (f.intent == Intent::Correction && !f.replace) {
-      // Take back earlier advice, then (after ';') maybe say something new.
-      t.intent = Intent::Correction;
-      t.readings = lx.readings;
-      const Advice* target = nullptr;
-      const auto active = kb.active();
-      if (active.empty()) {
-        t.error = Diagnostic{"", 0, 0, "there is no advice to take back yet"};
-        return t;
-      }
-      std::string about;
-      std::vector<PartSet> about_groups;  // what the retraction names: "it" in the next line
-      if (f.target == Frame::Target::Number) {
-        // "delete constraint five": the advice the worker labelled so, else advice number 5.
-        for (const Advice* a : active) {
-          auto al = lex(a->text, v);
-          if (!al || al->words.size() < 2) continue;
-          const auto& w0 = al->words[0].text;
-          if (one_of(w0, {"constraint", "rule", "step", "requirement", "item", "point"}) &&
-              number_word(al->words[1].text) == f.number)
-            target = a;
-        }
-        if (!target) target = kb.find(f.number);
-        if (!target || target->retracted) {
-          t.error = Diagnostic{"", 0, 0, fmt::format("there is no advice {} to take back (see :advice)", f.number)};
-          return t;
-        }
-      } else if (f.target == Frame::Target::About) {
-        auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
-        std::vector<PartSet> groups = spec ? groups_named(*spec, v, ctx) : std::vector<PartSet>{};
-        about_groups = groups;
-        if (groups.empty()) {
-          target = active.back();
-        } else {
-          target = latest_about(kb, v, groups);
-          std::vector<std::string> names;
-          for (const auto& g : groups) names.push_back(name_parts(kb.assembly(), g));
-          about = fmt::format("{}", fmt::join(names, " and "));
-          if (!target) {
-            t.error = Diagnostic{"", 0, 0, fmt::format("no advice in force mentions {}, so nothing was taken back", about)};
-            return t;
-          }
-        }
-      } else {
-        target = active.back();
-      }
-      t.retract.push_back(target->id);
-      KnowledgeBase scratch = kb;
-      scratch.retract(target->id);
-      if (f.body < lx.words.size()) {
-        DialogueContext about_ctx = ctx;
-        if (f.target == Frame::Target::About) {
-          auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
-          if (spec) {
-            about_ctx.mentions.clear();
-            for (const auto& g : groups_named(*spec, v, ctx))
-              about_ctx.mentions.push_back({g, true, name_parts(kb.assembly(), g)});
-          }
-        }
-        Translation body = translate_advice(v, lx, f.body, lx.words.size(), scratch, about_ctx);
-        if (!body.ok && body.intent != Intent::Chat) {
-          body.intent = Intent::Correction;
-          body.retract.clear();
-          return body;
-        }
-        if (body.ok) {
-          body.intent = Intent::Correction;
-          body.retract = t.retract;
-          body.readings = lx.readings;
-          return body;
-        }
-      }
-      t.ok = true;
-      // What was taken back cannot be referred to, but the parts the line named can ("take
-      // that back, the plug one" / "it can go in at the very end instead").
-      t.context.adjectives = ctx.adjectives;
-      for (const auto& g : about_groups) t.context.mentions.push_back({g, true, name_parts(kb.assembly(), g)});
-      t.echo = fmt::format("take back advice {} (\"{}\")", target->id, target->text);
-      return t;
-    }
-    if (f.intent == Intent::Correction && f.replace) {
-      // "no, I meant X": X said anew in place of the advice it corrects.
-      const auto active = kb.active();
-      // "I misspoke about the oil plug; it should go ...": "it" is what the line is about.
-      DialogueContext about_ctx = ctx;
-      if (f.target == Frame::Target::About) {
-        auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
-        if (spec) {
-          about_ctx.mentions.clear();
-          for (const auto& g : groups_named(*spec, v, ctx)) about_ctx.mentions.push_back({g, true, name_parts(kb.assembly(), g)});
-        }
-      }
-      // Said again in other words, in place of `old`: the translation of `text` (a sentence
-      // that stands on its own, so that it is what the session records).
-      auto restate = [&](const Advice& old, const std::string& text) -> std::optional<Translation> {
-        KnowledgeBase scratch = kb;
-        scratch.retract(old.id);
-        Translation again = Translator(*this).translate(text, scratch, ctx.previous ? *ctx.previous : DialogueContext{});
-        if (!again.ok || again.intent != Intent::Advice) return std::nullopt;
-        again.intent = Intent::Correction;
-        again.retract = {old.id};
-        again.readings = lx.readings;
-        again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", old.id, old.text));
-        again.restated = text;
-        return again;
-      };
-      // "wait for the spacer instead of the lever before the red pegs": the advice about the
-      // lever, said again with the spacer.
-      for (std::size_t k = f.body; k + 2 < lx.words.size(); ++k) {
-        if (lx.words[k].text != "instead" || lx.words[k + 1].text != "of") continue;
-        std::size_t e = k + 2;
-        while (e < lx.words.size() && lx.words[e].word && !one_of(lx.words[e].text, {"before", "after", "until", "then", "first", "last"}))
-          ++e;
-        auto old_spec = canonicalise(lx, k + 2, e, v);
-        if (!old_spec || e == k + 2) break;
-        const Advice* old = latest_about(kb, v, groups_named(*old_spec, v, ctx));
-        if (!old) break;
-        const std::size_t from = lx.words[f.body].begin;
-        std::string text = lx.original.substr(from, lx.words[k].begin - from);
-        if (e < lx.words.size()) text += lx.original.substr(lx.words[e].begin);
-        while (!text.empty() && (text.back() == ' ' || text.back() == ',')) text.pop_back();
-        if (auto again = restate(*old, text)) return *again;
-        break;
-      }
-      // "I meant after the lever, not before": the last advice about the lever, turned round.
-      {
-        std::size_t k = f.body;
-        while (k < lx.words.size() && (discourse(lx.words[k].text) || !lx.words[k].word)) ++k;
-        std::size_t not_at = k + 1;
-        while (not_at < lx.words.size() && lx.words[not_at].text != "not") ++not_at;
-        const std::string rel = k < lx.words.size() ? lx.words[k].text : "";
-        const std::string other = not_at + 1 < lx.words.size() ? lx.words[not_at + 1].text : "";
-        bool tail = not_at + 2 >= lx.words.size();  // nothing, or only "it" / "them", after the relation
-        for (std::size_t j = not_at + 2; j < lx.words.size(); ++j)
-          tail = !lx.words[j].word || one_of(lx.words[j].text, {"it", "them", "that"});
-        if ((rel == "before" || rel == "after") && (other == "before" || other == "after") && rel != other && tail &&
-            not_at > k + 1) {
-          auto spec = canonicalise(lx, k + 1, not_at, v);
-          const auto groups = spec ? groups_named(*spec, v, ctx) : std::vector<PartSet>{};
-          const Advice* old = groups.empty() ? nullptr : latest_about(kb, v, groups);
-          if (old) {
-            PartSet x;
-            for (const auto& g : groups) x = x | g;
-            // Only the named parts change sides: "the red pegs before the lever and the shaft",
-            // then "I meant after the lever": the shaft stays after the pegs.
-            std::vector<Predicate> turned;
-            for (const auto& p : old->predicates)
-              std::visit(
-                  [&](const auto& q) {
-                    using T = std::decay_t<decltype(q)>;
-                    if constexpr (std::is_same_v<T, Before>) {
-                      turned.push_back(x.contains(q.a) || x.contains(q.b) ? Before{q.b, q.a} : q);
-                    } else if constexpr (std::is_same_v<T, SetBefore>) {
-                      const PartSet e = q.earlier & x, l = q.later & x;
-                      if (!e.empty() && !l.empty()) {
-                        turned.push_back(SetBefore{q.later, q.earlier});
-                      } else if (!l.empty()) {
-                        if (!(q.later - x).empty()) turned.push_back(SetBefore{q.earlier, q.later - x});
-                        turned.push_back(SetBefore{l, q.earlier});
-                      } else if (!e.empty()) {
-                        if (!(q.earlier - x).empty()) turned.push_back(SetBefore{q.earlier - x, q.later});
-                        turned.push_back(SetBefore{q.later, e});
-                      } else {
-                        turned.push_back(q);
-                      }
-                    } else if constexpr (std::is_same_v<T, First>) {
-                      turned.push_back(x.contains(q.x) ? Predicate{Last{q.x}} : Predicate{q});
-                    } else if constexpr (std::is_same_v<T, Last>) {
-                      turned.push_back(x.contains(q.x) ? Predicate{First{q.x}} : Predicate{q});
-                    } else {
-                      turned.push_back(q);
-                    }
-                  },
-                  p);
-            if (auto again = restate(*old, paraphrase(kb.assembly(), turned, old->soft))) return *again;
-          }
-        }
-      }
-      Translation body = translate_advice(v, lx, f.body, lx.words.size(), kb, about_ctx);
-      const Advice* target = nullptr;
-      if (!active.empty()) {
-        if (f.target == Frame::Target::About) {
-          auto spec = canonicalise(lx, f.spec_begin, f.spec_end, v);
-          if (spec) target = latest_about(kb, v, groups_named(*spec, v, ctx));
-        }
-        if (!target && body.conflict) {
-          // The advice it contradicts, latest first.
-          AdviceId latest = 0;
-          for (const auto& link : body.conflict->path)
-            if (link.advice && *link.advice > latest) latest = *link.advice;
-          if (latest != 0) target = kb.find(latest);
-        }
-        if (!target && body.ok) {
-          PartSet mine;
-          for (const auto& p : body.predicates) {
-            const auto cs = expand(kb.assembly(), {p}, kDefaultWeight, false);
-            for (const auto& c : cs) {
-              mine.insert(c.before);
-              mine.insert(c.after);
-            }
-          }
-          // The advice it most resembles: the most parts in common for the parts they name
-          // together; the latest of equals.
-          double best = 0;
-          for (auto it = active.rbegin(); it != active.rend(); ++it) {
-            const PartSet theirs = grammar::parts_of(**it);
-            const double common = static_cast<double>((theirs & mine).size());
-            const double score = common / static_cast<double>(std::max<std::size_t>(1, (theirs | mine).size()));
-            if (common > 0 && score > best + 1e-9) {
-              best = score;
-              target = *it;
-            }
-          }
-        }
-        if (!target && !body.ok && !ctx.after_refusal) {
-          // "no, I meant the square pegs": the parts said instead, in the last advice (not
-          // when the line before was refused: that is the line the worker corrects).
-          // "X, not Y" or "not Y, X": Y is what X replaces; split on the lexed words.
-          std::size_t not_at = lx.words.size();
-          for (std::size_t k = f.body; k < lx.words.size(); ++k)
-            if (lx.words[k].text == "not") not_at = k;
-          std::size_t new_b = f.body, new_e = lx.words.size(), old_b = 0, old_e = 0;
-          if (not_at < lx.words.size()) {
-            bool leading = true;  // nothing but discourse before "not"
-            for (std::size_t k = f.body; k < not_at; ++k) leading = leading && discourse(lx.words[k].text);
-            if (leading) {
-              old_b = not_at + 1;
-              old_e = old_b;
-              while (old_e < lx.words.size() && lx.words[old_e].text != ",") ++old_e;
-              new_b = old_e;
-            } else {
-              new_e = not_at;
-              old_b = not_at + 1;
-              old_e = lx.words.size();
-            }
-          }
-          auto frag = canonicalise(lx, new_b, new_e, v);
-          std::optional<std::vector<PartSet>> old_groups;
-          if (old_e > old_b) {
-            auto old_frag = canonicalise(lx, old_b, old_e, v);
-            if (old_frag) old_groups = groups_named(*old_frag, v, ctx);
-          }
-          if (frag) {
-            const auto words = grammar::tokens(frag->text);
-            const Advice* last = active.back();
-            std::string old_text = last->text;
-            auto old_norm = normalise(old_text, v);
-            auto old_tree = old_norm ? parse_advice(*old_norm, v) : Expected<ast::Sentence>(Diagnostic{});
-            if (old_tree) {
-              std::vector<const ast::Ref*> refs;
-              for (const auto& c : old_tree->clauses)
-                std::visit(
-                    [&](const auto& body_) {
-                      using T = std::decay_t<decltype(body_)>;
-                      if constexpr (std::is_same_v<T, ast::Precedence>) {
-                        for (const auto& r : body_.lhs) refs.push_back(&r);
-                        for (const auto& r : body_.rhs) refs.push_back(&r);
-                      } else if constexpr (std::is_same_v<T, ast::Fronted>) {
-                        for (const auto& r : body_.subject) refs.push_back(&r);
-                        for (const auto& r : body_.anchor) refs.push_back(&r);
-                      } else if constexpr (std::is_same_v<T, ast::Edge> || std::is_same_v<T, ast::AnyOrder> ||
-                                           std::is_same_v<T, ast::Same> || std::is_same_v<T, ast::FollowUp>) {
-                        for (const auto& r : body_.refs) refs.push_back(&r);
-                      } else if constexpr (std::is_same_v<T, ast::Chain>) {
-                        for (const auto& item : body_.items)
-                          for (const auto& r : item) refs.push_back(&r);
-                      }
-                    },
-                    c.body);
-              // The byte range of the new words in the original sentence.
-              std::size_t off = 0, b = std::string::npos, e = 0;
-              for (std::size_t k = 0; k < words.size(); ++k) {
-                if (words[k] != ",") {
-                  b = std::min(b, frag->source[off]);
-                  e = std::max(e, frag->source_end[off]);
-                }
-                off += words[k].size() + 1;
-              }
-              std::string new_words = b == std::string::npos ? std::string() : std::string(sentence.substr(b, e - b));
-              // Which old reference to replace: the one naming the replaced parts, else the
-              // one with the same noun as the new words, else the first.
-              const ast::Ref* victim = nullptr;
-              auto kind_of = [&](const ast::Ref& r) {
-                PartSet nouns = r.noun.kind >= 0 ? v.kinds[static_cast<std::size_t>(r.noun.kind)].parts : kb.assembly().all();
-                PartSet k;
-                if (r.colours.empty()) return nouns;
-                for (int c : r.colours) k = k | (v.colour_parts[static_cast<std::size_t>(c)] & nouns);
-                return k;
-              };
-              if (old_groups && !old_groups->empty())
-                for (const auto* r : refs)
-                  if (!victim && r->pronoun == 0 && !(kind_of(*r) & old_groups->front()).empty()) victim = r;
-              auto new_norm = normalise(new_words, v);
-              auto new_groups = new_norm ? groups_named(*new_norm, v, ctx) : std::vector<PartSet>{};
-              // An advice with one part named: that is the part meant instead.
-              if (!victim && refs.size() == 1 && refs.front()->pronoun == 0 && !new_groups.empty()) victim = refs.front();
-              if (!victim && !new_groups.empty()) {
-                for (const auto* r : refs) {
-                  const std::string old_words = old_norm->original_slice(r->begin, r->end);
-                  auto on = normalise(old_words, v);
-                  // Same head noun: compare the last canonical word.
-                  if (!victim && on && new_norm) {
-                    const auto ow = grammar::tokens(on->text), nw = grammar::tokens(new_norm->text);
-                    if (!ow.empty() && !nw.empty()) {
-                      std::string oh = ow.back(), nh = nw.back();
-                      for (const auto& [noun, nn] : v.nouns) {
-                        if (noun == oh && nn.kind >= 0) oh = v.kinds[static_cast<std::size_t>(nn.kind)].singular;
-                        if (noun == nh && nn.kind >= 0) nh = v.kinds[static_cast<std::size_t>(nn.kind)].singular;
-                      }
-                      auto head = [](const std::string& s) {
-                        const auto sp = s.rfind(' ');
-                        return sp == std::string::npos ? s : s.substr(sp + 1);
-                      };
-                      if (head(oh) == head(nh)) victim = r;
-                    }
-                  }
-                }
-              }
-              if (victim && !new_words.empty()) {
-                const std::size_t vb = old_norm->source[victim->begin];
-                const std::size_t ve = old_norm->source_end[std::max(victim->begin, victim->end) - 1];
-                std::string text = old_text.substr(0, vb) + new_words + old_text.substr(ve);
-                // "red peg before the shaft, only one of them", then "I mean both red pegs": the
-                // quantifier at the end went with the reference, and goes with it.
-                if (const auto comma = text.rfind(','); comma != std::string::npos && comma > vb + new_words.size()) {
-                  bool quantifier = true;
-                  std::string tail = grammar::detail::lower_ascii(text.substr(comma + 1));
-                  std::erase_if(tail, [](char c) { return c == '.' || c == '!' || c == '?'; });
-                  for (const auto& word : tokens(tail))
-                    quantifier = quantifier && one_of(word, {"only", "just", "one", "of", "them", "both", "all", "each"});
-                  if (quantifier) text.erase(comma);
-                }
-                KnowledgeBase scratch = kb;
-                scratch.retract(last->id);
-                Translation again =
-                    Translator(*this).translate(text, scratch, ctx.previous ? *ctx.previous : DialogueContext{});
-                if (again.ok && again.intent == Intent::Advice) {
-                  again.intent = Intent::Correction;
-                  again.retract = {last->id};
-                  again.readings = lx.readings;
-                  again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", last->id, last->text));
-                  again.restated = text;
-                  return again;
-                }
-              }
-            }
-          }
-        }
-      }
-      if (target) {
-        KnowledgeBase scratch = kb;
-        scratch.retract(target->id);
-        Translation again = translate_advice(v, lx, f.body, lx.words.size(), scratch, about_ctx);
-        if (again.ok) {
-          again.intent = Intent::Correction;
-          again.retract = {target->id};
-          again.readings = lx.readings;
-          again.notes.push_back(fmt::format("instead of advice {}: \"{}\"", target->id, target->text));
-          return again;
-        }
-        return again;
-      }
-      body.readings = lx.readings;
-      return body;
-    }
+    const Reading reading(*this, v, kb, ctx, sentence, lx, f);
+    if (f.intent == Intent::Question) return reading.question();
+    if (f.intent == Intent::Correction && !f.replace) return reading.retraction();
+    if (f.intent == Intent::Correction && f.replace) return reading.replacement();
     t = translate_advice(v, lx, 0, lx.words.size(), kb, ctx);
     t.readings = lx.readings;
   } catch (const std::bad_alloc&) {
