@@ -139,9 +139,24 @@ std::optional<std::string> verb_base(const std::string& word, const Vocabulary& 
   return std::nullopt;
 }
 
-Vocabulary make_vocabulary(const Assembly& a) {
-  Vocabulary v;
-  v.part_count = a.size();
+namespace {
+
+/// The index of the kind whose singular is `singular`, or -1.
+int kind_of(const Vocabulary& v, const std::string& singular) {
+  for (std::size_t k = 0; k < v.kinds.size(); ++k)
+    if (v.kinds[k].singular == singular) return static_cast<int>(k);
+  return -1;
+}
+
+/// Adds a noun unless it is there already (the first meaning wins).
+void add_noun(Vocabulary& v, const std::string& word, ast::Noun n) {
+  for (const auto& [w, existing] : v.nouns)
+    if (w == word) return;
+  v.nouns.emplace_back(word, n);
+}
+
+/// The colours, each with the parts of that colour.
+void add_colours(Vocabulary& v, const Assembly& a) {
   for (const auto& c : a.colours()) {
     v.colours.push_back(clean_phrase(c));
     PartSet s;
@@ -149,16 +164,10 @@ Vocabulary make_vocabulary(const Assembly& a) {
       if (a.parts[i].colour == c) s.insert(i);
     v.colour_parts.push_back(s);
   }
-  auto kind_of = [&](const std::string& singular) -> int {
-    for (std::size_t k = 0; k < v.kinds.size(); ++k)
-      if (v.kinds[k].singular == singular) return static_cast<int>(k);
-    return -1;
-  };
-  auto add_noun = [&](const std::string& word, ast::Noun n) {
-    for (const auto& [w, existing] : v.nouns)
-      if (w == word) return;
-    v.nouns.emplace_back(word, n);
-  };
+}
+
+/// A kind per name and synonym, with the parts it names.
+void add_part_names(Vocabulary& v, const Assembly& a) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Part& p = a.parts[i];
     std::vector<std::pair<std::string, std::string>> names;
@@ -170,7 +179,7 @@ Vocabulary make_vocabulary(const Assembly& a) {
     }
     for (const auto& [singular, plural] : names) {
       if (singular.empty()) continue;
-      int k = kind_of(singular);
+      int k = kind_of(v, singular);
       if (k < 0) {
         v.kinds.push_back({singular, plural, {}});
         k = static_cast<int>(v.kinds.size() - 1);
@@ -178,8 +187,11 @@ Vocabulary make_vocabulary(const Assembly& a) {
       v.kinds[static_cast<std::size_t>(k)].parts.insert(i);
     }
   }
-  // The head noun of a multi-word name names every part it heads: "peg" for "round peg"
-  // and "square peg", so that "the red pegs" works.
+}
+
+/// The head noun of a multi-word name names every part it heads: "peg" for "round peg" and "square
+/// peg", so that "the red pegs" works.
+void add_head_nouns(Vocabulary& v) {
   const std::size_t named = v.kinds.size();
   for (std::size_t k = 0; k < named; ++k) {
     const auto sp = v.kinds[k].singular.rfind(' ');
@@ -188,7 +200,7 @@ Vocabulary make_vocabulary(const Assembly& a) {
     const std::string head = v.kinds[k].singular.substr(sp + 1);
     const std::string heads = v.kinds[k].plural.substr(pp + 1);
     if (collective(head)) continue;  // "bottom row" and "middle row" are not two of a kind "row"
-    int h = kind_of(head);
+    int h = kind_of(v, head);
     if (h < 0) {
       v.kinds.push_back({head, heads, {}});
       h = static_cast<int>(v.kinds.size() - 1);
@@ -197,9 +209,11 @@ Vocabulary make_vocabulary(const Assembly& a) {
     }
     v.kinds[static_cast<std::size_t>(h)].parts = v.kinds[static_cast<std::size_t>(h)].parts | v.kinds[k].parts;
   }
-  const std::size_t part_kinds = v.kinds.size();
-  // Collective names ([[group]]): every part listed, in the singular too ("the hardware",
-  // "the electronics"). Declared, so they win over a plural made from a head noun.
+}
+
+/// Collective names ([[group]]): every part listed, in the singular too ("the hardware", "the
+/// electronics"). Declared, so they win over a plural made from a head noun.
+void add_groups(Vocabulary& v, const Assembly& a) {
   for (const Group& g : a.groups) {
     PartSet members;
     for (auto i : g.parts) members.insert(i);
@@ -207,46 +221,62 @@ Vocabulary make_vocabulary(const Assembly& a) {
     for (const auto& syn : g.synonyms) names.push_back(clean_phrase(syn));
     for (const auto& name : names) {
       v.kinds.push_back({name, name, members});
-      add_noun(name, {static_cast<int>(v.kinds.size() - 1), true});
+      add_noun(v, name, {static_cast<int>(v.kinds.size() - 1), true});
     }
   }
+}
+
+/// A noun for every kind: its singular (a group's or a row's name means all its parts) and its plural.
+void add_kind_nouns(Vocabulary& v) {
   for (std::size_t k = 0; k < v.kinds.size(); ++k) {
     // A name for a group ("the bottom row") means all its parts, as a plural does.
     const auto sp = v.kinds[k].singular.rfind(' ');
     const bool group = collective(sp == std::string::npos ? v.kinds[k].singular : v.kinds[k].singular.substr(sp + 1));
-    add_noun(v.kinds[k].singular, {static_cast<int>(k), group});
-    add_noun(v.kinds[k].plural, {static_cast<int>(k), true});
+    add_noun(v, v.kinds[k].singular, {static_cast<int>(k), group});
+    add_noun(v, v.kinds[k].plural, {static_cast<int>(k), true});
   }
-  // "the small one", "the round ones", "the big": the first word of a two-word name, when it
-  // is no colour and names one kind only.
-  const std::size_t with_heads = part_kinds;  // not the groups: "the mounting" is no part
-  for (std::size_t k = 0; k < with_heads; ++k) {
+}
+
+/// "the small one", "the round ones", "the big": the first word of a two-word name, when it is no
+/// colour and names one kind only.
+void add_first_words(Vocabulary& v, std::size_t part_kinds) {
+  for (std::size_t k = 0; k < part_kinds; ++k) {
     const auto sp = v.kinds[k].singular.find(' ');
     if (sp == std::string::npos) continue;
     const std::string m = v.kinds[k].singular.substr(0, sp);
     const bool colour = std::find(v.colours.begin(), v.colours.end(), m) != v.colours.end();
     std::size_t uses = 0;
-    for (std::size_t o = 0; o < with_heads; ++o)
+    for (std::size_t o = 0; o < part_kinds; ++o)
       uses += v.kinds[o].singular.rfind(m + " ", 0) == 0 && v.kinds[o].parts != v.kinds[k].parts;
     const bool noun = std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) { return x.first == m; });
     if (colour || uses > 0 || noun) continue;
-    add_noun(m, {static_cast<int>(k), false});
-    add_noun(m + " one", {static_cast<int>(k), false});
-    add_noun(m + " ones", {static_cast<int>(k), true});
-    add_noun(pluralise(m), {static_cast<int>(k), true});  // "the squares", "the spacers"
+    add_noun(v, m, {static_cast<int>(k), false});
+    add_noun(v, m + " one", {static_cast<int>(k), false});
+    add_noun(v, m + " ones", {static_cast<int>(k), true});
+    add_noun(v, pluralise(m), {static_cast<int>(k), true});  // "the squares", "the spacers"
   }
-  v.named_kinds = v.kinds.size();
-  // An engineer's names: every part id names that one part ("bearing1", "bolt3", and
-  // "round_peg1" as :plan and heed info print it).
+}
+
+/// An engineer's names: every part id names that one part ("bearing1", "bolt3", and "round_peg1" as
+/// :plan and heed info print it).
+void add_part_ids(Vocabulary& v, const Assembly& a) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::string id = detail::lower_ascii(a.parts[i].id);
     if (std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) { return x.first == id; })) continue;
     v.kinds.push_back({id, id, PartSet{}.with(i)});
-    add_noun(id, {static_cast<int>(v.kinds.size() - 1), false});
+    add_noun(v, id, {static_cast<int>(v.kinds.size() - 1), false});
   }
-  for (const auto& [w, plural] : lexicon::kGenericNouns)
-    add_noun(std::string(w), {w == "one" || w == "ones" ? ast::kOne : ast::kGeneric, plural});
+}
 
+/// The generic nouns ("part", "objects", "one").
+void add_generic_nouns(Vocabulary& v) {
+  for (const auto& [w, plural] : lexicon::kGenericNouns)
+    add_noun(v, std::string(w), {w == "one" || w == "ones" ? ast::kOne : ast::kGeneric, plural});
+
+}
+
+/// The words a sentence may use: the assembly's, then the grammar's.
+void collect_words(Vocabulary& v) {
   for (const auto& c : v.colours) add_words(v.assembly_words, c);
   for (const auto& [noun, n] : v.nouns)
     if (n.kind >= 0) add_words(v.assembly_words, noun);  // "squares", "small": the nouns made from names
@@ -280,6 +310,10 @@ Vocabulary make_vocabulary(const Assembly& a) {
   add_table(v.known_words, phrases::kQuietWords);
   add_table(v.known_words, phrases::kReportedWords);
   add_table(v.known_words, phrases::kQuestionWords);
+}
+
+/// The phrase rules (read through the same morphology as sentences) and the quiet words.
+void read_phrase_rules(Vocabulary& v) {
   for (std::string_view b : phrases::kVerbs) v.base_verbs.emplace(b);
   for (std::string_view q : phrases::kQuietWords) v.base_verbs.emplace(q);
   {
@@ -321,7 +355,10 @@ Vocabulary make_vocabulary(const Assembly& a) {
   v.known_words.erase(std::remove_if(v.known_words.begin(), v.known_words.end(),
                                      [](const std::string& x) { return x.empty() || x[0] == '@' || x == ","; }),
                       v.known_words.end());
-  // Phrasing examples in this assembly's words: a kind of several parts, and single parts.
+}
+
+/// Phrasing examples in this assembly's words: a kind of several parts, and single parts.
+void make_example_hint(Vocabulary& v, const Assembly& a) {
   {
     struct K {
       std::string colour, name, plural;
@@ -344,6 +381,26 @@ Vocabulary make_vocabulary(const Assembly& a) {
                                  many->colour, many->plural, one->name, many->colour, many->name, one->name, two->name,
                                  two->name);
   }
+}
+
+}  // namespace
+
+Vocabulary make_vocabulary(const Assembly& a) {
+  Vocabulary v;
+  v.part_count = a.size();
+  add_colours(v, a);
+  add_part_names(v, a);
+  add_head_nouns(v);
+  const std::size_t part_kinds = v.kinds.size();
+  add_groups(v, a);
+  add_kind_nouns(v);
+  add_first_words(v, part_kinds);  // not the groups': "the mounting" is no part
+  v.named_kinds = v.kinds.size();
+  add_part_ids(v, a);
+  add_generic_nouns(v);
+  collect_words(v);
+  read_phrase_rules(v);
+  make_example_hint(v, a);
   v.symbols = compile_symbols(v);
   return v;
 }
