@@ -141,13 +141,15 @@ unsigned number_word(std::string_view w) {
   return 0;
 }
 
-Frame frame_of(const Lexed& lx) {
-  Frame f;
-  const auto& w = lx.words;
-  auto at = [&](std::size_t i) -> std::string_view { return i < w.size() ? std::string_view(w[i].text) : std::string_view(); };
-  // Markers of a correction at the start: "no", "actually", "sorry", "wait,", "correction:".
+std::string_view word_at(const std::vector<Word>& w, std::size_t i) {
+  return i < w.size() ? std::string_view(w[i].text) : std::string_view();
+}
+
+/// Skips the markers of a correction at the start ("no", "actually", "sorry", "wait,",
+/// "correction:") and discourse words; says whether there was a marker. Returns where the rest starts.
+std::size_t correction_markers(const std::vector<Word>& w, bool& marker) {
+  auto at = [&](std::size_t k) { return word_at(w, k); };
   std::size_t i = 0;
-  bool marker = false;
   for (;;) {
     const auto t = at(i);
     if (t.empty()) break;
@@ -166,30 +168,36 @@ Frame frame_of(const Lexed& lx) {
     }
     break;
   }
-  // Questions.
-  {
-    std::size_t q = 0;
-    while (q < w.size() && (discourse(w[q].text) || w[q].text == "wait")) ++q;
-    const auto t = at(q);
-    bool question = one_of(t, {"how", "why", "what", "count", "cardinality"}) ||
-                    (t == "when" && lx.question_mark) || (t == "which" && lx.question_mark);
-    if (!question && lx.question_mark && one_of(t, {"is", "are", "do", "did", "have", "should", "am", "was", "were",
-                                                    "where", "who", "shall"}))
-      question = !(t == "is" && at(q + 1) == "possible");
-    if (!question && lx.question_mark && one_of(t, {"can", "could", "would", "will", "may"}))
-      question = at(q + 1) == "i" || (at(q + 1) == "you" && one_of(at(q + 2), {"tell", "remind", "show", "say", "explain"}));
-    for (std::size_t k = 0; k + 1 < w.size() && !question; ++k)
-      question = (one_of(w[k].text, {"tell", "remind", "show"}) && w[k + 1].text == "me") ||
-                 (w[k].text == "may" && w[k + 1].text == "i" && at(k + 2) == "ask") ||
-                 (w[k].text == "i" && w[k + 1].text == "wonder");
-    if (!question && lx.question_mark && !w.empty() && w.back().text == "right") question = true;
-    if (question) {
-      f.intent = Intent::Question;
-      return f;
-    }
-  }
-  // Retractions: "cancel that", "forget what I said about the shaft", "delete constraint five",
-  // "the bit about the centre block, scrap that", "I've changed my mind about the spacer".
+  return i;
+}
+
+/// Does the line ask something ("how many are left?", "why is ...", "tell me the plan")?
+bool asks(const Lexed& lx) {
+  const auto& w = lx.words;
+  auto at = [&](std::size_t k) { return word_at(w, k); };
+  std::size_t q = 0;
+  while (q < w.size() && (discourse(w[q].text) || w[q].text == "wait")) ++q;
+  const auto t = at(q);
+  bool question = one_of(t, {"how", "why", "what", "count", "cardinality"}) ||
+                  (t == "when" && lx.question_mark) || (t == "which" && lx.question_mark);
+  if (!question && lx.question_mark && one_of(t, {"is", "are", "do", "did", "have", "should", "am", "was", "were",
+                                                  "where", "who", "shall"}))
+    question = !(t == "is" && at(q + 1) == "possible");
+  if (!question && lx.question_mark && one_of(t, {"can", "could", "would", "will", "may"}))
+    question = at(q + 1) == "i" || (at(q + 1) == "you" && one_of(at(q + 2), {"tell", "remind", "show", "say", "explain"}));
+  for (std::size_t k = 0; k + 1 < w.size() && !question; ++k)
+    question = (one_of(w[k].text, {"tell", "remind", "show"}) && w[k + 1].text == "me") ||
+               (w[k].text == "may" && w[k + 1].text == "i" && at(k + 2) == "ask") ||
+               (w[k].text == "i" && w[k + 1].text == "wonder");
+  if (!question && lx.question_mark && !w.empty() && w.back().text == "right") question = true;
+  return question;
+}
+
+/// A retraction from word `i` on ("cancel that", "forget what I said about the shaft", "delete
+/// constraint five", "the bit about the centre block, scrap that", "I've changed my mind about
+/// the spacer"): fills `f` and says whether there is one.
+bool read_retraction(const std::vector<Word>& w, std::size_t i, Frame& f) {
+  auto at = [&](std::size_t k) { return word_at(w, k); };
   for (std::size_t k = i; k < w.size(); ++k) {
     const auto t = at(k);
     if (t == ";") break;
@@ -254,42 +262,59 @@ Frame frame_of(const Lexed& lx) {
                                 "said", "my", "advice", "previous", "sentence", "line", "bit", "too"}))
           f.target = Frame::Target::About;
     }
+    return true;
+  }
+  return false;
+}
+
+/// A correction that says anew from word `i` on ("no, I meant the square pegs", "actually, the
+/// lever last"): the rest is new advice.
+void read_replacement(const std::vector<Word>& w, std::size_t i, Frame& f) {
+  auto at = [&](std::size_t k) { return word_at(w, k); };
+  // "no, I meant the square pegs", "actually, the lever last": the rest is new advice.
+  std::size_t b = i;
+  for (;;) {
+    const auto t = at(b);
+    if (t == "i" && one_of(at(b + 1), {"meant", "mean", "misspeak", "misspoke", "say"})) {
+      b += 2;
+      if (at(b) == "wrong") ++b;
+      if (at(b) == "about") {  // "I misspoke about the oil plug; it should go ..."
+        f.spec_begin = b + 1;
+        while (b < w.size() && w[b].text != ";") ++b;
+        f.spec_end = b;
+        f.target = Frame::Target::About;
+      }
+      continue;
+    }
+    if (t == "i" && at(b + 1) == "want" && at(b + 2) == "to" && at(b + 3) == "say") {
+      b += 4;
+      continue;
+    }
+    if (t == "to" && at(b + 1) == "say") {
+      b += 2;
+      continue;
+    }
+    if (discourse(t) || one_of(t, {"no", "actually", "sorry", "instead", "rather"})) {
+      ++b;
+      continue;
+    }
+    break;
+  }
+  f.intent = Intent::Correction;
+  f.replace = true;
+  f.body = b;
+}
+
+Frame frame_of(const Lexed& lx) {
+  Frame f;
+  bool marker = false;
+  const std::size_t i = correction_markers(lx.words, marker);
+  if (asks(lx)) {
+    f.intent = Intent::Question;
     return f;
   }
-  if (marker) {
-    // "no, I meant the square pegs", "actually, the lever last": the rest is new advice.
-    std::size_t b = i;
-    for (;;) {
-      const auto t = at(b);
-      if (t == "i" && one_of(at(b + 1), {"meant", "mean", "misspeak", "misspoke", "say"})) {
-        b += 2;
-        if (at(b) == "wrong") ++b;
-        if (at(b) == "about") {  // "I misspoke about the oil plug; it should go ..."
-          f.spec_begin = b + 1;
-          while (b < w.size() && w[b].text != ";") ++b;
-          f.spec_end = b;
-          f.target = Frame::Target::About;
-        }
-        continue;
-      }
-      if (t == "i" && at(b + 1) == "want" && at(b + 2) == "to" && at(b + 3) == "say") {
-        b += 4;
-        continue;
-      }
-      if (t == "to" && at(b + 1) == "say") {
-        b += 2;
-        continue;
-      }
-      if (discourse(t) || one_of(t, {"no", "actually", "sorry", "instead", "rather"})) {
-        ++b;
-        continue;
-      }
-      break;
-    }
-    f.intent = Intent::Correction;
-    f.replace = true;
-    f.body = b;
-  }
+  if (read_retraction(lx.words, i, f)) return f;
+  if (marker) read_replacement(lx.words, i, f);
   return f;
 }
 
