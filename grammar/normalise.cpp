@@ -114,6 +114,12 @@ Expected<std::vector<Raw>> split(std::string_view s, bool& question_mark) {
       continue;
     }
     in_word = false;
+    // "charger/cable", "X/Y/Z": a slash between two words lists them ("w/ the foam" is no list).
+    if (c == '/' && !out.empty() && out.back().word && out.back().end == cp.offset && i + 1 < cps.size() &&
+        is_ascii_word(cps[i + 1].value) && !(out.back().text.size() == 1 && out.back().text != "x")) {
+      out.push_back({"and", cp.offset, cp.offset + 1, col, col + 1, true});
+      continue;
+    }
     if (is_space(c) || c == '-' || c == '(' || c == ')' || c == '"' || c == '/' || c == '*' || c == 0x201C ||
         c == 0x201D || c == 0x2013 || c == 0x2014)
       continue;
@@ -411,6 +417,7 @@ constexpr std::string_view kNeverSkipped[] = {
     "inner", "penultimate", "ultimate", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
     "ninth", "tenth", "last", "next", "nearest", "furthest", "beforehand", "afterwards", "afterward", "later",
     "earlier", "prior", "forward", "forwards", "ahead", "behind", "beyond", "below", "above", "under", "over",
+    "forbidden", "prohibited", "banned", "disallowed",
 };
 
 bool orders(const std::string& t) {
@@ -777,6 +784,28 @@ class Canonicaliser {
         }
       }
       if (!matched) out.push_back(w[i++]);
+    }
+  }
+
+  /// "never the yellow before a blue", "don't put a red peg before the shaft": an indefinite
+  /// under a negation means any, so every part of its kind.
+  void read_negated_indefinites() {
+    std::size_t begin = 0;
+    while (begin < out.size()) {
+      std::size_t end = begin;
+      while (end < out.size() && out[end].text != ";") ++end;
+      bool negated = false, relation = false;
+      for (std::size_t k = begin; k < end; ++k) {
+        negated = negated || out[k].text == "not" || out[k].text == "never" || out[k].text == "no";
+        relation = relation || out[k].text == "before" || out[k].text == "after" || out[k].text == "until";
+      }
+      if (negated && relation)
+        for (std::size_t k = begin; k + 1 < end; ++k)
+          if ((out[k].text == "a" || out[k].text == "an" || out[k].text == "any") && noun_start_in(out, k + 1)) {
+            out[k].text = "every";
+            out[k].canonical = true;
+          }
+      begin = end + 1;
     }
   }
 
@@ -1235,6 +1264,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   c.read_purpose();
   c.rewrite_phrases();
   c.chain_lists();
+  c.read_negated_indefinites();
   c.move_fronted_part();
   c.read_fronted_relation();
   c.read_quantifier_clauses();

@@ -21,7 +21,8 @@ inline constexpr std::pair<std::string_view, std::string_view> kContractions[] =
     {"hows", "how is"},     {"its", "it is"},         {"lets", "let us"},       {"theres", "there is"},
     {"wheres", "where is"}, {"whos", "who is"},       {"itll", "it will"},      {"youll", "you will"},
     {"shant", "shall not"}, {"b4", "before"},         {"thx", "thanks"},        {"pls", "please"},
-    {"plz", "please"},       {"em", "them"},      {"obvs", "obviously"},    {"k", "ok"},              {"ta", "thanks"},
+    {"plz", "please"},       {"em", "them"},       {"tho", "though"},        {"rly", "really"},
+    {"u", "you"},           {"r", "are"},         {"fr", "really"},      {"obvs", "obviously"},    {"k", "ok"},              {"ta", "thanks"},
 };
 
 /// Hosts of "'s" that make it "is" (otherwise "'s" is a possessive and is dropped).
@@ -124,6 +125,10 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"at the end", "last"}, {"at the start", "first"}, {"at the beginning", "first"},
     {"in that order", "in that order"}, {"in this order", "in that order"}, {"in the given order", "in that order"},
     {"in the same order", "in that order"}, {"in the order given", "in that order"}, {"in order", "in that order"},
+    // prohibitions: "it is forbidden to put the disc on before the hub" is "never ..."
+    {"it is forbidden to", "never"}, {"forbidden to", "never"}, {"it is not allowed to", "never"},
+    {"not allowed to", "never"}, {"it is not permitted to", "never"}, {"not permitted to", "never"},
+    {"it is prohibited to", "never"}, {"is forbidden", "never"}, {"1st", "first"},
     // relations
     {"in front of", "before"}, {"prior to", "before"}, {"ahead of", "before"}, {"earlier than", "before"},
     {"sooner than", "before"}, {"later than", "after"}, {"before than", "before"}, {"before of", "before"}, {"after of", "after"},
@@ -246,7 +251,8 @@ inline constexpr std::string_view kReportedWords[] = {
     "always", "just", "only", "still", "already", "again", "course", "sure", "lovely", "great", "perfect",
     "cool", "understood", "hello", "hi", "hey", "morning", "afternoon", "evening", "actually", "correction",
     "sorry", "oops", "apologies", "wrong", "meant", "mean", "instead", "yes", "yeah", "yep", "nope", "wow",
-    "reverse", "swap", "flip", "pattern", "among", "within", "ie", "namely",
+    "reverse", "swap", "flip", "pattern", "among", "within", "ie", "namely", "lol", "lmao", "haha", "hahaha",
+    "hehe", "ngl", "tbh", "idk", "imo", "btw", "omg", "bro", "dude", "innit", "yall", "nah", "yeah",
 };
 
 /// Words of questions and corrections: known, so that they are never read as typos of others.

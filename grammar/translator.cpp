@@ -546,8 +546,21 @@ class Reading {
     t.readings = lx.readings;
     const Advice* target = nullptr;
     const auto active = kb.active();
-    if (active.empty()) {
-      t.error = Diagnostic{"", 0, 0, "there is no advice to take back yet"};
+    // Nothing to take back (no advice yet, or "scrap that" after a line that was refused): the
+    // new advice after it, if any, stands on its own.
+    const bool refused_before = ctx.after_refusal && f.target == Frame::Target::Last;
+    if (active.empty() || refused_before) {
+      const char* why = active.empty() ? "there is no advice to take back yet"
+                                       : "the line before was not accepted, so there is nothing to take back";
+      if (f.body < lx.words.size()) {
+        Translation body = translate_advice(v, lx, f.body, lx.words.size(), kb, ctx);
+        if (body.ok) {
+          body.readings = lx.readings;
+          body.notes.push_back(fmt::format("{}; the rest is read as new advice", why));
+          return body;
+        }
+      }
+      t.error = Diagnostic{"", 0, 0, why};
       return t;
     }
     std::string about;

@@ -521,5 +521,47 @@ TEST(EnglishWords, HedgesMakeAPreference) {
   }
 }
 
+TEST(Lists, ASlashBetweenTwoPartsListsThem) {
+  const Said b = say("shipping-box", "charger/cable go in after the divider");
+  ASSERT_TRUE(b.ok) << b.error;
+  EXPECT_EQ(b.predicates, std::vector<std::string>{"before({divider}, {charger, cable})"});
+  const Said c = say("cranfield", "shaft/spacer before the lever");
+  ASSERT_TRUE(c.ok) << c.error;
+  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({shaft, spacer}, {lever})"});
+}
+
+// Negation: an indefinite under it means any part of its kind; a prohibition is a negation.
+TEST(EnglishWords, AnIndefiniteUnderANegationMeansAny) {
+  const Said p = say("pyramid", "never the yellow before a blue");
+  ASSERT_TRUE(p.ok) << p.error;
+  EXPECT_EQ(p.predicates, std::vector<std::string>{"before({middle_left, middle_right}, {top})"});
+  const Said c = say("cranfield", "don't put the lever before a red peg");
+  ASSERT_TRUE(c.ok) << c.error;
+  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({round_peg1, round_peg2}, {lever})"});
+}
+
+TEST(EnglishWords, AProhibitionIsANegation) {
+  const Said w = say("wheel-hub", "It is forbidden to put the wheel on before the caliper.");
+  ASSERT_TRUE(w.ok) << w.error;
+  EXPECT_EQ(w.predicates, std::vector<std::string>{"before({caliper}, {wheel})"});
+  const Said s = say("sink-unit", "it is not allowed to fit the pipe before the trap");
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_EQ(s.predicates, std::vector<std::string>{"before({trap}, {pipe})"});
+}
+
+// Class 5: a correction of a line that was refused, or with nothing to take back, says only its
+// new advice.
+TEST(Dialogue, ACorrectionWithNothingToTakeBackSaysItsNewAdvice) {
+  std::vector<std::string> advice;
+  const Said first = say_all("control-board", {"scrap that, the fan before the cable"}, &advice);
+  ASSERT_TRUE(first.ok) << first.error;
+  EXPECT_EQ(first.predicates, std::vector<std::string>{"before({fan}, {cable})"});
+  advice.clear();
+  const Said after = say_all("cranfield", {"the shaft before the spacer", "the magenta peg first", "no wait scrap that, the lever before the spacer"}, &advice);
+  ASSERT_TRUE(after.ok) << after.error;
+  EXPECT_EQ(after.predicates, std::vector<std::string>{"before({lever}, {spacer})"});
+  EXPECT_EQ(advice.size(), 2u);  // the shaft before the spacer stays
+}
+
 }  // namespace
 }  // namespace heed
