@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "grammar/translator.hpp"
@@ -561,6 +562,28 @@ TEST(Dialogue, ACorrectionWithNothingToTakeBackSaysItsNewAdvice) {
   ASSERT_TRUE(after.ok) << after.error;
   EXPECT_EQ(after.predicates, std::vector<std::string>{"before({lever}, {spacer})"});
   EXPECT_EQ(advice.size(), 2u);  // the shaft before the spacer stays
+}
+
+// Class 2: edges said other ways.
+TEST(Edges, SaidOtherWays) {
+  for (const auto& [assembly, sentence, predicate] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"wheel-hub", "nothing may precede the knuckle", "first"},
+           {"control-board", "first thing is the enclosure", "first"},
+           {"wheel-hub", "the cap is the closing part", "last"},
+           {"control-board", "lid to finish", "last"},
+           {"sink-unit", "the waste pipe at the finish", "last"},
+           {"shipping-box", "nothing goes after the label", "last"}}) {
+    const Assembly a = test::builtin(assembly);
+    KnowledgeBase kb{a};
+    Translator tr{a};
+    const AdviceOutcome o = give_advice(tr, kb, sentence);
+    ASSERT_TRUE(o.ok()) << sentence << ": " << o.message();
+    EXPECT_NE(o.translation.echo.find(" " + predicate), std::string::npos) << sentence << ": " << o.translation.echo;
+  }
+  const Said any = say("cranfield", "the lever may not precede any other part");
+  ASSERT_TRUE(any.ok) << any.error;
+  ASSERT_EQ(any.predicates.size(), 1u);
+  EXPECT_NE(any.predicates[0].find("{lever})"), std::string::npos) << any.predicates[0];
 }
 
 }  // namespace
