@@ -53,7 +53,7 @@ std::vector<std::string> bases(std::string_view word, Flag pos);
 /// part of speech, and kOther/kCommon for a Hunspell-only word. 0: not an English word.
 std::uint8_t classify(std::string_view word);
 
-/// How many words the lexicon lists (for `heed info` and the tests).
+/// How many words the lexicon lists.
 std::size_t size();
 
 }  // namespace heed::grammar::english

@@ -84,6 +84,18 @@ struct Use {
   }
 };
 
+/// The first word of `phrase` that is a word of the advice grammar ("before", "first", ...).
+std::optional<std::string_view> reserved_word_in(std::string_view phrase) {
+  std::size_t start = 0;
+  while (start < phrase.size()) {
+    const std::size_t sp = std::min(phrase.find(' ', start), phrase.size());
+    const std::string_view word = phrase.substr(start, sp - start);
+    if (is_reserved_word(word)) return word;
+    start = sp + 1;
+  }
+  return std::nullopt;
+}
+
 struct Loader {
   std::string source;
 
@@ -97,20 +109,13 @@ struct Loader {
   /// kind of part that is a name or plural of another kind ("the shaft" would mean both), or
   /// a colour that is also a noun. Names both uses with file:line:column.
   void check_vocabulary(const Assembly& a, const std::vector<Use>& uses) const {
-    for (const Use& u : uses) {
-      std::size_t start = 0;
-      while (start < u.phrase.size()) {
-        const std::size_t sp = std::min(u.phrase.find(' ', start), u.phrase.size());
-        const std::string_view word = std::string_view(u.phrase).substr(start, sp - start);
-        if (is_reserved_word(word))
-          fail(u.at, fmt::format("the {} '{}' of part '{}' uses '{}', a word of the advice grammar (as in \"the red pegs "
-                                 "before the shaft\" or \"start with the lever\"): a sentence could not tell them apart; "
-                                 "choose another {}",
-                                 u.label(), u.phrase, a.parts[u.part].id, word,
-                                 u.what == Use::MadePlural ? "name or give a plural" : std::string(u.label())));
-        start = sp + 1;
-      }
-    }
+    for (const Use& u : uses)
+      if (auto word = reserved_word_in(u.phrase))
+        fail(u.at, fmt::format("the {} '{}' of part '{}' uses '{}', a word of the advice grammar (as in \"the red pegs "
+                               "before the shaft\" or \"start with the lever\"): a sentence could not tell them apart; "
+                               "choose another {}",
+                               u.label(), u.phrase, a.parts[u.part].id, *word,
+                               u.what == Use::MadePlural ? "name or give a plural" : std::string(u.label())));
     for (std::size_t i = 0; i < uses.size(); ++i) {
       const Use& u = uses[i];
       for (std::size_t j = 0; j < i; ++j) {
@@ -282,7 +287,6 @@ struct Loader {
       const toml::table& t = *node.as_table();
       check_keys(t, {"name", "synonyms", "parts"}, "a [[group]]");
       Group grp;
-      grp.line = static_cast<int>(t.source().begin.line);
       grp.name = lower(req_string(t, "name", "a [[group]]"));
       std::vector<std::pair<std::string, const toml::node*>> own{{grp.name, t.get("name")}};
       if (const toml::node* s = t.get("synonyms"))
@@ -310,16 +314,10 @@ struct Loader {
                         const std::vector<std::pair<std::string, const toml::node*>>& earlier, const std::string& group,
                         const std::string& phrase, const toml::node* at) const {
     if (!valid_words(phrase)) fail(at, fmt::format("the name '{}' of group '{}' must be words made of letters", phrase, group));
-    std::size_t start = 0;
-    while (start < phrase.size()) {
-      const std::size_t sp = std::min(phrase.find(' ', start), phrase.size());
-      const std::string_view word = std::string_view(phrase).substr(start, sp - start);
-      if (is_reserved_word(word))
-        fail(at, fmt::format("the name '{}' of group '{}' uses '{}', a word of the advice grammar: a sentence could not "
-                             "tell them apart; choose another name",
-                             phrase, group, word));
-      start = sp + 1;
-    }
+    if (auto word = reserved_word_in(phrase))
+      fail(at, fmt::format("the name '{}' of group '{}' uses '{}', a word of the advice grammar: a sentence could not "
+                           "tell them apart; choose another name",
+                           phrase, group, *word));
     for (const Use& u : uses)
       if (u.phrase == phrase)
         fail(at, fmt::format("the name '{}' of group '{}' is also the {} of part '{}' ({}): \"the {}\" could mean either; "

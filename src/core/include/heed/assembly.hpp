@@ -53,7 +53,6 @@ struct Group {
   std::string name;                   ///< e.g. "fasteners"
   std::vector<std::string> synonyms;  ///< other names of the same group, e.g. "hardware"
   std::vector<PartIndex> parts;       ///< in file order, at least one, no repeats
-  int line = 0;                       ///< where it was declared
 };
 
 /// A physical precedence relation: `before` must be finished before `after` can be.
