@@ -350,46 +350,56 @@ TEST_F(Translate, ExpectationMessagesNameWhatWasExpectedInWords) {
   }
 }
 
-/// One sentence said alone to a fresh translator of a built-in assembly.
+/// What the last of a dialogue's lines did.
 struct Said {
-  bool ok = false;
+  bool ok = false, soft = false;
   std::vector<std::string> predicates, ignored;
-  std::string error;
+  std::string echo, error;
 };
-Said say(const std::string& assembly, const std::string& sentence) {
+/// Several lines said in order to one dialogue on a built-in assembly; `advice` gets the text
+/// of the advice in force at the end.
+Said say_all(const std::string& assembly, const std::vector<std::string>& lines, std::vector<std::string>* advice = nullptr) {
   const Assembly a = test::builtin(assembly);
   KnowledgeBase kb{a};
-  Translator tr{a};
-  const AdviceOutcome o = give_advice(tr, kb, sentence);
+  Dialogue dialogue{a};
   Said out;
-  out.ok = o.ok();
-  out.predicates = o.predicates_text;
-  out.ignored = o.translation.ignored;
-  out.error = o.translation.error ? o.translation.error->message : "";
+  for (const auto& line : lines) {
+    const AdviceOutcome o = give_advice(dialogue, kb, line);
+    out.ok = o.ok();
+    out.soft = o.translation.soft;
+    out.predicates = o.predicates_text;
+    out.ignored = o.translation.ignored;
+    out.echo = o.translation.echo;
+    out.error = o.translation.error ? o.translation.error->message : "";
+  }
+  if (advice != nullptr)
+    for (const Advice* h : kb.active()) advice->push_back(h->text);
   return out;
+}
+/// One sentence said alone to a fresh dialogue.
+Said say(const std::string& assembly, const std::string& sentence) { return say_all(assembly, {sentence}); }
+
+/// A sentence said alone must be accepted with exactly these predicates.
+void expect_reading(const std::string& assembly, const std::string& sentence, const std::vector<std::string>& predicates) {
+  const Said r = say(assembly, sentence);
+  ASSERT_TRUE(r.ok) << assembly << ": " << sentence << ": " << r.error;
+  EXPECT_EQ(r.predicates, predicates) << assembly << ": " << sentence;
 }
 
 // Class 1 of issue 22: an ordinary English word no list names is skipped by its class (an
 // adjective or a modifier inside a reference, a verb, a frame word) and said as ignored; a
 // noun at the head of a reference, or a colour, that the assembly does not have is refused.
 TEST(EnglishWords, AdjectivesInsideAReferenceAreSkippedAndSaid) {
-  const Said c = say("cranfield", "the thick white shaft before the purple lever");
-  ASSERT_TRUE(c.ok) << c.error;
-  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({shaft}, {lever})"});
-  EXPECT_EQ(c.ignored, std::vector<std::string>{"thick"});
-  const Said g = say("gearbox", "the shiny drive shaft before the tiny pinion");
-  ASSERT_TRUE(g.ok) << g.error;
-  EXPECT_EQ(g.predicates, std::vector<std::string>{"before({shaft}, {gear_small})"});
-  EXPECT_EQ(g.ignored, (std::vector<std::string>{"shiny", "tiny"}));
+  expect_reading("cranfield", "the thick white shaft before the purple lever", {"before({shaft}, {lever})"});
+  EXPECT_EQ(say("cranfield", "the thick white shaft before the purple lever").ignored, std::vector<std::string>{"thick"});
+  expect_reading("gearbox", "the shiny drive shaft before the tiny pinion", {"before({shaft}, {gear_small})"});
+  EXPECT_EQ(say("gearbox", "the shiny drive shaft before the tiny pinion").ignored,
+            (std::vector<std::string>{"shiny", "tiny"}));
 }
 
 TEST(EnglishWords, FrameWordsAndVerbsAreSkipped) {
-  const Said c = say("cranfield", "I'd be grateful if the shaft went in before the lever");
-  ASSERT_TRUE(c.ok) << c.error;
-  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({shaft}, {lever})"});
-  const Said w = say("wheel-hub", "hey, the bearing goes in prior to the hub, cheers");
-  ASSERT_TRUE(w.ok) << w.error;
-  EXPECT_EQ(w.predicates, std::vector<std::string>{"before({bearing}, {hub})"});
+  expect_reading("cranfield", "I'd be grateful if the shaft went in before the lever", {"before({shaft}, {lever})"});
+  expect_reading("wheel-hub", "hey, the bearing goes in prior to the hub, cheers", {"before({bearing}, {hub})"});
 }
 
 TEST(EnglishWords, APartOrColourTheAssemblyLacksIsRefused) {
@@ -423,43 +433,17 @@ TEST(EnglishWords, MeaningfulWordsThatCannotBeReadAreNotDropped) {
 
 // Class 4: a collective name of the assembly means every part it lists, in the singular too.
 TEST(Groups, ACollectiveNameMeansEveryPartOfTheGroup) {
-  const Said h = say("control-board", "the hardware before the processor");
-  ASSERT_TRUE(h.ok) << h.error;
-  EXPECT_EQ(h.predicates, std::vector<std::string>{"before({standoff1, standoff2, standoff3, standoff4}, {chip})"});
+  expect_reading("control-board", "the hardware before the processor", {"before({standoff1, standoff2, standoff3, standoff4}, {chip})"});
   const Said b = say("wheel-hub", "the brakes before the bearing");
   EXPECT_FALSE(b.ok);  // the disc comes after the hub, which comes after the bearing
-  const Said f = say("shipping-box", "the paperwork before the accessories");
-  ASSERT_TRUE(f.ok) << f.error;
-  EXPECT_EQ(f.predicates, std::vector<std::string>{"before({manual, card}, {charger, cable})"});
-}
-
-/// Several lines said in order to one translator (a dialogue); what the last one did.
-Said say_all(const std::string& assembly, const std::vector<std::string>& lines, std::vector<std::string>* advice = nullptr) {
-  const Assembly a = test::builtin(assembly);
-  KnowledgeBase kb{a};
-  Dialogue dialogue{a};
-  Said out;
-  for (const auto& line : lines) {
-    const AdviceOutcome o = give_advice(dialogue, kb, line);
-    out.ok = o.ok();
-    out.predicates = o.predicates_text;
-    out.ignored = o.translation.ignored;
-    out.error = o.translation.error ? o.translation.error->message : "";
-  }
-  if (advice != nullptr)
-    for (const Advice* h : kb.active()) advice->push_back(h->text);
-  return out;
+  expect_reading("shipping-box", "the paperwork before the accessories", {"before({manual, card}, {charger, cable})"});
 }
 
 // Class 3: lists. A comma list before "then" is a chain; a checklist's marker makes the first
 // step first and a later one a follow-up of the step before.
 TEST(Lists, ACommaListBeforeThenIsAChain) {
-  const Said g = say("gearbox", "seal, lid, then all the fasteners");
-  ASSERT_TRUE(g.ok) << g.error;
-  EXPECT_EQ(g.predicates, (std::vector<std::string>{"before({gasket}, {cover})", "before({cover}, {bolt1, bolt2, bolt3, bolt4})"}));
-  const Said s = say("sink-unit", "the seal, the waste outlet, then the trap");
-  ASSERT_TRUE(s.ok) << s.error;
-  EXPECT_EQ(s.predicates, (std::vector<std::string>{"before({seal}, {waste})", "before({waste}, {trap})"}));
+  expect_reading("gearbox", "seal, lid, then all the fasteners", {"before({gasket}, {cover})", "before({cover}, {bolt1, bolt2, bolt3, bolt4})"});
+  expect_reading("sink-unit", "the seal, the waste outlet, then the trap", {"before({seal}, {waste})", "before({waste}, {trap})"});
   // Without a "then" a comma list stays one set.
   const Said c = say("cranfield", "the shaft, the spacer and the lever before the red pegs");
   ASSERT_TRUE(c.ok) << c.error;
@@ -475,12 +459,8 @@ TEST(Lists, ChecklistMarkersMakeSteps) {
   ASSERT_TRUE(next.ok) << next.error;
   EXPECT_EQ(next.predicates, std::vector<std::string>{"before({spacer}, {lever})"});
   // A marker on a line that says its own order is only dropped; a count is no marker.
-  const Said own = say("gearbox", "3. the gasket before the cover");
-  ASSERT_TRUE(own.ok) << own.error;
-  EXPECT_EQ(own.predicates, std::vector<std::string>{"before({gasket}, {cover})"});
-  const Said count = say("gearbox", "4 bolts after the cover");
-  ASSERT_TRUE(count.ok) << count.error;
-  EXPECT_EQ(count.predicates, std::vector<std::string>{"before({cover}, {bolt1, bolt2, bolt3, bolt4})"});
+  expect_reading("gearbox", "3. the gasket before the cover", {"before({gasket}, {cover})"});
+  expect_reading("gearbox", "4 bolts after the cover", {"before({cover}, {bolt1, bolt2, bolt3, bolt4})"});
 }
 
 // Class 5: dialogue. New advice after "scrap that," is applied, not read as what to take back.
@@ -499,12 +479,8 @@ TEST(Dialogue, ARetractionFollowedByNewAdviceAppliesIt) {
 
 // Class 4 and the references: the first word of a two-word name has a plural of its own.
 TEST(Groups, TheFirstWordOfANameHasAPlural) {
-  const Said c = say("cranfield", "the spacer after the squares");
-  ASSERT_TRUE(c.ok) << c.error;
-  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({square_peg1, square_peg2}, {spacer})"});
-  const Said b = say("control-board", "the board after the spacers");
-  ASSERT_TRUE(b.ok) << b.error;
-  EXPECT_EQ(b.predicates, std::vector<std::string>{"before({standoff1, standoff2, standoff3, standoff4}, {board})"});
+  expect_reading("cranfield", "the spacer after the squares", {"before({square_peg1, square_peg2}, {spacer})"});
+  expect_reading("control-board", "the board after the spacers", {"before({standoff1, standoff2, standoff3, standoff4}, {board})"});
 }
 
 // Preferences said as hedges are soft advice.
@@ -513,41 +489,26 @@ TEST(EnglishWords, HedgesMakeAPreference) {
            {"shipping-box", "the extras before the paperwork if poss"},
            {"cranfield", "the shaft before the spacer if that's ok"},
            {"sink-unit", "the tap before the seal, not a big deal though"}}) {
-    const Assembly a = test::builtin(assembly);
-    KnowledgeBase kb{a};
-    Translator tr{a};
-    const AdviceOutcome o = give_advice(tr, kb, sentence);
-    ASSERT_TRUE(o.ok()) << sentence << ": " << o.message();
-    EXPECT_TRUE(o.translation.soft) << sentence;
+    const Said h = say(assembly, sentence);
+    ASSERT_TRUE(h.ok) << sentence << ": " << h.error;
+    EXPECT_TRUE(h.soft) << sentence;
   }
 }
 
 TEST(Lists, ASlashBetweenTwoPartsListsThem) {
-  const Said b = say("shipping-box", "charger/cable go in after the divider");
-  ASSERT_TRUE(b.ok) << b.error;
-  EXPECT_EQ(b.predicates, std::vector<std::string>{"before({divider}, {charger, cable})"});
-  const Said c = say("cranfield", "shaft/spacer before the lever");
-  ASSERT_TRUE(c.ok) << c.error;
-  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({shaft, spacer}, {lever})"});
+  expect_reading("shipping-box", "charger/cable go in after the divider", {"before({divider}, {charger, cable})"});
+  expect_reading("cranfield", "shaft/spacer before the lever", {"before({shaft, spacer}, {lever})"});
 }
 
 // Negation: an indefinite under it means any part of its kind; a prohibition is a negation.
 TEST(EnglishWords, AnIndefiniteUnderANegationMeansAny) {
-  const Said p = say("pyramid", "never the yellow before a blue");
-  ASSERT_TRUE(p.ok) << p.error;
-  EXPECT_EQ(p.predicates, std::vector<std::string>{"before({middle_left, middle_right}, {top})"});
-  const Said c = say("cranfield", "don't put the lever before a red peg");
-  ASSERT_TRUE(c.ok) << c.error;
-  EXPECT_EQ(c.predicates, std::vector<std::string>{"before({round_peg1, round_peg2}, {lever})"});
+  expect_reading("pyramid", "never the yellow before a blue", {"before({middle_left, middle_right}, {top})"});
+  expect_reading("cranfield", "don't put the lever before a red peg", {"before({round_peg1, round_peg2}, {lever})"});
 }
 
 TEST(EnglishWords, AProhibitionIsANegation) {
-  const Said w = say("wheel-hub", "It is forbidden to put the wheel on before the caliper.");
-  ASSERT_TRUE(w.ok) << w.error;
-  EXPECT_EQ(w.predicates, std::vector<std::string>{"before({caliper}, {wheel})"});
-  const Said s = say("sink-unit", "it is not allowed to fit the pipe before the trap");
-  ASSERT_TRUE(s.ok) << s.error;
-  EXPECT_EQ(s.predicates, std::vector<std::string>{"before({trap}, {pipe})"});
+  expect_reading("wheel-hub", "It is forbidden to put the wheel on before the caliper.", {"before({caliper}, {wheel})"});
+  expect_reading("sink-unit", "it is not allowed to fit the pipe before the trap", {"before({trap}, {pipe})"});
 }
 
 // Class 5: a correction of a line that was refused, or with nothing to take back, says only its
@@ -573,12 +534,9 @@ TEST(Edges, SaidOtherWays) {
            {"control-board", "lid to finish", "last"},
            {"sink-unit", "the waste pipe at the finish", "last"},
            {"shipping-box", "nothing goes after the label", "last"}}) {
-    const Assembly a = test::builtin(assembly);
-    KnowledgeBase kb{a};
-    Translator tr{a};
-    const AdviceOutcome o = give_advice(tr, kb, sentence);
-    ASSERT_TRUE(o.ok()) << sentence << ": " << o.message();
-    EXPECT_NE(o.translation.echo.find(" " + predicate), std::string::npos) << sentence << ": " << o.translation.echo;
+    const Said e = say(assembly, sentence);
+    ASSERT_TRUE(e.ok) << sentence << ": " << e.error;
+    EXPECT_NE(e.echo.find(" " + predicate), std::string::npos) << sentence << ": " << e.echo;
   }
   const Said any = say("cranfield", "the lever may not precede any other part");
   ASSERT_TRUE(any.ok) << any.error;
