@@ -269,7 +269,7 @@ auto const in_that_order = (kw("in") >> (kw("that") | kw("this") | (kw("the") >>
 auto const chain_def =
     (start_word >> -kw("with") >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(true)] |
     (kw("first") >> lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
-    (lhs_list >> kw("first") >> +(then_sep > rhs_list) >> clause_end)[make_chain(true)] |
+    (lhs_list >> kw("first") >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
     (lhs_list >> +(then_sep > rhs_list) >> clause_end)[make_chain(false)] |
     (lhs_list >> in_that_order)[make_listed];
 

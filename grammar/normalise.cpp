@@ -590,6 +590,23 @@ class Canonicaliser {
     std::erase_if(w, [](const Word& x) { return x.text.empty(); });
   }
 
+  /// "the sink bowl", "the flexi hoses": two names of the same part side by side, which are no
+  /// name of the assembly together, name it once.
+  void merge_same_names() {
+    auto kind_parts = [&](const std::string& t) -> std::optional<PartSet> {
+      for (const auto& [noun, nn] : v.nouns)
+        if (noun == t && nn.kind >= 0) return v.kinds[static_cast<std::size_t>(nn.kind)].parts;
+      return std::nullopt;
+    };
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+      const auto a = kind_parts(w[i].text), b = kind_parts(w[i + 1].text);
+      if (!a || !b || *a != *b || w[i].canonical) continue;
+      const std::string joined = w[i].text + " " + w[i + 1].text;
+      if (std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) { return x.first.starts_with(joined); })) continue;
+      w.erase(w.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+  }
+
   void share_adjectives() {
     // "the centre and left reds": each adjective takes the part words.
     for (std::size_t i = 0; i + 3 < w.size(); ++i) {
@@ -881,14 +898,19 @@ class Canonicaliser {
     // does anyway; "red peg before the shaft, only one of them" makes the first part said one
     // of its kind.
     for (std::size_t comma = 1; comma < out.size(); ++comma) {
-      if (out[comma].text != ",") continue;
+      if (out[comma].text != "," && out[comma].text != ";") continue;
       std::size_t end = comma + 1;
       while (end < out.size() && out[end].word) ++end;
       std::array<const std::string*, 3> tail{};  // the clause's words that are not quiet, up to three
       std::size_t said = 0;
       for (std::size_t k = comma + 1; k < end && said < tail.size(); ++k)
         if (out[k].canonical || !v.quiet.count(out[k].text)) tail[said++] = &out[k].text;
-      const bool all = said == 1 && *tail[0] == "them";
+      // "; all four", ", both", ", every one": a quantifier alone, with a number or "one" at most
+      static constexpr std::string_view kQuantifiers[] = {"all", "both", "each", "every"};
+      static constexpr std::string_view kCounts[] = {"one", "two", "three", "four", "five", "six", "them"};
+      const bool bare = (said == 1 || (said == 2 && (contains(kCounts, *tail[1]) || is_digits(*tail[1])))) &&
+                        contains(kQuantifiers, *tail[0]);
+      const bool all = (said == 1 && *tail[0] == "them") || bare;
       const bool one = said == 2 && *tail[0] == "one" && *tail[1] == "them" && end == out.size();
       if (!all && !one) continue;
       std::size_t ref = 0;
@@ -1256,6 +1278,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   c.read_list_marker();
   c.mark_instance_adjectives();
   c.move_adjectives_after_the_part();
+  c.merge_same_names();
   c.share_adjectives();
   c.keep_action_verbs();
   c.read_demonstratives_and_of();

@@ -22,7 +22,7 @@ inline constexpr std::pair<std::string_view, std::string_view> kContractions[] =
     {"wheres", "where is"}, {"whos", "who is"},       {"itll", "it will"},      {"youll", "you will"},
     {"shant", "shall not"}, {"b4", "before"},         {"thx", "thanks"},        {"pls", "please"},
     {"plz", "please"},       {"em", "them"},       {"tho", "though"},        {"rly", "really"},
-    {"u", "you"},           {"r", "are"},         {"fr", "really"},      {"obvs", "obviously"},    {"k", "ok"},              {"ta", "thanks"},
+    {"u", "you"},           {"r", "are"},         {"fr", "really"},         {"obv", "obviously"},     {"yday", "yesterday"},      {"obvs", "obviously"},    {"k", "ok"},              {"ta", "thanks"},
 };
 
 /// Hosts of "'s" that make it "is" (otherwise "'s" is a possessive and is dropped).

@@ -544,5 +544,19 @@ TEST(Edges, SaidOtherWays) {
   EXPECT_NE(any.predicates[0].find("{lever})"), std::string::npos) << any.predicates[0];
 }
 
+// "X first, then Y" orders the two, as "first X, then Y" does; "start with X" pins X.
+TEST(Lists, XFirstThenYOrdersTheTwoOnly) {
+  expect_reading("gearbox", "Small gear first, then the big one.", {"before({gear_small}, {gear_large})"});
+  expect_reading("shipping-box", "booklet 1st then card", {"before({manual}, {card})"});
+}
+
+// A quantifier in a clause of its own restates the kind; two names of one part name it once.
+TEST(Lists, AQuantifierAloneAndTwoNamesOfOnePartAddNothing) {
+  expect_reading("gearbox", "Screws last. All four.", {"before({housing, bearing1, bearing2, shaft, gear_large, gear_small, gasket, cover, oil_plug}, {bolt1, bolt2, bolt3, bolt4})"});
+  expect_reading("sink-unit", "the flexi hoses before the valves", {"before({hose1, hose2}, {valve1, valve2})"});
+  expect_reading("sink-unit", "Start with the sink bowl.", {"before({basin}, {tap, hose1, hose2, valve1, valve2, seal, waste, trap, pipe})"});
+  expect_reading("gearbox", "the drive shaft before the gears", {"before({shaft}, {gear_large, gear_small})"});  // one name
+}
+
 }  // namespace
 }  // namespace heed
