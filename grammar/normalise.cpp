@@ -575,8 +575,8 @@ class Canonicaliser {
       // An adverb, not a part's side: "the valves right at the end", "the block left over".
       static constexpr std::string_view kAdverbial[] = {"at", "away", "now", "here", "there", "then", "next", "on", "in",
                                                         "into", "onto", "up", "down", "off", "over", "behind", "before",
-                                                        "after", "to", "from", "by", "until"};
-      if (i + 1 < w.size() && contains(kAdverbial, w[i + 1].text)) continue;
+                                                        "after", "to", "from", "by", "until", "of"};
+      if (i + 1 < w.size() && contains(kAdverbial, w[i + 1].text)) continue;  // and "on top of"
       if (k == 0 || !is_colour_or_noun(k - 1)) continue;
       std::size_t start = k - 1;  // back over the part's colour and noun words
       while (start > 0 && is_colour_or_noun(start - 1)) --start;
@@ -908,8 +908,9 @@ class Canonicaliser {
       // "; all four", ", both", ", every one": a quantifier alone, with a number or "one" at most
       static constexpr std::string_view kQuantifiers[] = {"all", "both", "each", "every"};
       static constexpr std::string_view kCounts[] = {"one", "two", "three", "four", "five", "six", "them"};
-      const bool bare = (said == 1 || (said == 2 && (contains(kCounts, *tail[1]) || is_digits(*tail[1])))) &&
-                        contains(kQuantifiers, *tail[0]);
+      const bool counted = said >= 2 && (contains(kCounts, *tail[1]) || is_digits(*tail[1]));
+      const bool bare = (said == 1 || (said == 2 && counted) || (said == 3 && counted && *tail[2] == "them")) &&
+                        contains(kQuantifiers, *tail[0]);  // "all four of 'em"
       const bool all = (said == 1 && *tail[0] == "them") || bare;
       const bool one = said == 2 && *tail[0] == "one" && *tail[1] == "them" && end == out.size();
       if (!all && !one) continue;
@@ -1044,6 +1045,42 @@ class Canonicaliser {
       if (restates) {
         n.ignored.push_back(lexed.original.substr(out[first_word].begin, out[e - 1].end - out[first_word].begin));
         for (std::size_t k = b; k < e; ++k) out[k].text = "";
+      }
+      b = e + 1;
+    }
+  }
+
+  /// A clause after the first that names no part and says no order, freedom or negation
+  /// (", that's a must", "; that", ", same as always", ", mind"): a remark, listed as ignored.
+  /// A clause-final "after" or "afterwards" with nothing after it follows what came before:
+  /// "the shaft first, the pendulum after" is "..., the pendulum next".
+  void drop_remarks() {
+    static constexpr std::string_view kRemark[] = {"that", "this", "it", "same", "mind", "one", "as", "always", "usual",
+                                                   "so", "too", "well", "is", "the", "a"};
+    for (std::size_t b = 0; b < out.size();) {
+      std::size_t e = b;
+      while (e < out.size() && out[e].word) ++e;
+      // Words that say how firm the advice is, or negate, are no remark.
+      static constexpr std::string_view kFirmness[] = {"must", "preference", "prefer", "compulsory", "mandatory",
+                                                       "important", "rule", "wish", "optional", "required",
+                                                       "necessary", "essential", "critical", "not", "never", "no",
+                                                       "only", "ever", "should", "need", "want", "like"};
+      bool remark = b > 0 && e > b;
+      for (std::size_t k = b; k < e && remark; ++k) remark = !contains(kFirmness, out[k].text);
+      for (std::size_t k = b; k < e && remark; ++k) {
+        const Word& x = out[k];
+        remark = x.text.empty() || (!x.canonical && (contains(kRemark, x.text) || v.quiet.count(x.text) ||
+                                                     (x.english != 0 && !contains(kNeverSkipped, x.text))));
+      }
+      if (remark) {
+        std::size_t f = b;
+        while (f < e && out[f].text.empty()) ++f;
+        if (f < e) n.ignored.push_back(lexed.original.substr(out[f].begin, out[e - 1].end - out[f].begin));
+        for (std::size_t k = b; k < e; ++k) out[k].text = "";
+      } else if (e > b + 1 && (out[e - 1].text == "after" || out[e - 1].text == "afterwards") && !out[e - 1].canonical &&
+                 (e == out.size() || out[e].text == "," || out[e].text == ";")) {
+        out[e - 1].text = "next";
+        out[e - 1].canonical = true;
       }
       b = e + 1;
     }
@@ -1294,6 +1331,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   c.read_until_and_wait();
   c.drop_question_words_of_freedoms();
   c.read_clauses();
+  c.drop_remarks();
   c.drop_reasons();
   c.read_onto_and_into();
   c.drop_repeated_pronouns();

@@ -558,5 +558,18 @@ TEST(Lists, AQuantifierAloneAndTwoNamesOfOnePartAddNothing) {
   expect_reading("gearbox", "the drive shaft before the gears", {"before({shaft}, {gear_large, gear_small})"});  // one name
 }
 
+// A trailing remark that names no part and says no order or firmness is skipped and said; a
+// clause-final "after" follows what came before.
+TEST(EnglishWords, RemarksAreSkippedAndAFinalAfterFollows) {
+  expect_reading("gearbox", "Housing always first, you know that.",
+                 {"before({housing}, {bearing1, bearing2, shaft, gear_large, gear_small, gasket, cover, bolt1, bolt2, bolt3, bolt4, oil_plug})"});
+  EXPECT_EQ(say("bookshelf", "cams then back, same as always").predicates,
+            std::vector<std::string>{"before({cam1, cam2, cam3, cam4}, {back})"});
+  expect_reading("pyramid", "the centre red first, the left blue after",
+                 {"first(centre_block)", "before(centre_block, middle_left)"});
+  // A clause that says how firm the advice is is no remark.
+  EXPECT_TRUE(say("sink-unit", "the tap before the seal, my preference only").soft);
+}
+
 }  // namespace
 }  // namespace heed
