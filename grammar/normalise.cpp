@@ -804,9 +804,15 @@ class Canonicaliser {
     }
   }
 
-  /// "never the yellow before a blue", "don't put a red peg before the shaft": an indefinite
-  /// under a negation means any, so every part of its kind.
+  /// "never the yellow before a blue", "don't put a red peg before the shaft", "no lug nut before
+  /// the wheel": an indefinite under a negation means any, so every part of its kind.
   void read_negated_indefinites() {
+    // "no lug nut before the wheel": "no" before a part is the negation of the clause.
+    for (std::size_t k = 0; k + 1 < out.size(); ++k)
+      if (out[k].text == "no" && !out[k].canonical && noun_start_in(out, k + 1)) {
+        out[k].text = "never";
+        out[k].canonical = true;
+      }
     std::size_t begin = 0;
     while (begin < out.size()) {
       std::size_t end = begin;
@@ -1066,7 +1072,14 @@ class Canonicaliser {
                                                        "necessary", "essential", "critical", "not", "never", "no",
                                                        "only", "ever", "should", "need", "want", "like"};
       bool remark = b > 0 && e > b;
-      for (std::size_t k = b; k < e && remark; ++k) remark = !contains(kFirmness, out[k].text);
+      // "no lug nut before the wheel. Not one." / ", never ever": a negation said again, alone
+      static constexpr std::string_view kEmphasis[] = {"not", "never", "ever", "one", "single", "no", "exceptions",
+                                                       "seriously", "really", "at", "all"};
+      bool negated_before = false;
+      for (std::size_t k = 0; k < b; ++k) negated_before = negated_before || out[k].text == "not" || out[k].text == "never";
+      bool emphasis = remark && negated_before;
+      for (std::size_t k = b; k < e && emphasis; ++k) emphasis = out[k].text.empty() || contains(kEmphasis, out[k].text);
+      for (std::size_t k = b; k < e && remark && !emphasis; ++k) remark = !contains(kFirmness, out[k].text);
       for (std::size_t k = b; k < e && remark; ++k) {
         const Word& x = out[k];
         remark = x.text.empty() || (!x.canonical && (contains(kRemark, x.text) || v.quiet.count(x.text) ||

@@ -200,7 +200,7 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"all that is left", "every other part"}, {"what is left", "every other part"},
     {"everything but", "every other part except"}, {"anything but", "every other part except"},
     {"all but", "every other part except"}, {"everything", "every other part"}, {"anything", "every other part"},
-    {"nothing", "every other part"}, {"all parts", "every other part"}, {"all the parts", "every other part"},
+    {"nothing else", "not every other part"}, {"nothing", "not every other part"}, {"all parts", "every other part"}, {"all the parts", "every other part"},
     {"every part", "every other part"}, {"all the pieces", "every other part"},
     {"start every other part", "every other part"}, {"except for", "except"}, {"apart from", "except"},
     {"other than", "except"}, {"besides", "except"}, {"excluding", "except"}, {"but not", "except"},

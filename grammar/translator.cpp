@@ -153,7 +153,12 @@ std::size_t correction_markers(const std::vector<Word>& w, bool& marker) {
   for (;;) {
     const auto t = at(i);
     if (t.empty()) break;
-    if (one_of(t, {"no", "actually", "sorry", "oops", "correction", "apologies", "instead"}) ||
+    // "no" is a correction's marker before a pause or another marker ("no, I meant", "no no",
+    // "no wait"); before a part it is a determiner ("no lug nut before the wheel").
+    const bool no_marker = t == "no" && (at(i + 1).empty() || one_of(at(i + 1), {",", ";", "no", "wait", "sorry", "actually",
+                                                                                "i", "not", "scrap", "cancel", "forget",
+                                                                                "hang", "hold", "that", "oops", "wrong"}));
+    if (no_marker || one_of(t, {"actually", "sorry", "oops", "correction", "apologies", "instead"}) ||
         (t == "wait" && one_of(at(i + 1), {",", ";", "no", "go"})) ||
         ((t == "hang" || t == "hold") && at(i + 1) == "on") || (t == "go" && at(i + 1) == "back") ||
         (t == "i" && one_of(at(i + 1), {"am", "have"}) && one_of(at(i + 2), {"sorry", "wrong", "change"})) ||

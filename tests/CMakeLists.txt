@@ -88,7 +88,7 @@ add_test(NAME Language.BroadDevelopmentCorpus
           ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/dev --need 0.60 --max-wrong 0.015)
 add_test(NAME Language.BroadMeasuringOnlyCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
-          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/measure --need 0.54 --max-wrong 0.022)
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/measure --need 0.545 --max-wrong 0.022)
 
 # heed_learn
 heed_add_test(test_rng INTERNALS LIBS heed_learn)

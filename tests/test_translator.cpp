@@ -571,5 +571,15 @@ TEST(EnglishWords, RemarksAreSkippedAndAFinalAfterFollows) {
   EXPECT_TRUE(say("sink-unit", "the tap before the seal, my preference only").soft);
 }
 
+// "nothing ... before X" is X first, "nothing ... after X" X last (it used to read as the
+// opposite once a word stood between "nothing" and the relation); a negation said again alone
+// is emphasis.
+TEST(Edges, NothingBeforeIsFirstAndNothingAfterIsLast) {
+  EXPECT_NE(say("cranfield", "nothing goes on before the shaft").echo.find("the white shaft before every part except"),
+            std::string::npos);
+  EXPECT_NE(say("cranfield", "nothing else goes in after the lever").echo.find("before the purple lever"), std::string::npos);
+  expect_reading("wheel-hub", "No lug nut before the wheel. Not one.", {"before({wheel}, {nut1, nut2, nut3, nut4, nut5})"});
+}
+
 }  // namespace
 }  // namespace heed
