@@ -279,7 +279,8 @@ void add_generic_nouns(Vocabulary& v) {
 void collect_words(Vocabulary& v) {
   for (const auto& c : v.colours) add_words(v.assembly_words, c);
   for (const auto& [noun, n] : v.nouns)
-    if (n.kind >= 0) add_words(v.assembly_words, noun);  // "squares", "small": the nouns made from names
+    if (n.kind >= 0 && !noun.ends_with(" one") && !noun.ends_with(" ones"))
+      add_words(v.assembly_words, noun);  // "squares", "small": the nouns made from names
   for (const auto& k : v.kinds) {
     add_words(v.assembly_words, k.singular);
     add_words(v.assembly_words, k.plural);

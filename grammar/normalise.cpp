@@ -97,7 +97,7 @@ Expected<std::vector<Raw>> split(std::string_view s, bool& question_mark) {
                                              static_cast<unsigned>(c), col));
     const bool word_char = is_ascii_word(c) || is_apostrophe(c) ||
                            (c >= 0x80 && !is_space(c) && c != 0x201C && c != 0x201D && c != 0x2026 && c != 0x2013 &&
-                            c != 0x2014);
+                            c != 0x2014 && c != 0x2192);
     if (word_char) {
       if (!in_word) {
         out.push_back({"", cp.offset, cp.offset, col, col, true});
@@ -125,6 +125,11 @@ Expected<std::vector<Raw>> split(std::string_view s, bool& question_mark) {
       continue;
     if (c == '&' || c == '+') {
       out.push_back({"and", cp.offset, cp.offset + 1, col, col + 1, true});
+      continue;
+    }
+    // "case > 4 brass > green board", "shaft -> lever", "shaft → lever": a sequence.
+    if (c == '>' || c == 0x2192) {
+      out.push_back({"then", cp.offset, cp.offset + cp.length, col, col + 1, true});
       continue;
     }
     if (c == ',' || c == ';' || c == ':') {
@@ -688,6 +693,21 @@ class Canonicaliser {
           n.ignored.push_back(slice(0, c));
           for (std::size_t j = 0; j <= c; ++j) w[j].text = "";
         }
+      }
+    }
+    // "today's checklist in one line: ...", "order for today: ...": a heading before a colon that
+    // names no part and says no order is a label too.
+    {
+      std::size_t c = 0;
+      while (c < w.size() && w[c].word) ++c;
+      const bool colon = c > 0 && c + 1 < w.size() && w[c].begin < lexed.original.size() && lexed.original[w[c].begin] == ':';
+      bool heading = colon;
+      for (std::size_t k = 0; k < c && heading; ++k)
+        heading = !w[k].text.empty() && !is_assembly_word(v, w[k].text) && !orders(w[k].text) && w[k].text != "not" &&
+                  w[k].text != "never" && w[k].text != "no" && !contains(phrases::kInstanceAdjectives, w[k].text);
+      if (heading) {
+        n.ignored.push_back(slice(0, c));
+        for (std::size_t k = 0; k <= c; ++k) w[k].text = "";
       }
     }
     std::erase_if(w, [](const Word& x) { return x.text.empty(); });

@@ -85,7 +85,7 @@ add_test(NAME Language.MeasuringOnlyCorpus
 # figures are far from the issue's goal (docs/grammar.md); these floors only stop them falling.
 add_test(NAME Language.BroadDevelopmentCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
-          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/dev --need 0.60 --max-wrong 0.015)
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/dev --need 0.61 --max-wrong 0.015)
 add_test(NAME Language.BroadMeasuringOnlyCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
           ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/measure --need 0.545 --max-wrong 0.022)

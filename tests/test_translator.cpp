@@ -581,5 +581,12 @@ TEST(Edges, NothingBeforeIsFirstAndNothingAfterIsLast) {
   expect_reading("wheel-hub", "No lug nut before the wheel. Not one.", {"before({wheel}, {nut1, nut2, nut3, nut4, nut5})"});
 }
 
+// Arrows and ">" say a sequence; a heading before a colon that names no part is a label.
+TEST(Lists, ArrowsAndHeadingsBeforeAColon) {
+  expect_reading("control-board", "board -> chip \u2192 heatsink", {"before({board}, {chip})", "before({chip}, {heatsink})"});
+  expect_reading("sink-unit", "today's plan: seal > waste outlet", {"before({seal}, {waste})"});
+  EXPECT_EQ(say("sink-unit", "today's plan: seal > waste outlet").ignored.front(), "today's plan");
+}
+
 }  // namespace
 }  // namespace heed
