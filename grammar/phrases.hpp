@@ -44,7 +44,7 @@ inline constexpr std::string_view kVerbs[] = {
     "clip",     "snap",    "plug",   "settle", "touch",   "deal",    "order",   "sequence", "stay",   "happen",
     "fancy",    "suit",    "care",   "ask",    "mean",    "misspeak", "change", "correct",  "check",  "insist",
     "explain",  "walk",    "define", "specify", "let",     "enter",   "stand",    "try",    "thank",
-    "begin",    "say",     "stick",  "lay",    "come",    "go",      "get",     "put",      "set",    "build",
+    "begin",    "say",     "lay",    "come",    "go",      "get",     "put",      "set",    "build",
     "do",       "have",    "take",   "make",   "bring",   "misspeak",
 };
 

@@ -19,6 +19,17 @@ TEST(Cli, InfoOnCranfieldPrints840) {
   test::expect_golden("info_cranfield.txt", r.out);
 }
 
+TEST(Cli, InfoShowsTheCollectiveNames) {
+  auto r = run_heed({"info", "--assembly", "wheel-hub"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  test::expect_golden("info_wheel_hub.txt", r.out);
+  auto j = nlohmann::json::parse(run_heed({"info", "--json", "--assembly", "wheel-hub"}).out);
+  ASSERT_EQ(j["groups"].size(), 2u);
+  EXPECT_EQ(j["groups"][0]["name"], "brakes");
+  EXPECT_EQ(j["groups"][0]["parts"], (nlohmann::json{"disc", "pad1", "pad2", "caliper"}));
+  EXPECT_TRUE(nlohmann::json::parse(run_heed({"info", "--json"}).out)["groups"].empty());
+}
+
 TEST(Cli, InfoJson) {
   auto r = run_heed({"info", "--json", "--assembly", "pyramid"});
   ASSERT_EQ(r.status, 0) << r.err;

@@ -43,6 +43,12 @@ int run_info(const InfoOptions& o, Io& io) {
                                    {"synonyms", p.synonyms},
                                    {"recipe", recipe}});
     }
+    j["groups"] = nlohmann::json::array();
+    for (const Group& g : a.groups) {
+      std::vector<std::string> ids;
+      for (auto i : g.parts) ids.push_back(a.parts[i].id);
+      j["groups"].push_back({{"name", g.name}, {"synonyms", g.synonyms}, {"parts", ids}});
+    }
     j["physical"] = nlohmann::json::array();
     for (auto [b, af] : a.physical) j["physical"].push_back({a.parts[b].id, a.parts[af].id});
     j["reference"] = nlohmann::json::array();
@@ -61,6 +67,13 @@ int run_info(const InfoOptions& o, Io& io) {
     const Part& p = a.parts[i];
     std::string also = p.synonyms.empty() ? "" : fmt::format("  (also {})", fmt::join(p.synonyms, ", "));
     fmt::print(io.out, "  {:>2}  {:<{}}  {} {}{}\n", i + 1, p.id, w, p.colour, p.name, also);
+  }
+  if (!a.groups.empty()) fmt::print(io.out, "\nCollective names ({}):\n", a.groups.size());
+  for (const Group& g : a.groups) {
+    std::vector<std::string> ids;
+    for (auto i : g.parts) ids.push_back(a.parts[i].id);
+    std::string also = g.synonyms.empty() ? "" : fmt::format(" (also {})", fmt::join(g.synonyms, ", "));
+    fmt::print(io.out, "  {}{}: {}\n", g.name, also, fmt::join(ids, ", "));
   }
   fmt::print(io.out, "\nPhysical precedence ({} relations):\n", a.physical.size());
   if (a.physical.empty()) fmt::print(io.out, "  none: any order is physically possible\n");
