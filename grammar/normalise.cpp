@@ -1,11 +1,14 @@
-// Normalisation, the stage before the grammar (docs/grammar.md, "Normalisation"):
-//   lex():          words and columns; contractions ("don't", "dont"); verb forms (placing,
-//                   fitted); British and American spellings; typos read as the one known word
-//                   they are close to ("purpel" -> "purple"), refused when two are as close;
-//   canonicalise(): phrase rewrites from grammar/phrases.hpp ("would you mind" -> nothing,
-//                   "in front of" -> "before", "whenever you like" -> anyorder), "until" and
-//                   "wait for", instance adjectives ("the top plate"), then the words without
-//                   ordering meaning are dropped and listed.
+// Normalisation, the stage before the grammar (docs/grammar.md, "Pipeline"):
+//   lex():          words and columns; contractions ("don't", "dont"); verb forms (WordNet's
+//                   morphology: placing, fitted, went); British and American spellings; every
+//                   other word classed by the English lexicon (english.hpp); typos read as the
+//                   one known word they are close to ("purpel" -> "purple"), refused when two
+//                   are as close;
+//   canonicalise(): a chain of named stages (class Canonicaliser): instance adjectives, lists,
+//                   phrase rewrites from grammar/phrases.hpp ("would you mind" -> nothing,
+//                   "in front of" -> "before", "whenever you like" -> anyorder), negations,
+//                   "until" and "wait for", remarks and reasons; then the words without
+//                   ordering meaning are dropped by their class and listed.
 // Plain C++: the grammar reads the result.
 #include <fmt/format.h>
 
@@ -116,7 +119,7 @@ Expected<std::vector<Raw>> split(std::string_view s, bool& question_mark) {
     in_word = false;
     // "charger/cable", "X/Y/Z": a slash between two words lists them ("w/ the foam" is no list).
     if (c == '/' && !out.empty() && out.back().word && out.back().end == cp.offset && i + 1 < cps.size() &&
-        is_ascii_word(cps[i + 1].value) && !(out.back().text.size() == 1 && out.back().text != "x")) {
+        is_ascii_word(cps[i + 1].value) && out.back().text.size() > 1) {
       out.push_back({"and", cp.offset, cp.offset + 1, col, col + 1, true});
       continue;
     }
@@ -431,7 +434,7 @@ bool orders(const std::string& t) {
   return contains(kOrderWords, t);
 }
 
-/// A checklist's marker at the start of a line ("Step 3:", "3)", "3.", "#3"): the first step
+/// A checklist's marker at the start of a line ("Step 3:", "3)", "3."): the first step
 /// is first; a later one follows the step before ("then"), when the line says nothing of order
 /// itself; otherwise the marker is only dropped. "2 bolts before the cover" has no marker.
 void read_list_marker(std::vector<Word>& w, const std::string& original) {
