@@ -938,9 +938,8 @@ class Reading {
   /// parts, else the only one, else the one with the same head noun as the new words.
   const grammar::ast::Ref* victim_of(const std::vector<const grammar::ast::Ref*>& refs,
                                      const std::optional<std::vector<PartSet>>& old_groups, const std::string& new_words,
-                                     const grammar::Normalised& old_norm_) const {
+                                     const grammar::Normalised& old_norm) const {
     using namespace grammar;
-    const Normalised* old_norm = &old_norm_;
     const ast::Ref* victim = nullptr;
     // Which old reference to replace: the one naming the replaced parts, else the
     // one with the same noun as the new words, else the first.
@@ -960,7 +959,7 @@ class Reading {
     if (!victim && refs.size() == 1 && refs.front()->pronoun == 0 && !new_groups.empty()) victim = refs.front();
     if (!victim && !new_groups.empty()) {
       for (const auto* r : refs) {
-        const std::string old_words = old_norm->original_slice(r->begin, r->end);
+        const std::string old_words = old_norm.original_slice(r->begin, r->end);
         auto on = normalise(old_words, v);
         // Same head noun: compare the last canonical word.
         if (!victim && on && new_norm) {

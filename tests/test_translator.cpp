@@ -518,6 +518,7 @@ TEST(Dialogue, ACorrectionWithNothingToTakeBackSaysItsNewAdvice) {
   const Said first = say_all("control-board", {"scrap that, the fan before the cable"}, &advice);
   ASSERT_TRUE(first.ok) << first.error;
   EXPECT_EQ(first.predicates, std::vector<std::string>{"before({fan}, {cable})"});
+  EXPECT_EQ(advice.size(), 1u);
   advice.clear();
   const Said after = say_all("cranfield", {"the shaft before the spacer", "the magenta peg first", "no wait scrap that, the lever before the spacer"}, &advice);
   ASSERT_TRUE(after.ok) << after.error;
@@ -548,6 +549,8 @@ TEST(Edges, SaidOtherWays) {
 TEST(Lists, XFirstThenYOrdersTheTwoOnly) {
   expect_reading("gearbox", "Small gear first, then the big one.", {"before({gear_small}, {gear_large})"});
   expect_reading("shipping-box", "booklet 1st then card", {"before({manual}, {card})"});
+  // "start with the pinion" pins it first of all, which the gearbox's housing forbids.
+  EXPECT_FALSE(say("gearbox", "start with the pinion, then the big gear").ok);
 }
 
 // A quantifier in a clause of its own restates the kind; two names of one part name it once.
