@@ -124,7 +124,7 @@ TEST(Cli, NumericOptionsStateTheirRangeInWords) {
   EXPECT_EQ(refusal({"generate", "--relations", "17"}), R(2, "heed: --relations must be between 0 and 16, not 17"));
   EXPECT_EQ(refusal({"bench", "--repetitions", "0"}), R(2, "heed: --repetitions must be between 1 and 1000, not 0"));
   EXPECT_EQ(refusal({"bench", "--advice", "65"}), R(2, "heed: --advice must be between 0 and 64, not 65"));
-  EXPECT_EQ(refusal({"--pace", "1e10"}), R(2, "heed: --pace must be between 0 and 1000000000, not 1e10"));
+  EXPECT_EQ(refusal({"--pace", "1e10"}), R(2, "heed: --pace must be 0, or between 0.001 and 1000000000, not 1e10"));
   EXPECT_EQ(refusal({"--seed", "18446744073709551616"}),
             R(2, "heed: --seed must be between 0 and 18446744073709551615, not 18446744073709551616"));
   // The largest seed is a seed.
@@ -142,7 +142,7 @@ TEST(Cli, NegativeNumbersAreRefusedNotWrappedAround) {
   EXPECT_EQ(refusal({"replay", "t.txt", "--episodes", "-5"}),
             R(2, "heed: --episodes must be between 1 and 100000000, not -5"));
   EXPECT_EQ(refusal({"bench", "--seconds", "-1"}), R(2, "heed: --seconds must be between 0.01 and 3600, not -1"));
-  EXPECT_EQ(refusal({"--pace", "-3"}), R(2, "heed: --pace must be between 0 and 1000000000, not -3"));
+  EXPECT_EQ(refusal({"--pace", "-3"}), R(2, "heed: --pace must be 0, or between 0.001 and 1000000000, not -3"));
   EXPECT_EQ(refusal({"serve", "--port", "70000"}), R(2, "heed: --port must be between 0 and 65535, not 70000"));
   EXPECT_EQ(refusal({"serve", "--rate", "0"}), R(2, "heed: --rate must be between 0.01 and 1000000, not 0"));
 }

@@ -65,10 +65,12 @@ TEST(BenchCli, ScaleJsonAndCsv) {
     EXPECT_EQ(s["valid_runs"], 2);
     EXPECT_GT(s["table_mib"].get<double>(), 0.0);
     EXPECT_GT(s["top_states"].get<double>(), 0.0);
-    // the REPL's answers on this size: three sentences, a refused one, five commands
-    EXPECT_EQ(s["repl_answers"], 9);
-    EXPECT_EQ(s["repl_lines"].size(), 9u);
+    // the REPL's answers on this size: three sentences, a refused one, five commands, six
+    // questions and :help, one "why"
+    EXPECT_EQ(s["repl_answers"], 16);
+    EXPECT_EQ(s["repl_lines"].size(), 16u);
     EXPECT_EQ(s["repl_lines"][4], ":plan");
+    EXPECT_EQ(s["repl_lines"][9], "how many are left?");
     EXPECT_GT(s["repl_answer_ms"].get<double>(), 0.0);
     EXPECT_GE(s["repl_answer_ms"].get<double>(), s["repl_answer_median_ms"].get<double>());
     EXPECT_GT(s["peak_rss_mib"].get<double>(), 0.0);

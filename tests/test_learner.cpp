@@ -5,6 +5,7 @@
 // episode, and the O(1) newly-violated weight equals the sum in list order.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <vector>
 
@@ -320,6 +321,76 @@ TEST(Learner, CostsHardAdviceOutweighsAnySaving) {
     EXPECT_TRUE(p.valid()) << to_string(m);
     EXPECT_LE(p.seconds, 1.01 * optimum_for(l, a, advice).seconds) << to_string(m);
   }
+}
+
+// Issue 26, item 1: a learner that knows the physics plans what the cell can build from the
+// first advice on; one that is told nothing (the paper's) meets the advice only, and its
+// plan says which physical precedences it breaks.
+TEST(Learner, KnownPhysicsShapesTheFirstPlan) {
+  const Assembly a = test::builtin("cranfield");
+  const std::vector<Constraint> first_plate1 = [&] {
+    std::vector<Constraint> cs;
+    for (PartIndex o = 0; o < a.size(); ++o)
+      if (o != *a.find("plate1")) cs.push_back(before(*a.find("plate1"), o));
+    return cs;
+  }();
+  for (Method m : {Method::Improved, Method::IrlPbrs}) {
+    Hyperparameters known;
+    known.physics_known = true;
+    Learner l(a, known, m, 1);
+    for (int e = 0; e < 20000 && !l.converged(20); ++e) l.train_episode();  // no advice yet
+    ASSERT_TRUE(l.converged(20)) << to_string(m);
+    EXPECT_TRUE(l.greedy_plan().buildable()) << to_string(m);
+    l.set_constraints(first_plate1);
+    for (int e = 0; e < 20000 && !l.converged(20); ++e) l.train_episode();
+    const Plan p = l.greedy_plan();
+    ASSERT_TRUE(p.buildable()) << to_string(m);
+    EXPECT_EQ(p.parts.front(), *a.find("plate1"));
+    EXPECT_EQ(p.parts.back(), *a.find("plate2")) << "plate2 is physically last";
+    EXPECT_TRUE(p.physics_violated.empty());
+
+    Learner told(a, Hyperparameters{}, m, 1);
+    told.set_constraints(first_plate1);
+    for (int e = 0; e < 20000 && !told.converged(20); ++e) told.train_episode();
+    const Plan q = told.greedy_plan();
+    ASSERT_TRUE(q.valid()) << to_string(m) << ": it meets the advice";
+    EXPECT_FALSE(q.buildable()) << to_string(m) << ": but not the physics, which nobody told it";
+    ASSERT_FALSE(q.physics_violated.empty());
+    for (const Constraint& c : q.physics_violated) {
+      const auto at = [&](PartIndex x) { return std::find(q.parts.begin(), q.parts.end(), x) - q.parts.begin(); };
+      EXPECT_GT(at(c.before), at(c.after)) << describe(a, c) << " is listed, so the plan breaks it";
+    }
+  }
+}
+
+// Issue 26, item 2: a soft wish that costs more seconds than it weighs is traded for time; a
+// plan that misses only such wishes is valid, and the trainer converges on it.
+TEST(Learner, ATradedSoftWishIsAValidPlan) {
+  const Assembly a = test::builtin("cranfield-cell");
+  Constraint wish = before(*a.find("spacer"), *a.find("shaft"));
+  wish.soft = true;
+  wish.weight = kSoftWeight;
+  Learner l(a, Hyperparameters{}, Method::Improved, 1);
+  l.set_constraints(std::vector<Constraint>{wish});
+  for (int e = 0; e < 5000 && !l.converged(20); ++e) l.train_episode();
+  ASSERT_TRUE(l.converged(20));
+  const Plan p = l.greedy_plan();
+  EXPECT_GT(p.violations, 0U);
+  EXPECT_TRUE(p.tradeoff_only);
+  EXPECT_TRUE(p.valid());
+  ASSERT_EQ(p.violated.size(), 1U);
+  EXPECT_TRUE(p.violated.front().soft);
+  EXPECT_TRUE(p.physics_violated.empty());
+  // Hard advice is never traded: the same pair as hard advice is met.
+  Constraint hard = wish;
+  hard.soft = false;
+  hard.weight = kDefaultWeight;
+  l.set_constraints(std::vector<Constraint>{hard});
+  for (int e = 0; e < 5000 && !l.converged(20); ++e) l.train_episode();
+  const Plan q = l.greedy_plan();
+  EXPECT_EQ(q.violations, 0U);
+  EXPECT_FALSE(q.tradeoff_only);
+  EXPECT_TRUE(q.valid());
 }
 
 TEST(Learner, CostsStateRoundTripsWithTheContext) {

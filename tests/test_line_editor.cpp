@@ -1,6 +1,7 @@
 // The interactive REPL through a pseudo-terminal: banner, prompt, Tab completion, history.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -142,6 +143,35 @@ TEST(Terminal, ACountThatTakesLongerIsPrintedWhenReady) {
                            t.last_match()))
       << t.screen();
   ASSERT_TRUE(t.wait_prompt()) << t.screen();
+  ASSERT_TRUE(t.type(":quit\r"));
+  EXPECT_EQ(t.wait_exit(), 0);
+}
+
+// Issue 26, item 4: at 200 parts the questions each froze the terminal for 5 to 11 s while
+// they counted on the REPL thread. Now an answer says what it knows at once, "counting…" for
+// the rest, and the count follows above the prompt. The bound per answer is loose (the
+// sanitizer builds on a loaded machine); the 100 ms target is shown by `heed bench --scale`
+// (docs/performance.md).
+TEST(Terminal, QuestionsOnABigAssemblyAnswerAtOnceAndTheCountFollows) {
+  test::TempDir state;
+  const std::string file = state.file("big.toml");
+  auto g = test::run_heed({"generate", "--parts", "200", "--kinds", "8", "--seed", "4", "--relations", "0.5", "--output", file});
+  ASSERT_EQ(g.status, 0) << g.err;
+  Pty t(state.path(), {"-a", file});
+  ASSERT_TRUE(t.wait_for("Type advice in plain English")) << t.screen();
+  ASSERT_TRUE(t.wait_prompt()) << t.screen();
+  for (const char* q : {"how many are left?", "is that too strict?", "what comes first?", "what is the plan?",
+                        "what is still free?", ":help"}) {
+    const auto start = std::chrono::steady_clock::now();
+    ASSERT_TRUE(t.type(std::string(q) + "\r"));
+    ASSERT_TRUE(t.wait_after(q, t.last_match())) << t.screen();
+    ASSERT_TRUE(t.wait_prompt()) << q << "\n" << t.screen();
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3)) << q;
+  }
+  const std::string screen = t.screen();
+  EXPECT_NE(screen.find("counting\u2026 sequences meet the advice"), std::string::npos) << screen;
+  // The count the first answer owed, when the worker has it.
+  ASSERT_TRUE(t.wait_for("of them physically possible)")) << t.screen();
   ASSERT_TRUE(t.type(":quit\r"));
   EXPECT_EQ(t.wait_exit(), 0);
 }

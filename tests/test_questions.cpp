@@ -1,6 +1,8 @@
 // Answers to questions (src/repl/questions.cpp): exact facts on Cranfield.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "grammar/translator.hpp"
 #include "repl/questions.hpp"
 #include "support/test_support.hpp"
@@ -26,7 +28,41 @@ TEST_F(Questions, HowManyAreLeft) {
             "840 sequences meet the advice and the physical precedence (840 physically possible without advice)");
   say("the shaft then the spacer then the lever");
   // B1, B2, W before G before P, the round pegs anywhere: 3! orders times 7 * 6 places = 252.
-  EXPECT_EQ(ask("how many ways are there now?").json["sequences"], "252");
+  EXPECT_EQ(ask("how many ways are there now?").json["sequences"], 252);
+  EXPECT_EQ(ask("how many ways are there now?").json["sequences_kind"], "exact");
+}
+
+SequenceCount exact(std::uint64_t v) {
+  SequenceCount c;
+  c.value = v;
+  c.digits = std::to_string(v);
+  c.approx = static_cast<double>(v);
+  c.log10 = std::log10(c.approx);
+  return c;
+}
+
+// Issue 26, item 4: in a terminal an answer never waits for a count; it says what it knows
+// and that the count follows. Item 13: one sequence "meets".
+TEST_F(Questions, CountsNotKnownYetAreSaidToFollow) {
+  const Translation t = d.understand("how many are left?", kb);
+  const KnownCounts none;
+  const Answer unknown = answer(t.question, kb, nullptr, &none);
+  EXPECT_TRUE(unknown.counting);
+  EXPECT_EQ(unknown.text,
+            "counting… sequences meet the advice and the physical precedence (counting… physically possible without "
+            "advice); the count follows when it is ready");
+  EXPECT_TRUE(unknown.json["sequences"].is_null());
+  EXPECT_EQ(unknown.json["sequences_kind"], "counting");
+  const KnownCounts half{exact(1), std::nullopt, exact(840)};
+  const Answer b = answer(t.question, kb, nullptr, &half);
+  EXPECT_FALSE(b.counting);
+  EXPECT_EQ(b.text, "1 sequence meets the advice and the physical precedence (840 physically possible without advice)");
+  EXPECT_EQ(b.json["physical_sequences"], 840);
+  EXPECT_TRUE(b.json["advice_only_sequences"].is_null());
+  const Answer judge = answer(d.understand("is that too strict?", kb).question, kb, nullptr, &none);
+  EXPECT_TRUE(judge.counting);
+  EXPECT_NE(judge.text.find("the advice rules out (counting…) of counting… physically valid sequences"), std::string::npos)
+      << judge.text;
 }
 
 TEST_F(Questions, WhyNamesTheAdviceAndThePhysics) {

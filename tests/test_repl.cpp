@@ -119,6 +119,56 @@ TEST(Repl, ASoftWishThatCannotBeMetDoesNotSteerThePlan) {
       << text.out;
 }
 
+// Issue 26, item 1: the plan the REPL calls valid is one the cell can build. With the physics
+// known (the default) plate2, physically last, is last after "Start with one yellow block";
+// with --physics told (the paper's setting) the plan meets the advice only, and the plan line
+// counts the physics it breaks apart instead of calling it valid.
+TEST(Repl, ThePlanMeetsThePhysicsUnlessItIsTold) {
+  const std::string line = "Start with one yellow block\n";
+  for (const char* method : {"improved", "irl-pbrs"}) {
+    auto known = run_heed({"--json", "--method", method}, line);
+    ASSERT_EQ(known.status, 0) << known.err;
+    const auto k = json_lines(known.out).at(0);
+    EXPECT_EQ(k["physics"], "known");
+    EXPECT_EQ(k["plan"].front(), "plate1") << method;
+    EXPECT_EQ(k["plan"].back(), "plate2") << method;
+    EXPECT_TRUE(k["plan_valid"].get<bool>()) << k;
+    EXPECT_TRUE(k["physics_violated"].empty()) << k;
+  }
+  auto told = run_heed({"--json", "--physics", "told"}, line);
+  const auto t = json_lines(told.out).at(0);
+  EXPECT_EQ(t["physics"], "told");
+  EXPECT_TRUE(t["converged"].get<bool>()) << "it meets the advice";
+  EXPECT_FALSE(t["plan_valid"].get<bool>()) << t;
+  EXPECT_FALSE(t["physics_violated"].empty()) << t;
+  auto text = run_heed({"--physics", "told"}, line + ":plan\n");
+  EXPECT_NE(text.out.find("physics violations: plate2 must come last; meets the advice after"), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("  breaks the physics: plate2 must come last\n"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("valid after"), std::string::npos) << text.out;
+  EXPECT_EQ(run_heed({"--physics", "guessed"}, "").status, 2);
+}
+
+// Issue 26, item 2: on the costed cell a soft wish that the optimum trades for time left the
+// session stuck ("no valid plan after 5000 episodes", converged false, unmet_wishes empty).
+TEST(Repl, ACostedSoftWishTradedForTimeConverges) {
+  const std::string script = "Start with one yellow block\nI'd prefer the shaft after the spacer\n";
+  auto r = run_heed({"--json", "-a", "cranfield-cell"}, script);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = json_lines(r.out).at(1);
+  EXPECT_TRUE(j["converged"].get<bool>()) << j;
+  EXPECT_TRUE(j["plan_valid"].get<bool>()) << j;
+  EXPECT_EQ(j["unmet_wishes"], nlohmann::json::array({"before(spacer, shaft) [soft, w=0.25]"})) << j;
+  ASSERT_EQ(j["traded_wishes"].size(), 1U) << j;
+  EXPECT_NEAR(j["traded_wishes"][0]["extra_seconds"].get<double>(), 6.4, 0.05) << j;
+  EXPECT_NEAR(j["optimality_gap"].get<double>(), 0.0, 1e-9) << j;
+  auto text = run_heed({"-a", "cranfield-cell"}, script);
+  EXPECT_NE(text.out.find("0 violations of the required advice; 1 soft wish not met, to save time: meeting it takes "
+                          "6.4 s more; valid after"),
+            std::string::npos)
+      << text.out;
+}
+
 // A seeded soak of random hard and soft advice: after every accepted line the trainer reaches a
 // valid plan and converges, whichever soft wishes could not be met.
 TEST(Repl, RandomHardAndSoftAdviceAlwaysConverges) {
@@ -283,23 +333,24 @@ TEST(Repl, AByteOrderMarkBeforeTheFirstLineIsDropped) {
 }
 
 // A tiny positive pace used to overflow the period's conversion to steady_clock's duration
-// in the trainer (undefined behaviour); it is refused with the range, as is a huge one.
+// in the trainer (undefined behaviour); it is refused with the range, as is a huge one. The
+// range is the one --help states (issue 26, item 11: --help said 0 to 1e9, and 0.0001 was
+// refused).
 TEST(Repl, PaceOutsideItsRangeIsRefusedWithTheRange) {
-  for (const char* bad : {"1e-300", "0.0001"}) {
+  const std::string range = "0, or between 0.001 and 1000000000";
+  EXPECT_NE(run_heed({"--help"}, "").out.find("0 = full speed (" + range + ")"), std::string::npos);
+  for (const char* bad : {"1e-300", "0.0001", "2e9", "-1", "fast"}) {
     auto r = run_heed({"--pace", bad}, ":status\n");
     EXPECT_EQ(r.status, 2) << bad;
-    EXPECT_NE(r.err.find("--pace: must be 0 (full speed) or from 0.001 to 1e+09 episodes per second"), std::string::npos)
-        << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--pace must be " + range + ", not " + bad), std::string::npos) << bad << ": " << r.err;
   }
-  auto huge = run_heed({"--pace", "2e9"}, ":status\n");
-  EXPECT_EQ(huge.status, 2);
-  EXPECT_NE(huge.err.find("--pace must be between 0 and 1000000000, not 2e9"), std::string::npos) << huge.err;
+  EXPECT_EQ(run_heed({"--pace", "0.001"}, "").status, 0);  // accepted (no line: nothing to wait for)
   auto r = run_heed({"--json"}, ":pace 1e-300\n:pace 0.0001\n:pace 0.001\n:pace 0\n");
   const auto lines = test::json_lines(r.out);
   ASSERT_EQ(lines.size(), 4U) << r.out;
   for (int i : {0, 1}) {
     EXPECT_FALSE(lines[i]["ok"].get<bool>()) << lines[i];
-    EXPECT_NE(lines[i]["error"].get<std::string>().find("from 0.001 to 1e+09"), std::string::npos) << lines[i];
+    EXPECT_NE(lines[i]["error"].get<std::string>().find("or between 0.001 and 1000000000"), std::string::npos) << lines[i];
   }
   EXPECT_TRUE(lines[2]["ok"].get<bool>()) << lines[2];
   EXPECT_DOUBLE_EQ(lines[2]["pace"].get<double>(), 0.001);

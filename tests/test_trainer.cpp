@@ -144,6 +144,36 @@ TEST(Trainer, PaceThrottlesAndStopIsPrompt) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }
 
+// Issue 26, item 3: after an idle prompt the paced trainer ran 20 episodes at once (its
+// tick was in the past by the idle time). Questions (visits) wake the trainer too; they must
+// not speed it up either. The bounds are upper bounds: a loaded machine only lowers counts.
+TEST(Trainer, PaceHoldsAfterAnIdlePromptAndWhileQuestionsArrive) {
+  const Assembly a = test::builtin("cranfield");
+  TrainerSettings st;
+  st.pace = 20;  // one episode every 50 ms
+  auto t = make(a, 2, st);
+  const auto first = t->wait_settled(t->advise(reference_chain(a)), std::chrono::seconds(60));
+  ASSERT_TRUE(first->idle);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // the idle prompt
+  KnowledgeBase kb(a);
+  ASSERT_TRUE(kb.add("square before round", {Before{*a.find("square_peg1"), *a.find("round_peg1")}}).ok);
+  const auto ticket = t->advise(kb.constraints());
+  const auto start = std::chrono::steady_clock::now();
+  t->wait_for([&](const auto& s) { return s.ticket == ticket; }, std::chrono::seconds(60));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200) - (std::chrono::steady_clock::now() - start));
+  const auto after_idle = t->snapshot()->episodes_since_advice;
+  EXPECT_LE(after_idle, 6u) << "200 ms at 20 episodes a second: 4 ticks and the first episode, not a burst";
+  // 40 questions in 200 ms: they are answered, and the pace holds.
+  const auto before = t->snapshot()->episodes;
+  const auto asked = std::chrono::steady_clock::now();
+  for (int i = 0; i < 40; ++i) {
+    ASSERT_TRUE(t->with_learner([](const learn::Learner&) {}, std::chrono::seconds(60)));
+    std::this_thread::sleep_until(asked + std::chrono::milliseconds(5 * (i + 1)));
+  }
+  EXPECT_LE(t->snapshot()->episodes - before, 6u) << "questions must not speed the trainer up";
+  t->stop();
+}
+
 // Building the learner on the trainer thread used to call std::terminate when it threw.
 TEST(Trainer, ALearnerThatCannotBeBuiltIsAFailureNotATermination) {
   T t([]() -> std::unique_ptr<learn::Learner> { throw std::runtime_error("no room for the fitness tables"); }, {});

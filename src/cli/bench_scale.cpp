@@ -126,7 +126,8 @@ std::string scale_csv(const std::vector<ScaleRow>& rows) {
 }
 
 /// The REPL's answers on one generated assembly: a terminal session given three sentences of
-/// the generated advice, one that contradicts the first (refused), and the commands.
+/// the generated advice, one that contradicts the first (refused), the commands, and the
+/// questions a worker asks.
 struct ReplTimes {
   double startup_ms = 0;
   double median_ms = 0;
@@ -147,6 +148,12 @@ Expected<ReplTimes> repl_times(std::size_t n, learn::Method m, const BenchOption
     lines.push_back(fmt::format("{} before {}", p[(*advice)[i].before].id, p[(*advice)[i].after].id));
   if (!advice->empty()) lines.push_back(fmt::format("{} before {}", p[advice->front().after].id, p[advice->front().before].id));
   for (const char* c : {":plan", ":status", ":graph", ":count", ":undo"}) lines.emplace_back(c);
+  // The questions a worker asks, and :help (issue 26, item 4: each froze a 200-part terminal
+  // for 5 to 11 s while it counted).
+  for (const char* q : {"how many are left?", "what comes first?", "what is the plan?", "is that too strict?",
+                        "what is still free?", ":help"})
+    lines.emplace_back(q);
+  if (p.size() >= 2) lines.push_back(fmt::format("why is {} before {}?", p[0].id, p[1].id));
   // The session loads its assembly from a file, as a user's would be.
   const auto path = std::filesystem::temp_directory_path() / fmt::format("heed-bench-{}-{}.toml", n, getpid());
   {

@@ -33,10 +33,9 @@ int run(int argc, const char* const* argv, Io io) {
   repl::ReplOptions ro;
   add_assembly_option(app, ro.assembly);
   app.add_option("-m,--method", ro.method, "Learning method: irl-pbrs, irl-fb, irl-fbws or improved")->capture_default_str();
+  add_physics_option(app, ro.physics);
   add_number(app, "-s,--seed", ro.seed, "Seed of every random draw", std::uint64_t{0}, UINT64_MAX)->capture_default_str();
-  add_number(app, "--pace", ro.pace, "Training episodes per second (the paper's 0.1 s per episode is 10); 0 = full speed",
-             0.0, 1e9)
-      ->capture_default_str();
+  add_pace_option(app, ro.pace);
   add_number(app, "--budget", ro.budget, "Episodes after advice before an unconverged trainer idles (0 = never)",
              std::size_t{0}, std::size_t{1'000'000'000})
       ->capture_default_str();
@@ -84,6 +83,7 @@ int run(int argc, const char* const* argv, Io io) {
     // No subcommand: the default job, the advice REPL.
     ro.assembly_given = app.count("--assembly") > 0;
     ro.method_given = app.count("--method") > 0;
+    ro.physics_given = app.count("--physics") > 0;
     ro.seed_given = app.count("--seed") > 0;
     return repl::run_repl(ro, repl::Streams{io.in, io.out, io.err, io.in_fd, io.out_fd});
   } catch (const std::bad_alloc&) {

@@ -72,6 +72,31 @@ void add_assembly_option(CLI::App& app, std::string& spec) {
       ->capture_default_str();
 }
 
+void add_physics_option(CLI::App& app, std::string& physics) {
+  app.add_option("--physics", physics,
+                 "known: the learner is shaped by the assembly's physics, so its plan is one the cell can build; "
+                 "told: the paper's setting, the worker must tell the physics too")
+      ->check(CLI::IsMember({"known", "told"}, CLI::ignore_case))
+      ->capture_default_str();
+}
+
+void add_pace_option(CLI::App& app, double& pace) {
+  const std::string range = fmt::format("0, or between {} and {}", detail::number_words(defaults::kMinPace),
+                                        detail::number_words(defaults::kMaxPace));
+  CLI::Option* opt = app.add_option(
+      "--pace", pace, fmt::format("Training episodes per second (the paper's 0.1 s per episode is 10); 0 = full speed ({})", range));
+  opt->check(CLI::Validator(
+      [range](std::string& text) {
+        const bool number = detail::check_real("--pace", text, 0.0, defaults::kMaxPace).empty();
+        const double v = number ? std::strtod(text.c_str(), nullptr) : 0.0;
+        if (!number || (v > 0.0 && v < defaults::kMinPace))
+          throw OptionError(fmt::format("--pace must be {}, not {}", range, text));
+        return std::string();
+      },
+      "", ""));
+  opt->capture_default_str();
+}
+
 std::optional<Assembly> load_or_report(const std::string& spec, Io& io) {
   auto a = load_assembly(spec);
   if (!a) {

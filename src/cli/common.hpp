@@ -63,6 +63,10 @@ CLI::Option* add_number(CLI::App& app, const std::string& names, T& value, const
 
 /// Adds the common `--assembly NAME|FILE` option.
 void add_assembly_option(CLI::App& app, std::string& spec);
+/// Adds `--physics known|told` (docs/learning.md, "Physics known or told").
+void add_physics_option(CLI::App& app, std::string& physics);
+/// Adds `--pace N`: 0, or within [defaults::kMinPace, defaults::kMaxPace], as --help says.
+void add_pace_option(CLI::App& app, double& pace);
 /// Loads the assembly, or prints the diagnostic to io.err and returns nullopt.
 std::optional<Assembly> load_or_report(const std::string& spec, Io& io);
 /// Is `program` an executable on PATH?

@@ -12,11 +12,10 @@ Runner register_serve(CLI::App& app) {
   add_assembly_option(app, o->session.assembly);
   app.add_option("-m,--method", o->session.method, "Learning method: irl-pbrs, irl-fb, irl-fbws or improved")
       ->capture_default_str();
+  add_physics_option(app, o->session.physics);
   add_number(app, "-s,--seed", o->session.seed, "Seed of every random draw", std::uint64_t{0}, UINT64_MAX)
       ->capture_default_str();
-  add_number(app, "--pace", o->session.pace,
-             "Training episodes per second (the paper's 0.1 s per episode is 10); 0 = full speed", 0.0, 1e9)
-      ->capture_default_str();
+  add_pace_option(app, o->session.pace);
   add_number(app, "--budget", o->session.budget, "Episodes after advice before an unconverged trainer idles (0 = never)",
              std::size_t{0}, std::size_t{1'000'000'000})
       ->capture_default_str();
@@ -31,6 +30,7 @@ Runner register_serve(CLI::App& app) {
   return [o, &app](Io& io) {
     o->session.assembly_given = app.count("--assembly") > 0;
     o->session.method_given = app.count("--method") > 0;
+    o->session.physics_given = app.count("--physics") > 0;
     o->session.seed_given = app.count("--seed") > 0;
     o->session.source = "<browser>";
     return serve::run_serve(*o, io.out, io.err);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <unordered_set>
 
 namespace heed {
 
@@ -46,10 +47,16 @@ std::vector<Constraint> expand(const Assembly& assembly, const std::vector<Predi
                                bool soft) {
   std::vector<Constraint> out;
   const auto n = static_cast<PartIndex>(assembly.size());
+  // Every constraint of one call has the same weight and softness: a pair (or a part's two
+  // actions) identifies it. A hash set keeps this linear (a set form of 250 x 250 parts is
+  // 62,500 pairs; comparing each with those before it took seconds).
+  std::unordered_set<std::uint64_t> seen;
   auto push = [&](const Constraint& c) {
-    for (const auto& o : out)
-      if (o.same_predicate(c)) return;
-    out.push_back(c);
+    const std::uint64_t key = c.level == Constraint::Level::Part
+                                  ? (std::uint64_t{c.before} << 32 | c.after)
+                                  : (std::uint64_t{1} << 63 | std::uint64_t{c.part} << 16 |
+                                     std::uint64_t{static_cast<std::uint8_t>(c.p)} << 8 | static_cast<std::uint8_t>(c.q));
+    if (seen.insert(key).second) out.push_back(c);
   };
   for (const auto& pred : preds) {
     std::visit(
@@ -357,6 +364,46 @@ std::string set_text(const Assembly& as, const PartSet& s) {
   return fmt::format("{{{}}}", fmt::join(ids, ", "));
 }
 }  // namespace
+
+namespace {
+/// Does the physics put every other part before b (transitively)?
+bool physically_last(const Assembly& as, PartIndex b) {
+  std::vector<std::vector<PartIndex>> preds(as.size());
+  for (const auto& p : as.physical) preds[p.after].push_back(p.before);
+  std::vector<bool> seen(as.size(), false);
+  std::vector<PartIndex> todo{b};
+  std::size_t reached = 0;
+  while (!todo.empty()) {
+    const PartIndex x = todo.back();
+    todo.pop_back();
+    for (PartIndex y : preds[x])
+      if (!seen[y] && y != b) seen[y] = true, ++reached, todo.push_back(y);
+  }
+  return reached + 1 == as.size();
+}
+}  // namespace
+
+std::vector<std::string> describe_physics_broken(const Assembly& as, const std::vector<Constraint>& broken) {
+  std::vector<PartIndex> order;  // the parts placed too early, first seen first
+  std::vector<std::vector<std::string_view>> missing(as.size());
+  for (const Constraint& c : broken) {
+    if (c.level != Constraint::Level::Part) continue;
+    if (missing[c.after].empty()) order.push_back(c.after);
+    missing[c.after].push_back(as.parts[c.before].id);
+  }
+  std::vector<std::string> out;
+  for (PartIndex b : order) {
+    const auto& m = missing[b];
+    if (physically_last(as, b)) {
+      out.push_back(fmt::format("{} must come last", as.parts[b].id));
+      continue;
+    }
+    std::string list(m.front());
+    for (std::size_t i = 1; i < m.size(); ++i) list += fmt::format("{}{}", i + 1 == m.size() ? " and " : ", ", m[i]);
+    out.push_back(fmt::format("{} must come after {}", as.parts[b].id, list));
+  }
+  return out;
+}
 
 std::string describe(const Assembly& as, const Predicate& pred) {
   return std::visit(

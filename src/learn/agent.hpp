@@ -49,6 +49,7 @@ struct Common {
   bool last_valid = false;
   bool dirty = true;
   bool costed = false;  // the assembly has costs: rewards are seconds, the state has a context
+  double hard_floor = 0.0;  // with costs: a penalty below this violates soft wishes only
   // The improved method with costs on a dense table plans with a model of the cell: the
   // file's figures, replaced by what it measures (docs/learning.md, "Costs").
   bool plans = false;
@@ -104,14 +105,27 @@ struct Common {
     if (costed) return TopKey{s.finished, s.context};
     return TopKey{s.finished, hyper.gamma < 1.0 && hyper.sticky_violations ? std::bit_cast<std::uint64_t>(s.violated_weight) : 0};
   }
-  /// What the potential is compiled from: the constraints; with costs also the physics (a
-  /// time-optimal order must stay buildable), and hard constraints weighted so that one
-  /// violation costs more than any order can save (a power of two: weights stay exact sums).
-  std::vector<Constraint> shaping_constraints(const std::vector<Constraint>& cs) const {
-    if (!costed) return cs;
-    const double saving = std::max(env.estimates().max_saving(), env.truth().max_saving());
+  /// What the potential is compiled from: the constraints, and the physics when the learner
+  /// knows it (always with costs: a time-optimal order must stay buildable). With costs, hard
+  /// constraints are weighted so that one violation costs more than any order can save and
+  /// than every soft wish together (a power of two: weights stay exact sums); `hard_floor` is
+  /// then w x the lightest hard weight, so that a plan whose penalty is below it violates
+  /// soft wishes only.
+  struct Shaping {
+    std::vector<Constraint> constraints;
+    double hard_floor = 0.0;
+  };
+  Shaping shaping(const std::vector<Constraint>& cs) const {
+    if (!costed && !hyper.physics_known) return {cs, 0.0};
+    double floor = 0.0;
     double scale = 1.0;
-    while (w() * scale < w() + saving) scale *= 2.0;
+    if (costed) {
+      const double saving = std::max(env.estimates().max_saving(), env.truth().max_saving());
+      double soft = 0.0, lightest = 1.0;
+      for (const Constraint& k : cs) (k.soft ? soft += k.weight : lightest = std::min(lightest, k.weight));
+      while (w() * scale * lightest < w() + w() * soft + saving) scale *= 2.0;
+      floor = w() * scale * lightest;
+    }
     std::vector<Constraint> out;
     for (Constraint k : cs) {
       if (!k.soft) k.weight *= scale;
@@ -126,9 +140,13 @@ struct Common {
       k.weight = scale;
       out.push_back(k);
     }
-    return out;
+    return {std::move(out), floor};
   }
-  void compile_potential() { potential = Potential(assembly, shaping_constraints(constraints)); }
+  void compile_potential() {
+    Shaping sh = shaping(constraints);
+    potential = Potential(assembly, sh.constraints);
+    hard_floor = sh.hard_floor;
+  }
   /// Look-ahead advice on the top level (improved): the shaping of finishing t in s,
   /// gamma^len * Phi(s') - Phi(s), known before acting.
   double lookahead(const TopState& s, PartIndex t) const {
@@ -255,7 +273,7 @@ class Agent {
       const std::size_t k = top_.contexts();
       const CostModel& m = c_.believed;
       const std::size_t sets = std::size_t{1} << n;
-      const Potential physics(c_.assembly, c_.shaping_constraints({}));  // unshaped: the physics only
+      const Potential physics(c_.assembly, c_.shaping({}).constraints);  // unshaped: the physics only
       std::vector<double> v(sets * k, 0.0);
       for (std::size_t f = sets; f-- > 0;) {
         TopState s;
@@ -560,6 +578,7 @@ class Agent {
     std::array<double, kMaxParts> scratch;
     TopState s;
     bool stuck = false;
+    bool low_bad = false;  // an action-level constraint was violated
     while (s.finished != env.all() && p.steps < cap && !stuck) {
       const std::uint32_t slot = top_.find(c_.key(s));
       const PartIndex t = root_greedy(s, slot, scratch);
@@ -589,8 +608,10 @@ class Agent {
           finished = true;
           break;
         }
-        const bool violating = s.violated > 0 || c_.low_violated(t, low);
+        const bool low_violating = c_.low_violated(t, low);
+        const bool violating = s.violated > 0 || low_violating;
         p.violations += violating ? 1U : 0U;
+        low_bad = low_bad || low_violating;
         if (!step.applied) {  // no learning: the same choice forever, until the cap
           if (violating) p.violations += cap - p.steps;
           p.steps = cap;
@@ -605,6 +626,8 @@ class Agent {
     p.complete = s.finished == env.all();
     p.shortest = p.complete && p.steps == env.shortest_episode();
     p.penalty = s.violated_weight;
+    p.tradeoff_only = c_.costed && c_.hyper.sticky_violations && p.complete && p.violations > 0 && !low_bad &&
+                      s.violated_weight < c_.hard_floor;
     p.signature = sig;
     return p;
   }

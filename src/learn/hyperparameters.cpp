@@ -26,6 +26,14 @@ std::optional<Method> parse_method(std::string_view name) {
   return std::nullopt;
 }
 
+std::optional<bool> parse_physics(std::string_view name) {
+  std::string lower(name);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == physics_name(true)) return true;
+  if (lower == physics_name(false)) return false;
+  return std::nullopt;
+}
+
 Expected<std::vector<Method>> parse_methods(std::string_view list) {
   std::vector<Method> out;
   std::size_t start = 0;

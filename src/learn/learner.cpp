@@ -53,7 +53,9 @@ Expected<Learner> Learner::create(const Assembly& assembly, const Hyperparameter
   c.method = method;
   c.rng.reseed(seed);
   c.policy = EpsilonGreedy(hyper.epsilon);
-  c.potential = Potential(assembly, {});
+  // Before any advice: the physics when the learner knows it (else nothing, as in the paper).
+  if (hyper.physics_known) c.compile_potential();
+  else c.potential = Potential(assembly, {});
   c.tabulate_alpha();
   c.gamma_pow.assign(std::size_t{c.env.step_cap()} + 1, 1.0);
   for (std::size_t n = 1; n < c.gamma_pow.size(); ++n) c.gamma_pow[n] = c.gamma_pow[n - 1] * hyper.gamma;
@@ -154,6 +156,7 @@ Plan Learner::greedy_plan() const {
     plan.complete = s.complete;
     plan.shortest = s.shortest;
     plan.seconds = s.seconds;
+    plan.tradeoff_only = s.tradeoff_only;
     const auto& c = a.common();
     std::vector<int> pos(c.env.parts(), -1);
     for (std::size_t i = 0; i < plan.parts.size(); ++i) pos[plan.parts[i]] = static_cast<int>(i);
@@ -161,6 +164,8 @@ Plan Learner::greedy_plan() const {
       if (k.level != Constraint::Level::Part) continue;
       if (pos[k.after] >= 0 && (pos[k.before] < 0 || pos[k.before] > pos[k.after])) plan.violated.push_back(k);
     }
+    for (const Constraint& k : physical_constraints(c.assembly))
+      if (pos[k.after] >= 0 && (pos[k.before] < 0 || pos[k.before] > pos[k.after])) plan.physics_violated.push_back(k);
     return plan;
   });
 }

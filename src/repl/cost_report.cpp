@@ -102,6 +102,38 @@ void add_cost_json(const Session& s, const learn::Plan& plan, nlohmann::json& j)
   j["optimum_plan"] = opt;
 }
 
+std::vector<TradedWish> traded_wishes(const Session& s, const learn::Plan& plan, std::size_t limit) {
+  std::vector<TradedWish> out;
+  if (!s.assembly.costs.present || !plan.tradeoff_only) return out;
+  const CostModel model = learn::simulated_costs(s.assembly, s.options.seed);
+  const OptimumOptions o = options_of(s);
+  std::vector<Constraint> soft;
+  for (const Constraint& k : s.kb->steering())
+    if (k.soft) soft.push_back(k);
+  const std::vector<PartSet> before = s.kb->predecessors(true, true);
+  const Optimum free = optimal_sequence(model, before, soft, o);
+  for (const Constraint& c : plan.violated) {
+    if (!c.soft || c.level != Constraint::Level::Part || out.size() == limit) continue;
+    std::vector<PartSet> bound = before;
+    bound[c.after].insert(c.before);
+    const Optimum met = optimal_sequence(model, bound, soft, o);
+    TradedWish w{c, std::nullopt};
+    if (free.exact() && met.exact()) w.extra_seconds = met.seconds - free.seconds;
+    out.push_back(w);
+  }
+  return out;
+}
+
+std::string traded_text(const std::vector<TradedWish>& traded, std::size_t total) {
+  if (total == 0) return {};
+  std::string t = fmt::format("{} soft wish{} not met, to save time", total, total == 1 ? "" : "es");
+  if (total == 1 && !traded.empty() && traded.front().extra_seconds)
+    t += fmt::format(": meeting it takes {:.1f} s more", *traded.front().extra_seconds);
+  else if (total > 1)
+    t += " (:plan says what each would cost)";
+  return t;
+}
+
 std::string why_time(const Session& s, const learn::Plan& plan, PartIndex p, nlohmann::json& j) {
   if (!s.assembly.costs.present || !plan.complete) return {};
   const CostModel model = learn::simulated_costs(s.assembly, s.options.seed);

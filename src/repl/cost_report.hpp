@@ -26,6 +26,18 @@ void add_cost_json(const Session& s, const learn::Plan& plan, nlohmann::json& j)
 /// would cost more (tool changes, travel), or "" without costs or a complete plan.
 std::string why_time(const Session& s, const learn::Plan& plan, PartIndex p, nlohmann::json& j);
 
+/// A soft wish the plan trades for time, and what meeting it would cost: the optimum with the
+/// wish made binding, beside the optimum without it (nullopt when either is beyond the budget).
+struct TradedWish {
+  Constraint wish;
+  std::optional<double> extra_seconds;
+};
+/// The soft wishes a plan that violates nothing else misses (Plan::tradeoff_only), at most
+/// `limit` of them; empty without costs.
+std::vector<TradedWish> traded_wishes(const Session& s, const learn::Plan& plan, std::size_t limit = 8);
+/// "1 soft wish not met, to save time: meeting it takes 3.1 s more", or "" (none).
+std::string traded_text(const std::vector<TradedWish>& traded, std::size_t total);
+
 /// The same reasons on a model, a precedence and an order (for tests and heed plan).
 struct TimeReason {
   bool movable = false;          ///< p has another place the hard precedence allows

@@ -23,6 +23,7 @@ CountWorker::~CountWorker() {
 }
 
 std::optional<CountPair> CountWorker::cached(const CountQuery& q) const {
+  if (standing_result_ && standing_ && *standing_ == q) return standing_result_;
   for (const auto& [key, value] : cache_)
     if (key == q) return value;
   return std::nullopt;
@@ -56,7 +57,8 @@ std::optional<CountPair> CountWorker::known(const CountQuery& q) {
   if (c) {
     // Known now, so nothing else is wanted: a count still running is stale.
     wanted_ = q;
-    if (running_ && !(*running_ == q)) cancel_.store(true);
+    const bool standing = running_ && standing_ && *running_ == *standing_;  // still wanted
+    if (running_ && !(*running_ == q) && !standing) cancel_.store(true);
   }
   return c;
 }
@@ -84,6 +86,26 @@ CountPair CountWorker::wait(const CountQuery& q) {
   return *found;
 }
 
+void CountWorker::keep(const CountQuery& q) {
+  std::lock_guard lock(mutex_);
+  standing_ = q;
+  standing_result_.reset();
+  if (auto c = cached(q)) standing_result_ = c;
+  else if (auto quick_count = quick(q)) standing_result_ = quick_count;
+  wake_.notify_all();
+}
+
+std::optional<CountPair> CountWorker::standing() const {
+  std::lock_guard lock(mutex_);
+  return standing_result_;
+}
+
+std::optional<CountQuery> CountWorker::next_job() const {
+  if (wanted_ && !cached(*wanted_)) return wanted_;
+  if (standing_ && !standing_result_) return standing_;
+  return std::nullopt;
+}
+
 std::uint64_t CountWorker::started() const {
   std::lock_guard lock(mutex_);
   return started_;
@@ -97,9 +119,9 @@ std::uint64_t CountWorker::cancelled() const {
 void CountWorker::run() {
   std::unique_lock lock(mutex_);
   while (true) {
-    wake_.wait(lock, [&] { return stop_ || (wanted_ && !cached(*wanted_)); });
+    wake_.wait(lock, [&] { return stop_ || next_job().has_value(); });
     if (stop_) return;
-    running_ = *wanted_;
+    running_ = next_job();
     cancel_.store(false);
     ++started_;
     const CountQuery q = *running_;
@@ -116,6 +138,7 @@ void CountWorker::run() {
       ++cancelled_;
       continue;
     }
+    if (standing_ && *standing_ == q) standing_result_ = pair;
     remember(q, pair);
     finished_.notify_all();
     if (notify_) {

@@ -52,6 +52,13 @@ class CountWorker {
   /// result depends on the relations and the seed only).
   CountPair wait(const CountQuery& q);
 
+  /// A standing query, counted whenever nothing else is wanted and kept for good (the
+  /// assembly's physical count, which the banner and the answers show): a request of other
+  /// relations pre-empts it, and it resumes after. Made at once when it is quick.
+  void keep(const CountQuery& q);
+  /// The standing query's counts, if finished; never waits and never starts anything.
+  std::optional<CountPair> standing() const;
+
   /// Counts started and counts cancelled so far (for tests and :status).
   std::uint64_t started() const;
   std::uint64_t cancelled() const;
@@ -76,6 +83,10 @@ class CountWorker {
   std::condition_variable wake_;      // the worker: a request or the end
   std::condition_variable finished_;  // waiters: a count finished
   std::optional<CountQuery> wanted_;  // what the REPL asked for last (nullopt: nothing to do)
+  std::optional<CountQuery> standing_;        // keep(): counted when nothing else is wanted
+  std::optional<CountPair> standing_result_;  // its counts, once finished
+  /// The next query to count: the wanted one, else the standing one; nullopt: nothing to do.
+  std::optional<CountQuery> next_job() const;  // mutex held
   std::optional<CountQuery> running_; // what the worker counts now
   std::list<std::pair<CountQuery, CountPair>> cache_;  // most recent first, a few entries
   std::optional<CountQuery> not_quick_;  // the last query quick() could not finish

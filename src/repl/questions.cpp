@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "heed/closure.hpp"
+#include "heed/count_json.hpp"
 #include "heed/counting.hpp"
 
 namespace heed::repl {
@@ -61,6 +62,10 @@ std::optional<std::vector<std::string>> chain(const KnowledgeBase& kb, PartIndex
   return steps;
 }
 
+KnownCounts count_all(const KnowledgeBase& kb, const KnowledgeBase& empty) {
+  return KnownCounts{count_sequences(kb, true), count_sequences(kb, false), count_sequences(empty, true)};
+}
+
 }  // namespace
 
 std::vector<PartIndex> example_order(const KnowledgeBase& kb) {
@@ -81,7 +86,7 @@ std::vector<PartIndex> example_order(const KnowledgeBase& kb) {
   return order;
 }
 
-Answer answer(const Question& q, const KnowledgeBase& kb, const std::vector<PartIndex>* plan) {
+Answer answer(const Question& q, const KnowledgeBase& kb, const std::vector<PartIndex>* plan, const KnownCounts* known) {
   const Assembly& as = kb.assembly();
   Answer r;
   using K = Question::Kind;
@@ -103,21 +108,28 @@ Answer answer(const Question& q, const KnowledgeBase& kb, const std::vector<Part
   const std::vector<PartIndex> own = plan ? *plan : example_order(kb);
   const std::string plan_words = plan ? "the plan" : "one order that meets the advice";
   const auto before = closure(kb);
-  const SequenceCount with = count_sequences(kb, true);
-  const SequenceCount advice_only = count_sequences(kb, false);
   const KnowledgeBase empty(as);
-  const SequenceCount physics = count_sequences(empty, true);
+  const KnownCounts counts = known ? *known : count_all(kb, empty);
+  auto count_text = [&](const std::optional<SequenceCount>& c) { return c ? c->text() : std::string("counting…"); };
   auto count_line = [&] {
-    return fmt::format("{} sequence{} meet the advice and the physical precedence ({} physically possible without "
-                       "advice)",
-                       with.text(), with.exact() && with.digits == "1" ? "" : "s", physics.text());
+    if (!counts.both || !counts.physics) r.counting = true;
+    const bool one = counts.both && counts.both->exact() && counts.both->digits == "1";
+    return fmt::format("{} sequence{} {} the advice and the physical precedence ({} physically possible without "
+                       "advice){}",
+                       count_text(counts.both), one ? "" : "s", one ? "meets" : "meet", count_text(counts.physics),
+                       r.counting ? "; the count follows when it is ready" : "");
+  };
+  // Counts in JSON are numbers (or null while counting), as `sequences` is everywhere else.
+  auto put = [&](const char* key, const std::optional<SequenceCount>& c) {
+    if (c) put_count(r.json, key, *c);
+    else r.json[key] = nullptr, r.json[std::string(key) + "_kind"] = "counting";
   };
   switch (q.kind) {
     case K::Count:
       r.text = count_line();
-      r.json["sequences"] = with.text();
-      r.json["physical_sequences"] = physics.text();
-      r.json["advice_only_sequences"] = advice_only.text();
+      put("sequences", counts.both);
+      put("physical_sequences", counts.physics);
+      put("advice_only_sequences", counts.advice);
       return r;
     case K::Plan:
     case K::General:
@@ -252,10 +264,11 @@ Answer answer(const Question& q, const KnowledgeBase& kb, const std::vector<Part
             under.push_back(fmt::format("{} before {}", as.parts[j].id, as.parts[i].id));
         }
       std::string ruled_out = "none";
-      if (const auto d = exact_difference(physics, with)) ruled_out = d->text();
+      if (!counts.both || !counts.physics) ruled_out = "(counting…)";
+      else if (const auto d = exact_difference(*counts.physics, *counts.both)) ruled_out = d->text();
       r.text = fmt::format("{}\nover-constraining: the advice rules out {} of {} physically valid sequences{}\n"
                            "under-constraining: {}",
-                           count_line(), ruled_out, physics.text(),
+                           count_line(), ruled_out, count_text(counts.physics),
                            over.empty() ? std::string() : fmt::format(" (it insists on {})", fmt::join(over, "; ")),
                            under.empty() ? std::string("the advice alone already excludes every physically impossible order")
                                          : fmt::format("the advice alone would still allow physically impossible orders, "

@@ -73,13 +73,21 @@ int run_terminal(const ReplOptions& options, Streams& io) {
   }
   Session& s = **created;
   {
-    const auto count = s.counts_to_show();  // on a big assembly it follows when ready
+    // The assembly's own count (on a big assembly it follows when ready), whatever advice a
+    // resumed session holds: that is said on a line of its own.
+    const auto physical = s.physical_count();
+    if (!physical) (void)s.counts_to_show();  // owed: announced when ready
     fmt::print(io.out,
                "Heed — teach the cobot the {} assembly ({} parts, {}).\n"
                "Type advice in plain English, or :help. Method {}, seed {}. Ctrl-D quits.\n",
                s.assembly.name, s.assembly.size(),
-               count ? fmt::format("{} physically valid sequences", count->both.text()) : std::string("counting the sequences…"),
+               physical ? fmt::format("{} physically valid sequences", physical->text()) : std::string("counting the sequences…"),
                learn::to_string(s.method), s.options.seed);
+    if (s.resumed) {
+      const std::size_t n = s.kb->active().size();
+      fmt::print(io.out, "Resumed the session in {}: {} piece{} of advice in force (:advice lists {}).\n", s.options.db, n,
+                 n == 1 ? "" : "s", n == 1 ? "it" : "them");
+    }
     io.out.flush();
   }
   {

@@ -43,6 +43,12 @@ nlohmann::json ids(const Assembly& a, const std::vector<PartIndex>& parts) {
   return j;
 }
 
+/// The relations of the assembly's own count: no advice, then the physics.
+CountQuery physics_query(const Assembly& a) {
+  const KnowledgeBase none(a);
+  return CountQuery{none.predecessors(true, false), none.predecessors(true, true)};
+}
+
 std::string plan_text(const Assembly& a, const learn::Plan& p) {
   std::vector<std::string_view> names;
   for (auto x : p.parts) names.push_back(a.parts[x].id);
@@ -62,7 +68,19 @@ void add_state(const Session& s, const Snapshot& snap, nlohmann::json& j) {
   j["plan_violations"] = snap.plan.violations;
   nlohmann::json unmet = nlohmann::json::array();  // soft advice that cannot be met, not trained on
   for (const auto& c : s.kb->unmet_wishes()) unmet.push_back(describe(s.assembly, c));
+  nlohmann::json traded = nlohmann::json::array();  // soft wishes the plan trades for time
+  for (const auto& w : traded_wishes(s, snap.plan)) {
+    unmet.push_back(describe(s.assembly, w.wish));
+    traded.push_back({{"wish", describe(s.assembly, w.wish)},
+                      {"extra_seconds", w.extra_seconds ? nlohmann::json(*w.extra_seconds) : nlohmann::json(nullptr)}});
+  }
   j["unmet_wishes"] = unmet;
+  j["traded_wishes"] = traded;
+  nlohmann::json physics = nlohmann::json::array();
+  for (const auto& c : snap.plan.physics_violated) physics.push_back(describe(s.assembly, c));
+  j["physics"] = std::string(learn::physics_name(s.hyper.physics_known));
+  j["physics_violated"] = physics;
+  j["plan_valid"] = snap.plan.buildable();
   j["plan_complete"] = snap.plan.complete;
   j["episodes"] = snap.episodes;
   j["converged"] = snap.converged;
@@ -79,31 +97,49 @@ void add_physical(const Session& s, nlohmann::json& j) {
     j["physical_sequences"] = nullptr, j["physical_sequences_kind"] = "counting";
 }
 
-std::string plan_line(const Session& s, const Snapshot& snap) {
-  std::string when;
-  if (snap.ticket < s.ticket)
-    when = "still taking up the advice";
-  else if (snap.converged && snap.adapted_after)
-    when = fmt::format("valid after {} episode{}", *snap.adapted_after, *snap.adapted_after == 1 ? "" : "s");
-  else if (snap.plan.valid())
-    when = "valid, still settling";
-  else if (snap.idle)
-    when = fmt::format("no valid plan after {} episodes", snap.episodes_since_advice);
-  else
-    when = "still adapting";
-  // The soft wishes the plan misses are said apart; those that cannot be met are not trained
-  // on (KnowledgeBase::steering()), only said.
+/// When the plan became what it is: valid (advice and physics met), or why not yet.
+std::string plan_when(const Session& s, const Snapshot& snap) {
+  const bool buildable = snap.plan.physics_violated.empty();
+  if (snap.ticket < s.ticket) return "still taking up the advice";
+  if (snap.converged && snap.adapted_after)
+    return fmt::format("{} after {} episode{}", buildable ? "valid" : "meets the advice", *snap.adapted_after,
+                       *snap.adapted_after == 1 ? "" : "s");
+  if (snap.plan.valid()) return buildable ? "valid, still settling" : "meets the advice, still settling";
+  if (snap.idle) return fmt::format("no valid plan after {} episodes", snap.episodes_since_advice);
+  return "still adapting";
+}
+
+/// "3 violations, 1 of them of soft advice", or, when only soft wishes are traded for time,
+/// what they would cost; then the physics the plan breaks (told physics, or still adapting).
+std::string plan_violations(const Session& s, const learn::Plan& plan) {
   std::size_t soft = 0;
-  for (const auto& c : snap.plan.violated) soft += c.soft ? 1 : 0;
-  std::string violations = fmt::format("{} violation{}", snap.plan.violations, snap.plan.violations == 1 ? "" : "s");
-  if (soft > 0) violations += fmt::format(", {} of them of soft advice", soft);
+  for (const auto& c : plan.violated) soft += c.soft ? 1 : 0;
+  std::string v;
+  if (plan.tradeoff_only) {
+    v = "0 violations of the required advice; " + traded_text(traded_wishes(s, plan, 1), soft);
+  } else {
+    v = fmt::format("{} violation{}", plan.violations, plan.violations == 1 ? "" : "s");
+    if (soft > 0) v += fmt::format(", {} of them of soft advice", soft);
+  }
   const std::size_t unmet = s.kb->unmet_wishes().size();
   if (unmet > 0)
-    violations += fmt::format(" ({} soft wish{} cannot be met, see the answer that accepted {})", unmet,
-                              unmet == 1 ? "" : "es", unmet == 1 ? "it" : "them");
+    v += fmt::format(" ({} soft wish{} cannot be met, see the answer that accepted {})", unmet, unmet == 1 ? "" : "es",
+                     unmet == 1 ? "it" : "them");
+  if (!plan.physics_violated.empty()) {
+    const auto broken = describe_physics_broken(s.assembly, plan.physics_violated);
+    std::string list = broken.front();
+    for (std::size_t i = 1; i < broken.size() && i < 3; ++i) list += "; " + broken[i];
+    if (broken.size() > 3) list += fmt::format("; {} more", broken.size() - 3);
+    v += fmt::format("; {} physics violation{}: {}", plan.physics_violated.size(),
+                     plan.physics_violated.size() == 1 ? "" : "s", list);
+  }
+  return v;
+}
+
+std::string plan_line(const Session& s, const Snapshot& snap) {
   return fmt::format("plan: {}\n      {}; {}; episode {}; {:.1f}% of recent training episodes violate{}",
-                     plan_text(s.assembly, snap.plan), violations, when, snap.episodes, 100.0 * snap.violation_rate,
-                     cost_line(s, snap.plan));
+                     plan_text(s.assembly, snap.plan), plan_violations(s, snap.plan), plan_when(s, snap), snap.episodes,
+                     100.0 * snap.violation_rate, cost_line(s, snap.plan));
 }
 
 std::string sequences_line(const CountPair& c) {
@@ -181,10 +217,13 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
   auto m = learn::parse_method(options.method);
   if (!m) return Diagnostic{"--method", 0, 0, fmt::format("unknown method '{}' (expected irl-pbrs, irl-fb, irl-fbws or improved)", options.method)};
   if (!valid_pace(options.pace))
-    return Diagnostic{"--pace", 0, 0, fmt::format("must be 0 (full speed) or from {} to {:g} episodes per second, not {:g}", kMinPace, kMaxPace, options.pace)};
+    return Diagnostic{"--pace", 0, 0, fmt::format("must be 0 (full speed), or between {} and {:.0f} episodes per second, not {:g}", kMinPace, kMaxPace, options.pace)};
+  const auto physics = learn::parse_physics(options.physics);
+  if (!physics) return Diagnostic{"--physics", 0, 0, fmt::format("must be 'known' or 'told', not '{}'", options.physics)};
   auto s = std::make_unique<Session>();
   s->options = options;
   s->method = *m;
+  s->hyper.physics_known = *physics;
   s->interactive = interactive;
   s->notify = std::move(notify);
   s->settle_wait = interactive ? kTerminalSettleWait : piped_guard(options);
@@ -209,6 +248,10 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
       return Diagnostic{options.db, 0, 0,
                         fmt::format("the session was trained with method {}, not {}: leave out --method, or use another file",
                                     learn::to_string(db->settings().method), learn::to_string(*m))};
+    if (options.physics_given && db->settings().hyper.physics_known != *physics)
+      return Diagnostic{options.db, 0, 0,
+                        fmt::format("the session was trained with the physics {}, not {}: leave out --physics, or use another file",
+                                    learn::physics_name(db->settings().hyper.physics_known), learn::physics_name(*physics))};
     if (options.seed_given && db->settings().seed != options.seed)
       return Diagnostic{options.db, 0, 0,
                         fmt::format("the session was started with seed {}, not {}: leave out --seed, or use another file",
@@ -218,6 +261,7 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
     s->translator = std::make_unique<Translator>(s->assembly);
     s->dialogue = std::make_unique<Dialogue>(*s->translator);
     if (auto e = s->adopt(*s->db)) return *e;
+    s->resumed = true;
   } else {
     auto a = load_assembly(options.assembly);
     if (!a) return a.error();
@@ -239,6 +283,7 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
   }
   // The worker wakes the terminal loop when a count it owes is ready.
   s->counter = std::make_unique<CountWorker>(CountOptions{}, s->notify);
+  s->counter->keep(physics_query(s->assembly));
   s->start_trainer();
   return s;
 }
@@ -302,10 +347,10 @@ void Session::start_trainer() {
   // A resumed learner is already on the current constraints, with its visit counts: it is
   // not re-advised (that would reset the counts), and the trainer goes on with the stored
   // progress (an idle session stays idle).
-  const bool resumed = ready != nullptr;
+  const bool restored = ready != nullptr;
   std::shared_ptr<learn::Learner> prepared(std::move(ready));
   std::optional<learn::TrainingProgress> progress;
-  if (resumed) progress = std::move(ready_progress);
+  if (restored) progress = std::move(ready_progress);
   ready_progress.reset();
   trainer = std::make_unique<LearnerTrainer>(
       [a, hp, m, seed, prepared] {
@@ -314,7 +359,7 @@ void Session::start_trainer() {
       },
       settings, notify, std::move(checkpoint), std::move(progress));
   ticket = 0;
-  if (!resumed && !kb->steering().empty()) ticket = trainer->advise(kb->steering());
+  if (!restored && !kb->steering().empty()) ticket = trainer->advise(kb->steering());
 }
 
 std::shared_ptr<const LearnerTrainer::Snapshot> Session::settle() const {
@@ -330,6 +375,22 @@ std::optional<CountPair> Session::counts() const {
   const CountQuery q = count_query();
   if (!interactive || options.json) return counter->wait(q);
   return counter->get(q);
+}
+
+std::optional<SequenceCount> Session::physical_count() const {
+  if (!interactive || options.json) return counter->wait(physics_query(assembly)).both;
+  if (auto c = counter->standing()) return c->both;
+  return std::nullopt;
+}
+
+KnownCounts Session::known_counts() const {
+  KnownCounts k;
+  if (const auto c = counts_to_show()) {
+    k.both = c->both;
+    k.advice = c->advice;
+  }
+  k.physics = physical_count();
+  return k;
 }
 
 std::optional<CountPair> Session::counts_to_show() const {
@@ -380,7 +441,8 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   }
   if (t.intent == Intent::Question) {
     const auto sn = settle();
-    const Answer a = repl::answer(t.question, *kb, &sn->plan.parts);
+    const KnownCounts known = known_counts();
+    const Answer a = repl::answer(t.question, *kb, &sn->plan.parts, &known);
     r.text = a.text;
     r.json = {{"input", raw}, {"ok", true}, {"kind", "question"}, {"question", true}, {"answer", a.text},
               {"answer_facts", a.json}};
@@ -540,10 +602,19 @@ Reply Session::plan_command(const CommandCall& /*call*/, Reply r) {
   }
   flush();
   nlohmann::json violated = nlohmann::json::array();
+  const auto traded = traded_wishes(*this, sn->plan, sn->plan.violated.size());
   for (const auto& c : sn->plan.violated) {
-    t += fmt::format("  violates {}\n", describe(assembly, c));
+    const auto w = std::find_if(traded.begin(), traded.end(), [&](const TradedWish& x) { return x.wish == c; });
+    if (w == traded.end())
+      t += fmt::format("  violates {}\n", describe(assembly, c));
+    else if (w->extra_seconds)
+      t += fmt::format("  misses the soft wish {}: meeting it takes {:.1f} s more\n", describe(assembly, c), *w->extra_seconds);
+    else
+      t += fmt::format("  misses the soft wish {}, to save time\n", describe(assembly, c));
     violated.push_back(describe(assembly, c));
   }
+  for (const auto& b : describe_physics_broken(assembly, sn->plan.physics_violated))
+    t += fmt::format("  breaks the physics: {}\n", b);
   r.text = t;
   r.json["actions"] = actions;
   r.json["violated"] = violated;
@@ -853,7 +924,7 @@ Reply Session::pace_command(const CommandCall& call, Reply r) {
   } catch (const std::exception&) {
   }
   if (!(v >= 0) || !valid_pace(v))
-    return command_error(call.raw, fmt::format(":pace needs 0 (full speed) or from {} to {:g} episodes per second, not '{}'", kMinPace, kMaxPace, call.arg));
+    return command_error(call.raw, fmt::format(":pace needs 0 (full speed), or between {} and {:.0f} episodes per second, not '{}'", kMinPace, kMaxPace, call.arg));
   options.pace = v;
   trainer->set_pace(v);
   r.text = v == 0 ? "training at full speed" : fmt::format("training at {} episodes per second", v);

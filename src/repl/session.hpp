@@ -18,6 +18,7 @@
 #include "heed/store.hpp"
 #include "commands.hpp"
 #include "count_worker.hpp"
+#include "repl/questions.hpp"
 #include "repl/repl.hpp"
 #include "trainer.hpp"
 
@@ -79,6 +80,7 @@ struct Session {
   std::unique_ptr<LearnerTrainer> trainer;
   std::uint64_t ticket = 0;  ///< last advice ticket sent to the trainer
   bool interactive = false;
+  bool resumed = false;  ///< the session was read from an existing --db file
   /// How long an answer waits for the trainer to settle (converged, or its budget spent). On
   /// a terminal briefly: the plan is shown as it is then. Piped, the answer must depend on
   /// the input and the seed only, so this is merely a guard against a trainer that never
@@ -153,6 +155,11 @@ struct Session {
   /// counts() for a line a person reads: in a terminal, counts not known at once are owed
   /// (take_count_announcement() shows them when they are ready).
   std::optional<CountPair> counts_to_show() const;
+  /// The assembly's physically valid sequences (no advice): piped it waits for the count; in a
+  /// terminal nullopt until the worker's standing count is done (CountWorker::keep).
+  std::optional<SequenceCount> physical_count() const;
+  /// The counts a question's answer may use (piped: all of them; in a terminal: those known).
+  KnownCounts known_counts() const;
   /// The count line owed to the terminal, once it is ready (and the advice unchanged since).
   std::optional<std::string> take_count_announcement();
   /// The prompt for a terminal: shows whether the agent is adapting or ready.

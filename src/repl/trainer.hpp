@@ -36,11 +36,10 @@ concept TrainableLearner = requires(L& l, const L& cl, const std::vector<Constra
   { cl.greedy_plan().complete } -> std::convertible_to<bool>;
 };
 
-/// A pace (episodes per second) is 0 (full speed) or within [kMinPace, kMaxPace]: from one
-/// episode in 1000 s to one per nanosecond, so that the period between episodes always fits
-/// steady_clock's integer duration (a tiny positive pace would overflow the conversion).
-inline constexpr double kMinPace = 1e-3;
-inline constexpr double kMaxPace = 1e9;
+/// A pace (episodes per second) is 0 (full speed) or within [kMinPace, kMaxPace]
+/// (heed/defaults.hpp): a tiny positive pace would overflow the period's conversion.
+using defaults::kMaxPace;
+using defaults::kMinPace;
 constexpr bool valid_pace(double pace) { return pace == 0.0 || (pace >= kMinPace && pace <= kMaxPace); }
 /// The period between paced episodes; a pace outside the range counts as its nearest limit
 /// (callers validate with valid_pace() first and tell the user).
@@ -324,6 +323,20 @@ class Trainer {
       }
       if (!inbox.empty()) publish(s);
       if (s.idle) continue;
+      // Paced: an episode only when its tick has come (a message that woke the wait is handled
+      // first, then the wait goes on), and the next tick a period from this one, or at least
+      // nine tenths of a period from now: a steady rate, and never a catch-up burst after an
+      // idle prompt or a slow episode.
+      if (pace > 0) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now < next_tick) {
+          std::unique_lock lock(mutex_);
+          cv_.wait_until(lock, next_tick, [&] { return stopping_ || !queue_.empty(); });
+          continue;
+        }
+        const auto period = pace_period(pace);
+        next_tick = std::max(next_tick + period, now + period * 9 / 10);
+      }
 
       // One episode.
       const auto stats = learner->train_episode();
@@ -382,11 +395,6 @@ class Trainer {
       if (p.idle || changed || p.converged != was_converged || now - last_publish > std::chrono::milliseconds(50)) {
         publish(s);
         last_publish = now;
-      }
-      if (pace > 0) {
-        next_tick += pace_period(pace);
-        std::unique_lock lock(mutex_);
-        cv_.wait_until(lock, next_tick, [&] { return stopping_ || !queue_.empty(); });
       }
     }
   }

@@ -119,7 +119,7 @@ json constraints_json(const Assembly& a, const std::vector<Constraint>& cs) {
 json hyper_json(const learn::Hyperparameters& h) {
   return {{"omega", h.omega},   {"gamma", h.gamma},       {"epsilon", h.epsilon},
           {"weight", h.weight}, {"feedback", h.feedback}, {"step_cap", h.step_cap},
-          {"sticky_violations", h.sticky_violations}};
+          {"sticky_violations", h.sticky_violations}, {"physics_known", h.physics_known}};
 }
 
 json progress_json(const learn::TrainingProgress& p) {
@@ -196,6 +196,9 @@ Expected<learn::Hyperparameters> parse_hyper(const std::string& text) {
     h.feedback = j.at("feedback").get<double>();
     h.step_cap = j.at("step_cap").get<std::uint32_t>();
     h.sticky_violations = j.at("sticky_violations").get<bool>();
+    // Sessions stored before --physics existed: the learner knows the physics, as a new
+    // session's does (docs/persistence.md).
+    h.physics_known = j.contains("physics_known") ? j.at("physics_known").get<bool>() : true;
     if (auto d = learn::validate(h)) throw Bad{d->message};
     return h;
   });

@@ -164,5 +164,9 @@ class KnowledgeBase {
 /// A readable form: "before(plate1, round_peg1)", "before(grasp, transport) on lever".
 std::string describe(const Assembly& assembly, const Constraint& c);
 std::string describe(const Assembly& assembly, const Predicate& p);
+/// The physical precedences an order breaks, one phrase per part placed too early, in plan
+/// order of that part: "plate2 must come last" (the physics puts every other part before
+/// it), else "spacer must come after shaft and lever" (the ones it was placed before).
+std::vector<std::string> describe_physics_broken(const Assembly& assembly, const std::vector<Constraint>& broken);
 
 }  // namespace heed

@@ -20,6 +20,13 @@ inline constexpr std::size_t kMaxTableBytes = std::size_t{768} << 20;
 /// Consecutive episodes with the same complete, violation-free greedy plan before the
 /// trainer calls it converged and idles.
 inline constexpr std::size_t kStableEpisodes = 20;
+/// A pace (--pace, :pace; episodes per second) is 0 (full speed) or within [kMinPace,
+/// kMaxPace]: from one episode in 1000 s to one per nanosecond, so that the period between
+/// episodes always fits steady_clock's integer duration.
+inline constexpr double kMinPace = 1e-3;
+inline constexpr double kMaxPace = 1e9;
+/// The physics the learner is shaped by in the REPL, heed serve and heed plan (--physics).
+inline constexpr const char* kPhysics = "known";
 /// Independent seeded runs of heed experiment and heed replay (--runs).
 inline constexpr std::uint32_t kRuns = 30;
 /// Training episodes per run of heed experiment (--episodes).

@@ -12,6 +12,9 @@ namespace heed::repl {
 struct ReplOptions {
   std::string assembly = defaults::kAssembly;
   std::string method = defaults::kMethod;
+  /// --physics: "known" (the learner is shaped by the assembly's physics, so its plan is one
+  /// the cell can build) or "told" (the paper's setting: the worker must tell it too).
+  std::string physics = defaults::kPhysics;
   std::uint64_t seed = defaults::kSeed;
   double pace = 0.0;             ///< episodes per second, 0 = full speed
   bool bail = false;             ///< stop at the first failed line
@@ -21,6 +24,7 @@ struct ReplOptions {
   std::string db;                ///< --db FILE: keep the session in this SQLite database ("" = none)
   bool assembly_given = false;   ///< -a was on the command line (else a stored session's assembly is used)
   bool method_given = false;     ///< -m was on the command line (else a stored session's method is used)
+  bool physics_given = false;    ///< --physics was on the command line (else a stored session's is used)
   bool seed_given = false;       ///< -s was on the command line (a stored session keeps its own seed)
 };
 

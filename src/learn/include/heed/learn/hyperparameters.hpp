@@ -34,7 +34,17 @@ struct Hyperparameters {
   /// carries the record; docs/learning.md). false: the paper-literal potential over the
   /// finished set only, which telescopes away (kept to measure policy invariance).
   bool sticky_violations = true;
+  /// true: the learner is shaped by the assembly's physics as by hard advice, so that its
+  /// plan is one the cell can build (the REPL's, heed serve's and heed plan's default:
+  /// docs/learning.md, "Physics known or told"). false: the paper's setting, where the worker
+  /// must tell the physics too (heed experiment, heed replay, `--physics told`). With costs
+  /// the physics is always known (a time-optimal order must stay buildable).
+  bool physics_known = false;
 };
+
+/// The --physics option: "known" or "told" (case-insensitive); nullopt otherwise.
+std::optional<bool> parse_physics(std::string_view name);
+inline std::string_view physics_name(bool known) { return known ? "known" : "told"; }
 
 /// nullopt when every value is usable, else a Diagnostic naming the value and its range.
 std::optional<Diagnostic> validate(const Hyperparameters& h);

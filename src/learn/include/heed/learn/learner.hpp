@@ -39,7 +39,17 @@ struct Plan {
   bool shortest = false;                              ///< complete with no wasted action
   /// With costs: the expected seconds of the plan in the simulated cell (0 without costs).
   double seconds = 0.0;
-  bool valid() const { return complete && violations == 0; }
+  /// With costs: every violation is of a soft wish, which the plan trades for time (the
+  /// optimum may do so: a wish weighs less than the seconds it costs).
+  bool tradeoff_only = false;
+  /// The assembly's physical precedences (its [[physics]] pairs) the order breaks: empty
+  /// when the learner knows the physics and has converged; with `--physics told`, what the
+  /// worker has not told yet.
+  std::vector<Constraint> physics_violated;
+  /// Meets the hard advice the learner is shaped by (soft wishes too, unless traded for time).
+  bool valid() const { return complete && (violations == 0 || tradeoff_only); }
+  /// valid(), and the cell can build it.
+  bool buildable() const { return valid() && physics_violated.empty(); }
 };
 
 /// Allocation-free summary of the greedy plan (for per-episode metrics and idling).
@@ -51,7 +61,8 @@ struct PlanSummary {
   std::uint64_t signature = 0;  ///< hash of the primitive action sequence
   double seconds = 0.0;         ///< with costs: expected seconds of the plan (see Plan)
   double penalty = 0.0;         ///< with costs: w x the weight of what the plan violates
-  bool valid() const { return complete && violations == 0; }
+  bool tradeoff_only = false;   ///< see Plan
+  bool valid() const { return complete && (violations == 0 || tradeoff_only); }
 };
 
 /// Every fitness table and visit count as plain data (what a session database checkpoints).
