@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "heed/reserved_words.hpp"
+#include "heed/toml_limits.hpp"
 
 #include "support/test_support.hpp"
 
@@ -308,6 +309,93 @@ TEST(Assembly, BadCostsAreRefusedWithTheirPlace) {
             "bad.toml:12:23: costs.durations.grasp (seconds) must be between 0 and 3600: -1");
   EXPECT_EQ(error_of(parts + "feeder = [1]\n[costs]\n"), "bad.toml:11:10: the feeder of part 'b' must be a position [x, y] in metres");
   EXPECT_EQ(error_of(parts + "[costs]\nspeed = \"fast\"\n"), "bad.toml:12:9: costs.speed (metres per second) must be a number");
+}
+
+/// `n` dotted components: "a.a.a...".
+std::string dotted_key(std::size_t n) {
+  std::string k = "a";
+  for (std::size_t i = 1; i < n; ++i) k += ".a";
+  return k;
+}
+
+TEST(TomlLimits, AKeyOfManyDottedComponentsIsRefusedBeforeTomlReadsIt) {
+  // 40,000 components made toml++ recurse about 30,000 frames deep: a crash (issue 25, item 3).
+  const std::string deep = "name = \"x\"\n  " + dotted_key(40'000) + " = 1\n";
+  EXPECT_EQ(error_of(deep), fmt::format("bad.toml:2:3: a dotted key of more than {} components (an assembly file needs at "
+                                        "most 2, as in costs.durations): heed does not read it",
+                                        kMaxTomlKeyComponents));
+  // The same in a table header, an array of tables and an inline table, and spaced out.
+  EXPECT_EQ(error_of("[" + dotted_key(40'000) + "]\n").substr(0, 13), "bad.toml:1:2:");
+  EXPECT_EQ(error_of("[[" + dotted_key(40'000) + "]]\n").substr(0, 13), "bad.toml:1:3:");
+  EXPECT_EQ(error_of("x = { y = 1, " + dotted_key(40'000) + " = 2 }\n").substr(0, 14), "bad.toml:1:14:");
+  std::string spaced = "a";
+  for (int i = 0; i < 100; ++i) spaced += " . \"q.q\"";
+  EXPECT_EQ(error_of(spaced + " = 1\n").substr(0, 13), "bad.toml:1:1:");
+  // At the limit the key reaches toml++ and the loader, which says what is wrong with it.
+  EXPECT_EQ(error_of(dotted_key(kMaxTomlKeyComponents) + " = 1\n").substr(0, 35), "bad.toml:1:1: unknown key 'a' in th");
+  EXPECT_NE(error_of(dotted_key(kMaxTomlKeyComponents + 1) + " = 1\n").find("dotted key of more than"), std::string::npos);
+}
+
+TEST(TomlLimits, NestingDeeperThanTheLimitIsRefused) {
+  const std::size_t n = kMaxTomlNesting + 1;
+  const std::string arrays = "x = " + std::string(n, '[') + std::string(n, ']') + "\n";
+  EXPECT_EQ(error_of(arrays), fmt::format("bad.toml:1:{}: arrays and inline tables nested more than {} deep (an assembly "
+                                          "file needs at most 2, as in physical.precedence): heed does not read them",
+                                          4 + n, kMaxTomlNesting));
+  std::string tables = "x = ";
+  for (std::size_t i = 0; i < n; ++i) tables += "{ y = ";
+  tables += "1";
+  for (std::size_t i = 0; i < n; ++i) tables += " }";
+  EXPECT_NE(error_of(tables + "\n").find("nested more than"), std::string::npos);
+  // A deep nesting spread over lines (arrays may span lines) is one nesting.
+  std::string lines = "x = ";
+  for (std::size_t i = 0; i < n; ++i) lines += "[\n";
+  EXPECT_EQ(error_of(lines).substr(0, 14), fmt::format("bad.toml:{}:1:", n));
+  // At the limit, toml++ reads it and the loader says what is wrong.
+  const std::size_t m = kMaxTomlNesting;
+  EXPECT_EQ(error_of("x = " + std::string(m, '[') + std::string(m, ']') + "\n").substr(0, 29), "bad.toml:1:1: unknown key 'x'");
+}
+
+TEST(TomlLimits, TheDeepestTablesTheLimitsAllowAreReadWithoutACrash) {
+  // A header of the most components, then inline tables nested as deep as allowed, each under
+  // a key of the most components: about 1,100 levels of tables, which toml++ builds and frees.
+  const std::string key = dotted_key(kMaxTomlKeyComponents);
+  std::string text = "[" + key + "]\n" + key + " = ";
+  for (std::size_t i = 0; i < kMaxTomlNesting; ++i) text += "{ " + key + " = ";
+  text += "1";
+  for (std::size_t i = 0; i < kMaxTomlNesting; ++i) text += " }";
+  EXPECT_FALSE(check_toml_limits(text, "deep.toml"));
+  EXPECT_EQ(error_of(text + "\n").substr(0, 29), "bad.toml:1:2: unknown key 'a'");
+}
+
+TEST(TomlLimits, StringsAndCommentsAreNotKeysOrNesting) {
+  // Dots and brackets inside strings (multi-line ones closed by four or five quotes too) and
+  // comments are text.
+  const std::string dots = dotted_key(200), brackets(200, '[');
+  std::string text = "name = \"\"\"\n" + dots + brackets + "\\\"\"\"\"\"  # " + dots + brackets + "\n";
+  text += "description = '''" + dots + brackets + "'''''\n";
+  text += "# " + brackets + "\n";
+  text += std::string(kTwoParts.substr(kTwoParts.find("[[part]]")));
+  text += "synonyms = ['stud', \"bolt\"]  # " + dots + "\n";
+  auto a = parse_assembly(text, "ok.toml");
+  ASSERT_TRUE(a) << format_as(a.error());
+  EXPECT_EQ(a->name, dots + brackets + "\"\"");
+  EXPECT_EQ(a->description, dots + brackets + "''");
+  // A multi-line string closed by five quotes ends there: what follows is read again.
+  EXPECT_NE(error_of("x = [\"\"\"q\"\"\"\"\", { " + dotted_key(100) + " = 1 }]\n").find("dotted key of more than"),
+            std::string::npos);
+  // An escaped quote does not end a basic string; a line break ends a broken one.
+  EXPECT_NE(error_of("x = \"\\\" " + dotted_key(100) + "\"\n" + dotted_key(100) + " = 1\n").find("bad.toml:2:1: a dotted"),
+            std::string::npos);
+  EXPECT_NE(error_of("x = \"open\n" + dotted_key(100) + " = 1\n").find("bad.toml:2:1: a dotted"), std::string::npos);
+}
+
+TEST(TomlLimits, TheScannerReportsColumnsInCharacters) {
+  // Columns count characters (as toml++'s do), not bytes: "é" is one column.
+  auto d = check_toml_limits("x = 1\ny = [\"é\", " + std::string(kMaxTomlNesting + 1, '['), "f.toml");
+  ASSERT_TRUE(d);
+  EXPECT_EQ(format_as(*d).substr(0, 12), fmt::format("f.toml:2:{}:", 10 + kMaxTomlNesting));
+  EXPECT_FALSE(check_toml_limits("x = \"é\" \ny = [[]]", "f.toml"));
 }
 
 }  // namespace

@@ -58,6 +58,18 @@ TEST(Cli, BadAssemblyFileSaysWhereAndWhat) {
   EXPECT_TRUE(r.out.empty());
 }
 
+TEST(Cli, AKeyOfFortyThousandComponentsIsRefusedNotACrash) {
+  test::TempDir dir;
+  const std::string path = dir.file("deep.toml");
+  std::string key = "a";
+  for (int i = 1; i < 40'000; ++i) key += ".a";
+  std::ofstream(path) << "name = \"deep\"\n" << key << " = 1\n";
+  auto r = run_heed({"info", "--assembly", path});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "heed: " + path + ":2:1: a dotted key of more than 32 components (an assembly file needs at most 2, "
+                   "as in costs.durations): heed does not read it\n");
+}
+
 TEST(Cli, GenerateWritesWhatInfoReads) {
   test::TempDir dir;
   const std::string path = dir.file("g.toml");

@@ -516,6 +516,47 @@ TEST(Store, AnInterruptedCreationIsCompletedNotRefused) {
   EXPECT_TRUE(db->created());
 }
 
+TEST(Store, AStoredAssemblyWithAKeyTooDeepIsRefusedByEveryReader) {
+  // Issue 25, item 3: the stored TOML is parsed by every reader, and its hash is easy to
+  // recompute; a key of 40,000 components crashed them all.
+  TempDir dir;
+  const auto path = dir.file("s.heed");
+  Fixture f;
+  f.build(path, 20);
+  ASSERT_FALSE(HasFatalFailure());
+  std::string key = "a";
+  for (int i = 1; i < 40'000; ++i) key += ".a";
+  const std::string toml = key + " = 1\n" + to_toml(f.a);
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(raw, "UPDATE meta SET value = ?1 WHERE key = ?2", -1, &st, nullptr), SQLITE_OK);
+  for (const auto& [k, v] : {std::pair<std::string, std::string>{"assembly_toml", toml}, {"assembly_hash", text_hash(toml)}}) {
+    sqlite3_bind_text(st, 1, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    sqlite3_bind_text(st, 2, k.c_str(), -1, SQLITE_TRANSIENT);
+    EXPECT_EQ(sqlite3_step(st), SQLITE_DONE);
+    sqlite3_reset(st);
+  }
+  sqlite3_finalize(st);
+  sqlite3_close(raw);
+  const std::string want = path + ": the stored assembly does not load: " + path +
+                           " (stored assembly):1:1: a dotted key of more than";
+  for (Mode m : {Mode::ReadOnly, Mode::ReadWrite}) {
+    auto db = Database::open(path, m);
+    ASSERT_FALSE(db);
+    EXPECT_EQ(message(db.error()).substr(0, want.size()), want) << message(db.error());
+  }
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"plan", "--db", path}, {"export", "--db", path, "--json"}, {"--db", path}, {"serve", "--db", path, "--port", "0"}}) {
+    auto r = test::run_heed(args, ":quit\n", 60);
+    EXPECT_EQ(r.status, 2) << args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find(want), std::string::npos) << args[0] << ": " << r.err;
+  }
+  auto load = test::run_heed({"--json"}, ":load " + path + "\n", 60);
+  EXPECT_EQ(load.status, 1) << load.err;  // a failed line, answered
+  EXPECT_NE(load.out.find(want), std::string::npos) << load.out;
+}
+
 TEST(Store, ReplaceSessionForResetAndLoad) {
   TempDir dir;
   const auto path = dir.file("s.heed");

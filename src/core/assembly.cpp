@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "heed/reserved_words.hpp"
+#include "heed/toml_limits.hpp"
 
 
 namespace heed {
@@ -523,6 +524,8 @@ std::vector<std::string> Assembly::colours() const {
 }
 
 Expected<Assembly> parse_assembly(std::string_view toml_text, std::string source) {
+  // toml++ recurses on dotted keys and nesting: it never sees more than the limits allow.
+  if (auto e = check_toml_limits(toml_text, source)) return *e;
   toml::table root;
   try {
     root = toml::parse(toml_text, source);
