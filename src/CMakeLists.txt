@@ -23,6 +23,7 @@ add_library(heed_core
   core/potential.cpp
   core/generate.cpp
   core/graph.cpp
+  core/input_file.cpp
   core/toml_limits.cpp
   ${HEED_BUILTIN_CPP})
 target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)

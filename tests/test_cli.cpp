@@ -70,6 +70,40 @@ TEST(Cli, AKeyOfFortyThousandComponentsIsRefusedNotACrash) {
                    "as in costs.durations): heed does not read it\n");
 }
 
+TEST(Cli, EndlessAndOversizedAssemblyFilesAreRefusedInBoundedMemory) {
+  // Issue 25, item 5: /dev/zero was read until memory ran out. Character devices are refused
+  // as --db refuses them; a pipe is read, up to the limit.
+  const std::string device = ": is a character device (a terminal, or a device such as /dev/zero), not an assembly "
+                             "file: give a file, or pipe it in\n";
+  for (const char* dev : {"/dev/zero", "/dev/urandom", "/dev/null"}) {
+    auto r = run_heed({"info", "--assembly", dev}, "", 60);
+    EXPECT_EQ(r.status, 2) << dev;
+    EXPECT_EQ(r.err, "heed: " + std::string(dev) + device);
+  }
+  test::TempDir dir;
+  const std::string big = dir.file("big.toml");
+  std::ofstream(big) << "#" << std::string(16 << 20, 'x') << "\n";
+  auto r = run_heed({"info", "--assembly", big});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "heed: " + big + ": larger than the 16 MiB limit for assembly files\n");
+  // /dev/stdin on a pipe is read, within the same limit.
+  auto piped = run_heed({"info", "--json", "--assembly", "/dev/stdin"}, test::read_file(test::source_path("assemblies/pyramid.toml")));
+  ASSERT_EQ(piped.status, 0) << piped.err;
+  EXPECT_EQ(nlohmann::json::parse(piped.out)["sequences"], 16);
+  auto flood = run_heed({"info", "--assembly", "/dev/stdin"}, "#" + std::string(16 << 20, 'x') + "\n");
+  EXPECT_EQ(flood.status, 2);
+  EXPECT_EQ(flood.err, "heed: /dev/stdin: larger than the 16 MiB limit for assembly files\n");
+}
+
+TEST(Cli, AnAssemblyOnATerminalIsRefusedNotAwaited) {
+  // /dev/stdin on a terminal is a character device: refused like the others, at once (a file
+  // or a pipe is what heed reads; nobody types an assembly).
+  test::PtyProcess p({test::heed_binary(), "info", "--assembly", "/dev/stdin"}, {});
+  const int status = p.wait_exit();
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(p.screen().find("/dev/stdin: is a character device"), std::string::npos) << p.screen();
+}
+
 TEST(Cli, GenerateWritesWhatInfoReads) {
   test::TempDir dir;
   const std::string path = dir.file("g.toml");

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <thread>
 
+#include "heed/input_file.hpp"
 #include "heed/store.hpp"
 #include "support/test_support.hpp"
 
@@ -555,6 +556,28 @@ TEST(Store, AStoredAssemblyWithAKeyTooDeepIsRefusedByEveryReader) {
   auto load = test::run_heed({"--json"}, ":load " + path + "\n", 60);
   EXPECT_EQ(load.status, 1) << load.err;  // a failed line, answered
   EXPECT_NE(load.out.find(want), std::string::npos) << load.out;
+}
+
+TEST(Store, DevicesAndOversizedFilesAreRefusedBeforeSqliteOpensThem) {
+  // Issue 25, item 5: the same words for a character device as every other reader uses, and a
+  // session file has a size limit too (checked on a sparse file: no disk is used).
+  const Assembly a = test::builtin("cranfield");
+  SessionSettings s;
+  for (Mode m : {Mode::ReadOnly, Mode::ReadWrite, Mode::OpenOrCreate, Mode::Create}) {
+    auto db = Database::open("/dev/zero", m, &a, &s);
+    ASSERT_FALSE(db);
+    EXPECT_EQ(message(db.error()),
+              "/dev/zero: is a character device (a terminal, or a device such as /dev/zero), not a session file");
+  }
+  TempDir dir;
+  const auto path = dir.file("huge.heed");
+  { std::ofstream(path) << "SQLite format 3"; }
+  fs::resize_file(path, kSessionFile.limit + 1);
+  for (Mode m : {Mode::ReadOnly, Mode::ReadWrite})
+    EXPECT_EQ(message(Database::open(path, m).error()), path + ": larger than the 4096 MiB limit for session files");
+  auto r = test::run_heed({"plan", "--db", "/dev/zero"}, "", 60);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/dev/zero: is a character device"), std::string::npos) << r.err;
 }
 
 TEST(Store, ReplaceSessionForResetAndLoad) {

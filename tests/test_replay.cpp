@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <fstream>
 
 #include "support/test_support.hpp"
 
@@ -131,7 +132,30 @@ TEST(Replay, CsvAndBadArguments) {
   EXPECT_EQ(folder.err, "heed replay: " + dir.path() + ": is a directory, not a transcript\n");
   auto missing = test::run_heed({"replay", "/nonexistent"});
   EXPECT_EQ(missing.status, 2);
-  EXPECT_EQ(missing.err, "heed replay: /nonexistent: cannot open the transcript\n");
+  EXPECT_EQ(missing.err, "heed replay: /nonexistent: cannot open the transcript: No such file or directory\n");
+}
+
+TEST(Replay, EndlessAndOversizedTranscriptsAreRefusedInBoundedMemory) {
+  // Issue 25, item 5: heed replay /dev/zero read until memory ran out.
+  for (const char* dev : {"/dev/zero", "/dev/urandom", "/dev/null"}) {
+    auto r = test::run_heed({"replay", dev}, "", 60);
+    EXPECT_EQ(r.status, 2) << dev;
+    EXPECT_EQ(r.err, "heed replay: " + std::string(dev) +
+                         ": is a character device (a terminal, or a device such as /dev/zero), not a transcript: give a "
+                         "file, or pipe it in\n");
+  }
+  test::TempDir dir;
+  const std::string big = dir.file("big.txt");
+  std::ofstream(big) << "#" << std::string(16 << 20, 'x') << "\n";
+  auto r = test::run_heed({"replay", big});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "heed replay: " + big + ": larger than the 16 MiB limit for transcripts\n");
+  auto bench = test::run_heed({"bench", "--transcript", big});
+  EXPECT_EQ(bench.status, 2);
+  EXPECT_EQ(bench.err, "heed: " + big + ": larger than the 16 MiB limit for transcripts\n");
+  // A transcript on a pipe is read.
+  auto piped = test::run_heed({"replay", "/dev/stdin", "--runs", "1", "--episodes", "60"}, "50: Put the lever after the shaft.\n");
+  EXPECT_EQ(piped.status, 0) << piped.err;
 }
 
 // With deterministic costs (cranfield-cell) both methods reach a plan within 1% of the exact

@@ -16,6 +16,7 @@
 #include "common.hpp"
 #include "grammar/translator.hpp"
 #include "heed/gnuplot.hpp"
+#include "heed/input_file.hpp"
 #include "heed/constraints.hpp"
 #include "heed/count_json.hpp"
 #include "heed/counting.hpp"
@@ -219,14 +220,12 @@ int run_bench(const BenchOptions& o, Io& io) {
     return true;
   };
   for (const std::string& path : o.transcripts) {
-    std::ifstream in(path);
-    if (!in) {
-      fmt::print(io.err, "heed: cannot read {}\n", path);
+    auto text = read_input_file(path, kTranscriptFile);
+    if (!text) {
+      fmt::print(io.err, "heed: {}\n", format_as(text.error()));
       return 2;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    if (!add_transcript(path, ss.str())) return 2;
+    if (!add_transcript(path, *text)) return 2;
   }
   std::vector<Constraint> generated;
   if (dialogues.empty() && a.name == "cranfield") {

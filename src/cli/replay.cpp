@@ -11,6 +11,7 @@
 
 #include "common.hpp"
 #include "heed/count_json.hpp"
+#include "heed/input_file.hpp"
 #include "heed/gnuplot.hpp"
 #include "heed/learn/learner.hpp"
 #include "heed/learn/schedule.hpp"
@@ -73,19 +74,12 @@ unset multiplot
 int run_replay(const ReplayOptions& o, Io& io) {
   auto loaded = load_or_report(o.assembly, io);
   if (!loaded) return 2;
-  std::error_code ec;
-  if (std::filesystem::is_directory(o.file, ec)) {
-    fmt::print(io.err, "heed replay: {}: is a directory, not a transcript\n", o.file);
+  auto text = read_input_file(o.file, kTranscriptFile);
+  if (!text) {
+    fmt::print(io.err, "heed replay: {}\n", format_as(text.error()));
     return 2;
   }
-  std::ifstream in(o.file, std::ios::binary);
-  if (!in) {
-    fmt::print(io.err, "heed replay: {}: cannot open the transcript\n", o.file);
-    return 2;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  auto lines = repl::parse_transcript(ss.str(), o.file);
+  auto lines = repl::parse_transcript(*text, o.file);
   if (!lines) {
     fmt::print(io.err, "{}\n", format_as(lines.error()));
     return 2;

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "heed/input_file.hpp"
 #include "heed/reserved_words.hpp"
 #include "heed/toml_limits.hpp"
 
@@ -524,7 +525,9 @@ std::vector<std::string> Assembly::colours() const {
 }
 
 Expected<Assembly> parse_assembly(std::string_view toml_text, std::string source) {
-  // toml++ recurses on dotted keys and nesting: it never sees more than the limits allow.
+  // A session file's stored assembly is held to the limit of an assembly file too; and toml++,
+  // which recurses on dotted keys and nesting, never sees more than the limits allow.
+  if (toml_text.size() > kAssemblyFile.limit) return Diagnostic{source, 0, 0, too_large(kAssemblyFile)};
   if (auto e = check_toml_limits(toml_text, source)) return *e;
   toml::table root;
   try {
@@ -541,14 +544,9 @@ Expected<Assembly> parse_assembly(std::string_view toml_text, std::string source
 }
 
 Expected<Assembly> load_assembly_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return Diagnostic{path, 0, 0, "is a directory, not an assembly file"};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Diagnostic{path, 0, 0, fmt::format("cannot open the assembly file: {}", std::strerror(errno))};
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return Diagnostic{path, 0, 0, "cannot read the assembly file"};
-  return parse_assembly(ss.str(), path);
+  auto text = read_input_file(path, kAssemblyFile);
+  if (!text) return text.error();
+  return parse_assembly(*text, path);
 }
 
 std::optional<std::string_view> builtin_assembly_text(std::string_view name) {

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 
+#include "heed/input_file.hpp"
 #include "heed/store.hpp"
 #include "heed/version.hpp"
 #include "codec.hpp"
@@ -106,9 +107,12 @@ Expected<FileState> file_state(const std::string& path) {
   const auto st = fs::status(path, ec);
   if (ec && ec != std::errc::no_such_file_or_directory) return diag(path, fmt::format("cannot examine the file: {}", ec.message()));
   if (!fs::exists(st)) return FileState{};
+  // The words every reader uses (a character device: "a terminal, or a device such as /dev/zero").
+  if (auto why = refused_file_kind(path, kSessionFile, false)) return diag(path, *why);
   if (!fs::is_regular_file(st)) return diag(path, "not a regular file");
   const auto size = fs::file_size(path, ec);
   if (ec) return diag(path, fmt::format("cannot examine the file: {}", ec.message()));
+  if (size > kSessionFile.limit) return diag(path, too_large(kSessionFile));
   return FileState{true, size};
 }
 
