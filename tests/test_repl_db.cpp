@@ -2,10 +2,16 @@
 // assembly, replaces the session, also in the --db file), :reset.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <latch>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -280,6 +286,107 @@ TEST(ReplDb, ASecondReplOnTheSameFileIsRefused) {
   ASSERT_EQ(lines.size(), 1U);
   EXPECT_EQ(sentences(lines[0]), (std::vector<std::string>{"Start with the yellow faceplate.", "Place the red pegs before the spacer."}))
       << lines[0];
+}
+
+// Issue 25, item 10: a blank SQLite file (a creation that failed before its first commit, on
+// a full disk for instance) was refused for ever, though this is a file heed initialises.
+TEST(ReplDb, ABlankSqliteFileIsInitialised) {
+  TempDir dir;
+  for (const char* assembly : {"", "pyramid"}) {
+    const auto db = dir.file(std::string("blank") + assembly + ".heed");
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw, "PRAGMA journal_mode = WAL", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(raw);
+    ASSERT_GT(std::filesystem::file_size(db), 0U);
+    std::vector<std::string> args{"--db", db, "--json"};
+    if (*assembly != 0) args.insert(args.end(), {"-a", assembly});
+    auto r = run_heed(args, ":status\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(json_lines(r.out).at(0)["plan"].size(), *assembly != 0 ? 6U : 9U) << r.out;
+    auto plan = run_heed({"plan", "--db", db, "--json"});
+    EXPECT_EQ(plan.status, 0) << plan.err;
+    EXPECT_EQ(nlohmann::json::parse(plan.out)["plan"].size(), *assembly != 0 ? 6U : 9U) << plan.out;
+  }
+}
+
+/// Runs heed with a limit on the size of the files it writes (RLIMIT_FSIZE): the disk is "full"
+/// past `bytes`. Returns the exit status; standard error goes to `err`.
+int run_heed_with_full_disk(const std::vector<std::string>& args, rlim_t bytes, const std::string& err,
+                            const std::string& input = "/dev/null") {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);  // a write past the limit fails with EFBIG instead of killing
+    const rlimit lim{bytes, bytes};
+    ::setrlimit(RLIMIT_FSIZE, &lim);
+    if (std::freopen(input.c_str(), "r", stdin) == nullptr) _exit(126);
+    if (std::freopen(err.c_str(), "w", stderr) == nullptr || std::freopen("/dev/null", "w", stdout) == nullptr) _exit(126);
+    std::vector<const char*> argv{"heed"};
+    for (const auto& a : args) argv.push_back(a.c_str());
+    argv.push_back(nullptr);
+    const std::string bin = test::heed_binary();
+    ::execv(bin.c_str(), const_cast<char* const*>(argv.data()));
+    _exit(127);
+  }
+  return test::wait_child(pid, test::kChildDeadline);
+}
+
+TEST(ReplDb, AFailedCreationLeavesNothingBehind) {
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  const auto err = dir.file("err");
+  const int status = run_heed_with_full_disk({"--db", db, "--json"}, 8192, err);
+  EXPECT_EQ(status, 2) << test::read_file(err);
+  EXPECT_NE(test::read_file(err).find(db + ": "), std::string::npos) << test::read_file(err);
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+    EXPECT_FALSE(std::filesystem::exists(db + suffix)) << suffix << " was left behind";
+  // Once there is room again, the session starts.
+  auto r = run_heed({"--db", db, "--json"}, ":status\n");
+  EXPECT_EQ(r.status, 0) << r.err;
+  // :save onto a full disk leaves no file either.
+  const auto copy = dir.file("copy.heed");
+  const auto input = dir.file("input");
+  std::ofstream(input) << ":save " << copy << "\n";
+  EXPECT_EQ(run_heed_with_full_disk({"--json"}, 8192, err, input), 1) << test::read_file(err);
+  EXPECT_NE(test::read_file(err).find(copy + ": "), std::string::npos) << test::read_file(err);
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+    EXPECT_FALSE(std::filesystem::exists(copy + suffix)) << suffix << " was left behind by :save";
+}
+
+// Three REPLs started at once on a missing file: one writes the session, each other one either
+// finds it free (the first has finished) or says exactly what docs/persistence.md says; no
+// "cannot migrate the schema", no "empty SQLite database".
+TEST(ReplDb, ThreeReplsStartedAtOnceGetASessionOrTheDocumentedMessage) {
+  TempDir dir;
+  const std::string busy = ": another heed is already writing this session (a REPL with --db on the same file): close "
+                           "it first, or use another file; heed plan and heed export can read it meanwhile\n";
+  int refused = 0;
+  for (int round = 0; round < 20; ++round) {
+    const auto db = dir.file(fmt::format("s{}.heed", round));
+    std::vector<test::RunResult> results(3);
+    std::latch start(3);
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 3; ++k)
+      threads.emplace_back([&, k] {
+        start.arrive_and_wait();
+        results[k] = run_heed({"--db", db, "--json"}, ":status\n", 60);
+      });
+    for (auto& t : threads) t.join();
+    int working = 0;
+    for (const auto& r : results) {
+      if (r.status == 0) {
+        ++working;
+        EXPECT_EQ(json_lines(r.out).at(0)["episodes"].is_number(), true) << r.out;
+      } else {
+        ++refused;
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_EQ(r.err, "heed: " + db + busy) << "round " << round;
+      }
+    }
+    EXPECT_GE(working, 1) << "round " << round;
+    EXPECT_EQ(run_heed({"plan", "--db", db, "--json"}).status, 0) << "round " << round;
+  }
+  std::printf("%d of 60 starts were refused as busy\n", refused);
 }
 
 }  // namespace

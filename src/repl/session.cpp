@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -151,23 +153,45 @@ Reply command_error(const std::string& input, const std::string& message) {
 }  // namespace
 
 Expected<SessionFileLock> SessionFileLock::acquire(const std::string& path) {
-  SessionFileLock l;
-  l.fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
-  if (l.fd_ < 0) return Diagnostic{path, 0, 0, "cannot open the session file to lock it"};
-  if (::flock(l.fd_, LOCK_EX | LOCK_NB) != 0) {
-    if (errno == EWOULDBLOCK)
-      return Diagnostic{path, 0, 0,
-                        "another heed is already writing this session (a REPL with --db on the same file): close it "
-                        "first, or use another file; heed plan and heed export can read it meanwhile"};
-    return Diagnostic{path, 0, 0, "cannot lock the session file"};
+  // A few rounds: the file can vanish between the attempts (a creation that failed removes
+  // the file it made, and a process that opened it meanwhile must lock the new one).
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    SessionFileLock l;
+    l.fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0644);
+    l.made_ = l.fd_ >= 0;
+    if (l.fd_ < 0 && errno == EEXIST) l.fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+    if (l.fd_ < 0 && errno == ENOENT) continue;
+    if (l.fd_ < 0)
+      return Diagnostic{path, 0, 0, fmt::format("cannot open the session file to lock it: {}", std::strerror(errno))};
+    if (::flock(l.fd_, LOCK_EX | LOCK_NB) != 0) {
+      if (errno == EWOULDBLOCK) {
+        l.made_ = false;  // the other heed has it now: never remove it
+        return Diagnostic{path, 0, 0,
+                          "another heed is already writing this session (a REPL with --db on the same file): close it "
+                          "first, or use another file; heed plan and heed export can read it meanwhile"};
+      }
+      return Diagnostic{path, 0, 0, fmt::format("cannot lock the session file: {}", std::strerror(errno))};
+    }
+    struct stat locked {}, named {};
+    if (::fstat(l.fd_, &locked) == 0 && ::stat(path.c_str(), &named) == 0 && locked.st_dev == named.st_dev &&
+        locked.st_ino == named.st_ino)
+      return l;
   }
-  return l;
+  return Diagnostic{path, 0, 0, "cannot lock the session file: it was removed and made again while heed started"};
+}
+
+void SessionFileLock::remove_made_file(const std::string& path) {
+  if (!made_) return;
+  std::error_code ec;
+  for (const char* suffix : {"-wal", "-shm", "-journal", ""}) std::filesystem::remove(path + suffix, ec);
+  made_ = false;
 }
 
 SessionFileLock& SessionFileLock::operator=(SessionFileLock&& o) noexcept {
   if (this != &o) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = std::exchange(o.fd_, -1);
+    made_ = std::exchange(o.made_, false);
   }
   return *this;
 }
@@ -189,58 +213,57 @@ Expected<std::unique_ptr<Session>> Session::create(const ReplOptions& options, b
   s->notify = std::move(notify);
   s->settle_wait = interactive ? kTerminalSettleWait : piped_guard(options);
 
-  std::error_code ec;
-  const bool resume = !options.db.empty() && std::filesystem::exists(options.db, ec) &&
-                      std::filesystem::is_regular_file(options.db, ec) && std::filesystem::file_size(options.db, ec) > 0;
-  if (resume) {
-    auto locked = SessionFileLock::acquire(options.db);  // before anything is read or written
-    if (!locked) return locked.error();
-    s->file_lock = std::move(locked).value();
-    // The stored session decides the assembly and the method; a conflicting -a or -m is an error.
-    std::optional<Assembly> given;
-    if (options.assembly_given) {
-      auto a = load_assembly(options.assembly);
-      if (!a) return a.error();
-      given = std::move(a).value();
-    }
-    auto db = store::Database::open(options.db, store::Mode::ReadWrite, given ? &*given : nullptr);
-    if (!db) return db.error();
-    if (options.method_given && db->settings().method != *m)
-      return Diagnostic{options.db, 0, 0,
-                        fmt::format("the session was trained with method {}, not {}: leave out --method, or use another file",
-                                    learn::to_string(db->settings().method), learn::to_string(*m))};
-    if (options.seed_given && db->settings().seed != options.seed)
-      return Diagnostic{options.db, 0, 0,
-                        fmt::format("the session was started with seed {}, not {}: leave out --seed, or use another file",
-                                    db->settings().seed, options.seed)};
-    s->assembly = db->assembly();
-    s->db = std::make_unique<store::Database>(std::move(db).value());
-    s->translator = std::make_unique<Translator>(s->assembly);
-    s->dialogue = std::make_unique<Dialogue>(*s->translator);
-    if (auto e = s->adopt(*s->db)) return *e;
-  } else {
-    auto a = load_assembly(options.assembly);
-    if (!a) return a.error();
-    s->assembly = std::move(a).value();
+  auto a = load_assembly(options.assembly);
+  if (!a) return a.error();
+  s->assembly = std::move(a).value();
+  // What a new session would be: checked before anything is created.
+  auto probe = learn::Learner::create(s->assembly, s->hyper, s->method, options.seed);
+  if (!probe) return probe.error();
+  if (!options.db.empty()) {
+    if (auto e = s->open_db()) return *e;
+  }
+  if (!s->kb) {  // a new session (a resumed one has adopted the stored advice)
     s->kb = std::make_unique<KnowledgeBase>(s->assembly);
     s->translator = std::make_unique<Translator>(s->assembly);
     s->dialogue = std::make_unique<Dialogue>(*s->translator);
-    auto probe = learn::Learner::create(s->assembly, s->hyper, s->method, options.seed);
-    if (!probe) return probe.error();
-    if (!options.db.empty()) {
-      const auto settings = s->settings();
-      auto db = store::Database::open(options.db, store::Mode::OpenOrCreate, &s->assembly, &settings);
-      if (!db) return db.error();
-      auto locked = SessionFileLock::acquire(options.db);
-      if (!locked) return locked.error();
-      s->file_lock = std::move(locked).value();
-      s->db = std::make_unique<store::Database>(std::move(db).value());
-    }
   }
   // The worker wakes the terminal loop when a count it owes is ready.
   s->counter = std::make_unique<CountWorker>(CountOptions{}, s->notify);
   s->start_trainer();
   return s;
+}
+
+std::optional<Diagnostic> Session::open_db() {
+  const std::string& path = options.db;
+  const auto settings = this->settings();
+  // The file is locked before anything is read or written, created (empty) if it is missing,
+  // so that of several REPLs started at once one makes the session and the others are refused.
+  const store::Mode mode = options.assembly_given ? store::Mode::OpenOrCreate : store::Mode::Resume;
+  if (auto e = store::Database::check(path, mode, &assembly, &settings)) return e;
+  auto locked = SessionFileLock::acquire(path);
+  if (!locked) return locked.error();
+  file_lock = std::move(locked).value();
+  // A missing, empty or blank file becomes a session of -a (or the default assembly); a stored
+  // session decides the assembly and the method, and a conflicting -a or -m is an error.
+  auto opened = store::Database::open(path, mode, &assembly, &settings);
+  if (!opened) {
+    file_lock.remove_made_file(path);  // a failed creation (a full disk) leaves nothing behind
+    return opened.error();
+  }
+  db = std::make_unique<store::Database>(std::move(opened).value());
+  if (db->created()) return std::nullopt;
+  if (options.method_given && db->settings().method != method)
+    return Diagnostic{path, 0, 0,
+                      fmt::format("the session was trained with method {}, not {}: leave out --method, or use another file",
+                                  learn::to_string(db->settings().method), learn::to_string(method))};
+  if (options.seed_given && db->settings().seed != options.seed)
+    return Diagnostic{path, 0, 0,
+                      fmt::format("the session was started with seed {}, not {}: leave out --seed, or use another file",
+                                  db->settings().seed, options.seed)};
+  assembly = db->assembly();
+  translator = std::make_unique<Translator>(assembly);
+  dialogue = std::make_unique<Dialogue>(*translator);
+  return adopt(*db);
 }
 
 store::SessionSettings Session::settings() const { return store::SessionSettings{method, hyper, options.seed}; }

@@ -48,16 +48,27 @@ struct CheckpointSink {
 /// checkpoints. Readers (heed plan, heed export, :load) take no lock. Released on destruction.
 class SessionFileLock {
  public:
-  /// Locks `path` (which must exist); the error names the file.
+  /// Locks `path`, creating it (empty) when it is missing, before anything else reads or writes
+  /// it, so that of several REPLs started at once on a missing file one creates the session and
+  /// the others are refused ("another heed is already writing this session"). The lock is on
+  /// the file the path names when it is taken (a file removed and made again meanwhile is
+  /// locked again). The error names the file.
   static Expected<SessionFileLock> acquire(const std::string& path);
   SessionFileLock() = default;
-  SessionFileLock(SessionFileLock&& o) noexcept : fd_(std::exchange(o.fd_, -1)) {}
+  SessionFileLock(SessionFileLock&& o) noexcept
+      : fd_(std::exchange(o.fd_, -1)), made_(std::exchange(o.made_, false)) {}
   SessionFileLock& operator=(SessionFileLock&& o) noexcept;
   ~SessionFileLock();
   bool held() const { return fd_ >= 0; }
+  /// True when acquire() created the file: a creation that fails removes it again.
+  bool made_file() const { return made_; }
+  /// Removes the file (and SQLite's files beside it) if acquire() made it, still locked, so
+  /// that a failed creation leaves nothing behind.
+  void remove_made_file(const std::string& path);
 
  private:
   int fd_ = -1;
+  bool made_ = false;
 };
 
 struct Session {
@@ -112,6 +123,9 @@ struct Session {
   void start_trainer();
   /// The method, hyperparameters and seed as a database stores them.
   store::SessionSettings settings() const;
+  /// --db: locks the file (creating it when missing), then opens it: a new session of
+  /// `assembly` for a missing, empty or blank file, else the stored session, adopted.
+  std::optional<Diagnostic> open_db();
   /// Takes the advice, settings and fitness tables of a stored session (the trainer must be
   /// stopped or not started; start_trainer() afterwards).
   std::optional<Diagnostic> adopt(const store::Database& from);

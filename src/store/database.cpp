@@ -1,11 +1,13 @@
 // The heed database: opening (checks before SQLite touches the file), the versioned schema
 // with its migrations, and the reads and writes of advice and checkpoints.
 #include <fmt/format.h>
+#include <fcntl.h>
 #include <sqlite3.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -232,6 +234,12 @@ struct Database::Impl {
     return std::nullopt;
   }
 
+  std::optional<Diagnostic> connect(Mode mode, bool& immutable);
+  Expected<std::int64_t> application_id(bool writing, bool immutable);
+  std::optional<Diagnostic> open_connected(Mode mode, bool compare, bool immutable, const Assembly* given,
+                                           const SessionSettings* fresh);
+  std::optional<Diagnostic> upgrade_and_check(bool writing);
+
   std::optional<Diagnostic> create(const Assembly& a, const SessionSettings& s) {
     // WAL is a property of the file and has to be chosen outside a transaction.
     if (auto e = exec("PRAGMA journal_mode = WAL", "cannot switch the new database to WAL mode")) return e;
@@ -303,145 +311,229 @@ std::int64_t Database::created_ms() const { return impl_->created_ms; }
 bool Database::read_only() const { return impl_->read_only; }
 bool Database::created() const { return impl_->created; }
 
+namespace {
+
+fs::path directory_of(const std::string& path) {
+  fs::path dir = fs::path(path).parent_path();
+  return dir.empty() ? fs::path(".") : dir;
+}
+
+/// Respects a write-protected file or directory even when running as root: the worker marked
+/// it so. SQLite in WAL mode also needs to create FILE-wal and FILE-shm.
+std::optional<Diagnostic> check_can_write(const std::string& path, bool exists) {
+  const fs::path dir = directory_of(path);
+  if (exists && (no_write_bits(path) || ::access(path.c_str(), W_OK) != 0))
+    return diag(path, "the file is read-only: heed cannot record the session in it (heed plan can still read it)");
+  std::error_code dir_ec;
+  if (!fs::exists(dir, dir_ec))
+    return diag(path, fmt::format("the directory {} does not exist: heed cannot create the session there", dir.string()));
+  if (!fs::is_directory(dir, dir_ec))
+    return diag(path, fmt::format("{} is not a directory: heed cannot create the session there", dir.string()));
+  if (no_write_bits(dir) || ::access(dir.c_str(), W_OK) != 0)
+    return diag(path, fmt::format("the directory {} is read-only: heed cannot {} the session there", dir.string(),
+                                  exists ? "record" : "create"));
+  return std::nullopt;
+}
+
+/// What open() decided from the file before SQLite sees it.
+struct Plan {
+  Mode mode;            ///< ReadOnly, ReadWrite or Create
+  bool compare = true;  ///< compare a given assembly with the stored one
+  bool exists = false;
+};
+
+Expected<Plan> plan_open(const std::string& path, Mode mode, const Assembly* assembly, const SessionSettings* settings) {
+  auto state = file_state(path);
+  if (!state) return state.error();
+  const bool empty = !state->exists || state->size == 0;
+  Plan plan{mode, mode != Mode::Resume, state->exists};
+  if (mode == Mode::OpenOrCreate || mode == Mode::Resume) plan.mode = empty ? Mode::Create : Mode::ReadWrite;
+  if (plan.mode == Mode::Create && !empty)
+    return diag(path, "the file already exists and is not empty: heed never overwrites a file (choose a new name)");
+  if (plan.mode != Mode::Create && !state->exists) return diag(path, "no such file");
+  if (plan.mode != Mode::Create && state->size == 0) return diag(path, "the file is empty: it holds no heed session");
+  if (plan.mode == Mode::Create && (assembly == nullptr || settings == nullptr))
+    return diag(path, "internal error: creating a database needs the assembly and the settings");
+  if (state->exists && state->size > 0)
+    if (auto e = check_header(path, state->size)) return *e;
+  if (plan.mode != Mode::ReadOnly)
+    if (auto e = check_can_write(path, state->exists)) return *e;
+  return plan;
+}
+
+/// Removes a database file this process made, with SQLite's files beside it.
+void remove_made_file(const std::string& path) {
+  std::error_code ec;
+  for (const char* suffix : {"-wal", "-shm", "-journal", ""}) fs::remove(path + suffix, ec);
+}
+
+}  // namespace
+
+/// Connects: a read-only open without FILE-wal reads the file as immutable (see the comment
+/// in open_existing); otherwise an ordinary connection, which for Create may make the file.
+std::optional<Diagnostic> Database::Impl::connect(Mode mode, bool& immutable) {
+  const bool writing = mode != Mode::ReadOnly;
+  // A WAL database opened by an ordinary read-only connection makes FILE-wal and FILE-shm
+  // and leaves them behind (a reader cannot checkpoint, so it never deletes them). Without
+  // FILE-wal no writer is connected (a writer keeps it while it runs) and every committed
+  // transaction is in the file itself: read it as immutable, which creates nothing. With
+  // FILE-wal (heed --db running) read through the WAL as usual: its files exist already.
+  std::error_code wal_ec;
+  immutable = !writing && !fs::exists(path + "-wal", wal_ec) && !wal_ec;
+  sqlite3* raw = nullptr;
+  int rc = SQLITE_OK;
+  if (immutable) {
+    rc = sqlite3_open_v2(immutable_uri(path).c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOFOLLOW,
+                         nullptr);
+  } else {
+    int flags = writing ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY;
+    if (mode == Mode::Create) flags |= SQLITE_OPEN_CREATE;
+    rc = sqlite3_open_v2(path.c_str(), &raw, flags | SQLITE_OPEN_NOFOLLOW, nullptr);
+  }
+  conn = sql::Connection(raw);
+  if (rc != SQLITE_OK) return fail(rc, "cannot open the database");
+  sqlite3_extended_result_codes(raw, 1);
+  sqlite3_busy_timeout(raw, kBusyTimeoutMs);
+  if (writing && sqlite3_db_readonly(raw, "main") == 1)
+    return diag(path, "the file is read-only: heed cannot record the session in it (heed plan can still read it)");
+  return std::nullopt;
+}
+
+/// PRAGMA application_id, and the reconnection a read-only directory may need for it.
+Expected<std::int64_t> Database::Impl::application_id(bool writing, bool immutable) {
+  auto app = pragma_int("application_id");
+  if (!app && !writing && !immutable && ::access(directory_of(path).c_str(), W_OK) != 0) {
+    // A read-only directory holding a WAL database without its -shm file: read it as
+    // immutable (nobody can be writing it: a writer would have created FILE-wal there).
+    std::error_code ec;
+    if (!fs::exists(path + "-wal", ec)) {
+      sqlite3* raw = nullptr;
+      const int rc = sqlite3_open_v2(immutable_uri(path).c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+      conn = sql::Connection(raw);
+      if (rc != SQLITE_OK) return fail(rc, "cannot open the database");
+      sqlite3_extended_result_codes(raw, 1);
+      app = pragma_int("application_id");
+    }
+  }
+  return app;
+}
+
+/// After connecting: creates, refuses or migrates by what the file holds, checks it, reads
+/// its settings and compares the assembly.
+std::optional<Diagnostic> Database::Impl::open_connected(Mode mode, bool compare, bool immutable, const Assembly* given,
+                                                         const SessionSettings* fresh) {
+  const bool writing = mode != Mode::ReadOnly;
+  auto app = application_id(writing, immutable);
+  if (!app) return app.error();
+  auto ver = pragma_int("user_version");
+  if (!ver) return ver.error();
+  auto tables = pragma_int("schema_version");  // changes with every CREATE: 0 = no tables ever
+  if (!tables) return tables.error();
+
+  const bool blank = *app == 0 && *ver == 0 && *tables == 0;
+  if (mode == Mode::Create || (blank && writing && given != nullptr && fresh != nullptr)) {
+    // A new file, or an SQLite file without a single table (a creation killed before its
+    // first commit): nothing can be lost by initialising it.
+    if (!blank) return diag(path, "the file already exists and is not empty: heed never overwrites a file (choose a new name)");
+    if (auto e = create(*given, *fresh)) return e;
+    created = true;
+    ver = kSchemaVersion;
+  } else if (blank) {
+    return diag(path, "the file is an empty SQLite database: it holds no heed session");
+  } else if (*app != kApplicationId) {
+    return diag(path, fmt::format("not a heed database: it is an SQLite database of another program (application id "
+                                  "0x{:08x}); heed leaves it untouched", static_cast<std::uint32_t>(*app)));
+  }
+  version = static_cast<int>(*ver);
+  if (version > kSchemaVersion)
+    return diag(path, fmt::format("the database has schema version {}, newer than this heed ({}) understands (version {}): "
+                                  "use a newer heed", version, kVersion, kSchemaVersion));
+  if (version < 1) return diag(path, "the database is damaged: a heed database without a schema version");
+  if (auto e = upgrade_and_check(writing)) return e;
+  if (auto e = load_meta()) return e;
+  if (given != nullptr && !created && compare) {
+    const std::string mine = store::assembly_hash(*given);
+    if (mine != hash)
+      return diag(path, fmt::format("the database was made for another assembly: '{}' (hash {}), not '{}' (hash {})",
+                                    assembly.name, hash, given->name, mine));
+  }
+  return std::nullopt;
+}
+
+/// An older file is read as it is (version 1 lacks only the trainer's progress), and migrated
+/// when it is opened for writing. The whole file is checked where a session is resumed for
+/// writing; a read-only open (every poll of heed plan) reads only what it needs, and what it
+/// reads is checked: the checkpoint by its checksum, the advice as it is parsed, the pages by
+/// SQLite.
+std::optional<Diagnostic> Database::Impl::upgrade_and_check(bool writing) {
+  if (version < kSchemaVersion && writing) {
+    sql::Transaction tx(db());
+    int rc = tx.begin();
+    if (rc != SQLITE_OK) return fail(rc, "cannot migrate the database");
+    if (auto e = migrate(version)) return e;
+    rc = tx.commit();
+    if (rc != SQLITE_OK) return fail(rc, "cannot migrate the database");
+    version = kSchemaVersion;
+  }
+  if (!created && writing) {
+    Statement st;
+    int rc = Statement::prepare(db(), "PRAGMA quick_check", st);
+    if (rc != SQLITE_OK) return fail(rc, "cannot check the database");
+    rc = st.step();
+    if (rc != SQLITE_ROW) return fail(rc, "cannot check the database");
+    if (st.text(0) != "ok") return diag(path, fmt::format("the database is corrupted: {}", st.text(0)));
+  }
+  if (writing) {
+    if (auto e = exec("PRAGMA journal_mode = WAL", "cannot switch the database to WAL mode")) return e;
+    if (auto e = exec("PRAGMA synchronous = FULL", "cannot configure the database")) return e;
+  }
+  return std::nullopt;
+}
+
+std::optional<Diagnostic> Database::check(const std::string& path, Mode mode, const Assembly* assembly,
+                                          const SessionSettings* settings) {
+  try {
+    auto plan = plan_open(path, mode, assembly, settings);
+    if (!plan) return plan.error();
+    return std::nullopt;
+  } catch (const std::exception& e) {
+    return diag(path, fmt::format("cannot examine the file: {}", e.what()));
+  }
+}
+
 Expected<Database> Database::open(const std::string& path, Mode mode, const Assembly* assembly,
                                   const SessionSettings* settings) {
+  bool made_file = false;
   try {
-    auto state = file_state(path);
-    if (!state) return state.error();
-    const bool empty = !state->exists || state->size == 0;
-    if (mode == Mode::OpenOrCreate) mode = empty ? Mode::Create : Mode::ReadWrite;
-    if (mode == Mode::Create && !empty)
-      return diag(path, "the file already exists and is not empty: heed never overwrites a file (choose a new name)");
-    if (mode != Mode::Create && !state->exists) return diag(path, "no such file");
-    if (mode != Mode::Create && state->size == 0) return diag(path, "the file is empty: it holds no heed session");
-    if (mode == Mode::Create && (assembly == nullptr || settings == nullptr))
-      return diag(path, "internal error: creating a database needs the assembly and the settings");
-    if (state->exists && state->size > 0)
-      if (auto e = check_header(path, state->size)) return *e;
-
-    const bool writing = mode != Mode::ReadOnly;
-    if (writing) {
-      // Respect a write-protected file or directory even when running as root: the worker
-      // marked it so. SQLite in WAL mode also needs to create FILE-wal and FILE-shm.
-      fs::path dir = fs::path(path).parent_path();
-      if (dir.empty()) dir = ".";
-      if (state->exists && (no_write_bits(path) || ::access(path.c_str(), W_OK) != 0))
-        return diag(path, "the file is read-only: heed cannot record the session in it (heed plan can still read it)");
-      std::error_code dir_ec;
-      if (!fs::exists(dir, dir_ec))
-        return diag(path, fmt::format("the directory {} does not exist: heed cannot create the session there", dir.string()));
-      if (!fs::is_directory(dir, dir_ec))
-        return diag(path, fmt::format("{} is not a directory: heed cannot create the session there", dir.string()));
-      if (no_write_bits(dir) || ::access(dir.c_str(), W_OK) != 0)
-        return diag(path, fmt::format("the directory {} is read-only: heed cannot {} the session there",
-                                      dir.string(), state->exists ? "record" : "create"));
+    auto plan = plan_open(path, mode, assembly, settings);
+    if (!plan) return plan.error();
+    if (plan->mode == Mode::Create && !plan->exists) {
+      // This process makes the file, or nobody does: O_EXCL, so that a creation that fails
+      // removes only what it made (a full disk must not leave a file behind).
+      const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0644);
+      if (fd < 0 && errno == EEXIST)
+        return diag(path, "the file was created by another program meanwhile: heed never overwrites a file (choose a new name)");
+      if (fd < 0) return diag(path, fmt::format("cannot create the file: {}", std::strerror(errno)));
+      ::close(fd);
+      made_file = true;
     }
-
     auto impl = std::make_unique<Impl>();
     impl->path = path;
-    impl->read_only = !writing;
-    // A WAL database opened by an ordinary read-only connection makes FILE-wal and FILE-shm
-    // and leaves them behind (a reader cannot checkpoint, so it never deletes them). Without
-    // FILE-wal no writer is connected (a writer keeps it while it runs) and every committed
-    // transaction is in the file itself: read it as immutable, which creates nothing. With
-    // FILE-wal (heed --db running) read through the WAL as usual: its files exist already.
-    std::error_code wal_ec;
-    const bool immutable = !writing && !fs::exists(path + "-wal", wal_ec) && !wal_ec;
-    sqlite3* raw = nullptr;
-    int rc = SQLITE_OK;
-    if (immutable) {
-      rc = sqlite3_open_v2(immutable_uri(path).c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOFOLLOW,
-                           nullptr);
-    } else {
-      int flags = writing ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY;
-      if (mode == Mode::Create) flags |= SQLITE_OPEN_CREATE;
-      rc = sqlite3_open_v2(path.c_str(), &raw, flags | SQLITE_OPEN_NOFOLLOW, nullptr);
-    }
-    impl->conn = sql::Connection(raw);
-    if (rc != SQLITE_OK) return impl->fail(rc, "cannot open the database");
-    sqlite3_extended_result_codes(raw, 1);
-    sqlite3_busy_timeout(raw, kBusyTimeoutMs);
-    if (writing && sqlite3_db_readonly(raw, "main") == 1)
-      return diag(path, "the file is read-only: heed cannot record the session in it (heed plan can still read it)");
-
-    auto app = impl->pragma_int("application_id");
-    fs::path dir = fs::path(path).parent_path();
-    if (dir.empty()) dir = ".";
-    if (!app && !writing && !immutable && ::access(dir.c_str(), W_OK) != 0) {
-      // A read-only directory holding a WAL database without its -shm file: read it as
-      // immutable (nobody can be writing it: a writer would have created FILE-wal there).
-      std::error_code ec;
-      if (!fs::exists(path + "-wal", ec)) {
-        raw = nullptr;
-        rc = sqlite3_open_v2(immutable_uri(path).c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
-        impl->conn = sql::Connection(raw);
-        if (rc != SQLITE_OK) return impl->fail(rc, "cannot open the database");
-        sqlite3_extended_result_codes(raw, 1);
-        app = impl->pragma_int("application_id");
-      }
-    }
-    if (!app) return app.error();
-    auto ver = impl->pragma_int("user_version");
-    if (!ver) return ver.error();
-    auto tables = impl->pragma_int("schema_version");  // changes with every CREATE: 0 = no tables ever
-    if (!tables) return tables.error();
-
-    const bool blank = *app == 0 && *ver == 0 && *tables == 0;
-    if (mode == Mode::Create || (blank && writing && assembly != nullptr && settings != nullptr)) {
-      // A new file, or an SQLite file without a single table (a creation killed before its
-      // first commit): nothing can be lost by initialising it.
-      if (!blank) return diag(path, "the file already exists and is not empty: heed never overwrites a file (choose a new name)");
-      if (auto e = impl->create(*assembly, *settings)) return *e;
-      impl->created = true;
-      ver = kSchemaVersion;
-    } else if (blank) {
-      return diag(path, "the file is an empty SQLite database: it holds no heed session");
-    } else if (*app != kApplicationId) {
-      return diag(path, fmt::format("not a heed database: it is an SQLite database of another program (application id "
-                                    "0x{:08x}); heed leaves it untouched", static_cast<std::uint32_t>(*app)));
-    }
-    impl->version = static_cast<int>(*ver);
-    if (impl->version > kSchemaVersion)
-      return diag(path, fmt::format("the database has schema version {}, newer than this heed ({}) understands (version {}): "
-                                    "use a newer heed", impl->version, kVersion, kSchemaVersion));
-    if (impl->version < 1) return diag(path, "the database is damaged: a heed database without a schema version");
-    // An older file is read as it is (version 1 lacks only the trainer's progress), and
-    // migrated when it is opened for writing.
-    if (impl->version < kSchemaVersion && writing) {
-      sql::Transaction tx(impl->db());
-      rc = tx.begin();
-      if (rc != SQLITE_OK) return impl->fail(rc, "cannot migrate the database");
-      if (auto e = impl->migrate(impl->version)) return *e;
-      rc = tx.commit();
-      if (rc != SQLITE_OK) return impl->fail(rc, "cannot migrate the database");
-      impl->version = kSchemaVersion;
-    }
-    // The whole file is checked where a session is resumed for writing; a read-only open
-    // (every poll of heed plan) reads only what it needs, and what it reads is checked: the
-    // checkpoint by its checksum, the advice as it is parsed, the pages by SQLite.
-    if (!impl->created && writing) {
-      Statement st;
-      rc = Statement::prepare(impl->db(), "PRAGMA quick_check", st);
-      if (rc != SQLITE_OK) return impl->fail(rc, "cannot check the database");
-      rc = st.step();
-      if (rc != SQLITE_ROW) return impl->fail(rc, "cannot check the database");
-      if (st.text(0) != "ok") return diag(path, fmt::format("the database is corrupted: {}", st.text(0)));
-    }
-    if (writing) {
-      if (auto e = impl->exec("PRAGMA journal_mode = WAL", "cannot switch the database to WAL mode")) return *e;
-      if (auto e = impl->exec("PRAGMA synchronous = FULL", "cannot configure the database")) return *e;
-    }
-    if (auto e = impl->load_meta()) return *e;
-    if (assembly != nullptr && !impl->created) {
-      const std::string mine = store::assembly_hash(*assembly);
-      if (mine != impl->hash)
-        return diag(path, fmt::format("the database was made for another assembly: '{}' (hash {}), not '{}' (hash {})",
-                                      impl->assembly.name, impl->hash, assembly->name, mine));
+    impl->read_only = plan->mode == Mode::ReadOnly;
+    bool immutable = false;
+    std::optional<Diagnostic> e = impl->connect(plan->mode, immutable);
+    if (!e) e = impl->open_connected(plan->mode, plan->compare, immutable, assembly, settings);
+    if (e) {
+      impl.reset();  // closes the connection before its files are removed
+      if (made_file) remove_made_file(path);
+      return *e;
     }
     return Database(std::move(impl));
   } catch (const std::bad_alloc&) {
+    if (made_file) remove_made_file(path);
     return diag(path, "out of memory");
   } catch (const std::exception& e) {
+    if (made_file) remove_made_file(path);
     return diag(path, fmt::format("cannot open the database: {}", e.what()));
   }
 }

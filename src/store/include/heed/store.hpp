@@ -29,6 +29,10 @@ enum class Mode {
   ReadWrite,  ///< must exist and be a heed database; older schemas are migrated
   Create,     ///< must be missing or an empty (0-byte) file; a new database is made
   OpenOrCreate,  ///< ReadWrite when the file has content, Create otherwise
+  /// OpenOrCreate for a REPL resuming whatever the file holds: `assembly` and `settings` make a
+  /// new session (a missing, empty or blank file), but a stored session keeps its own assembly
+  /// (the given one is not compared).
+  Resume,
 };
 
 /// What a session was started with (stored in `meta` at creation, updated by :load).
@@ -60,11 +64,17 @@ std::string assembly_hash(const Assembly& a);
 
 class Database {
  public:
-  /// Opens `path`. For Create (and OpenOrCreate on a missing or empty file) `assembly` and
-  /// `settings` are required: they are written into the new file. For the other modes an
-  /// `assembly` given is compared with the stored one (a mismatch is an error).
+  /// Opens `path`. For Create (and OpenOrCreate or Resume on a missing or empty file) `assembly`
+  /// and `settings` are required: they are written into the new file; a blank SQLite file
+  /// (no table, no application id) opened for writing with both is initialised too. For the
+  /// other modes but Resume an `assembly` given is compared with the stored one (a mismatch is
+  /// an error). A file this call makes is removed again when the call fails (a full disk).
   static Expected<Database> open(const std::string& path, Mode mode, const Assembly* assembly = nullptr,
                                  const SessionSettings* settings = nullptr);
+  /// The checks open() makes before SQLite sees the file (its kind and size, its header, a
+  /// read-only file or directory), without creating or changing anything.
+  static std::optional<Diagnostic> check(const std::string& path, Mode mode, const Assembly* assembly = nullptr,
+                                         const SessionSettings* settings = nullptr);
   Database(Database&&) noexcept;
   Database& operator=(Database&&) noexcept;
   ~Database();
