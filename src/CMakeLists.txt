@@ -25,6 +25,7 @@ add_library(heed_core
   core/graph.cpp
   core/input_file.cpp
   core/toml_limits.cpp
+  core/vocabulary.cpp
   ${HEED_BUILTIN_CPP})
 target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(heed_core PUBLIC fmt::fmt PRIVATE heed_warnings tomlplusplus::tomlplusplus)

@@ -65,6 +65,7 @@ heed_add_test(test_graph)
 heed_add_test(test_gnuplot)
 heed_add_test(test_edit_distance)
 heed_add_test(test_input_file)
+heed_add_test(test_vocabulary INTERNALS)
 
 # heed_grammar
 heed_add_test(test_english INTERNALS LIBS heed_grammar)

@@ -318,6 +318,24 @@ std::string dotted_key(std::size_t n) {
   return k;
 }
 
+TEST(Assembly, TwoHundredThousandSynonymsLoadAndTheirClashesAreFound) {
+  // Issue 25, item 11: the vocabulary check compared every use with every earlier one (44 s for
+  // 200,000 synonyms); now linear (VocabularyIndex.*). What loads is all there, and a clash
+  // after them still names the first use it clashes with.
+  std::string syns;
+  for (int i = 0; i < 200'000; ++i) syns += fmt::format("{}\"w{}{}\"", i == 0 ? "" : ", ", static_cast<char>('a' + i % 26), i);
+  std::string text = "[[part]]\nid = \"a\"\ncolour = \"red\"\nname = \"peg\"\nsynonyms = [" + syns + "]\n";
+  text += "[[part]]\nid = \"b\"\ncolour = \"blue\"\nname = \"bolt\"\nsynonyms = [" + syns + "]\n";
+  auto a = parse_assembly(text, "many.toml");
+  ASSERT_TRUE(a) << format_as(a.error());
+  ASSERT_EQ(a->parts[1].synonyms.size(), 200'000U);
+  EXPECT_EQ(a->parts[1].synonyms.back(), "wh199999");
+  auto clash = parse_assembly(text + "[[part]]\nid = \"c\"\ncolour = \"wb1\"\nname = \"nut\"\n", "many.toml");
+  ASSERT_FALSE(clash);
+  const std::string want = "many.toml:13:10: the colour 'wb1' of part 'c' is also the synonym of part 'a' (many.toml:5:20)";
+  EXPECT_EQ(format_as(clash.error()).substr(0, want.size()), want);
+}
+
 TEST(TomlLimits, AKeyOfManyDottedComponentsIsRefusedBeforeTomlReadsIt) {
   // 40,000 components made toml++ recurse about 30,000 frames deep: a crash (issue 25, item 3).
   const std::string deep = "name = \"x\"\n  " + dotted_key(40'000) + " = 1\n";

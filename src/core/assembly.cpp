@@ -11,11 +11,14 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 #include <toml++/toml.h>
 
 #include "heed/input_file.hpp"
 #include "heed/reserved_words.hpp"
 #include "heed/toml_limits.hpp"
+#include "vocabulary.hpp"
 
 
 namespace heed {
@@ -118,28 +121,22 @@ struct Loader {
                                "choose another {}",
                                u.label(), u.phrase, a.parts[u.part].id, *word,
                                u.what == Use::MadePlural ? "name or give a plural" : std::string(u.label())));
+    // Linear: each use is checked against the first uses of its phrase that it could clash
+    // with (detail::VocabularyIndex), the same answer as comparing it with every earlier use.
+    std::unordered_map<std::string_view, std::size_t> kinds;  // part name -> kind
+    detail::VocabularyIndex index;
     for (std::size_t i = 0; i < uses.size(); ++i) {
       const Use& u = uses[i];
-      for (std::size_t j = 0; j < i; ++j) {
-        const Use& v = uses[j];
-        if (u.phrase != v.phrase) continue;
-        const Part& pu = a.parts[u.part];
-        const Part& pv = a.parts[v.part];
-        bool clash = false;
-        if (u.noun() != v.noun()) {
-          clash = true;  // a colour that is also a noun: "the orange"
-        } else if (u.noun() && pu.name != pv.name) {
-          // Two kinds of part (different names) may share a synonym: it then names both, as
-          // "peg" names round and square pegs. A noun that is one kind's name or plural may
-          // not name another kind too.
-          clash = !(u.what == Use::Synonym && v.what == Use::Synonym);
-        }
-        if (!clash) continue;
-        fail(u.at, fmt::format("the {} '{}' of part '{}' is also the {} of part '{}' ({}): \"the {}\" could mean either; "
-                               "choose another {}",
-                               u.label(), u.phrase, pu.id, v.label(), pv.id, where_text(v.at), u.phrase,
-                               u.what == Use::MadePlural ? "name or give a plural" : std::string(u.label())));
-      }
+      const Part& pu = a.parts[u.part];
+      const std::size_t kind = kinds.emplace(pu.name, kinds.size()).first->second;
+      const auto j = index.add(u.phrase, {u.noun(), u.what == Use::Synonym, kind}, i);
+      if (!j) continue;
+      const Use& v = uses[*j];
+      const Part& pv = a.parts[v.part];
+      fail(u.at, fmt::format("the {} '{}' of part '{}' is also the {} of part '{}' ({}): \"the {}\" could mean either; "
+                             "choose another {}",
+                             u.label(), u.phrase, pu.id, v.label(), pv.id, where_text(v.at), u.phrase,
+                             u.what == Use::MadePlural ? "name or give a plural" : std::string(u.label())));
     }
   }
 
@@ -284,7 +281,8 @@ struct Loader {
     if (g == nullptr) return;
     const toml::array* arr = g->as_array();
     if (arr == nullptr || !arr->is_array_of_tables()) fail(g, "'group' must be an array of tables ([[group]])");
-    std::vector<std::pair<std::string, const toml::node*>> names;  // every group name so far
+    GroupNames names;
+    for (std::size_t i = uses.size(); i-- > 0;) names.part_words[uses[i].phrase] = i;  // the first use of each
     for (const auto& node : *arr) {
       const toml::table& t = *node.as_table();
       check_keys(t, {"name", "synonyms", "parts"}, "a [[group]]");
@@ -297,7 +295,7 @@ struct Loader {
           own.emplace_back(grp.synonyms.back(), at);
         }
       for (const auto& [phrase, at] : own) check_group_name(a, uses, names, grp.name, phrase, at);
-      names.insert(names.end(), own.begin(), own.end());
+      for (const auto& [phrase, at] : own) names.groups.emplace(phrase, at);
       const toml::node* ps = t.get("parts");
       if (ps == nullptr) fail(&t, fmt::format("group '{}' is missing the field 'parts'", grp.name));
       for (auto& [id, at] : string_list(*ps, fmt::format("the parts of group '{}'", grp.name))) {
@@ -312,23 +310,29 @@ struct Loader {
     }
   }
 
-  void check_group_name(const Assembly& a, const std::vector<Use>& uses,
-                        const std::vector<std::pair<std::string, const toml::node*>>& earlier, const std::string& group,
-                        const std::string& phrase, const toml::node* at) const {
+  /// What a group name must not be, looked up in constant time: a word of a part (the first
+  /// use of each phrase) or a name of an earlier group.
+  struct GroupNames {
+    std::unordered_map<std::string_view, std::size_t> part_words;
+    std::unordered_map<std::string, const toml::node*> groups;
+  };
+
+  void check_group_name(const Assembly& a, const std::vector<Use>& uses, const GroupNames& earlier,
+                        const std::string& group, const std::string& phrase, const toml::node* at) const {
     if (!valid_words(phrase)) fail(at, fmt::format("the name '{}' of group '{}' must be words made of letters", phrase, group));
     if (auto word = reserved_word_in(phrase))
       fail(at, fmt::format("the name '{}' of group '{}' uses '{}', a word of the advice grammar: a sentence could not "
                            "tell them apart; choose another name",
                            phrase, group, *word));
-    for (const Use& u : uses)
-      if (u.phrase == phrase)
-        fail(at, fmt::format("the name '{}' of group '{}' is also the {} of part '{}' ({}): \"the {}\" could mean either; "
-                             "choose another name",
-                             phrase, group, u.label(), a.parts[u.part].id, where_text(u.at), phrase));
-    for (const auto& [other, where] : earlier)
-      if (other == phrase)
-        fail(at, fmt::format("the name '{}' of group '{}' is already a group name ({}); choose another name", phrase, group,
-                             where_text(where)));
+    if (auto it = earlier.part_words.find(phrase); it != earlier.part_words.end()) {
+      const Use& u = uses[it->second];
+      fail(at, fmt::format("the name '{}' of group '{}' is also the {} of part '{}' ({}): \"the {}\" could mean either; "
+                           "choose another name",
+                           phrase, group, u.label(), a.parts[u.part].id, where_text(u.at), phrase));
+    }
+    if (auto it = earlier.groups.find(phrase); it != earlier.groups.end())
+      fail(at, fmt::format("the name '{}' of group '{}' is already a group name ({}); choose another name", phrase, group,
+                           where_text(it->second)));
   }
 
   Assembly load(const toml::table& root) const {
@@ -402,6 +406,7 @@ struct Loader {
     };
 
     std::vector<const toml::node*> where_pair;  // source of each physical pair
+    std::unordered_set<std::uint32_t> pairs;     // the pairs so far: a repeated one costs nothing
     if (const toml::node* ph = root.get("physical")) {
       const toml::table* pt = ph->as_table();
       if (pt == nullptr) fail(ph, "'physical' must be a table");
@@ -409,7 +414,7 @@ struct Loader {
       auto add = [&](PartIndex b, PartIndex af, const toml::node* at) {
         if (b == af) fail(at, fmt::format("part '{}' cannot precede itself", a.parts[b].id));
         Precedence pr{b, af};
-        if (std::find(a.physical.begin(), a.physical.end(), pr) == a.physical.end()) {
+        if (pairs.insert(static_cast<std::uint32_t>(b * kMaxParts + af)).second) {
           a.physical.push_back(pr);
           where_pair.push_back(at);
         }
