@@ -64,6 +64,8 @@ heed_add_test(test_generate)
 heed_add_test(test_graph)
 heed_add_test(test_gnuplot)
 heed_add_test(test_edit_distance)
+heed_add_test(test_input_file)
+heed_add_test(test_vocabulary INTERNALS)
 
 # heed_grammar
 heed_add_test(test_english INTERNALS LIBS heed_grammar)
@@ -119,7 +121,7 @@ heed_add_test(test_live_session LIBS heed_repl)
 # editor), a session file, and the durability kill test.
 heed_add_test(test_repl)
 heed_add_test(test_line_editor)
-heed_add_test(test_repl_db LIBS nlohmann_json::nlohmann_json)
+heed_add_test(test_repl_db LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
 heed_add_test(test_durability LIBS nlohmann_json::nlohmann_json)
 
 # heed_cli: one file per subcommand beside the options shared by all (test_cli).
