@@ -124,6 +124,30 @@ std::vector<CodePoint> decode(std::string_view s) {
 
 }  // namespace detail
 
+bool is_unprintable(char32_t c) {
+  return is_control_character(c) || c == 0xFEFF || (c >= 0x200B && c <= 0x200F) || c == 0x2060 || c == 0x2028 ||
+         c == 0x2029 || c == 0x061C || (c >= 0x202A && c <= 0x202E) || (c >= 0x2066 && c <= 0x2069);
+}
+
+std::string escape_unprintable(std::string_view text, std::size_t max_bytes) {
+  std::string out;
+  bool cut = false;
+  for (const auto& cp : detail::decode(text)) {
+    if (cp.offset + cp.length > max_bytes) {
+      cut = true;
+      break;
+    }
+    if (!cp.valid || (is_unprintable(cp.value) && cp.value < 0x100))
+      out += fmt::format("\\x{:02x}", static_cast<unsigned>(cp.value));
+    else if (is_unprintable(cp.value))
+      out += fmt::format("\\u{{{:04x}}}", static_cast<unsigned>(cp.value));
+    else
+      out.append(text.substr(cp.offset, cp.length));
+  }
+  if (cut) out += "…";
+  return out;
+}
+
 namespace {
 /// Nouns that name a group of parts: a name ending in one is read as a plural.
 bool collective(std::string_view noun) {

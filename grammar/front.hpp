@@ -17,6 +17,7 @@
 #include "heed/diagnostic.hpp"
 #include "heed/edit_distance.hpp"
 #include "heed/partset.hpp"
+#include "grammar/translator.hpp"
 
 namespace heed::grammar {
 
@@ -146,7 +147,7 @@ struct CodePoint {
 /// Decodes UTF-8; an invalid byte becomes one invalid code point of one byte.
 std::vector<CodePoint> decode(std::string_view s);
 inline bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == 0xA0; }
-inline bool is_control(char32_t c) { return c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0); }
+inline bool is_control(char32_t c) { return is_control_character(c); }
 inline bool is_apostrophe(char32_t c) { return c == '\'' || c == 0x2018 || c == 0x2019; }
 inline std::string lower_ascii(std::string_view s) {
   std::string out(s);

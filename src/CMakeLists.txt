@@ -91,10 +91,9 @@ target_sources(heed_cli PRIVATE cli/bench.cpp cli/bench_scale.cpp cli/metrics.cp
 # build this was half of the build's CPU time).
 set_target_properties(heed_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 
-# heed_serve: heed serve, the teaching page in a browser (docs/web.md): cpp-httplib (Debian's
-# compiled library), one thread owning the REPL's session, the page embedded into the binary
-# (nothing is served from the file system).
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# heed_serve: heed serve, the teaching page in a browser (docs/web.md): HTTP on Boost.Beast
+# (header-only, in Debian's libboost-dev), one thread owning the REPL's session, the page
+# embedded into the binary (nothing is served from the file system).
 file(GLOB HEED_WEB_ASSETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serve/web/*.html
      ${CMAKE_CURRENT_SOURCE_DIR}/serve/web/*.js ${CMAKE_CURRENT_SOURCE_DIR}/serve/web/*.css
      ${CMAKE_CURRENT_SOURCE_DIR}/serve/web/*.svg)
@@ -108,11 +107,13 @@ add_custom_command(
   VERBATIM)
 add_library(heed_serve
   serve/serve.cpp
+  serve/server.cpp
+  serve/routes.cpp
   serve/engine.cpp
   serve/guard.cpp
   serve/dot_svg.cpp
   ${HEED_WEB_CPP})
 target_include_directories(heed_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/serve/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/serve)
-target_link_libraries(heed_serve PUBLIC heed_repl PRIVATE heed_warnings PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(heed_serve PUBLIC heed_repl PRIVATE heed_warnings Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 target_sources(heed_cli PRIVATE cli/serve.cpp)
 target_link_libraries(heed_cli PUBLIC heed_serve)

@@ -147,4 +147,68 @@ Expected<std::string> render_svg(const std::string& dot_text, DotLimits limits) 
   return out;
 }
 
+SvgCache::SvgCache(DotLimits limits) : limits_(limits) {
+  for (std::size_t i = 0; i < kWorkers; ++i) threads_.emplace_back([this] { work(); });
+}
+
+SvgCache::~SvgCache() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  for (auto& t : threads_) t.join();
+}
+
+void SvgCache::get(const std::string& dot, Done done) {
+  std::unique_lock lock(mutex_);
+  for (const auto& [d, svg] : kept_)
+    if (d == dot) {
+      auto copy = svg;
+      lock.unlock();
+      done(Result(*copy));
+      return;
+    }
+  if (auto it = flights_.find(dot); it != flights_.end()) {
+    it->second.push_back(std::move(done));
+    return;
+  }
+  if (flights_.size() >= kMaxFlights || stopping_) {
+    lock.unlock();
+    done(Result(Diagnostic{"dot", 0, 0, fmt::format("{} graphs are being drawn already: try again in a moment", kMaxFlights)}));
+    return;
+  }
+  flights_[dot].push_back(std::move(done));
+  queue_.push_back(dot);
+  lock.unlock();
+  cv_.notify_one();
+}
+
+std::uint64_t SvgCache::renders() const {
+  std::lock_guard lock(mutex_);
+  return renders_;
+}
+
+void SvgCache::work() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    cv_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // stopping, and nothing left to draw
+    std::string dot = std::move(queue_.front());
+    queue_.pop_front();
+    ++renders_;
+    lock.unlock();
+    const Result svg = render_svg(dot, limits_);
+    lock.lock();
+    if (svg) {
+      kept_.emplace_front(dot, std::make_shared<const std::string>(*svg));
+      if (kept_.size() > kKept) kept_.pop_back();
+    }
+    auto node = flights_.extract(dot);
+    lock.unlock();
+    for (auto& done : node.mapped()) done(svg);
+    lock.lock();
+  }
+}
+
 }  // namespace heed::serve

@@ -38,19 +38,22 @@ void Engine::wake_for_trainer() {
   cv_.notify_one();
 }
 
-Engine::Outcome Engine::submit(std::string line, std::chrono::milliseconds timeout) {
+void Engine::submit(std::string line, Done done) {
   auto job = std::make_shared<Job>();
   job->line = std::move(line);
-  auto answer = job->done.get_future();
+  job->done = std::move(done);
+  Status refused = Status::Done;
   {
     std::lock_guard lock(mutex_);
-    if (stopping_) return Outcome{Status::Stopping, {}, nullptr};
-    if (jobs_.size() >= kMaxQueue) return Outcome{Status::Busy, {}, nullptr};
-    jobs_.push_back(job);
+    if (stopping_) refused = Status::Stopping;
+    else if (jobs_.size() >= kMaxQueue) refused = Status::Busy;
+    else jobs_.push_back(job);
+  }
+  if (refused != Status::Done) {
+    job->done(Outcome{refused, {}, nullptr});
+    return;
   }
   cv_.notify_one();
-  if (answer.wait_for(timeout) != std::future_status::ready) return Outcome{Status::TimedOut, {}, nullptr};
-  return answer.get();
 }
 
 std::shared_ptr<const Published> Engine::current() const {
@@ -154,7 +157,7 @@ void Engine::run() {
         o.answer.ok = false;
         o.answer.text = fmt::format("internal error: {}", e.what());
       }
-      job->done.set_value(std::move(o));
+      job->done(std::move(o));
       next_trainer_publish = std::chrono::steady_clock::now() + kTrainerPublishPeriod;
       lock.lock();
       continue;
@@ -180,8 +183,10 @@ void Engine::run() {
     next_trainer_publish = std::chrono::steady_clock::now() + kTrainerPublishPeriod;
     lock.lock();
   }
-  for (auto& job : jobs_) job->done.set_value(Outcome{Status::Stopping, {}, nullptr});
+  auto left = std::move(jobs_);
   jobs_.clear();
+  lock.unlock();
+  for (auto& job : left) job->done(Outcome{Status::Stopping, {}, nullptr});
 }
 
 }  // namespace heed::serve

@@ -9,7 +9,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
-#include <future>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -46,9 +46,12 @@ class Engine {
     repl::LiveSession::Answer answer;
     std::shared_ptr<const Published> after;  ///< the state published right after the line (Done)
   };
-  /// Queues one line and waits for its answer, at most `timeout`. Busy when kMaxQueue lines
-  /// wait already (nothing is queued then); Failed when the session threw (answer.text says what).
-  Outcome submit(std::string line, std::chrono::milliseconds timeout);
+  using Done = std::function<void(Outcome)>;
+  /// Queues one line; `done` is called once with its outcome: on the engine thread when the
+  /// line was applied (Done, or Failed when the session threw: answer.text says what) or
+  /// when the engine stops first (Stopping), at once on the calling thread when kMaxQueue
+  /// lines wait already (Busy: nothing is queued) or the engine is stopping. No thread waits.
+  void submit(std::string line, Done done);
 
   /// The assembly's part of the state (it never changes).
   const nlohmann::json& assembly() const { return assembly_view_; }
@@ -71,7 +74,7 @@ class Engine {
   Engine() = default;
   struct Job {
     std::string line;
-    std::promise<Outcome> done;
+    Done done;
   };
   void run();
   void wake_for_trainer();

@@ -167,4 +167,31 @@ bool RateLimiter::take(const std::string& client, Clock::time_point now, double*
   return false;
 }
 
+Sessions::Sessions(std::string first_link) : link_(std::move(first_link)) {}
+
+std::string Sessions::link() const {
+  std::lock_guard lock(mutex_);
+  return link_;
+}
+
+std::optional<Sessions::Exchange> Sessions::exchange(std::string_view given, Clock::time_point now) {
+  std::lock_guard lock(mutex_);
+  if (link_.empty() || !tokens_equal(given, link_)) return std::nullopt;
+  auto session = new_token();
+  auto next = new_token();
+  if (!session || !next) return std::nullopt;
+  link_ = *next;
+  if (sessions_.size() >= kMaxSessions) sessions_.erase(sessions_.begin());
+  sessions_.emplace_back(*session, now);
+  return Exchange{*session, *next};
+}
+
+bool Sessions::valid(std::string_view session, Clock::time_point now) const {
+  std::lock_guard lock(mutex_);
+  bool ok = false;
+  for (const auto& [value, issued] : sessions_)
+    ok |= tokens_equal(session, value) && now >= issued && now - issued < kLifetime;
+  return ok;
+}
+
 }  // namespace heed::serve

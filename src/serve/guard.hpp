@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
 
 namespace heed::serve {
 
@@ -65,6 +66,38 @@ class RateLimiter {
   double capacity_;
   std::mutex mutex_;
   std::unordered_map<std::string, Bucket> buckets_;
+};
+
+/// The browsers let in by a server that needs its token (docs/web.md, "The access token").
+/// The address printed at start holds a one-time link token: its first use exchanges it for
+/// a session value of that browser (kept in a cookie) and makes a fresh link token, which
+/// the server prints for the next browser. A session value is valid for kLifetime from its
+/// issue; at most kMaxSessions are kept (a new one pushes out the oldest). Thread-safe.
+class Sessions {
+ public:
+  using Clock = std::chrono::steady_clock;
+  static constexpr std::chrono::hours kLifetime{8};
+  static constexpr std::size_t kMaxSessions = 64;
+
+  /// With the first link token (48 hexadecimal digits, as new_token()).
+  explicit Sessions(std::string first_link);
+  /// The link token in force.
+  std::string link() const;
+  struct Exchange {
+    std::string session;   ///< the new session value
+    std::string new_link;  ///< the link token that replaces the one used
+  };
+  /// `given` is the link token in force: it is used up, and the browser's session value and
+  /// the next link token are returned. nullopt when it is not (used already, or wrong), or
+  /// the kernel gave no random bytes.
+  std::optional<Exchange> exchange(std::string_view given, Clock::time_point now);
+  /// `session` was issued by exchange() less than kLifetime before `now`.
+  bool valid(std::string_view session, Clock::time_point now) const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::string link_;
+  std::vector<std::pair<std::string, Clock::time_point>> sessions_;  ///< oldest first
 };
 
 }  // namespace heed::serve

@@ -36,7 +36,10 @@ class Server:
         self.url = re.search(r"(http://\S+)", line).group(1)
         m = re.match(r"http://([^/]+):(\d+)/(\?token=(\w+))?", self.url)
         self.host, self.port = m.group(1), int(m.group(2))
-        self.token = m.group(4)
+        self.link = m.group(4)  # the one-time link's token (one browser)
+        self.token = None       # the access token for scripts (Authorization: Bearer)
+        if self.link:
+            self.token = re.search(r"Authorization: Bearer (\w+)", self.wait_line(r"Authorization: Bearer \w+")).group(1)
         self.base = f"http://{self.host}:{self.port}/"
 
     def _read(self, stream, into):

@@ -138,6 +138,8 @@ def token_server(heed, *args):
     s = Server(heed, *args)
     try:
         check(s.token is not None and re.fullmatch(r"[0-9a-f]{48}", s.token), f"no access token printed: {s.url}")
+        check(s.link is not None and re.fullmatch(r"[0-9a-f]{48}", s.link) and s.link != s.token,
+              f"no one-time link of its own printed: {s.url}")
         token = s.token
         none = {"Authorization": None}
         for path in ("/", "/app.js", "/api/state", "/api/events", "/api/graph.svg"):
@@ -145,18 +147,41 @@ def token_server(heed, *args):
             error_of(status, body, 401, f"GET {path} without the token")
         status, _, body = s.request("GET", "/?token=" + "0" * 48, headers=none)
         error_of(status, body, 401, "a wrong token")
+        status, _, body = s.request("GET", "/?token=" + token, headers=none)
+        error_of(status, body, 401, "the scripts' token in a link")
         status, _, body = s.request("GET", "/api/state", headers={"Authorization": "Bearer " + token[:-1] + "x"})
         error_of(status, body, 401, "a wrong bearer token")
+        status, _, body = s.request("GET", "/api/state", headers={"Authorization": "Bearer " + s.link})
+        error_of(status, body, 401, "the link's token as a bearer token")
         status, _, body = s.request("POST", "/api/line", {"line": "Start with one yellow block"}, headers=none)
         error_of(status, body, 401, "a line without the token")
-        # The printed address: the token goes into a cookie.
-        status, h, _ = s.request("GET", "/?token=" + token, headers=none)
+        # The printed link: exchanged once for this browser's session value, in a cookie of
+        # this server's own; the link is then used up, and the server prints a fresh one.
+        status, h, _ = s.request("GET", "/?token=" + s.link, headers=none)
         check(status == 303 and h.get("location") == "/", f"the printed address: {status} {h}")
         cookie = h.get("set-cookie", "")
-        check(cookie.startswith(f"heed_token_{s.port}={token}") and "HttpOnly" in cookie and "SameSite=Strict" in cookie,
-              f"the cookie: {cookie}")
-        status, _, _ = s.request("GET", "/", headers={"Authorization": None, "Cookie": cookie.split(";")[0]})
+        m = re.match(r"heed_session_%d_[0-9a-f]{8}=([0-9a-f]{48});" % s.port, cookie)
+        check(m is not None and m.group(1) not in (token, s.link), f"the cookie's name and value: {cookie}")
+        for attribute in ("Path=/", "HttpOnly", "SameSite=Strict", "Max-Age=28800"):
+            check(attribute in cookie.split("; "), f"the cookie lacks {attribute}: {cookie}")
+        jar = {"Authorization": None, "Cookie": cookie.split(";")[0]}
+        status, _, _ = s.request("GET", "/", headers=jar)
         check(status == 200, f"the page with the cookie: {status}")
+        status, _, _ = s.request("GET", "/api/state", headers=jar)
+        check(status == 200, f"the state with the cookie: {status}")
+        status, _, body = s.request("GET", "/?token=" + s.link, headers=none)
+        error_of(status, body, 401, "the link used a second time")
+        fresh = s.wait_line(r"the one-time link was used by 127\.0\.0\.1; for another browser open http://\S+\?token=[0-9a-f]{48}$")
+        link2 = fresh.rsplit("=", 1)[1]
+        check(link2 != s.link, "the fresh link is the old one")
+        status, h, _ = s.request("GET", "/?token=" + link2, headers=none)
+        cookie2 = h.get("set-cookie", "")
+        check(status == 303 and cookie2.split("=")[0] == cookie.split("=")[0] and cookie2 != cookie,
+              f"the second browser's link: {status} {cookie2}")
+        status, _, _ = s.request("GET", "/api/state", headers={"Authorization": None, "Cookie": cookie2.split(";")[0]})
+        check(status == 200, f"the second browser's cookie: {status}")
+        status, _, _ = s.request("GET", "/api/state", headers=jar)
+        check(status == 200, f"the first browser's cookie after the second came in: {status}")
         check(s.state()["knowledge"]["advice"] == [], "the refused line was taken")
         r = s.line("Start with one yellow block")
         check(r["ok"], f"a line with the token: {r}")

@@ -18,7 +18,20 @@ namespace heed {
 
 namespace grammar {
 struct Vocabulary;
-}
+
+/// A control character as the REPL's translator calls one (and refuses in a line): C0, DEL
+/// and C1 (U+0000 to U+001F, U+007F, U+0080 to U+009F).
+inline bool is_control_character(char32_t c) { return c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0); }
+/// What a terminal or a reader of a log would not see as written: a control character as
+/// above, the invisible characters the translator refuses (U+200B to U+200D, U+2060, U+FEFF),
+/// the line and paragraph separators (U+2028, U+2029) and the bidirectional controls
+/// (U+061C, U+200E, U+200F, U+202A to U+202E, U+2066 to U+2069), which reorder what follows.
+bool is_unprintable(char32_t c);
+/// `text` for a terminal or a log line: every unprintable code point as \xNN (below U+0100)
+/// or \u{NNNN}, every byte that is not UTF-8 as \xNN; at most `max_bytes` of `text` are
+/// shown (cut at a code point), then "…".
+std::string escape_unprintable(std::string_view text, std::size_t max_bytes);
+}  // namespace grammar
 
 /// What the Translator remembers of a dialogue between sentences (one per session): the
 /// parts and relation of the previous accepted line, for "it", "them", "the same goes for X"
