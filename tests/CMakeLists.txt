@@ -44,7 +44,8 @@ function(heed_finish_tests)
     # so test files name their helpers apart (the build says so when two collide).
     set_target_properties(${kind} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
     add_dependencies(${kind} heed)
-    gtest_discover_tests(${kind} DISCOVERY_TIMEOUT 120)
+    # The attack suite runs as one ctest of its own, Serve.Hostile (below).
+    gtest_discover_tests(${kind} DISCOVERY_TIMEOUT 120 TEST_FILTER -Hostile.*)
   endforeach()
 endfunction()
 
@@ -133,6 +134,9 @@ heed_add_test(test_cli_bench LIBS nlohmann_json::nlohmann_json)
 # clients) and its page in a real browser (Debian's chromium, driven by python3-selenium).
 heed_add_test(test_guard INTERNALS LIBS heed_serve)
 heed_add_test(test_dot_svg INTERNALS LIBS heed_serve)
+# Serve.Hostile: the attacks of issue 25 replayed against the build's own heed serve on
+# loopback (docs/web.md, "Limits"): the gtest suite Hostile, one process, about 20 s.
+heed_add_test(test_serve_hostile)
 add_test(NAME Serve.Security
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serve/test_serve_security.py $<TARGET_FILE:heed>)
 add_test(NAME Serve.Session
@@ -159,6 +163,8 @@ add_test(NAME Serve.Browser
 set_tests_properties(Serve.Security Serve.Session Serve.Soak Serve.Browser PROPERTIES TIMEOUT 600)
 
 heed_finish_tests()
+add_test(NAME Serve.Hostile COMMAND heed_tests --gtest_filter=Hostile.*)
+set_tests_properties(Serve.Hostile PROPERTIES TIMEOUT 600)
 
 if(HEED_BUILD_BENCH)
   add_subdirectory(bench)

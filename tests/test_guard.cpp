@@ -110,3 +110,41 @@ TEST(Guard, TheRateLimiterAllowsABurstThenTheRate) {
 
 }  // namespace
 }  // namespace heed::serve
+
+namespace heed::serve {
+namespace {
+
+// The printed link lets one browser in: its first use gives a session value and a fresh
+// link; the used link, and a session value past its lifetime, are refused.
+TEST(Guard, TheLinkIsUsedOnceAndSessionsExpire) {
+  const std::string first(48, 'a');
+  Sessions sessions(first);
+  const auto t0 = Sessions::Clock::now();
+  EXPECT_FALSE(sessions.exchange(std::string(48, 'b'), t0).has_value());
+  const auto ex = sessions.exchange(first, t0);
+  ASSERT_TRUE(ex.has_value());
+  EXPECT_EQ(ex->session.size(), 48u);
+  EXPECT_NE(ex->new_link, first);
+  EXPECT_EQ(sessions.link(), ex->new_link);
+  EXPECT_FALSE(sessions.exchange(first, t0).has_value()) << "a used link";
+  EXPECT_TRUE(sessions.valid(ex->session, t0 + Sessions::kLifetime - std::chrono::seconds(1)));
+  EXPECT_FALSE(sessions.valid(ex->session, t0 + Sessions::kLifetime)) << "an expired session";
+  EXPECT_FALSE(sessions.valid(ex->new_link, t0)) << "a link is not a session value";
+  EXPECT_FALSE(sessions.valid("", t0));
+  // The second browser, with the fresh link: both are in.
+  const auto second = sessions.exchange(ex->new_link, t0);
+  ASSERT_TRUE(second.has_value());
+  EXPECT_TRUE(sessions.valid(second->session, t0) && sessions.valid(ex->session, t0));
+}
+
+TEST(Guard, AtMostSoManySessionsAreKept) {
+  Sessions sessions(std::string(48, 'a'));
+  const auto t0 = Sessions::Clock::now();
+  std::vector<std::string> values;
+  for (std::size_t i = 0; i <= Sessions::kMaxSessions; ++i) values.push_back(sessions.exchange(sessions.link(), t0)->session);
+  EXPECT_FALSE(sessions.valid(values.front(), t0)) << "the oldest is pushed out";
+  EXPECT_TRUE(sessions.valid(values.back(), t0));
+}
+
+}  // namespace
+}  // namespace heed::serve
