@@ -1,7 +1,7 @@
 #pragma once
 // The one thread that owns the teaching session. A session is not thread-safe, so every
 // request of every client becomes a job in one queue, applied in arrival order on this
-// thread; the HTTP worker that queued it waits for its answer. After each job, and at most
+// thread; the connection that queued it is answered from a callback. After each job, and at most
 // ten times a second while the trainer reports progress, the engine publishes the page's
 // state as one immutable JSON text: /api/state returns the newest, and every open event
 // stream receives each new one.
@@ -60,7 +60,7 @@ class Engine {
   /// Waits until a state newer than `version` is published, the streams are closed, or
   /// `timeout`; returns the newest state (check streams_closed()).
   std::shared_ptr<const Published> wait_newer(std::uint64_t version, std::chrono::milliseconds timeout) const;
-  /// Releases every waiting event stream, for good (before the HTTP server joins its workers).
+  /// Releases every waiting event stream, for good (when the HTTP server stops).
   void close_streams();
   bool streams_closed() const;
   /// Stops the engine thread; queued lines are answered Stopping. Idempotent.

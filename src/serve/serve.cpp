@@ -41,7 +41,7 @@ namespace {
 
 constexpr unsigned kThreads = 2;  ///< HTTP threads (asynchronous: a slow client holds none)
 
-/// Request lines from the HTTP workers to the printing thread (bounded: a terminal that
+/// Request lines from the HTTP threads to the printing thread (bounded: a terminal that
 /// does not keep up loses lines, and says how many, rather than the server its memory).
 class LogQueue {
  public:
