@@ -1,7 +1,7 @@
 #pragma once
 // The one thread that owns the teaching session. A session is not thread-safe, so every
 // request of every client becomes a job in one queue, applied in arrival order on this
-// thread; the HTTP worker that queued it waits for its answer. After each job, and at most
+// thread; the connection that queued it is answered from a callback. After each job, and at most
 // ten times a second while the trainer reports progress, the engine publishes the page's
 // state as one immutable JSON text: /api/state returns the newest, and every open event
 // stream receives each new one.
@@ -9,7 +9,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
-#include <future>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -46,9 +46,12 @@ class Engine {
     repl::LiveSession::Answer answer;
     std::shared_ptr<const Published> after;  ///< the state published right after the line (Done)
   };
-  /// Queues one line and waits for its answer, at most `timeout`. Busy when kMaxQueue lines
-  /// wait already (nothing is queued then); Failed when the session threw (answer.text says what).
-  Outcome submit(std::string line, std::chrono::milliseconds timeout);
+  using Done = std::function<void(Outcome)>;
+  /// Queues one line; `done` is called once with its outcome: on the engine thread when the
+  /// line was applied (Done, or Failed when the session threw: answer.text says what) or
+  /// when the engine stops first (Stopping), at once on the calling thread when kMaxQueue
+  /// lines wait already (Busy: nothing is queued) or the engine is stopping. No thread waits.
+  void submit(std::string line, Done done);
 
   /// The assembly's part of the state (it never changes).
   const nlohmann::json& assembly() const { return assembly_view_; }
@@ -57,7 +60,7 @@ class Engine {
   /// Waits until a state newer than `version` is published, the streams are closed, or
   /// `timeout`; returns the newest state (check streams_closed()).
   std::shared_ptr<const Published> wait_newer(std::uint64_t version, std::chrono::milliseconds timeout) const;
-  /// Releases every waiting event stream, for good (before the HTTP server joins its workers).
+  /// Releases every waiting event stream, for good (when the HTTP server stops).
   void close_streams();
   bool streams_closed() const;
   /// Stops the engine thread; queued lines are answered Stopping. Idempotent.
@@ -71,7 +74,7 @@ class Engine {
   Engine() = default;
   struct Job {
     std::string line;
-    std::promise<Outcome> done;
+    Done done;
   };
   void run();
   void wake_for_trainer();
