@@ -57,6 +57,12 @@ int run_plan(const PlanOptions& o, Io& io) {
   fmt::print(io.out, "{} violation{}\n", s->plan.violations, s->plan.violations == 1 ? "" : "s");
   if (const auto c = stored_plan_cost(*s)) fmt::print(io.out, "expected time: {}\n", c->text);
   for (const auto& c : s->plan.violated) fmt::print(io.out, "  violates {}\n", describe(a, c));
+  for (const auto& b : describe_physics_broken(a, s->plan.physics_violated))
+    fmt::print(io.out, "  breaks the physics: {}\n", b);
+  if (!s->plan.physics_violated.empty())
+    fmt::print(io.out, "not valid: the cell cannot build this order ({})\n",
+               s->db->settings().hyper.physics_known ? "the learner has not learned the physics yet: train longer"
+                                                     : "the session was trained with --physics told");
   return 0;
 }
 

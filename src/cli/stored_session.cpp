@@ -38,7 +38,10 @@ nlohmann::json plan_json(const Assembly& a, const learn::Plan& p) {
   j["violations"] = p.violations;
   j["violated"] = nlohmann::json::array();
   for (const auto& c : p.violated) j["violated"].push_back(describe(a, c));
+  j["physics_violated"] = nlohmann::json::array();
+  for (const auto& c : p.physics_violated) j["physics_violated"].push_back(describe(a, c));
   j["complete"] = p.complete;
+  j["valid"] = p.buildable();  // the advice and the physics met: what the cell can build
   return j;
 }
 

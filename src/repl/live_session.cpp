@@ -108,6 +108,8 @@ nlohmann::json LiveSession::trainer_view() const {
   for (auto [part, act] : snap->plan.actions) actions.push_back({a.parts[part].id, std::string(to_string(act))});
   nlohmann::json violated = nlohmann::json::array();
   for (const auto& c : snap->plan.violated) violated.push_back(describe(a, c));
+  nlohmann::json physics = nlohmann::json::array();  // what the plan breaks of the physics
+  for (const auto& b : describe_physics_broken(a, snap->plan.physics_violated)) physics.push_back(b);
   return {{"state", state_word(*snap, s_->ticket)},
           {"taken_up", snap->ticket >= s_->ticket},
           {"episodes", snap->episodes},
@@ -123,8 +125,10 @@ nlohmann::json LiveSession::trainer_view() const {
             {"actions", actions},
             {"violations", snap->plan.violations},
             {"violated", violated},
+            {"physics_broken", physics},
+            {"tradeoff_only", snap->plan.tradeoff_only},
             {"complete", snap->plan.complete},
-            {"valid", snap->plan.valid()}}}};
+            {"valid", snap->plan.buildable()}}}};
 }
 
 std::string LiveSession::graph_dot(bool with_physical) const {

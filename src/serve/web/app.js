@@ -109,12 +109,16 @@ function renderPlan(s) {
 
   const v = plan.violations;
   let facts = plan.complete ? `${v} violation${v === 1 ? '' : 's'}` : `incomplete, ${v} violation${v === 1 ? '' : 's'}`;
-  if (t.adapted_after != null && t.state === 'ready') facts += ` · valid after ${t.adapted_after} episode${t.adapted_after === 1 ? '' : 's'}`;
+  const broken = plan.physics_broken || [];
+  if (broken.length > 0) facts += ` · ${broken.length} part${broken.length === 1 ? '' : 's'} against the physics`;
+  if (t.adapted_after != null && t.state === 'ready')
+    facts += ` · ${plan.valid ? 'valid' : 'meets the advice'} after ${t.adapted_after} episode${t.adapted_after === 1 ? '' : 's'}`;
   $('plan-facts').textContent = facts;
   $('sequences').textContent = s.knowledge.sequences_text;
   const list = $('violations');
   list.replaceChildren();
-  for (const c of plan.violated) list.append(el('li', { text: 'violates ' + c }));
+  for (const c of plan.violated) list.append(el('li', { text: (plan.tradeoff_only ? 'misses, to save time: ' : 'violates ') + c }));
+  for (const b of broken) list.append(el('li', { text: 'breaks the physics: ' + b }));
   for (const c of s.knowledge.unmet_wishes) list.append(el('li', { text: 'cannot be met: ' + c }));
 }
 
