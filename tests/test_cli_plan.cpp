@@ -156,6 +156,31 @@ TEST(PlanCli, BadFilesAreClearErrors) {
   EXPECT_NE(method.err.find("trained with method improved"), std::string::npos) << method.err;
 }
 
+// Issue 26, item 1: what the robot would execute is an order the cell can build. A session
+// trained with the physics known (the default) stores such a plan; one trained with
+// --physics told keeps that setting, and heed plan says what its plan breaks.
+TEST(PlanCli, ThePlanSaysWhatItBreaksOfThePhysics) {
+  TempDir dir;
+  const auto known = dir.file("known.heed"), told = dir.file("told.heed");
+  ASSERT_EQ(run_heed({"--db", known, "--json"}, "Start with one yellow block\n").status, 0);
+  ASSERT_EQ(run_heed({"--db", told, "--json", "--physics", "told"}, "Start with one yellow block\n").status, 0);
+  const auto k = nlohmann::json::parse(run_heed({"plan", "--db", known, "--json"}).out);
+  EXPECT_TRUE(k["valid"].get<bool>()) << k;
+  EXPECT_EQ(k["plan"].back(), "plate2") << k;
+  const auto t = nlohmann::json::parse(run_heed({"plan", "--db", told, "--json"}).out);
+  EXPECT_FALSE(t["valid"].get<bool>()) << t;
+  EXPECT_FALSE(t["physics_violated"].empty()) << t;
+  const auto text = run_heed({"plan", "--db", told}).out;
+  EXPECT_NE(text.find("  breaks the physics: plate2 must come last\nnot valid: the cell cannot build this order (the "
+                      "session was trained with --physics told)\n"),
+            std::string::npos)
+      << text;
+  // The stored setting is the session's: resuming with the other one is refused.
+  auto other = run_heed({"--db", told, "--physics", "known", "--json"}, "");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("the session was trained with the physics told, not known"), std::string::npos) << other.err;
+}
+
 TEST(PlanCli, ReadsWhileARunningReplWritesTheSameFile) {
   TempDir dir;
   const auto db = dir.file("s.heed");
