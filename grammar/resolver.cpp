@@ -55,7 +55,7 @@ class Resolver {
         whole.insert(whole.end(), preds.begin(), preds.end());
         AddResult real = kb_.check(whole, weight_, n_.soft);
         Failure f{clause.begin, clause.end, {}, real.conflict ? real.conflict : r.conflict};
-        f.message = fmt::format("this contradicts accepted advice, so nothing was added: {}",
+        f.message = fmt::format("{}, so nothing was added: {}", contradiction_head(f.conflict),
                                 f.conflict ? f.conflict->message : std::string("a cycle"));
         throw f;
       }

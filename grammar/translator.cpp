@@ -1036,7 +1036,7 @@ AdviceOutcome carry_out(const Translation& tr, KnowledgeBase& kb, std::string_vi
       t.ok = false;
       t.conflict = o.added.conflict;
       t.error = Diagnostic{"", 0, 0,
-                           fmt::format("this contradicts accepted advice, so nothing was added: {}",
+                           fmt::format("{}, so nothing was added: {}", contradiction_head(o.added.conflict),
                                        o.added.conflict ? o.added.conflict->message : std::string("a cycle"))};
     } else {
       kb = std::move(next);

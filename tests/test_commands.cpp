@@ -73,6 +73,28 @@ TEST(Commands, TabCompletesCommandNamesAndTheGrammarsAndAssemblysWords) {
   for (const auto& w : t.known_words()) EXPECT_EQ(complete(words, w).front(), w);
 }
 
+// Issue 26, item 9: after ":why " Tab offered every word of the grammar (996); it offers the
+// parts: their ids, and the names only one part has. :why takes those in any case.
+TEST(Commands, WhyCompletesPartsOnly) {
+  const Assembly a = *load_assembly("cranfield");
+  const Translator t(a);
+  const auto words = completion_words(a, t);
+  const auto parts = part_words(a);
+  EXPECT_EQ(complete_in_line(words, parts, ":why ", "le"), std::vector<std::string>{"lever"});
+  EXPECT_EQ(complete_in_line(words, parts, ":why ", "s"),
+            (std::vector<std::string>{"separator", "shaft", "spacer", "square_peg1", "square_peg2"}));  // a synonym too
+  EXPECT_EQ(complete_in_line(words, parts, ":why ", "pe"), std::vector<std::string>{"pendulum"})
+      << "the lever's synonym; 'peg' names four parts";
+  EXPECT_EQ(complete_in_line(words, parts, ":why ", "").size(), parts.size());
+  EXPECT_EQ(complete_in_line(words, parts, "", "prefera"), std::vector<std::string>{"preferably"});
+  EXPECT_EQ(complete_in_line(words, parts, "the ", "le"), complete(words, "le"));
+  EXPECT_EQ(part_named(a, "lever"), a.find("lever"));
+  EXPECT_EQ(part_named(a, "the Lever"), a.find("lever"));
+  EXPECT_EQ(part_named(a, "ROUND_PEG1"), a.find("round_peg1"));
+  EXPECT_EQ(part_named(a, "the purple lever"), a.find("lever"));
+  EXPECT_EQ(part_named(a, "peg"), std::nullopt) << "four parts are pegs";
+}
+
 TEST(Commands, SessionDispatchesThroughTheTable) {
   ReplOptions o;
   auto s = Session::create(o, /*interactive=*/false);

@@ -131,5 +131,28 @@ TEST(CountWorker, DestroyingItCancelsTheCountInProgress) {
   SUCCEED();
 }
 
+// The standing query (the assembly's own count, issue 26, items 4 and 7): counted when
+// nothing else is wanted, pre-empted by a request, resumed after it, and kept for good.
+TEST(CountWorker, TheStandingQueryIsCountedWhenTheWorkerIsFreeAndKept) {
+  CountWorker w;
+  const CountQuery physics{std::vector<PartSet>(200), ladder(100)};
+  w.keep(physics);
+  EXPECT_FALSE(w.standing().has_value()) << "200 parts: not a quick count";
+  const CountQuery advice{ladder(100), ladder(100)};
+  w.get(advice);  // a request pre-empts it
+  ASSERT_TRUE(eventually([&] { return w.get(advice).has_value(); }));
+  ASSERT_TRUE(eventually([&] { return w.standing().has_value(); })) << "resumed once the request is done";
+  EXPECT_EQ(w.standing()->both.text(), count_sequences(ladder(100)).text());
+  const auto started = w.started();
+  // Kept for good: later requests find it without counting again, and other counts never evict it.
+  for (std::size_t len : {90, 91, 92, 93, 94, 95, 96, 97, 98}) {
+    const CountQuery other{ladder(len), ladder(len)};
+    w.get(other);
+    ASSERT_TRUE(eventually([&] { return w.get(other).has_value(); }));
+  }
+  ASSERT_TRUE(w.get(physics).has_value());
+  EXPECT_EQ(w.started(), started + 9) << "the standing count was not made again";
+}
+
 }  // namespace
 }  // namespace heed::repl

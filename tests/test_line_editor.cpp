@@ -176,5 +176,22 @@ TEST(Terminal, QuestionsOnABigAssemblyAnswerAtOnceAndTheCountFollows) {
   EXPECT_EQ(t.wait_exit(), 0);
 }
 
+// Issue 26, item 7: a resumed session's banner gave the count under its advice as the
+// assembly's ("420 physically valid sequences", later 40). It gives the assembly's own count,
+// and says that a session with advice was resumed.
+TEST(Terminal, AResumedSessionsBannerGivesTheAssemblysCountAndSaysItResumed) {
+  test::TempDir state;
+  const std::string db = state.file("s.heed");
+  ASSERT_EQ(test::run_heed({"--db", db, "--seed", "5"}, "Start with one yellow block\nthe spacer before the shaft\n").status, 0);
+  Pty t(state.path(), {"--db", db});
+  ASSERT_TRUE(t.wait_for("Type advice in plain English")) << t.screen();
+  ASSERT_TRUE(t.wait_for("Resumed the session in " + db + ": 2 pieces of advice in force (:advice lists them).\r\n"))
+      << t.screen();
+  EXPECT_NE(t.screen().find("(9 parts, 840 physically valid sequences)"), std::string::npos) << t.screen();
+  ASSERT_TRUE(t.wait_prompt()) << t.screen();
+  ASSERT_TRUE(t.type(":quit\r"));
+  EXPECT_EQ(t.wait_exit(), 0);
+}
+
 }  // namespace
 }  // namespace heed

@@ -65,6 +65,15 @@ TEST_F(Questions, CountsNotKnownYetAreSaidToFollow) {
       << judge.text;
 }
 
+// Issue 26, item 16: a question with a false premise was answered as if it were true.
+TEST_F(Questions, AFalsePremiseIsSaidFirst) {
+  const Answer r = ask("why is the lever before the shaft?");
+  EXPECT_EQ(r.text, "lever does not come before shaft: shaft comes before lever because: shaft before lever (the "
+                    "physical precedence)");
+  EXPECT_FALSE(r.json["premise_true"].get<bool>());
+  EXPECT_TRUE(ask("why is the shaft before the lever?").json["premise_true"].get<bool>());
+}
+
 TEST_F(Questions, WhyNamesTheAdviceAndThePhysics) {
   say("the spacer before the shaft");
   EXPECT_EQ(ask("why is the spacer before the lever?").text,

@@ -169,6 +169,21 @@ TEST(Repl, ACostedSoftWishTradedForTimeConverges) {
       << text.out;
 }
 
+// Issue 26, item 12: the JSON says what the docs say: `already_known` lists the repeated
+// pairs, counts in answer facts are numbers as `sequences` is, and a chat line's note is in
+// `notes` too.
+TEST(Repl, JsonFieldsAreWhatTheDocsSay) {
+  auto r = run_heed({"--json"}, "the spacer before the lever\nthe spacer before the lever and the shaft\nhow many are left?\nhello\n");
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 4U) << r.out;
+  EXPECT_EQ(lines[1]["already_known"], nlohmann::json::parse(R"([["spacer", "lever"]])")) << lines[1];
+  EXPECT_TRUE(lines[2]["answer_facts"]["sequences"].is_number()) << lines[2];
+  EXPECT_EQ(lines[2]["answer_facts"]["advice_only_sequences"], lines[2]["sequences"]) << lines[2];
+  EXPECT_EQ(lines[3]["kind"], "chat");
+  ASSERT_EQ(lines[3]["notes"].size(), 1U) << lines[3];
+  EXPECT_EQ(lines[3]["notes"][0], lines[3]["note"]);
+}
+
 // A seeded soak of random hard and soft advice: after every accepted line the trainer reaches a
 // valid plan and converges, whichever soft wishes could not be met.
 TEST(Repl, RandomHardAndSoftAdviceAlwaysConverges) {

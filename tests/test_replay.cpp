@@ -103,6 +103,25 @@ TEST(Replay, TheImprovedMethodIsValidAfterOneEpisode) {
   EXPECT_EQ(j["max_converged_after"], 1);
 }
 
+// Issue 26, item 14: two sentences at the same episode made the first "converged after
+// never" and the summary "never"; the learner takes them as one change, and says so.
+TEST(Replay, TwoSentencesAtTheSameEpisodeAreTakenAsOne) {
+  test::TempDir dir;
+  const std::string t = dir.file("t.txt");
+  std::ofstream(t) << "0: Start with one yellow block\n0: End with a yellow block\n30: the spacer before the lever\n";
+  auto r = test::run_heed({"replay", t, "--json", "--runs", "3", "--episodes", "60"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["sentences"][0]["with_next"].get<bool>());
+  EXPECT_TRUE(j["sentences"][0]["converged_after"].is_null());
+  EXPECT_FALSE(j["sentences"][1]["with_next"].get<bool>());
+  EXPECT_FALSE(j["sentences"][1]["converged_after"].is_null());
+  EXPECT_FALSE(j["max_converged_after"].is_null()) << j;
+  auto text = test::run_heed({"replay", t, "--runs", "3", "--episodes", "60"});
+  EXPECT_NE(text.out.find("with the next"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("never"), std::string::npos) << text.out;
+}
+
 TEST(Replay, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(replay_json("cranfield-participant2.txt", "irl-pbrs", "1"), replay_json("cranfield-participant2.txt", "irl-pbrs", "2"));
 }

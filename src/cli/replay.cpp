@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -121,6 +122,7 @@ int run_replay(const ReplayOptions& o, Io& io) {
   std::optional<std::uint32_t> worst, min_gap;
   bool all_converged = true;
   for (const auto& a : result->advice) {
+    if (a.superseded) continue;  // taken with the next sentence, which has the convergence
     if (a.converged_after) worst = std::max(worst.value_or(0), *a.converged_after);
     else all_converged = false;
     if (a.episodes_until_next) min_gap = std::min(min_gap.value_or(UINT32_MAX), *a.episodes_until_next);
@@ -140,6 +142,7 @@ int run_replay(const ReplayOptions& o, Io& io) {
       put_count(s, "sequences", prepared->sequences[i]);
       s["converged_after"] = a.converged_after ? nlohmann::json(*a.converged_after) : nlohmann::json(nullptr);
       s["episodes_until_next"] = a.episodes_until_next ? nlohmann::json(*a.episodes_until_next) : nlohmann::json(nullptr);
+      s["with_next"] = a.superseded;
       if (result->costed) {
         s["optimal_after"] = a.optimal_after ? nlohmann::json(*a.optimal_after) : nlohmann::json(nullptr);
         s["optimum_seconds"] = a.optimum_seconds ? nlohmann::json(*a.optimum_seconds) : nlohmann::json(nullptr);
@@ -164,13 +167,15 @@ int run_replay(const ReplayOptions& o, Io& io) {
       opt = fmt::format("{:>13}  {:>9}  ", a.optimal_after ? fmt::format("{}", *a.optimal_after) : "never",
                         a.optimum_seconds ? fmt::format("{:.2f} s", *a.optimum_seconds) : "?");
     fmt::print(io.out, "{:>8}  {:>10}  {:>15}  {}{:>10}  {}\n", a.episode, prepared->sequences[i].text(),
-               a.converged_after ? fmt::format("{}", *a.converged_after) : "never", opt,
+               a.superseded ? std::string("with the next") : a.converged_after ? fmt::format("{}", *a.converged_after) : "never", opt,
                a.episodes_until_next ? fmt::format("{}", *a.episodes_until_next) : "-", prepared->lines[i].sentence);
   }
   fmt::print(io.out, "\nmax episodes until convergence: {}\nmin episodes between sentences: {}\n",
              all_converged && worst ? fmt::format("{}", *worst) : "never (some sentence did not converge)",
              min_gap ? fmt::format("{}", *min_gap) : "-");
   fmt::print(io.out, "(convergence: the first episode from which at least 90% of runs have a complete, violation-free\n greedy plan until the next sentence; counted in training episodes after the sentence)\n");
+  if (std::any_of(result->advice.begin(), result->advice.end(), [](const auto& a) { return a.superseded; }))
+    fmt::print(io.out, "(with the next: the next sentence came at the same episode, and the learner took both as one)\n");
   if (costed)
     fmt::print(io.out, "(optimal after: the same for a valid greedy plan within 1% of the exact optimum under the advice;\n optimum: its expected time in run 0's cell)\n");
   return 0;

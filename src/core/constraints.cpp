@@ -365,6 +365,19 @@ std::string set_text(const Assembly& as, const PartSet& s) {
 }
 }  // namespace
 
+std::string contradiction_head(const std::optional<Conflict>& conflict) {
+  if (!conflict) return "this contradicts accepted advice";
+  bool advice = false, physics = false;
+  for (const auto& l : conflict->path) {
+    if (!l.advice) physics = true;
+    else if (*l.advice != 0) advice = true;
+  }
+  if (advice && physics) return "this contradicts accepted advice and the physics";
+  if (physics) return "this contradicts the physics";
+  if (advice) return "this contradicts accepted advice";
+  return "this contradicts itself";
+}
+
 namespace {
 /// Does the physics put every other part before b (transitively)?
 bool physically_last(const Assembly& as, PartIndex b) {

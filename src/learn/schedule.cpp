@@ -129,6 +129,7 @@ Expected<ScheduleResult> run_schedule(const Assembly& assembly, const std::vecto
     a.episode = schedule[i].episode;
     const std::size_t end = i + 1 < schedule.size() ? schedule[i + 1].episode : E;
     if (i + 1 < schedule.size()) a.episodes_until_next = static_cast<std::uint32_t>(end - a.episode);
+    a.superseded = end == a.episode;
     // the first episode from which the share stays >= 90% until the next advice
     std::optional<std::size_t> from;
     for (std::size_t e = end; e-- > a.episode;) {

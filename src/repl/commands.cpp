@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <map>
 
 #include "grammar/translator.hpp"
 #include "heed/edit_distance.hpp"
@@ -101,6 +103,35 @@ std::vector<std::string> complete(const std::vector<std::string>& words, std::st
   for (auto it = std::lower_bound(words.begin(), words.end(), prefix); it != words.end() && it->starts_with(prefix); ++it)
     out.push_back(*it);
   return out;
+}
+
+std::vector<std::string> part_words(const Assembly& assembly) {
+  auto lower = [](std::string v) {
+    for (char& c : v) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return v;
+  };
+  std::map<std::string, int> uses;  // a name counts once per part
+  for (const auto& p : assembly.parts) {
+    std::vector<std::string> names{lower(p.name)};
+    for (const auto& syn : p.synonyms) names.push_back(lower(syn));
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+    for (const auto& n : names) ++uses[n];
+  }
+  std::vector<std::string> out;
+  for (const auto& p : assembly.parts) out.push_back(p.id);
+  for (const auto& [name, n] : uses)
+    if (n == 1 && name.find(' ') == std::string::npos) out.push_back(name);  // Tab completes one word
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<std::string> complete_in_line(const std::vector<std::string>& words, const std::vector<std::string>& parts,
+                                          std::string_view before, std::string_view prefix) {
+  while (!before.empty() && before.front() == ' ') before.remove_prefix(1);
+  while (!before.empty() && before.back() == ' ') before.remove_suffix(1);
+  return complete(before == ":why" ? parts : words, prefix);
 }
 
 }  // namespace heed::repl

@@ -65,4 +65,12 @@ std::vector<std::string> completion_words(const Assembly& assembly, const Transl
 /// The words of the sorted `words` that start with `prefix`, in order (Tab's candidates).
 std::vector<std::string> complete(const std::vector<std::string>& words, std::string_view prefix);
 
+/// What Tab completes after `:why `: the part ids, and the part names and synonyms only one
+/// part has, in lower case (a name of several parts does not name one), sorted and unique.
+std::vector<std::string> part_words(const Assembly& assembly);
+/// Tab's candidates for `prefix` where the line before it is `before`: the part words
+/// after `:why`, everything else elsewhere.
+std::vector<std::string> complete_in_line(const std::vector<std::string>& words, const std::vector<std::string>& parts,
+                                          std::string_view before, std::string_view prefix);
+
 }  // namespace heed::repl

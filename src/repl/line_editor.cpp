@@ -23,6 +23,8 @@ constexpr int kHistoryCap = 1000;
 
 // readline's callbacks are C functions without a user pointer: one editor at a time.
 std::vector<std::string>* g_words = nullptr;
+std::vector<std::string>* g_parts = nullptr;  // what :why completes
+std::string g_before;                          // the line before the word being completed
 std::optional<std::string>* g_result = nullptr;
 bool* g_done = nullptr;
 int g_sigint_pipe[2] = {-1, -1};
@@ -42,15 +44,17 @@ char* complete_word(const char* text, int state) {
   static std::vector<std::string> matches;
   static std::size_t index = 0;
   if (state == 0) {
-    matches = g_words != nullptr ? repl::complete(*g_words, text) : std::vector<std::string>{};
+    matches = g_words != nullptr && g_parts != nullptr ? repl::complete_in_line(*g_words, *g_parts, g_before, text)
+                                                       : std::vector<std::string>{};
     index = 0;
   }
   if (index < matches.size()) return strdup(matches[index++].c_str());
   return nullptr;
 }
 
-char** complete_line(const char* text, int /*start*/, int /*end*/) {
+char** complete_line(const char* text, int start, int /*end*/) {
   rl_attempted_completion_over = 1;  // no file-name completion
+  g_before.assign(rl_line_buffer, static_cast<std::size_t>(std::max(start, 0)));
   return rl_completion_matches(text, complete_word);
 }
 
@@ -69,12 +73,16 @@ std::string LineEditor::default_history_file() {
   return (dir / "heed" / "history").string();
 }
 
-LineEditor::LineEditor(std::string history_file, std::vector<std::string> words) : history_file_(std::move(history_file)) {
-  static std::vector<std::string> word_store;
+LineEditor::LineEditor(std::string history_file, std::vector<std::string> words, std::vector<std::string> parts)
+    : history_file_(std::move(history_file)) {
+  static std::vector<std::string> word_store, part_store;
   word_store = std::move(words);
   std::sort(word_store.begin(), word_store.end());
   word_store.erase(std::unique(word_store.begin(), word_store.end()), word_store.end());
   g_words = &word_store;
+  part_store = std::move(parts);
+  std::sort(part_store.begin(), part_store.end());
+  g_parts = &part_store;
   rl_readline_name = "heed";
   rl_catch_signals = 0;
   rl_catch_sigwinch = 1;

@@ -10,8 +10,9 @@ namespace heed::repl {
 
 class LineEditor {
  public:
-  /// `history_file` empty: no persistent history. `words`: what Tab completes (completion_words()).
-  LineEditor(std::string history_file, std::vector<std::string> words);
+  /// `history_file` empty: no persistent history. `words`: what Tab completes (completion_words());
+  /// `parts`: what it completes after `:why` (part_words()).
+  LineEditor(std::string history_file, std::vector<std::string> words, std::vector<std::string> parts);
   ~LineEditor();
   LineEditor(const LineEditor&) = delete;
   LineEditor& operator=(const LineEditor&) = delete;

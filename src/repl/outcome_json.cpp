@@ -36,7 +36,12 @@ nlohmann::json outcome_json(const Assembly& a, const std::string& input, const A
       else
         actions.push_back({a.parts[c.part].id, std::string(to_string(c.p)), std::string(to_string(c.q))});
     }
-    j["already_known"] = o.added.duplicates.size();
+    // The pairs the advice repeats, as `added` lists the new ones (docs/repl.md).
+    nlohmann::json known = nlohmann::json::array();
+    for (const auto& c : o.added.duplicates)
+      if (c.level == Constraint::Level::Part) known.push_back({a.parts[c.before].id, a.parts[c.after].id});
+      else known.push_back({a.parts[c.part].id, std::string(to_string(c.p)), std::string(to_string(c.q))});
+    j["already_known"] = std::move(known);
   }
   j["added"] = std::move(added);
   j["added_actions"] = std::move(actions);

@@ -193,14 +193,15 @@ Answer answer(const Question& q, const KnowledgeBase& kb, const std::vector<Part
         if (fwd) {
           r.text = fmt::format("{} comes before {} because: {}", as.parts[a].id, as.parts[b].id, fmt::join(*fwd, "; "));
           r.json["because"] = *fwd;
-        } else if (back) {
-          r.text = fmt::format("{} comes before {} because: {}", as.parts[b].id, as.parts[a].id,
-                               fmt::join(*back, "; "));
+        } else if (back) {  // a false premise: said first, then what is true
+          r.text = fmt::format("{} does not come before {}: {} comes before {} because: {}", as.parts[a].id,
+                               as.parts[b].id, as.parts[b].id, as.parts[a].id, fmt::join(*back, "; "));
           r.json["because"] = *back;
         } else {
           r.text = fmt::format("nothing orders {} and {}: either may come first", as.parts[a].id, as.parts[b].id);
           r.json["because"] = nlohmann::json::array();
         }
+        r.json["premise_true"] = fwd.has_value();
         return r;
       }
       std::vector<std::string> reasons;

@@ -91,7 +91,8 @@ int run_terminal(const ReplOptions& options, Streams& io) {
     io.out.flush();
   }
   {
-    LineEditor editor(LineEditor::default_history_file(), completion_words(s.assembly, *s.translator));
+    LineEditor editor(LineEditor::default_history_file(), completion_words(s.assembly, *s.translator),
+                      part_words(s.assembly));
     for (bool first = true;; first = false) {
       auto line = editor.read_line([&] { return s.prompt(); }, wake[0], [&] {
         pending.store(false);

@@ -181,6 +181,31 @@ std::chrono::milliseconds piped_guard(const ReplOptions& o) {
   return std::chrono::milliseconds(static_cast<std::int64_t>(std::min(seconds, 1e9) * 1000));
 }
 
+}  // namespace
+
+std::optional<PartIndex> part_named(const Assembly& a, std::string_view text) {
+  auto lower = [](std::string_view v) {
+    std::string out(v);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+  };
+  std::string t = lower(text);
+  for (std::string_view article : {"the ", "a ", "an ", "one "})
+    if (t.starts_with(article)) t.erase(0, article.size());
+  std::optional<PartIndex> found;
+  int by_name = 0;
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    const Part& part = a.parts[i];
+    if (lower(part.id) == t) return static_cast<PartIndex>(i);
+    const bool named = lower(part.name) == t || lower(part.colour + " " + part.name) == t ||
+                       std::any_of(part.synonyms.begin(), part.synonyms.end(), [&](const std::string& s) { return lower(s) == t; });
+    if (named) found = static_cast<PartIndex>(i), ++by_name;
+  }
+  return by_name == 1 ? found : std::nullopt;
+}
+
+namespace {
+
 Reply command_error(const std::string& input, const std::string& message) {
   Reply r = failure(input, Diagnostic{"", 0, 1, message});
   return r;
@@ -476,7 +501,7 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
     const auto sn = trainer->snapshot();
     r.text = fmt::format("(no advice in this: {}; :help shows what I understand)",
                          t.error ? t.error->message : std::string("nothing to act on"));
-    r.json = {{"input", raw}, {"ok", true}, {"kind", "chat"}, {"note", r.text}};
+    r.json = {{"input", raw}, {"ok", true}, {"kind", "chat"}, {"note", r.text}, {"notes", {r.text}}};
     add_state(*this, *sn, r.json);
     return r;
   }
@@ -724,7 +749,8 @@ Reply Session::forget_command(const CommandCall& call, Reply r) {
     if (used != call.arg.size() || v > UINT32_MAX) throw std::invalid_argument(call.arg);
     id = static_cast<AdviceId>(v);
   } catch (const std::exception&) {
-    return command_error(call.raw, fmt::format(":forget needs the number of an advice (see :advice), not '{}'", call.arg));
+    return command_error(call.raw, fmt::format(":{} needs the number of an advice (see :advice), not '{}'",
+                                               call.name == "undo" ? "undo" : "forget", call.arg));
   }
   return retract_command(call, std::move(r), id);
 }
@@ -751,11 +777,12 @@ Reply Session::retract_command(const CommandCall& call, Reply r, AdviceId id) {
 
 // :why PART: the constraints, and the advice they came from, that place the part with id PART.
 Reply Session::why_command(const CommandCall& call, Reply r) {
-  auto p = assembly.find(call.arg);
+  auto p = part_named(assembly, call.arg);
   if (!p) {
     std::vector<std::string_view> all;
     for (const auto& part : assembly.parts) all.push_back(part.id);
-    return command_error(call.raw, fmt::format(":why needs a part id ({}), not '{}'", fmt::join(all, ", "), call.arg));
+    return command_error(call.raw, fmt::format(":why needs a part: its id ({}) or a name only one part has, not '{}'",
+                                               fmt::join(all, ", "), call.arg));
   }
   std::string t;
   nlohmann::json reasons = nlohmann::json::array();

@@ -180,4 +180,8 @@ struct Session {
   std::string prompt() const;
 };
 
+/// The part `text` names for a command (:why): its id in any case, or a name, colour and
+/// name, or synonym (with or without "the") that only one part has; nullopt otherwise.
+std::optional<PartIndex> part_named(const Assembly& assembly, std::string_view text);
+
 }  // namespace heed::repl

@@ -161,6 +161,11 @@ class KnowledgeBase {
   AdviceId next_id_ = 1;
 };
 
+/// The head of a refusal: "this contradicts accepted advice", "this contradicts the
+/// physics" (every link of the cycle is the assembly's), "this contradicts accepted advice and
+/// the physics", or "this contradicts itself" (the sentence's own parts, nothing earlier).
+std::string contradiction_head(const std::optional<Conflict>& conflict);
+
 /// A readable form: "before(plate1, round_peg1)", "before(grasp, transport) on lever".
 std::string describe(const Assembly& assembly, const Constraint& c);
 std::string describe(const Assembly& assembly, const Predicate& p);

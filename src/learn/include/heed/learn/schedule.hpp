@@ -47,6 +47,9 @@ struct ScheduleResult {
     /// valid greedy plan up to the next advice (0: already valid at once); nullopt: never.
     std::optional<std::uint32_t> converged_after;
     std::optional<std::uint32_t> episodes_until_next;  ///< nullopt for the last advice
+    /// The next advice arrived at the same episode: this one was never in force alone, so it
+    /// has no convergence of its own (the learner took both as one change).
+    bool superseded = false;
     /// With costs: as converged_after, for plans within 1% of the optimum.
     std::optional<std::uint32_t> optimal_after;
     /// With costs: the optimum's expected seconds (nullopt when beyond the DP's budget).
