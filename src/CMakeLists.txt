@@ -118,5 +118,11 @@ add_library(heed_serve
   ${HEED_WEB_CPP})
 target_include_directories(heed_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/serve/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/serve)
 target_link_libraries(heed_serve PUBLIC heed_repl PRIVATE heed_warnings Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+# ThreadSanitizer does not model std::atomic_thread_fence (gcc refuses it with -Werror=tsan).
+# Asio uses one only in its "fenced blocks" around a handler, which its scheduler's mutex
+# already orders (a happens-before TSan sees); under TSan the blocks are left out.
+if(HEED_SANITIZE MATCHES "thread")
+  target_compile_definitions(heed_serve PRIVATE BOOST_ASIO_DISABLE_FENCED_BLOCK)
+endif()
 target_sources(heed_cli PRIVATE cli/serve.cpp)
 target_link_libraries(heed_cli PUBLIC heed_serve)

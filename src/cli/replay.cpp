@@ -12,6 +12,7 @@
 
 #include "common.hpp"
 #include "heed/count_json.hpp"
+#include "heed/counted.hpp"
 #include "heed/input_file.hpp"
 #include "heed/gnuplot.hpp"
 #include "heed/learn/learner.hpp"
@@ -116,7 +117,7 @@ int run_replay(const ReplayOptions& o, Io& io) {
     else if (!write_text_file(o.csv, csv_text(*result), io)) return 1;
   }
   if (!o.plot.empty()) {
-    const std::string title = fmt::format("{} — {}, {} runs", o.file, learn::to_string(cfg.method), cfg.runs);
+    const std::string title = fmt::format("{} — {}, {}", o.file, learn::to_string(cfg.method), counted(cfg.runs, "run"));
     if (!run_gnuplot(gnuplot_script(*result, title, o.plot), o.plot, io)) return 1;
   }
   std::optional<std::uint32_t> worst, min_gap;
@@ -155,8 +156,8 @@ int run_replay(const ReplayOptions& o, Io& io) {
     return 0;
   }
   if (o.csv == "-") return 0;
-  fmt::print(io.out, "Replay of {} on {}: method {}, {} runs x {} episodes, seed {}\n\n", o.file, loaded->name,
-             learn::to_string(cfg.method), cfg.runs, cfg.episodes, cfg.seed);
+  fmt::print(io.out, "Replay of {} on {}: method {}, {} x {}, seed {}\n\n", o.file, loaded->name,
+             learn::to_string(cfg.method), counted(cfg.runs, "run"), counted(cfg.episodes, "episode"), cfg.seed);
   const bool costed = result->costed;
   fmt::print(io.out, "{:>8}  {:>10}  {:>15}  {}{:>10}  {}\n", "episode", "sequences", "converged after",
              costed ? fmt::format("{:>13}  {:>9}  ", "optimal after", "optimum") : "", "until next", "sentence");

@@ -1,5 +1,7 @@
 #include "heed/learn/experiment.hpp"
 
+#include "heed/counted.hpp"
+
 #include <fmt/format.h>
 
 
@@ -93,8 +95,8 @@ std::string experiment_csv(const ExperimentResult& r) {
 }
 
 std::string experiment_summary(const ExperimentResult& r) {
-  std::string out = fmt::format("Simulated experiment on {}: {} runs x {} episodes, seed {}, {} constraints ({})\n",
-                                r.assembly, r.runs, r.episodes, r.seed, r.constraints,
+  std::string out = fmt::format("Simulated experiment on {}: {} x {}, seed {}, {} ({})\n", r.assembly,
+                                counted(r.runs, "run"), counted(r.episodes, "episode"), r.seed, counted(r.constraints, "constraint"),
                                 r.constraints == 0 ? "no advice, the physics only" : "fully constrained");
   if (r.costed)
     out += fmt::format("expected time of the optimum under the advice: {}\n",

@@ -1,4 +1,6 @@
 #include "session.hpp"
+
+#include "heed/counted.hpp"
 #include "repl/questions.hpp"
 
 #include <fcntl.h>
@@ -107,7 +109,7 @@ std::string plan_when(const Session& s, const Snapshot& snap) {
     return fmt::format("{} after {} episode{}", buildable ? "valid" : "meets the advice", *snap.adapted_after,
                        *snap.adapted_after == 1 ? "" : "s");
   if (snap.plan.valid()) return buildable ? "valid, still settling" : "meets the advice, still settling";
-  if (snap.idle) return fmt::format("no valid plan after {} episodes", snap.episodes_since_advice);
+  if (snap.idle) return fmt::format("no valid plan after {}", counted(snap.episodes_since_advice, "episode"));
   return "still adapting";
 }
 
@@ -977,7 +979,7 @@ Reply Session::pace_command(const CommandCall& call, Reply r) {
     return command_error(call.raw, fmt::format(":pace needs 0 (full speed), or between {} and {:.0f} episodes per second, not '{}'", kMinPace, kMaxPace, call.arg));
   options.pace = v;
   trainer->set_pace(v);
-  r.text = v == 0 ? "training at full speed" : fmt::format("training at {} episodes per second", v);
+  r.text = v == 0 ? "training at full speed" : fmt::format("training at {} per second", counted(v, "episode"));
   r.json["pace"] = v;
   return r;
 }
