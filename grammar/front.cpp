@@ -383,29 +383,45 @@ void read_phrase_rules(Vocabulary& v) {
 }
 
 /// Phrasing examples in this assembly's words: a kind of several parts, and single parts.
+/// Candidates for the example hint, four slots ("the red pegs before the shaft", "start with
+/// a yellow faceplate", "the shaft then the lever", "the lever last"), a few each in the
+/// assembly's own words; Translator keeps the first of each slot that is understood and
+/// physically possible (issue 26, item 5: unchecked, they suggested refused sentences).
 void make_example_hint(Vocabulary& v, const Assembly& a) {
-  {
-    struct K {
-      std::string colour, name, plural;
-      std::size_t count = 0;
-    };
-    std::vector<K> ks;
-    for (const auto& p : a.parts) {
-      auto it = std::find_if(ks.begin(), ks.end(), [&](const K& k) { return k.colour == p.colour && k.name == p.name; });
-      if (it == ks.end()) ks.push_back({clean_phrase(p.colour), clean_phrase(p.name),
-                                        p.plural.empty() ? pluralise(clean_phrase(p.name)) : clean_phrase(p.plural), 1});
-      else ++it->count;
-    }
-    std::vector<const K*> singles, several;
-    for (const auto& k : ks) (k.count == 1 ? singles : several).push_back(&k);
-    const K* many = several.empty() ? &ks.front() : several.front();
-    const K* one = singles.empty() ? &ks.back() : singles.front();
-    const K* two = singles.size() > 1 ? singles[1] : &ks.back();
-    v.example_hint = fmt::format("say for example 'the {} {} before the {}', 'start with a {} {}', 'the {} then the {}' "
-                                 "or 'the {} last'",
-                                 many->colour, many->plural, one->name, many->colour, many->name, one->name, two->name,
-                                 two->name);
+  struct K {
+    std::string colour, name, plural;
+    std::size_t count = 0;
+  };
+  std::vector<K> ks;
+  for (const auto& p : a.parts) {
+    auto it = std::find_if(ks.begin(), ks.end(), [&](const K& k) { return k.colour == p.colour && k.name == p.name; });
+    if (it == ks.end()) ks.push_back({clean_phrase(p.colour), clean_phrase(p.name),
+                                      p.plural.empty() ? pluralise(clean_phrase(p.name)) : clean_phrase(p.plural), 1});
+    else ++it->count;
   }
+  constexpr std::size_t kPerSlot = 8;
+  auto article = [](const std::string& w) { return !w.empty() && std::string_view("aeio").find(w.front()) != std::string_view::npos ? "an" : "a"; };
+  auto& c = v.hint_candidates;
+  c.assign(4, {});
+  // One part by its name, or its colour and name where other kinds share the name ("the
+  // yellow block"); "" for a kind of several parts.
+  auto one_part = [&](const K& k) -> std::string {
+    if (k.count != 1) return {};
+    const bool unique = std::count_if(ks.begin(), ks.end(), [&](const K& o) { return o.name == k.name; }) == 1;
+    return unique ? "the " + k.name : fmt::format("the {} {}", k.colour, k.name);
+  };
+  for (const K& many : ks)
+    for (const K& one : ks)
+      if (&many != &one && !one_part(one).empty() && c[0].size() < kPerSlot)
+        c[0].push_back(fmt::format("the {} {} before {}", many.colour, many.count > 1 ? many.plural : many.name, one_part(one)));
+  for (const K& k : ks)
+    if (c[1].size() < kPerSlot) c[1].push_back(fmt::format("start with {} {} {}", article(k.colour), k.colour, k.name));
+  for (const K& one : ks)
+    for (const K& two : ks)
+      if (&one != &two && !one_part(one).empty() && !one_part(two).empty() && c[2].size() < kPerSlot)
+        c[2].push_back(fmt::format("{} then {}", one_part(one), one_part(two)));
+  for (auto k = ks.rbegin(); k != ks.rend(); ++k)
+    if (!one_part(*k).empty() && c[3].size() < kPerSlot) c[3].push_back(one_part(*k) + " last");
 }
 
 }  // namespace

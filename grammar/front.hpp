@@ -52,7 +52,8 @@ struct Vocabulary {
   std::unordered_set<std::string> closed_words;   ///< the grammar's closed classes: never read as inflections
   std::size_t part_count = 0;
   /// "say for example '...'", in this assembly's own words (for sentences not understood).
-  std::string example_hint;
+  std::string example_hint;  ///< "say for example '...'": set by Translator from the candidates it checked
+  std::vector<std::vector<std::string>> hint_candidates;  ///< per slot, in order of preference
   std::shared_ptr<const CompiledSymbols> symbols;
 };
 

@@ -402,7 +402,7 @@ Expected<Lexed> lex(std::string_view s, const Vocabulary& v) {
   }
   if (out.words.empty()) {
     Diagnostic d;
-    d.message = "empty sentence: give advice such as 'the red pegs before the shaft' or 'start with a yellow block'";
+    d.message = "empty sentence: " + v.example_hint;
     return d;
   }
   return out;

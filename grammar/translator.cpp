@@ -382,8 +382,32 @@ bool has_content(const Normalised& n, const Vocabulary& v) {
 }  // namespace
 }  // namespace grammar
 
-Translator::Translator(const Assembly& assembly)
-    : vocabulary_(std::make_shared<const grammar::Vocabulary>(grammar::make_vocabulary(assembly))) {}
+namespace {
+/// "say for example 'A', 'B' or 'C'": of each slot the first candidate this translator
+/// understands and an empty knowledge base accepts (so the physics allows it).
+std::string checked_hint(const Translator& t, const Assembly& a, const std::vector<std::vector<std::string>>& slots) {
+  std::vector<std::string> chosen;
+  for (const auto& slot : slots)
+    for (const auto& sentence : slot) {
+      KnowledgeBase kb(a);
+      const AdviceOutcome o = give_advice(t, kb, sentence);
+      if (o.ok() && o.left_out_ids.empty() && !o.added.added.empty()) {  // all of it, and something new
+        chosen.push_back(fmt::format("'{}'", sentence));
+        break;
+      }
+    }
+  if (chosen.empty()) return "say which part should come before which, as in 'the PART before the PART'";
+  std::string hint = "say for example " + chosen.front();
+  for (std::size_t i = 1; i < chosen.size(); ++i) hint += (i + 1 == chosen.size() ? " or " : ", ") + chosen[i];
+  return hint;
+}
+}  // namespace
+
+Translator::Translator(const Assembly& assembly) {
+  auto v = std::make_shared<grammar::Vocabulary>(grammar::make_vocabulary(assembly));
+  vocabulary_ = v;
+  v->example_hint = checked_hint(*this, assembly, v->hint_candidates);  // with this vocabulary: it is ours
+}
 Translator::~Translator() = default;
 Translator::Translator(const Translator&) = default;
 const std::vector<std::string>& Translator::known_words() const { return vocabulary_->known_words; }

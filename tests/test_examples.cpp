@@ -37,7 +37,7 @@ std::set<std::string> vocabulary(const Assembly& a) {
 
 /// The words of the examples that are not grammar words.
 std::set<std::string> content_words(const std::vector<std::string>& examples) {
-  static const std::set<std::string> grammar = {"the", "a", "before", "start", "with", "last", "don't", "place",
+  static const std::set<std::string> grammar = {"the", "a", "an", "before", "start", "with", "last", "don't", "place",
                                                 "preferably", "put"};
   std::set<std::string> w;
   for (const auto& e : examples) {
@@ -93,6 +93,31 @@ TEST(Examples, AGeneratedAssembly) {
   expect_usable(*g, ex);
   EXPECT_EQ(ex, (std::vector<std::string>{"The red pegs before the shaft.", "Start with a red peg.", "The gear last.",
                                             "Don't place the gear before the shaft.", "Preferably put the shaft before the peg."}));
+}
+
+// Issue 26, item 5: a file with an oak side panel was told "start with a oak side panel".
+TEST(Examples, TheArticleFitsTheColour) {
+  auto a = parse_assembly(R"(
+[[part]]
+id = "panel"
+colour = "oak"
+name = "side panel"
+[[part]]
+id = "shelf"
+colour = "white"
+name = "shelf"
+[[part]]
+id = "top"
+colour = "oak"
+name = "top board"
+[physical]
+precedence = [["panel", "top"]]
+)", "test");
+  ASSERT_TRUE(a) << format_as(a.error());
+  const auto ex = example_sentences(*a, Translator(*a));
+  expect_usable(*a, ex);
+  EXPECT_NE(std::find(ex.begin(), ex.end(), "Start with an oak side panel."), ex.end()) << ::testing::PrintToString(ex);
+  for (const auto& e : ex) EXPECT_EQ(e.find(" a oak"), std::string::npos) << e;
 }
 
 TEST(Examples, ALargeGeneratedAssemblyStaysQuickAndUsable) {

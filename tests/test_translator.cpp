@@ -527,6 +527,42 @@ TEST(Dialogue, ACorrectionWithNothingToTakeBackSaysItsNewAdvice) {
 }
 
 // Class 2: edges said other ways.
+// Issue 26, item 5: the sentences an error suggests are accepted on the loaded assembly (the
+// hint used to suggest 'the spacer last', which the physics refuses, and 'the block then the
+// block' on the pyramid), with the article the colour needs.
+TEST(Hints, EverySuggestedSentenceIsAcceptedOnItsAssembly) {
+  for (const std::string& name : builtin_assembly_names()) {
+    const Assembly a = test::builtin(name);
+    const Translator t(a);
+    KnowledgeBase none(a);
+    const Translation r = t.translate("the of before", none);
+    ASSERT_TRUE(r.error) << name;
+    const std::string& m = r.error->message;
+    const auto at = m.find("say for example ");
+    ASSERT_NE(at, std::string::npos) << name << ": " << m;
+    std::vector<std::string> said;
+    for (std::size_t q = m.find('\'', at); q != std::string::npos; q = m.find('\'', q + 1)) {
+      const std::size_t end = m.find('\'', q + 1);
+      ASSERT_NE(end, std::string::npos) << m;
+      said.push_back(m.substr(q + 1, end - q - 1));
+      q = end;
+    }
+    EXPECT_GE(said.size(), 2U) << name << ": " << m;
+    for (const auto& sentence : said) {
+      KnowledgeBase kb(a);
+      const AdviceOutcome o = give_advice(t, kb, sentence);
+      EXPECT_TRUE(o.ok()) << name << ": '" << sentence << "': " << o.message();
+      EXPECT_TRUE(o.left_out_ids.empty()) << name << ": '" << sentence << "'";
+      for (const char* wrong : {" a a", " a e", " a i", " a o"}) EXPECT_EQ(sentence.find(wrong), std::string::npos) << sentence;
+    }
+  }
+  // The empty line's hint is the assembly's too.
+  const Assembly pyramid = test::builtin("pyramid");
+  const Translation empty = Translator(pyramid).translate("   ", KnowledgeBase(pyramid));
+  ASSERT_TRUE(empty.error);
+  EXPECT_EQ(empty.error->message.find("shaft"), std::string::npos) << empty.error->message;
+}
+
 TEST(Edges, SaidOtherWays) {
   for (const auto& [assembly, sentence, predicate] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"wheel-hub", "nothing may precede the knuckle", "first"},
