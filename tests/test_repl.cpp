@@ -184,6 +184,23 @@ TEST(Repl, JsonFieldsAreWhatTheDocsSay) {
   EXPECT_EQ(lines[3]["notes"][0], lines[3]["note"]);
 }
 
+// Issue 26, item 20: :redo gives again what :undo took back, as new advice; new advice in
+// between leaves nothing to redo.
+TEST(Repl, RedoGivesAgainWhatUndoTookBack) {
+  auto r = run_heed({"--json"}, "the spacer before the lever\nthe shaft before the spacer\n:undo\n:undo\n:redo\n:redo\n:redo\n");
+  const auto lines = json_lines(r.out);
+  ASSERT_EQ(lines.size(), 7U) << r.out;
+  EXPECT_TRUE(lines[4]["ok"].get<bool>()) << lines[4];
+  EXPECT_EQ(lines[4]["redone"], "the spacer before the lever");
+  EXPECT_EQ(lines[4]["advice_id"], 3);
+  EXPECT_EQ(lines[5]["redone"], "the shaft before the spacer");
+  EXPECT_EQ(lines[5]["sequences"], lines[1]["sequences"]) << "both are in force again";
+  EXPECT_FALSE(lines[6]["ok"].get<bool>());
+  EXPECT_NE(lines[6]["error"].get<std::string>().find("there is nothing to redo"), std::string::npos) << lines[6];
+  auto after = run_heed({}, "the spacer before the lever\n:undo\nthe shaft before the lever\n:redo\n");
+  EXPECT_NE(after.err.find("there is nothing to redo"), std::string::npos) << after.err;
+}
+
 // A seeded soak of random hard and soft advice: after every accepted line the trainer reaches a
 // valid plan and converges, whichever soft wishes could not be met.
 TEST(Repl, RandomHardAndSoftAdviceAlwaysConverges) {

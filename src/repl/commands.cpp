@@ -21,6 +21,7 @@ constexpr Command kCommands[] = {
     {"status", {}, ":status", "training statistics", Takes::Nothing, &Session::status_command},
     {"advice", {}, ":advice", "the accepted advice, numbered", Takes::Nothing, &Session::advice_command},
     {"undo", {}, ":undo [N]", "retract the last advice", Takes::Optional, &Session::undo_command},
+    {"redo", {}, ":redo", "give again what :undo took", Takes::Nothing, &Session::redo_command},
     {"forget", {}, ":forget N", "retract advice N", Takes::Required, &Session::forget_command},
     {"why", {}, ":why PART", "what places PART there", Takes::Required, &Session::why_command},
     {"graph", {}, ":graph [FILE]", "the precedence graph (FILE: .dot, .svg, .png)", Takes::Optional,

@@ -551,6 +551,7 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
       }
   }
   dialogue->accepted(outcome.translation);
+  undone.clear();  // new advice: what :undo took back is no longer "the last" to redo
   ticket = trainer->advise(kb->steering());
   const auto snap = settle();
   std::string text = outcome.message();
@@ -739,7 +740,24 @@ Reply Session::undo_command(const CommandCall& call, Reply r) {
   if (!call.arg.empty()) return forget_command(call, std::move(r));
   auto act = kb->active();
   if (act.empty()) return command_error(call.raw, "there is no advice to undo");
-  return retract_command(call, std::move(r), act.back()->id);
+  const std::string text = act.back()->text;
+  Reply done = retract_command(call, std::move(r), act.back()->id);
+  if (done.ok) undone.push_back(text);
+  return done;
+}
+
+// :redo: says again, as new advice, what the last :undo took back (so a database records it
+// as any advice, and a contradiction with advice given since is refused as any would be).
+Reply Session::redo_command(const CommandCall& call, Reply /*r*/) {
+  if (undone.empty()) return command_error(call.raw, "there is nothing to redo (:redo gives again what :undo took back)");
+  std::vector<std::string> rest = undone;
+  const std::string text = rest.back();
+  rest.pop_back();
+  Reply again = handle_sentence(call.raw, text);
+  undone = again.ok ? rest : std::vector<std::string>(undone);  // refused: still there to redo later
+  if (again.ok) again.text = fmt::format("redone: \"{}\"\n{}", text, again.text);
+  again.json["redone"] = text;
+  return again;
 }
 
 // :forget N: retracts advice N (the numbers :advice shows).
@@ -872,6 +890,7 @@ Reply Session::graph_command(const CommandCall& call, Reply r) {
 
 // :reset: forgets all advice and starts a new agent (recorded first when there is a database).
 Reply Session::reset_command(const CommandCall& call, Reply r) {
+  undone.clear();
   // Stopped first: its last checkpoint goes in before the session is emptied. The learner
   // is kept until the reset is recorded: a reset that fails goes on training it.
   auto learner = trainer->take_learner();
@@ -918,6 +937,7 @@ Reply Session::save_command(const CommandCall& call, Reply r) {
 
 // :load FILE: replaces the session by the one stored in FILE (same assembly).
 Reply Session::load_command(const CommandCall& call, Reply r) {
+  undone.clear();
   if (call.arg.empty()) return command_error(call.raw, ":load needs the name of a session file, e.g. :load monday.heed");
   auto in = store::Database::open(call.arg, store::Mode::ReadOnly, &assembly);
   if (!in) return command_error(call.raw, format_as(in.error()));

@@ -92,6 +92,8 @@ struct Session {
   std::uint64_t ticket = 0;  ///< last advice ticket sent to the trainer
   bool interactive = false;
   bool resumed = false;  ///< the session was read from an existing --db file
+  /// What :undo took back, most recent last, for :redo; new advice, :reset and :load clear it.
+  std::vector<std::string> undone;
   /// How long an answer waits for the trainer to settle (converged, or its budget spent). On
   /// a terminal briefly: the plan is shown as it is then. Piped, the answer must depend on
   /// the input and the seed only, so this is merely a guard against a trainer that never
@@ -150,6 +152,8 @@ struct Session {
   Reply status_command(const CommandCall& call, Reply r);
   Reply advice_command(const CommandCall& call, Reply r);
   Reply undo_command(const CommandCall& call, Reply r);
+  /// :redo: the advice the last :undo took back, given again (as new advice, numbered anew).
+  Reply redo_command(const CommandCall& call, Reply r);
   Reply forget_command(const CommandCall& call, Reply r);
   Reply why_command(const CommandCall& call, Reply r);
   Reply count_command(const CommandCall& call, Reply r);
