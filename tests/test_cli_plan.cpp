@@ -107,6 +107,26 @@ std::vector<std::string> files_in(const std::string& dir) {
   return v;
 }
 
+// Issue 26, item 20: a session written as a replay transcript, which heed replay reads.
+TEST(PlanCli, ExportWritesATranscriptThatReplayReads) {
+  TempDir dir;
+  const auto db = dir.file("s.heed");
+  ASSERT_EQ(run_heed({"--db", db, "--json"}, "Start with one yellow block\nthe spacer before the lever\n:undo\nEnd with a yellow block\n").status, 0);
+  auto t = run_heed({"export", "--db", db, "--transcript"});
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_NE(t.out.find("# Replay with: heed replay FILE --assembly cranfield\n"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("# advice 2 was retracted and is left out: the spacer before the lever\n"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find(": Start with one yellow block\n"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find(": End with a yellow block\n"), std::string::npos) << t.out;
+  const auto file = dir.file("t.txt");
+  std::ofstream(file) << t.out;
+  auto r = run_heed({"replay", file, "--json", "--runs", "2", "--episodes", "400"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["sentences"].size(), 2U) << r.out;
+  EXPECT_EQ(run_heed({"export", "--db", db}).status, 2) << "one form must be named";
+  EXPECT_EQ(run_heed({"export", "--db", db, "--json", "--transcript"}).status, 2);
+}
+
 TEST(PlanCli, ReadingCommandsLeaveNoWalOrShmFiles) {
   // Reading must not leave s.heed-wal and s.heed-shm behind (they once did).
   TempDir dir;

@@ -1,8 +1,11 @@
 // heed export --db FILE --json: the advice history and the current greedy plan of a stored
-// session, for other tools.
+// session, for other tools. --transcript: the advice in force as a replay transcript
+// (`episode: sentence`, docs/experiments.md), so that a session can be learned again over
+// many seeded runs with heed replay.
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "stored_session.hpp"
@@ -14,15 +17,42 @@ namespace {
 struct ExportOptions {
   std::string db;
   bool json = false;
+  bool transcript = false;
 };
 
+/// The advice in force, in the order given, at the episodes it was given (retracted advice
+/// is left out and said so in a comment: a transcript has no retractions).
+void print_transcript(const ExportOptions& o, const StoredSession& s, Io& io) {
+  const Assembly& a = s.db->assembly();
+  fmt::print(io.out, "# The advice of the session {} on {}, as a transcript.\n", o.db, a.name);
+  fmt::print(io.out, "# Each line: the training episode at which the sentence was given, a colon, the sentence.\n");
+  const auto names = builtin_assembly_names();
+  const bool builtin = std::find(names.begin(), names.end(), a.name) != names.end() &&
+                       to_toml(*load_assembly(a.name)) == to_toml(a);
+  const std::string spec = builtin ? a.name : "FILE.toml (the assembly file this session was made with)";
+  fmt::print(io.out, "# Replay with: heed replay FILE --assembly {}\n", spec);
+  std::int64_t last = 0;
+  for (const auto& adv : s.kb->history()) {
+    if (adv.retracted) {
+      fmt::print(io.out, "# advice {} was retracted and is left out: {}\n", adv.id, adv.text);
+      continue;
+    }
+    last = std::max(last, adv.episode);  // non-decreasing, as heed replay requires
+    fmt::print(io.out, "{}: {}\n", last, adv.text);
+  }
+}
+
 int run_export(const ExportOptions& o, Io& io) {
-  if (!o.json) {
-    fmt::print(io.err, "heed export: only --json is supported: heed export --db FILE --json\n");
+  if (o.json == o.transcript) {
+    fmt::print(io.err, "heed export: say which form: heed export --db FILE --json, or --transcript\n");
     return 2;
   }
   auto s = read_stored_session(o.db, io, "export");
   if (!s) return 2;
+  if (o.transcript) {
+    print_transcript(o, *s, io);
+    return 0;
+  }
   const Assembly& a = s->db->assembly();
   nlohmann::json j;
   j["db"] = o.db;
@@ -63,7 +93,9 @@ int run_export(const ExportOptions& o, Io& io) {
 Runner register_export(CLI::App& app) {
   auto o = std::make_shared<ExportOptions>();
   app.add_option("--db", o->db, "The session database (heed --db FILE writes it)")->required();
-  app.add_flag("--json", o->json, "Print one JSON object: advice, plan, actions, violations (required)");
+  app.add_flag("--json", o->json, "Print one JSON object: advice, plan, actions, violations");
+  app.add_flag("--transcript", o->transcript,
+               "Print the advice in force as a replay transcript (episode: sentence), for heed replay");
   return [o](Io& io) { return run_export(*o, io); };
 }
 
