@@ -30,6 +30,21 @@ TEST(Cli, InfoShowsTheCollectiveNames) {
   EXPECT_TRUE(nlohmann::json::parse(run_heed({"info", "--json"}).out)["groups"].empty());
 }
 
+// Issue 26, item 20: heed info shows the cost model (tools, feeders, failure rates) and the
+// fastest valid sequence; none of it without costs.
+TEST(Cli, InfoShowsTheCostModel) {
+  auto r = test::run_heed({"info", "--assembly", "cranfield-cell"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  test::expect_golden("info_cranfield_cell.txt", r.out);
+  auto j = nlohmann::json::parse(test::run_heed({"info", "--assembly", "cranfield-cell", "--json"}).out);
+  EXPECT_NEAR(j["costs"]["optimum_seconds"].get<double>(), 98.5, 0.05) << j["costs"];
+  EXPECT_EQ(j["costs"]["parts"].size(), 9U);
+  EXPECT_EQ(j["costs"]["parts"][0]["tool"], "vacuum");
+  EXPECT_DOUBLE_EQ(j["costs"]["parts"][2]["failure"].get<double>(), 0.1);
+  EXPECT_FALSE(nlohmann::json::parse(test::run_heed({"info", "--json"}).out).contains("costs"));
+  EXPECT_EQ(test::run_heed({"info"}).out.find("Costs:"), std::string::npos);
+}
+
 TEST(Cli, InfoJson) {
   auto r = run_heed({"info", "--json", "--assembly", "pyramid"});
   ASSERT_EQ(r.status, 0) << r.err;

@@ -7,7 +7,9 @@
 #include "common.hpp"
 #include "heed/constraints.hpp"
 #include "heed/count_json.hpp"
+#include "heed/costs.hpp"
 #include "heed/counting.hpp"
+#include "heed/learn/hyperparameters.hpp"
 
 namespace heed::cli {
 
@@ -17,6 +19,50 @@ struct InfoOptions {
   std::string assembly;
   bool json = false;
 };
+
+/// The cost model (issue 26, item 20): the figures, each part's tool, feeder and failure rate,
+/// and the exact optimum with no advice. Nothing without a [costs] table.
+struct CostFacts {
+  std::string text;
+  nlohmann::json json;
+};
+CostFacts cost_facts(const Assembly& a) {
+  CostFacts f;
+  if (!a.costs.present) return f;
+  const Costs& c = a.costs;
+  std::vector<std::string> durations;
+  nlohmann::json jd;
+  for (Action act : kAllActions) {
+    durations.push_back(fmt::format("{} {:g} s", to_string(act), c.duration[static_cast<std::size_t>(act)]));
+    jd[std::string(to_string(act))] = c.duration[static_cast<std::size_t>(act)];
+  }
+  f.text = fmt::format("\nCosts: {}; tool change {:g} s; travel {:g} m/s from home ({:g}, {:g}); noise {:g}%\n",
+                       fmt::join(durations, ", "), c.tool_change, c.speed, c.home[0], c.home[1], 100.0 * c.noise);
+  nlohmann::json parts = nlohmann::json::array();
+  std::size_t w = 0;
+  for (const auto& p : a.parts) w = std::max(w, p.id.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const PartCost& pc = c.parts[i];
+    const std::string tool = pc.tool < c.tools.size() && !c.tools[pc.tool].empty() ? c.tools[pc.tool] : "default tool";
+    const std::string feeder = fmt::format("feeder ({:g}, {:g})", pc.feeder[0], pc.feeder[1]);
+    f.text += fmt::format("  {:<{}}  {:<16}  {:<20}  fails {:g}%\n", a.parts[i].id, w, tool, feeder, 100.0 * pc.failure);
+    parts.push_back({{"id", a.parts[i].id}, {"tool", tool}, {"feeder", {pc.feeder[0], pc.feeder[1]}}, {"failure", pc.failure}});
+  }
+  const KnowledgeBase none(a);
+  OptimumOptions o;
+  o.weight = learn::Hyperparameters{}.weight;
+  const Optimum best = optimal_sequence(CostModel(a), none, o);
+  std::vector<std::string_view> ids;
+  for (PartIndex t : best.sequence) ids.push_back(a.parts[t].id);
+  f.text += best.exact() ? fmt::format("Fastest valid sequence without advice: {:.1f} s: {}\n", best.seconds, fmt::join(ids, ", "))
+                         : std::string("Fastest valid sequence: beyond the optimum's work budget\n");
+  f.json = {{"durations", jd},          {"tool_change", c.tool_change},
+            {"speed", c.speed},         {"home", {c.home[0], c.home[1]}},
+            {"noise", c.noise},         {"parts", parts},
+            {"optimum_seconds", best.exact() ? nlohmann::json(best.seconds) : nlohmann::json(nullptr)},
+            {"optimum_plan", ids}};
+  return f;
+}
 
 int run_info(const InfoOptions& o, Io& io) {
   auto loaded = load_or_report(o.assembly, io);
@@ -54,6 +100,7 @@ int run_info(const InfoOptions& o, Io& io) {
     j["reference"] = nlohmann::json::array();
     for (auto i : a.reference) j["reference"].push_back(a.parts[i].id);
     put_count(j, "sequences", count);
+    if (a.costs.present) j["costs"] = cost_facts(a).json;
     io.out << j.dump() << '\n';
     return 0;
   }
@@ -104,6 +151,7 @@ int run_info(const InfoOptions& o, Io& io) {
     fmt::print(io.out, "\nReference sequence: {}\n", fmt::join(ids, ", "));
   }
   fmt::print(io.out, "\nPhysically valid sequences: {}\n", count.text());
+  io.out << cost_facts(a).text;
   return 0;
 }
 
