@@ -275,6 +275,8 @@ TEST(ReplDb, ASecondReplOnTheSameFileIsRefused) {
     auto second = run_heed({"--db", db, "--json"}, "Blue before green.\n");
     EXPECT_EQ(second.status, 2) << "resumed " << resumed << ": " << second.out;
     EXPECT_NE(second.err.find(db + ": another heed is already writing this session"), std::string::npos) << second.err;
+    // Issue 26, item 18: what holds it is named (it used to say "a REPL", also for heed serve).
+    EXPECT_NE(second.err.find("(it is heed --db " + db + " --json (process "), std::string::npos) << second.err;
     EXPECT_EQ(run_heed({"plan", "--db", db, "--json"}).status, 0);
     EXPECT_EQ(run_heed({"export", "--db", db, "--json"}).status, 0);
     EXPECT_EQ(first.close_and_wait(static_cast<int>(test::kChildDeadline.count())), 0) << first.err();
@@ -358,8 +360,8 @@ TEST(ReplDb, AFailedCreationLeavesNothingBehind) {
 // "cannot migrate the schema", no "empty SQLite database".
 TEST(ReplDb, ThreeReplsStartedAtOnceGetASessionOrTheDocumentedMessage) {
   TempDir dir;
-  const std::string busy = ": another heed is already writing this session (a REPL with --db on the same file): close "
-                           "it first, or use another file; heed plan and heed export can read it meanwhile\n";
+  const std::string busy = ": another heed is already writing this session (";
+  const std::string rest = "): close it first, or use another file; heed plan and heed export can read it meanwhile\n";
   int refused = 0;
   for (int round = 0; round < 20; ++round) {
     const auto db = dir.file(fmt::format("s{}.heed", round));
@@ -380,7 +382,8 @@ TEST(ReplDb, ThreeReplsStartedAtOnceGetASessionOrTheDocumentedMessage) {
       } else {
         ++refused;
         EXPECT_EQ(r.status, 2) << r.err;
-        EXPECT_EQ(r.err, "heed: " + db + busy) << "round " << round;
+        EXPECT_EQ(r.err.rfind("heed: " + db + busy, 0), 0U) << "round " << round << ": " << r.err;
+        EXPECT_TRUE(r.err.ends_with(rest)) << "round " << round << ": " << r.err;
       }
     }
     EXPECT_GE(working, 1) << "round " << round;

@@ -215,6 +215,34 @@ Reply command_error(const std::string& input, const std::string& message) {
 
 }  // namespace
 
+namespace {
+/// Which process holds `path` open, as its command line: "heed serve --db s.heed (process
+/// 1234)", found in /proc (the processes of this user); nullopt when none can be seen.
+std::optional<std::string> holder_of(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path target = fs::canonical(path, ec);
+  if (ec) return std::nullopt;
+  const std::string self = std::to_string(::getpid());
+  for (const auto& proc : fs::directory_iterator("/proc", ec)) {
+    const std::string pid = proc.path().filename().string();
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid == self) continue;
+    std::error_code fe;
+    for (const auto& fd : fs::directory_iterator(proc.path() / "fd", fe)) {
+      std::error_code le;
+      if (fs::read_symlink(fd.path(), le) != target || le) continue;
+      std::ifstream in(proc.path() / "cmdline", std::ios::binary);
+      std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+      while (!cmd.empty() && cmd.back() == ' ') cmd.pop_back();
+      if (const auto slash = cmd.rfind('/', cmd.find(' ')); slash != std::string::npos) cmd.erase(0, slash + 1);
+      return fmt::format("{} (process {})", cmd.empty() ? std::string("a program") : cmd, pid);
+    }
+  }
+  return std::nullopt;
+}
+}  // namespace
+
 Expected<SessionFileLock> SessionFileLock::acquire(const std::string& path) {
   // A few rounds: the file can vanish between the attempts (a creation that failed removes
   // the file it made, and a process that opened it meanwhile must lock the new one).
@@ -229,9 +257,11 @@ Expected<SessionFileLock> SessionFileLock::acquire(const std::string& path) {
     if (::flock(l.fd_, LOCK_EX | LOCK_NB) != 0) {
       if (errno == EWOULDBLOCK) {
         l.made_ = false;  // the other heed has it now: never remove it
+        const auto holder = holder_of(path);
         return Diagnostic{path, 0, 0,
-                          "another heed is already writing this session (a REPL with --db on the same file): close it "
-                          "first, or use another file; heed plan and heed export can read it meanwhile"};
+                          fmt::format("another heed is already writing this session ({}): close it first, or use "
+                                      "another file; heed plan and heed export can read it meanwhile",
+                                      holder ? "it is " + *holder : std::string("a REPL or heed serve with --db on the same file"))};
       }
       return Diagnostic{path, 0, 0, fmt::format("cannot lock the session file: {}", std::strerror(errno))};
     }
