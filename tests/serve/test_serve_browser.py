@@ -9,6 +9,7 @@ same state and its forget reaches the first tab live; a reload shows the current
 Writes web-start.png, web-error.png and web-participant2.png (1280x800) into DIR.
 Every wait waits for a condition, with a deadline (harness.DEADLINE).
 """
+import json
 import os
 import shutil
 import struct
@@ -193,6 +194,15 @@ def main(heed, args):
         check("grasp" in driver.find_element(By.CSS_SELECTOR, "#plan-tiles .tile .actions").text.lower(), "the actions' names")
         driver.find_element(By.ID, "show-physical").click()
         wait(driver, lambda d: "physical=1" in graph_loaded(d), "the graph with the physical precedence")
+
+        # Issue 26, item 20: the plan (JSON) and the graph (SVG) can be downloaded.
+        check("physical=1" in driver.find_element(By.ID, "download-graph").get_attribute("href"),
+              "the graph's download is the drawing shown")
+        plan_json = js(driver, "return document.getElementById('download-plan').dataset.content")
+        check(js(driver, "return document.getElementById('download-plan').href").startswith("blob:"), "the plan's download")
+        plan = json.loads(plan_json)
+        check(plan["plan"] == tiles(driver) and plan["valid"] in (True, False) and "actions" in plan,
+              f"the plan's download is the plan shown: {plan_json[:200]}")
 
         # A second tab: the same state; its forget reaches the first tab live.
         first = driver.current_window_handle

@@ -78,7 +78,24 @@ function renderStatus() {
 }
 
 // ---- the plan ----
+// The plan as the robot would run it, for the download button: what heed plan --json says.
+function planDownload(s) {
+  const t = s.trainer, plan = t.plan;
+  const json = JSON.stringify({
+    assembly: s.assembly.name, episodes: t.episodes, plan: plan.parts,
+    actions: plan.actions.map(([part, action]) => ({ part, action })),
+    violations: plan.violations, violated: plan.violated, physics_broken: plan.physics_broken || [],
+    complete: plan.complete, valid: plan.valid,
+  }, null, 2);
+  const link = $('download-plan');
+  if (page.planUrl) URL.revokeObjectURL(page.planUrl);
+  page.planUrl = URL.createObjectURL(new Blob([json + '\n'], { type: 'application/json' }));
+  link.href = page.planUrl;
+  link.dataset.content = json;  // what the file holds (the page's policy lets no script read a blob)
+}
+
 function renderPlan(s) {
+  planDownload(s);
   const a = s.assembly, t = s.trainer, plan = t.plan;
   const byId = new Map(a.parts.map((p) => [p.id, p]));
   const actions = new Map();
@@ -128,6 +145,7 @@ function renderGraph(s) {
   const src = `/api/graph.svg?physical=${physical}&v=${s.graph_version}`;
   if (src === page.graphSrc) return;
   page.graphSrc = src;
+  $('download-graph').href = src;  // the same drawing, saved as a file
   const img = $('graph');
   img.dataset.loaded = '';
   img.src = src;
