@@ -193,5 +193,31 @@ TEST(Terminal, AResumedSessionsBannerGivesTheAssemblysCountAndSaysItResumed) {
   EXPECT_EQ(t.wait_exit(), 0);
 }
 
+// Issue 26, item 6: Ctrl-C after editing a recalled history line emptied that entry, in
+// memory and in the history file.
+TEST(Terminal, CtrlCOnAnEditedHistoryLineKeepsTheEntry) {
+  test::TempDir state;
+  Pty t(state.path());
+  ASSERT_TRUE(t.wait_prompt()) << t.screen();
+  ASSERT_TRUE(t.type("the spacer before the lever\r"));
+  ASSERT_TRUE(t.wait_after("sequences left", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.wait_prompt()) << t.screen();
+  ASSERT_TRUE(t.type("\x1b[A"));  // Up: the line again
+  ASSERT_TRUE(t.wait_after("the spacer before the lever", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.type("\x7f\x7f\x7f\x7f\x7fshaft"));  // edited: "... the shaft"
+  ASSERT_TRUE(t.wait_after("shaft", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.type("\x03"));  // Ctrl-C
+  ASSERT_TRUE(t.wait_after("^C", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.type("\x1b[A"));  // Up again: the entry as it was
+  ASSERT_TRUE(t.wait_after("the spacer before the lever", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.type("\r"));
+  ASSERT_TRUE(t.wait_after("(1 already known)", t.last_match())) << t.screen();
+  ASSERT_TRUE(t.wait_prompt()) << t.screen();
+  ASSERT_TRUE(t.type("\x04"));
+  EXPECT_EQ(t.wait_exit(), 0);
+  const std::string history = test::read_file(state.file("heed/history"));
+  EXPECT_EQ(history, "the spacer before the lever\nthe spacer before the lever\n") << history;
+}
+
 }  // namespace
 }  // namespace heed

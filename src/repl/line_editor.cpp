@@ -128,7 +128,12 @@ std::optional<std::string> LineEditor::read_line(const std::function<std::string
     if (fds[2].revents & POLLIN) {  // Ctrl-C: clear the line
       char buf[64];
       [[maybe_unused]] auto r = read(g_sigint_pipe[0], buf, sizeof buf);
-      rl_replace_line("", 0);
+      // A recalled history line that was edited gets its own text back (readline edits the
+      // entry in place), then the line is a new, empty one at the end of the history.
+      rl_revert_line(1, 0);
+      rl_free_line_state();
+      history_set_pos(history_length);
+      rl_replace_line("", 1);
       rl_point = rl_end = 0;
       std::fputs("^C\n", rl_outstream ? rl_outstream : stdout);
       rl_on_new_line();
