@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <regex>
+#include <map>
 
 #include "support/test_support.hpp"
 
@@ -120,6 +122,24 @@ TEST(Replay, TwoSentencesAtTheSameEpisodeAreTakenAsOne) {
   auto text = test::run_heed({"replay", t, "--runs", "3", "--episodes", "60"});
   EXPECT_NE(text.out.find("with the next"), std::string::npos) << text.out;
   EXPECT_EQ(text.out.find("never"), std::string::npos) << text.out;
+}
+
+// Issue 26, item 17: the two panels' x axes did not line up, and the axis of a 303-episode
+// replay ran to 350. Both now span the replay's episodes, with the same ticks at the same place.
+TEST(Replay, ThePlotsPanelsShareTheirEpisodeAxis) {
+  test::TempDir dir;
+  const std::string svg = dir.file("r.svg");
+  auto r = test::run_heed({"replay", test::source_path("assemblies/transcripts/cranfield-participant2.txt"), "--runs",
+                           "2", "--episodes", "303", "--plot", svg});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = test::read_file(svg);
+  const std::regex tick(R"re(translate\(([\d.]+),([\d.]+)\)"[^>]*text-anchor="middle">\s*<text><tspan[^>]*>\s*(\d+)</tspan>)re");
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> panels;  // y -> (label, x)
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), tick); it != std::sregex_iterator(); ++it)
+    panels[(*it)[2]].emplace_back((*it)[3], (*it)[1]);
+  ASSERT_EQ(panels.size(), 2U) << "two panels with an episode axis each";
+  EXPECT_EQ(panels.begin()->second, panels.rbegin()->second) << "the same ticks at the same x";
+  for (const auto& [label, x] : panels.begin()->second) EXPECT_LE(std::stoi(label), 302) << "past the last episode";
 }
 
 TEST(Replay, ResultsDoNotDependOnTheThreadCount) {

@@ -54,6 +54,9 @@ std::string gnuplot_script(const learn::ScheduleResult& r, const std::string& ti
   s += "EOD\n";
   for (const auto& a : r.advice)
     s += fmt::format("set arrow from {0},graph 0 to {0},graph 1 nohead dashtype 2 linecolor rgb '#2ca02c'\n", a.episode);
+  // Both panels share the x axis: the same range (the replay's episodes, not gnuplot's next
+  // round number) and the same margins, so that an episode is at the same place in both.
+  s += fmt::format("set xrange [0:{}]\nset lmargin 10\nset rmargin 3\n", r.violations_mean.empty() ? 1 : r.violations_mean.size() - 1);
   s += fmt::format(R"(set multiplot layout 2,1 title {}
 set grid
 set xlabel 'episode'
