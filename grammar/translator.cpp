@@ -20,9 +20,16 @@ namespace heed {
 namespace grammar {
 namespace {
 
+/// Display cells (code points) of the original words behind text[begin, end): the caret line
+/// underlines what was said, not the words the grammar dropped after it ("it goes before":
+/// 'it', not "it goes ").
 int width_of(const Normalised& n, std::size_t begin, std::size_t end) {
   if (end <= begin) return 1;
-  return std::max(1, n.column_at(end) - n.column_at(begin));
+  std::string said = n.original_slice(begin, end);
+  while (!said.empty() && said.back() == ' ') said.pop_back();
+  int cells = 0;
+  for (unsigned char c : said) cells += (c & 0xC0) != 0x80 ? 1 : 0;
+  return std::max(1, cells);
 }
 
 bool one_of(std::string_view w, std::initializer_list<std::string_view> set) {

@@ -61,6 +61,8 @@ TEST(Transcript, ASentenceThatFailsPointsIntoTheFile) {
   ASSERT_FALSE(p);
   EXPECT_EQ(p.error().line, 2);
   EXPECT_EQ(p.error().column, 15);  // "10: " + "Place the " puts 'magenta' at column 15
+  // One column, the file's (issue 26, item 15: "2:15: unknown word 'magenta' at column 11").
+  EXPECT_NE(p.error().message.find("unknown word 'magenta' at column 15"), std::string::npos) << p.error().message;
   EXPECT_NE(p.error().message.find("purple"), std::string::npos) << p.error().message;
 }
 

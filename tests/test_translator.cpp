@@ -563,6 +563,23 @@ TEST(Hints, EverySuggestedSentenceIsAcceptedOnItsAssembly) {
   EXPECT_EQ(empty.error->message.find("shaft"), std::string::npos) << empty.error->message;
 }
 
+// Issue 26, item 15: a caret line underlines what was said: "it", not "it goes "; a line
+// not understood at all is underlined whole, not at its first word.
+TEST(Hints, CaretsUnderlineWhatWasSaid) {
+  const Assembly a = test::builtin("cranfield");
+  const Translator t(a);
+  const KnowledgeBase kb(a);
+  const auto it = t.translate("it goes before the lever", kb);
+  ASSERT_TRUE(it.error);
+  EXPECT_EQ(it.error->column, 1);
+  EXPECT_TRUE(it.error->message.ends_with("\n  it goes before the lever\n  ^^")) << it.error->message;
+  const auto none = t.translate("the order of the shaft and the lever", kb);
+  ASSERT_TRUE(none.error);
+  EXPECT_NE(none.error->message.find("\n  the order of the shaft and the lever\n  " + std::string(36, '^')),
+            std::string::npos)
+      << none.error->message;
+}
+
 TEST(Edges, SaidOtherWays) {
   for (const auto& [assembly, sentence, predicate] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"wheel-hub", "nothing may precede the knuckle", "first"},

@@ -58,9 +58,17 @@ Expected<PreparedReplay> prepare_replay(const Assembly& assembly, std::vector<Tr
     if (outcome.informational()) continue;  // a question or talk in a transcript changes nothing
     if (!outcome.ok()) {
       int col = l.column;
-      if (outcome.translation.error && outcome.translation.error->column > 0)
-        col = l.column + outcome.translation.error->column - 1;
-      return Diagnostic{source, l.line, col, outcome.message()};
+      std::string message = outcome.message();
+      if (outcome.translation.error && outcome.translation.error->column > 0) {
+        const int in_sentence = outcome.translation.error->column;
+        col = l.column + in_sentence - 1;
+        // One column, the file's: "t.txt:2:14: unknown word 'magenta' at column 14", not the
+        // sentence's 11 beside the file's 14 (issue 26, item 15).
+        const std::string said = fmt::format("at column {}", in_sentence);
+        if (const auto at = message.find(said); at != std::string::npos)
+          message.replace(at, said.size(), fmt::format("at column {}", col));
+      }
+      return Diagnostic{source, l.line, col, message};
     }
     r.schedule.push_back({l.episode, kb.steering()});
     r.translations.push_back(outcome.message());
