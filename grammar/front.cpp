@@ -503,8 +503,11 @@ Diagnostic point_at(std::string_view original, int column, int width, std::strin
   d.column = column;
   d.message = std::move(message);
   if (!cells.empty()) {
+    // The carets stay under the window shown (a word of a thousand letters is cut too).
+    const std::size_t shown = (first > 0 ? 3 : 0) + (last - first);
+    const std::size_t room = shown > caret_at ? shown - caret_at : 1;
     d.message += "\n  " + line + "\n  " + std::string(caret_at, ' ') +
-                 std::string(static_cast<std::size_t>(std::max(1, width)), '^');
+                 std::string(std::min(room, static_cast<std::size_t>(std::max(1, width))), '^');
   }
   return d;
 }

@@ -1281,6 +1281,9 @@ class Canonicaliser {
       tidy.push_back(x);
     }
     while (!tidy.empty() && !tidy.back().word) tidy.pop_back();
+    // Only words nobody knows ("xqzt", a thousand letters): the reader is told which, as in
+    // any other line, rather than answered as if nothing had been said (issue 26, item 19).
+    if (tidy.empty() && !n.unknown.empty()) return n;
     if (tidy.empty()) {
       Diagnostic d;
       d.message = "nothing in this says what should come before what";
@@ -1384,7 +1387,16 @@ Expected<Normalised> normalise(std::string_view sentence, const Vocabulary& voca
 
 Diagnostic unknown_word(const Normalised& n, const Word& w, const Vocabulary& v) {
   const auto sugg = suggestions(w.text, v);
-  std::string msg = fmt::format("unknown word '{}' at column {}", w.text, w.column);
+  // A run of letters longer than any word is shown by its start and its length.
+  const int cells = std::max(0, w.end_column - w.column);
+  std::string msg;
+  if (cells > 40) {
+    std::size_t cut = std::min<std::size_t>(24, w.text.size());
+    while (cut > 0 && cut < w.text.size() && (static_cast<unsigned char>(w.text[cut]) & 0xC0) == 0x80) --cut;
+    msg = fmt::format("unknown word '{}…' ({} characters) at column {}", w.text.substr(0, cut), cells, w.column);
+  } else {
+    msg = fmt::format("unknown word '{}' at column {}", w.text, w.column);
+  }
   if (!sugg.empty()) {
     msg += fmt::format(": did you mean {}?", join_quoted(sugg, " or "));
   } else {

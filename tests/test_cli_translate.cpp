@@ -159,7 +159,7 @@ TEST(TranslateCli, CountsCarryTheirKindAndBigExactCountsAllTheirDigits) {
         {"40", "815915283247897734345611269596115894272000000000", "exact"}}) {
     const auto file = dir.file("a" + parts + ".toml");
     ASSERT_EQ(run_heed({"generate", "--parts", parts, "--kinds", "4", "--seed", "3", "-o", file}).status, 0);
-    auto r = run_heed({"translate", "--json", "--assembly", file}, "xyzzy\n");
+    auto r = run_heed({"translate", "--json", "--assembly", file}, "hello\n");
     ASSERT_EQ(r.status, 0) << r.err;
     auto j = json_lines(r.out);
     ASSERT_EQ(j.size(), 1u);

@@ -580,6 +580,25 @@ TEST(Hints, CaretsUnderlineWhatWasSaid) {
       << none.error->message;
 }
 
+// Issue 26, item 19: a line of nothing but a word nobody knows (a thousand letters of it) was
+// answered as if nothing had been said; it is an unknown word, shown by its start and length.
+TEST(Hints, ALineOfAnUnknownWordSaysSo) {
+  const Assembly a = test::builtin("cranfield");
+  const Translator t(a);
+  const KnowledgeBase kb(a);
+  const auto one = t.translate("xqzt", kb);
+  EXPECT_NE(one.intent, Intent::Chat);
+  ASSERT_TRUE(one.error);
+  EXPECT_EQ(one.error->message.rfind("unknown word 'xqzt' at column 1", 0), 0U) << one.error->message;
+  const auto run = t.translate(std::string(1000, 'x'), kb);
+  ASSERT_TRUE(run.error);
+  EXPECT_EQ(run.error->message.rfind("unknown word 'xxxxxxxxxxxxxxxxxxxxxxxx…' (1000 characters) at column 1", 0), 0U)
+      << run.error->message.substr(0, 200);
+  const auto last_line = run.error->message.substr(run.error->message.rfind('\n') + 1);
+  EXPECT_LE(last_line.size(), 80U) << "the carets stay under the 72 cells shown";
+  EXPECT_EQ(t.translate("hello", kb).intent, Intent::Chat) << "an English word alone is still talk";
+}
+
 TEST(Edges, SaidOtherWays) {
   for (const auto& [assembly, sentence, predicate] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"wheel-hub", "nothing may precede the knuckle", "first"},
