@@ -56,8 +56,14 @@ Expected<ast::Sentence> parse_advice(const Normalised& n, const Vocabulary& v) {
       x3::phrase_parse(first, last, x3::with<parser::state_tag>(st)[parser::sentence], x3::ascii::space, clauses);
   if (st.failed) {
     while (st.error_offset < n.text.size() && n.text[st.error_offset] == ' ') ++st.error_offset;
+    // "a part", with an example in this assembly's words (the grammar's rules are the same
+    // for every assembly; "the red peg" is no part of the gearbox).
+    std::string expected = st.expected;
+    if (expected == "a part" && !v.example_part.empty())
+      expected = v.example_colour.empty() ? fmt::format("a part (such as '{}')", v.example_part)
+                                          : fmt::format("a part (such as '{}' or '{}')", v.example_part, v.example_colour);
     return point_at(n.original, n.column_at(st.error_offset), word_width(n, st.error_offset),
-                    fmt::format("expected {} at column {}, found {}", st.expected, n.column_at(st.error_offset),
+                    fmt::format("expected {} at column {}, found {}", expected, n.column_at(st.error_offset),
                                 found_text(n, st.error_offset)));
   }
   if (!ok) {

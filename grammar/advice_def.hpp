@@ -141,12 +141,12 @@ struct clause_class;
 struct order_class;
 struct anchor_class;
 
-x3::rule<ref_class, ast::Ref> const ref = "a part (such as 'the red peg' or 'yellow')";
-x3::rule<plain_ref_class, ast::Ref, true> const plain_ref = "a part (such as 'the red peg' or 'yellow')";
-x3::rule<pronoun_ref_class, ast::Ref> const pronoun_ref = "a part (such as 'the red peg' or 'yellow')";
-x3::rule<lhs_class, ast::RefList> const lhs_list = "a part (such as 'the red peg' or 'yellow')";
-x3::rule<rhs_class, ast::RefList> const rhs_list = "a part (such as 'the red peg' or 'yellow')";
-x3::rule<anchor_class, ast::RefList> const anchor_list = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<ref_class, ast::Ref> const ref = "a part";
+x3::rule<plain_ref_class, ast::Ref, true> const plain_ref = "a part";
+x3::rule<pronoun_ref_class, ast::Ref> const pronoun_ref = "a part";
+x3::rule<lhs_class, ast::RefList> const lhs_list = "a part";
+x3::rule<rhs_class, ast::RefList> const rhs_list = "a part";
+x3::rule<anchor_class, ast::RefList> const anchor_list = "a part";
 x3::rule<precedence_class, ast::Precedence> const precedence = "precedence";
 x3::rule<fronted_class, ast::Fronted> const fronted = "fronted precedence";
 x3::rule<edge_class, ast::Edge> const edge = "first or last";
@@ -205,9 +205,9 @@ auto const append_refs = [](auto& ctx) {
 struct lhs_refs_class;
 struct rhs_refs_class;
 struct except_refs_class;
-x3::rule<lhs_refs_class, ast::RefList> const lhs_refs = "a part (such as 'the red peg' or 'yellow')";
-x3::rule<rhs_refs_class, ast::RefList> const rhs_refs = "a part (such as 'the red peg' or 'yellow')";
-x3::rule<except_refs_class, ast::RefList> const except_refs = "a part (such as 'the red peg' or 'yellow')";
+x3::rule<lhs_refs_class, ast::RefList> const lhs_refs = "a part";
+x3::rule<rhs_refs_class, ast::RefList> const rhs_refs = "a part";
+x3::rule<except_refs_class, ast::RefList> const except_refs = "a part";
 auto const lhs_refs_def = ref % list_sep;
 auto const rhs_refs_def = ref >> *(list_sep >> ref >> !stop);
 auto const except_refs_def = kw("except") > lhs_refs;  // a named rule: its name is what the message says

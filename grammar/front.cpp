@@ -422,6 +422,10 @@ void make_example_hint(Vocabulary& v, const Assembly& a) {
         c[2].push_back(fmt::format("{} then {}", one_part(one), one_part(two)));
   for (auto k = ks.rbegin(); k != ks.rend(); ++k)
     if (!one_part(*k).empty() && c[3].size() < kPerSlot) c[3].push_back(one_part(*k) + " last");
+  v.example_colour = ks.empty() ? "" : ks.front().colour;
+  for (const K& k : ks)
+    if (v.example_part.empty() && !one_part(k).empty()) v.example_part = one_part(k);
+  if (v.example_part.empty() && !ks.empty()) v.example_part = "the " + ks.front().name;
 }
 
 }  // namespace

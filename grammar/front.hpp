@@ -54,6 +54,8 @@ struct Vocabulary {
   /// "say for example '...'", in this assembly's own words (for sentences not understood).
   std::string example_hint;  ///< "say for example '...'": set by Translator from the candidates it checked
   std::vector<std::vector<std::string>> hint_candidates;  ///< per slot, in order of preference
+  /// "expected a part (such as 'the shaft' or 'yellow')": a part and a colour of this assembly.
+  std::string example_part, example_colour;
   std::shared_ptr<const CompiledSymbols> symbols;
 };
 

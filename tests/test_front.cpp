@@ -96,11 +96,19 @@ TEST_F(Grammar, ExpectationPointsAfterKeywords) {
   auto t = parse("start with before");
   ASSERT_FALSE(t);
   EXPECT_EQ(t.error().column, 12);
-  EXPECT_EQ(t.error().message.rfind("expected a part (such as 'the red peg' or 'yellow') at column 12, found 'before'", 0), 0u)
+  EXPECT_EQ(t.error().message.rfind("expected a part (such as 'the shaft' or 'yellow') at column 12, found 'before'", 0), 0u)
       << t.error().message;
   auto u = parse("red before blue green");
   ASSERT_FALSE(u);
   EXPECT_EQ(u.error().column, 17);
+  // The example is the loaded assembly's (issue 26, item 5: the gearbox was told 'the red peg').
+  const Assembly gearbox = test::builtin("gearbox");
+  const Vocabulary gv = make_vocabulary(gearbox);
+  const auto gn = normalise("start with before", gv);
+  ASSERT_TRUE(gn) << gn.error().message;
+  const auto g = parse_advice(*gn, gv);
+  ASSERT_FALSE(g);
+  EXPECT_NE(g.error().message.find("such as 'the housing' or 'grey'"), std::string::npos) << g.error().message;
 }
 
 TEST_F(Grammar, UnknownWordsGetSuggestions) {
