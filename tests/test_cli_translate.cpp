@@ -141,12 +141,12 @@ TEST(TranslateCli, ErrorMessagesGolden) {
 }
 
 TEST(TranslateCli, HugeLineGivesAClearMessage) {
-  auto r = run_heed({"translate", "--json"}, std::string(100000, 'x') + "\n", 60);
+  auto r = run_heed({"translate", "--json"}, std::string(60000, 'x') + "\n", 60);  // under the 64 KiB line limit
   EXPECT_EQ(r.status, 1) << r.err;
   auto j = json_lines(r.out);
   ASSERT_EQ(j.size(), 1u);
   EXPECT_EQ(j[0]["ok"], false);
-  EXPECT_EQ(j[0]["error"], "the sentence is too long (100000 bytes; at most 1000): give one piece of advice at a time");
+  EXPECT_EQ(j[0]["error"], "the sentence is too long (60000 bytes; at most 1000): give one piece of advice at a time");
 }
 
 // Counts in JSON used to drop their kind (an approximation became a bare number) and turn

@@ -132,16 +132,17 @@ TEST(CountWorker, DestroyingItCancelsTheCountInProgress) {
 }
 
 // The standing query (the assembly's own count, issue 26, items 4 and 7): counted when
-// nothing else is wanted, pre-empted by a request, resumed after it, and kept for good.
+// nothing else is wanted, never cancelled once started (a request waits for it), and kept.
 TEST(CountWorker, TheStandingQueryIsCountedWhenTheWorkerIsFreeAndKept) {
   CountWorker w;
   const CountQuery physics{std::vector<PartSet>(200), ladder(100)};
   w.keep(physics);
   EXPECT_FALSE(w.standing().has_value()) << "200 parts: not a quick count";
   const CountQuery advice{ladder(100), ladder(100)};
-  w.get(advice);  // a request pre-empts it
+  w.get(advice);  // a request does not cancel it: both are counted
   ASSERT_TRUE(eventually([&] { return w.get(advice).has_value(); }));
-  ASSERT_TRUE(eventually([&] { return w.standing().has_value(); })) << "resumed once the request is done";
+  ASSERT_TRUE(eventually([&] { return w.standing().has_value(); }));
+  EXPECT_EQ(w.cancelled(), 0U) << "the standing count is never thrown away";
   EXPECT_EQ(w.standing()->both.text(), count_sequences(ladder(100)).text());
   const auto started = w.started();
   // Kept for good: later requests find it without counting again, and other counts never evict it.

@@ -201,6 +201,28 @@ TEST(Repl, RedoGivesAgainWhatUndoTookBack) {
   EXPECT_NE(after.err.find("there is nothing to redo"), std::string::npos) << after.err;
 }
 
+// Issue 25: standard input is read a line at a time within a bound. A line longer than
+// 64 KiB is refused and skipped; a "line" with no end (/dev/zero) stops the reading.
+TEST(Repl, AnEndlessLineIsRefusedInBoundedMemory) {
+  const std::string huge(std::size_t{70} << 10, 'a');
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"--json"}, std::vector<std::string>{"translate", "--json"}}) {
+    auto r = run_heed(args, "Start with one yellow block\n" + huge + "\nEnd with a yellow block\n");
+    EXPECT_EQ(r.status, 1) << args[0];
+    EXPECT_NE(r.err.find("<stdin>:2: this line is longer than 65536 bytes: give one sentence per line"), std::string::npos)
+        << r.err;
+    const auto lines = json_lines(r.out);
+    ASSERT_EQ(lines.size(), 3U) << "one answer per line, the long one refused";
+    EXPECT_FALSE(lines[1]["ok"].get<bool>());
+    EXPECT_TRUE(lines[2]["ok"].get<bool>()) << lines[2];
+    const std::string endless(std::size_t{17} << 20, '\0');
+    auto e = run_heed(args, "Start with one yellow block\n" + endless, 120);
+    EXPECT_EQ(e.status, 1);
+    EXPECT_NE(e.err.find("<stdin>:2: this line is longer than 65536 bytes and has no end of line within 16 MiB"),
+              std::string::npos)
+        << e.err.substr(0, 300);
+  }
+}
+
 // A seeded soak of random hard and soft advice: after every accepted line the trainer reaches a
 // valid plan and converges, whichever soft wishes could not be met.
 TEST(Repl, RandomHardAndSoftAdviceAlwaysConverges) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common.hpp"
+#include "heed/input_file.hpp"
 #include "grammar/translator.hpp"
 #include "heed/bom.hpp"
 #include "heed/count_json.hpp"
@@ -59,8 +60,16 @@ int run_translate(const TranslateOptions& opt, Io& io) {
   std::string line;
   std::size_t line_no = 0;
   int failures = 0;
-  while (std::getline(io.in, line)) {
+  for (LineRead got; (got = read_line(io.in, line)) != LineRead::End;) {
     ++line_no;
+    if (got == LineRead::TooLong || got == LineRead::Endless) {  // bounded memory and time
+      const std::string why = line_too_long(got == LineRead::Endless);
+      if (opt.json) io.out << nlohmann::json{{"input", nullptr}, {"ok", false}, {"error", why}}.dump() << '\n';
+      fmt::print(io.err, "<stdin>:{}: {}\n", line_no, why);
+      ++failures;
+      if (got == LineRead::Endless) break;
+      continue;
+    }
     if (line_no == 1) strip_bom_in_place(line);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (is_comment(line)) {

@@ -1,5 +1,7 @@
 #include "heed/input_file.hpp"
 
+#include <istream>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -73,6 +75,40 @@ Expected<std::string> read_input_file(const std::string& path, const InputKind& 
     text.append(buffer, static_cast<std::size_t>(n));
   }
   return text;
+}
+
+LineRead read_line(std::istream& in, std::string& line, std::size_t limit) {
+  line.clear();
+  std::streambuf* buf = in.rdbuf();
+  if (buf == nullptr || !in.good()) return LineRead::End;
+  constexpr int kEof = std::char_traits<char>::eof();
+  for (;;) {
+    const int c = buf->sbumpc();
+    if (c == kEof) {
+      in.setstate(std::ios::eofbit);
+      return line.empty() ? LineRead::End : LineRead::Line;  // a last line without '\n' counts
+    }
+    if (c == '\n') return LineRead::Line;
+    if (line.size() == limit) break;
+    line.push_back(static_cast<char>(c));
+  }
+  // Too long: skip to its end of line, within a bound (what is skipped is not kept).
+  for (std::size_t skipped = 0; skipped < kMaxSkipBytes; ++skipped) {
+    const int c = buf->sbumpc();
+    if (c == kEof) {
+      in.setstate(std::ios::eofbit);
+      return LineRead::TooLong;
+    }
+    if (c == '\n') return LineRead::TooLong;
+  }
+  return LineRead::Endless;
+}
+
+std::string line_too_long(bool endless, std::size_t limit) {
+  return fmt::format("this line is longer than {} bytes{}", limit,
+                     endless ? fmt::format(" and has no end of line within {} MiB: nothing after it was read",
+                                           kMaxSkipBytes >> 20)
+                             : std::string(": give one sentence per line"));
 }
 
 }  // namespace heed

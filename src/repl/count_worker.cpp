@@ -66,7 +66,10 @@ std::optional<CountPair> CountWorker::known(const CountQuery& q) {
 void CountWorker::request(const CountQuery& q) {
   if (wanted_ && *wanted_ == q) return;
   wanted_ = q;
-  if (running_ && !(*running_ == q)) cancel_.store(true);  // stale: what is running is no longer wanted
+  // Stale: what is running is no longer wanted. The standing count is never stale: it runs
+  // to its end once (else advice given faster than it counts would starve it for ever).
+  const bool standing = running_ && standing_ && *running_ == *standing_;
+  if (running_ && !(*running_ == q) && !standing) cancel_.store(true);
   wake_.notify_all();
 }
 

@@ -53,8 +53,9 @@ class CountWorker {
   CountPair wait(const CountQuery& q);
 
   /// A standing query, counted whenever nothing else is wanted and kept for good (the
-  /// assembly's physical count, which the banner and the answers show): a request of other
-  /// relations pre-empts it, and it resumes after. Made at once when it is quick.
+  /// assembly's physical count, which the banner and the answers show). Once started it is
+  /// never cancelled (a request waits for it, once per session), so that advice given faster
+  /// than it counts cannot starve it. Made at once when it is quick.
   void keep(const CountQuery& q);
   /// The standing query's counts, if finished; never waits and never starts anything.
   std::optional<CountPair> standing() const;

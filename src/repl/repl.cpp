@@ -12,6 +12,7 @@
 #include "heed/bom.hpp"
 #include "commands.hpp"
 #include "line_editor.hpp"
+#include "heed/input_file.hpp"
 #include "session.hpp"
 
 namespace heed::repl {
@@ -28,8 +29,16 @@ int run_batch(Session& s, Streams& io) {
   std::string line;
   std::size_t line_no = 0;
   int failures = 0;
-  while (std::getline(io.in, line)) {
+  for (LineRead got; (got = read_line(io.in, line)) != LineRead::End;) {
     ++line_no;
+    if (got == LineRead::TooLong || got == LineRead::Endless) {  // bounded memory and time
+      const std::string why = line_too_long(got == LineRead::Endless);
+      if (s.options.json) io.out << nlohmann::json{{"input", nullptr}, {"ok", false}, {"error", why}}.dump() << '\n';
+      fmt::print(io.err, "{}:{}: {}\n", s.options.source, line_no, why);
+      ++failures;
+      if (got == LineRead::Endless || s.options.bail) break;
+      continue;
+    }
     if (line_no == 1) strip_bom_in_place(line);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     // Every answer starts from a settled trainer, so that the output depends on the seed only.

@@ -224,14 +224,15 @@ std::optional<std::string> holder_of(const std::string& path) {
   const fs::path target = fs::canonical(path, ec);
   if (ec) return std::nullopt;
   const std::string self = std::to_string(::getpid());
-  for (const auto& proc : fs::directory_iterator("/proc", ec)) {
-    const std::string pid = proc.path().filename().string();
+  // Processes come and go while this looks: every step takes an error code, none throws.
+  for (fs::directory_iterator proc("/proc", ec), end; !ec && proc != end; proc.increment(ec)) {
+    const std::string pid = proc->path().filename().string();
     if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid == self) continue;
     std::error_code fe;
-    for (const auto& fd : fs::directory_iterator(proc.path() / "fd", fe)) {
+    for (fs::directory_iterator fd(proc->path() / "fd", fe); !fe && fd != end; fd.increment(fe)) {
       std::error_code le;
-      if (fs::read_symlink(fd.path(), le) != target || le) continue;
-      std::ifstream in(proc.path() / "cmdline", std::ios::binary);
+      if (fs::read_symlink(fd->path(), le) != target || le) continue;
+      std::ifstream in(proc->path() / "cmdline", std::ios::binary);
       std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       std::replace(cmd.begin(), cmd.end(), '\0', ' ');
       while (!cmd.empty() && cmd.back() == ' ') cmd.pop_back();

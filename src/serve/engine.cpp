@@ -157,7 +157,10 @@ void Engine::run() {
         o.answer.ok = false;
         o.answer.text = fmt::format("internal error: {}", e.what());
       }
-      job->done(std::move(o));
+      try {
+        job->done(std::move(o));  // the HTTP side's reply: never the end of this thread
+      } catch (const std::exception&) {
+      }
       next_trainer_publish = std::chrono::steady_clock::now() + kTrainerPublishPeriod;
       lock.lock();
       continue;

@@ -148,6 +148,12 @@ Reply App::error(unsigned status, const std::string& message, bool close) {
 
 std::optional<Reply> App::admit(const RequestHead& head) {
   if (auto refusal = check_fields(head)) return refusal;
+  // Host and Origin first (cheap and pure): a request another site's page makes the browser
+  // send is refused without using up the rate of the address the real page shares.
+  const std::string_view host = head.get("host");
+  if (std::string why = check_host(host, binding_); !why.empty()) return error(403, why);
+  if (std::string why = check_origin(head.get("origin"), head.get("sec-fetch-site"), host); !why.empty())
+    return error(403, why);
   double retry = 0;
   if (!limiter_.take(head.client, RateLimiter::Clock::now(), &retry)) {
     const long seconds = std::max(1L, static_cast<long>(std::ceil(retry)));
@@ -156,10 +162,6 @@ std::optional<Reply> App::admit(const RequestHead& head) {
     r.headers.emplace_back("Retry-After", std::to_string(seconds));
     return r;
   }
-  const std::string_view host = head.get("host");
-  if (std::string why = check_host(host, binding_); !why.empty()) return error(403, why);
-  if (std::string why = check_origin(head.get("origin"), head.get("sec-fetch-site"), host); !why.empty())
-    return error(403, why);
   if (auto refusal = check_token(head)) return refusal;
   const std::string_view allowed = allowed_methods(head.path());
   if (allowed.empty() && (head.method == "GET" || head.method == "HEAD" || head.method == "POST"))

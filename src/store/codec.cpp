@@ -196,9 +196,9 @@ Expected<learn::Hyperparameters> parse_hyper(const std::string& text) {
     h.feedback = j.at("feedback").get<double>();
     h.step_cap = j.at("step_cap").get<std::uint32_t>();
     h.sticky_violations = j.at("sticky_violations").get<bool>();
-    // Sessions stored before --physics existed: the learner knows the physics, as a new
-    // session's does (docs/persistence.md).
-    h.physics_known = j.contains("physics_known") ? j.at("physics_known").get<bool>() : true;
+    // Sessions stored before --physics existed were trained the paper's way: the physics
+    // told, as they go on (docs/persistence.md).
+    h.physics_known = j.contains("physics_known") ? j.at("physics_known").get<bool>() : false;
     if (auto d = learn::validate(h)) throw Bad{d->message};
     return h;
   });

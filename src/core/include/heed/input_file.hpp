@@ -5,6 +5,7 @@
 // and time instead of being read until memory runs out.
 #include <cstddef>
 #include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -46,5 +47,23 @@ std::string too_large(const InputKind& kind);
 /// limit for assembly files", "F: is a character device (...)", "F: cannot open the
 /// transcript: No such file or directory".
 Expected<std::string> read_input_file(const std::string& path, const InputKind& kind);
+
+/// The longest line heed reads from standard input (the REPL piped, heed translate): a
+/// sentence is a few dozen bytes; 64 KiB is far beyond any.
+inline constexpr std::size_t kMaxLineBytes = std::size_t{64} << 10;
+/// How far past that limit an end of line is looked for (the bytes are skipped, not kept).
+inline constexpr std::size_t kMaxSkipBytes = std::size_t{16} << 20;
+enum class LineRead : std::uint8_t {
+  Line,     ///< a line, without its '\n'
+  End,      ///< the end of input
+  TooLong,  ///< a line longer than the limit: skipped to its end of line, which was found
+  Endless,  ///< no end of line within kMaxSkipBytes (/dev/zero): nothing more is read
+};
+/// The next line of `in`, holding at most `limit` bytes in memory and reading at most
+/// `limit` + kMaxSkipBytes bytes for it.
+LineRead read_line(std::istream& in, std::string& line, std::size_t limit = kMaxLineBytes);
+/// "this line is longer than 65536 bytes (one sentence per line)", and for an endless one
+/// "...: no end of line within 16 MiB, nothing after it was read".
+std::string line_too_long(bool endless, std::size_t limit = kMaxLineBytes);
 
 }  // namespace heed
