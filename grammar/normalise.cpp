@@ -1216,6 +1216,34 @@ class Canonicaliser {
     }
   }
 
+  void share_the_subject() {
+    // One subject, two relations: "the pegs after the shaft and (but) before the lever" is
+    // "the pegs after the shaft; the pegs before the lever" (issue 26, item 15: the parser
+    // stopped at the end, a part missing after "before the lever").
+    auto pairwise = [](const std::string& t) { return t == "before" || t == "after"; };
+    std::size_t start = 0;  // the clause's first word
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      if (out[k].text == ";") start = k + 1;
+      if (!pairwise(out[k].text) || k == start) continue;
+      for (std::size_t j = k + 2; j + 1 < out.size() && out[j].text != ";"; ++j) {
+        if ((out[j].text != "and" && out[j].text != "but") || !pairwise(out[j + 1].text)) continue;
+        std::vector<Word> subject(out.begin() + static_cast<std::ptrdiff_t>(start), out.begin() + static_cast<std::ptrdiff_t>(k));
+        // Said twice, "one red peg" could name two different pegs: only a definite subject.
+        const bool indefinite = std::any_of(subject.begin(), subject.end(), [](const Word& x) {
+          return x.text == "a" || x.text == "an" || x.text == "one" || x.text == "another" || x.text == "other" ||
+                 x.text == "some" || x.text == "any" || std::isdigit(static_cast<unsigned char>(x.text.empty() ? 'x' : x.text[0]));
+        });
+        if (indefinite) break;
+        out[j].text = ";";
+        out[j].word = false;
+        out.insert(out.begin() + static_cast<std::ptrdiff_t>(j + 1), subject.begin(), subject.end());
+        k = j;  // the new clause is looked at from its separator on
+        start = j + 1;
+        break;
+      }
+    }
+  }
+
   void drop_meaningless() {
     // Drop what carries no ordering meaning.
     std::string run;  // consecutive ignored words, reported as one phrase
@@ -1375,6 +1403,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   c.read_onto_and_into();
   c.drop_repeated_pronouns();
   c.read_same_goes_for();
+  c.share_the_subject();
   c.drop_meaningless();
   return c.write_text();
 }

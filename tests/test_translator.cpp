@@ -450,6 +450,22 @@ TEST(Lists, ACommaListBeforeThenIsAChain) {
   EXPECT_EQ(c.predicates.size(), 1u);
 }
 
+// One subject, two relations (issue 26, item 15: the parser stopped at the end of the line):
+// "X after Y and (but) before Z" is X after Y and X before Z. A subject that could name a
+// different part when said twice ("one red peg") is not shared: the line stays refused.
+TEST(Lists, OneSubjectWithTwoRelations) {
+  const std::vector<std::string> pegs = {"before({shaft}, {round_peg1, round_peg2, square_peg1, square_peg2})",
+                                         "before({round_peg1, round_peg2, square_peg1, square_peg2}, {lever})"};
+  expect_reading("cranfield", "the pegs after the shaft but before the lever", pegs);
+  expect_reading("cranfield", "the pegs after the shaft and before the lever", pegs);
+  expect_reading("cranfield", "put the spacer before the lever and after the shaft",
+                 {"before({spacer}, {lever})", "before({shaft}, {spacer})"});
+  EXPECT_FALSE(say("cranfield", "one red peg after the shaft and before the lever").ok);
+  // Two subjects stay two: "the red pegs before the spacer and the lever after the shaft".
+  expect_reading("cranfield", "the red pegs before the spacer and the lever after the shaft",
+                 {"before({round_peg1, round_peg2}, {spacer})", "before({shaft}, {lever})"});
+}
+
 TEST(Lists, ChecklistMarkersMakeSteps) {
   const Said first = say("control-board", "Step 1: housing");
   ASSERT_TRUE(first.ok) << first.error;
