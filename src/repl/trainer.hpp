@@ -256,6 +256,69 @@ class Trainer {
     s.alpha = p.alpha;
   }
 
+  /// Paced: an episode only when its tick has come (a message that woke the wait is handled
+  /// first, then the wait goes on: true, the caller loops), and the next tick a period from this
+  /// one, or at least nine tenths of a period from now: a steady rate, and never a catch-up
+  /// burst after an idle prompt or a slow episode (issue 26, item 3).
+  bool wait_for_tick(double pace, std::chrono::steady_clock::time_point& next_tick) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_tick) {
+      std::unique_lock lock(mutex_);
+      cv_.wait_until(lock, next_tick, [&] { return stopping_ || !queue_.empty(); });
+      return true;
+    }
+    const auto period = pace_period(pace);
+    next_tick = std::max(next_tick + period, now + period * 9 / 10);
+    return false;
+  }
+
+  /// One episode's violation into the recent window (its count kept incrementally) and the
+  /// blocks of the sparkline's history.
+  void count_violation(bool violated, std::deque<bool>& window, std::size_t& window_violations,
+                       learn::TrainingProgress& p) const {
+    window.push_back(violated);
+    window_violations += violated ? 1 : 0;
+    if (window.size() > settings_.window) {
+      window_violations -= window.front() ? 1 : 0;
+      window.pop_front();
+    }
+    p.block_violations += violated ? 1 : 0;
+    if (++p.block == settings_.history_block) {
+      p.rate_history.push_back(static_cast<double>(p.block_violations) / static_cast<double>(p.block));
+      if (p.rate_history.size() > settings_.history_points) p.rate_history.erase(p.rate_history.begin());
+      p.block = p.block_violations = 0;
+    }
+  }
+
+  /// After an episode: show() with the window's rate kept incrementally (no walk over the
+  /// window) and the history copied only when a block of it is complete.
+  static void show_episode(const learn::TrainingProgress& p, std::size_t window_violations, std::size_t window_size,
+                           Snapshot& s) {
+    s.episodes_since_advice = p.episodes_since_advice;
+    s.adapted_after = p.adapted_after;
+    s.converged = p.converged;
+    s.idle = p.idle;
+    s.violation_rate = static_cast<double>(window_violations) / static_cast<double>(window_size);
+    if (p.block == 0) s.rate_history = p.rate_history;
+    s.epsilon = p.epsilon;
+    s.alpha = p.alpha;
+  }
+
+  /// The learning rate and exploration the learner uses now (a learner that reports them).
+  static void read_rates(const Learner& learner, learn::TrainingProgress& p) {
+    if constexpr (requires { learner.current_alpha(); learner.hyperparameters().epsilon; }) {
+      p.alpha = learner.current_alpha();
+      p.epsilon = learner.hyperparameters().epsilon;
+    }
+  }
+
+  /// The fitness tables have reached their memory cap (a learner that reports its size).
+  bool tables_full(const Learner& learner) const {
+    if constexpr (requires { learner.table_bytes(); })
+      return settings_.max_table_bytes != 0 && learner.table_bytes() >= settings_.max_table_bytes;
+    return false;
+  }
+
   void loop(std::unique_ptr<Learner> learner, const std::optional<learn::TrainingProgress>& resume) {
     Snapshot s;
     learn::TrainingProgress p = resume.value_or(learn::TrainingProgress{});
@@ -323,39 +386,14 @@ class Trainer {
       }
       if (!inbox.empty()) publish(s);
       if (s.idle) continue;
-      // Paced: an episode only when its tick has come (a message that woke the wait is handled
-      // first, then the wait goes on), and the next tick a period from this one, or at least
-      // nine tenths of a period from now: a steady rate, and never a catch-up burst after an
-      // idle prompt or a slow episode.
-      if (pace > 0) {
-        const auto now = std::chrono::steady_clock::now();
-        if (now < next_tick) {
-          std::unique_lock lock(mutex_);
-          cv_.wait_until(lock, next_tick, [&] { return stopping_ || !queue_.empty(); });
-          continue;
-        }
-        const auto period = pace_period(pace);
-        next_tick = std::max(next_tick + period, now + period * 9 / 10);
-      }
+      if (pace > 0 && wait_for_tick(pace, next_tick)) continue;
 
       // One episode.
       const auto stats = learner->train_episode();
       unsaved = true;
       ++s.episodes;
       ++p.episodes_since_advice;
-      const bool violated = stats.violations > 0;
-      window.push_back(violated);
-      window_violations += violated ? 1 : 0;
-      if (window.size() > settings_.window) {
-        window_violations -= window.front() ? 1 : 0;
-        window.pop_front();
-      }
-      p.block_violations += violated ? 1 : 0;
-      if (++p.block == settings_.history_block) {
-        p.rate_history.push_back(static_cast<double>(p.block_violations) / static_cast<double>(p.block));
-        if (p.rate_history.size() > settings_.history_points) p.rate_history.erase(p.rate_history.begin());
-        p.block = p.block_violations = 0;
-      }
+      count_violation(stats.violations > 0, window, window_violations, p);
       // The allocation-free summary decides; the full plan is rebuilt only when it changed.
       const auto summary = learner->greedy_summary();
       const bool valid = summary.valid();
@@ -366,28 +404,15 @@ class Trainer {
         signature = summary.signature;
         s.plan = learner->greedy_plan();
       }
-      if constexpr (requires { learner->current_alpha(); learner->hyperparameters().epsilon; }) {
-        p.alpha = learner->current_alpha();
-        p.epsilon = learner->hyperparameters().epsilon;
-      }
+      read_rates(*learner, p);
       const bool was_converged = p.converged;
       const bool was_idle = p.idle;
       p.converged = p.stable >= settings_.stable_episodes;
-      bool full = false;
-      if constexpr (requires { learner->table_bytes(); })
-        full = settings_.max_table_bytes != 0 && learner->table_bytes() >= settings_.max_table_bytes;
+      const bool full = tables_full(*learner);
       p.idle = p.converged || full ||
                (settings_.budget_episodes != 0 && p.episodes_since_advice >= settings_.budget_episodes);
       s.memory_full = full && !p.converged;
-      // The snapshot's statistics; the window's rate is kept incrementally here.
-      s.episodes_since_advice = p.episodes_since_advice;
-      s.adapted_after = p.adapted_after;
-      s.converged = p.converged;
-      s.idle = p.idle;
-      s.violation_rate = static_cast<double>(window_violations) / static_cast<double>(window.size());
-      if (p.block == 0) s.rate_history = p.rate_history;
-      s.epsilon = p.epsilon;
-      s.alpha = p.alpha;
+      show_episode(p, window_violations, window.size(), s);
       const auto now = std::chrono::steady_clock::now();
       // Checkpoint before the idle snapshot is published: whoever sees "idle" finds the
       // tables committed.
