@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <thread>
+#include <chrono>
 
 #include <fmt/format.h>
 #include <map>
@@ -167,6 +169,44 @@ TEST(Repl, ACostedSoftWishTradedForTimeConverges) {
                           "6.4 s more; valid after"),
             std::string::npos)
       << text.out;
+}
+
+// Issue 26, item 3, end to end: after an idle prompt `heed --pace 20` ran the episodes it
+// "owed" at once. A piped answer waits until the trainer settles, so the answer to advice
+// given after an idle second takes at least as long as the episodes it reports need at 20 a
+// second (a lower bound: a loaded machine only makes it longer).
+TEST(Repl, PaceHoldsAfterAnIdlePrompt) {
+  test::HeedProcess heed({"--json", "--pace", "20"});
+  const int deadline = static_cast<int>(std::chrono::milliseconds(test::kChildDeadline).count());
+  ASSERT_TRUE(heed.write_line("Start with one yellow block"));
+  const auto first = heed.read_line(deadline);
+  ASSERT_TRUE(first) << heed.err();
+  const auto before = nlohmann::json::parse(*first)["episodes"].get<std::int64_t>();
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // the idle prompt
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(heed.write_line("the spacer before the lever"));
+  const auto line = heed.read_line(deadline);
+  const auto took = std::chrono::steady_clock::now() - start;
+  ASSERT_TRUE(line) << heed.err();
+  const auto j = nlohmann::json::parse(*line);
+  ASSERT_TRUE(j["converged"].get<bool>()) << *line;
+  const auto episodes = j["episodes"].get<std::int64_t>() - before;  // trained for this advice
+  ASSERT_GE(episodes, 20) << "converged means 20 stable episodes: " << *line;
+  EXPECT_GE(took, std::chrono::milliseconds(50 * (episodes - 2)))
+      << episodes << " episodes at 20 a second cannot take " << std::chrono::duration<double>(took).count() << " s";
+  EXPECT_EQ(heed.close_and_wait(static_cast<int>(test::kChildDeadline.count())), 0) << heed.err();
+}
+
+// Issue 26, items 10 and 13: ":undo x" answered about :forget; "1 episodes per second" and
+// "1 runs x 5 episodes" did not agree in number.
+TEST(Repl, MessagesSayTheirOwnCommandAndAgreeInNumber) {
+  auto undo = run_heed({}, "the spacer before the lever\n:undo x\n");
+  EXPECT_NE(undo.err.find(":undo needs the number of an advice (see :advice), not 'x'"), std::string::npos) << undo.err;
+  auto pace = run_heed({}, ":pace 1\n:pace 0\n");
+  EXPECT_NE(pace.out.find("training at 1 episode per second\n"), std::string::npos) << pace.out;
+  auto replay = run_heed({"replay", test::source_path("assemblies/transcripts/cranfield-participant2.txt"), "--runs", "1",
+                          "--episodes", "303"});
+  EXPECT_NE(replay.out.find("method improved, 1 run x 303 episodes, seed 1"), std::string::npos) << replay.out;
 }
 
 // Issue 26, item 12: the JSON says what the docs say: `already_known` lists the repeated
