@@ -68,9 +68,8 @@ Expected<ast::Sentence> parse_advice(const Normalised& n, const Vocabulary& v) {
   }
   if (!ok) {
     // Nothing of it parsed: the whole line is what was not understood, not its first word.
-    int cells = 0;
-    for (unsigned char c : n.original) cells += (c & 0xC0) != 0x80 ? 1 : 0;
-    return point_at(n.original, 1, std::max(1, cells), "could not understand this as advice; " + v.example_hint);
+    return point_at(n.original, 1, std::max(1, detail::display_cells(n.original)),
+                    "could not understand this as advice; " + v.example_hint);
   }
   // End of input after a successful parse.
   x3::skip_over(first, last, x3::unused);

@@ -400,7 +400,6 @@ void make_example_hint(Vocabulary& v, const Assembly& a) {
     else ++it->count;
   }
   constexpr std::size_t kPerSlot = 8;
-  auto article = [](const std::string& w) { return !w.empty() && std::string_view("aeio").find(w.front()) != std::string_view::npos ? "an" : "a"; };
   auto& c = v.hint_candidates;
   c.assign(4, {});
   // One part by its name, or its colour and name where other kinds share the name ("the
@@ -415,7 +414,7 @@ void make_example_hint(Vocabulary& v, const Assembly& a) {
       if (&many != &one && !one_part(one).empty() && c[0].size() < kPerSlot)
         c[0].push_back(fmt::format("the {} {} before {}", many.colour, many.count > 1 ? many.plural : many.name, one_part(one)));
   for (const K& k : ks)
-    if (c[1].size() < kPerSlot) c[1].push_back(fmt::format("start with {} {} {}", article(k.colour), k.colour, k.name));
+    if (c[1].size() < kPerSlot) c[1].push_back(fmt::format("start with {} {} {}", indefinite_article(k.colour), k.colour, k.name));
   for (const K& one : ks)
     for (const K& two : ks)
       if (&one != &two && !one_part(one).empty() && !one_part(two).empty() && c[2].size() < kPerSlot)

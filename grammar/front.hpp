@@ -149,6 +149,8 @@ struct CodePoint {
 };
 /// Decodes UTF-8; an invalid byte becomes one invalid code point of one byte.
 std::vector<CodePoint> decode(std::string_view s);
+/// Display cells of `s` as point_at() draws it: one per code point (an invalid byte is one).
+inline int display_cells(std::string_view s) { return static_cast<int>(decode(s).size()); }
 inline bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == 0xA0; }
 inline bool is_control(char32_t c) { return is_control_character(c); }
 inline bool is_apostrophe(char32_t c) { return c == '\'' || c == 0x2018 || c == 0x2019; }

@@ -27,9 +27,7 @@ int width_of(const Normalised& n, std::size_t begin, std::size_t end) {
   if (end <= begin) return 1;
   std::string said = n.original_slice(begin, end);
   while (!said.empty() && said.back() == ' ') said.pop_back();
-  int cells = 0;
-  for (unsigned char c : said) cells += (c & 0xC0) != 0x80 ? 1 : 0;
-  return std::max(1, cells);
+  return std::max(1, detail::display_cells(said));
 }
 
 bool one_of(std::string_view w, std::initializer_list<std::string_view> set) {

@@ -1,4 +1,5 @@
 #include "heed/assembly.hpp"
+#include "heed/ascii.hpp"
 
 #include <fmt/format.h>
 
@@ -31,11 +32,7 @@ namespace {
 constexpr std::array<std::string_view, kActionCount> kActionNames = {"grasp", "transport", "position",
                                                                      "assemble", "release"};
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
+std::string lower(std::string_view s) { return ascii_lower(s); }
 
 std::string default_plural(const std::string& name) {
   if (name.empty()) return name;

@@ -379,11 +379,10 @@ std::string contradiction_head(const std::optional<Conflict>& conflict) {
 }
 
 namespace {
-/// Does the physics put every other part before b (transitively)?
-bool physically_last(const Assembly& as, PartIndex b) {
-  std::vector<std::vector<PartIndex>> preds(as.size());
-  for (const auto& p : as.physical) preds[p.after].push_back(p.before);
-  std::vector<bool> seen(as.size(), false);
+/// Does the physics (`preds`: each part's physical predecessors) put every other part before b,
+/// transitively?
+bool physically_last(const std::vector<std::vector<PartIndex>>& preds, PartIndex b) {
+  std::vector<bool> seen(preds.size(), false);
   std::vector<PartIndex> todo{b};
   std::size_t reached = 0;
   while (!todo.empty()) {
@@ -392,7 +391,7 @@ bool physically_last(const Assembly& as, PartIndex b) {
     for (PartIndex y : preds[x])
       if (!seen[y] && y != b) seen[y] = true, ++reached, todo.push_back(y);
   }
-  return reached + 1 == as.size();
+  return reached + 1 == preds.size();
 }
 }  // namespace
 
@@ -404,10 +403,13 @@ std::vector<std::string> describe_physics_broken(const Assembly& as, const std::
     if (missing[c.after].empty()) order.push_back(c.after);
     missing[c.after].push_back(as.parts[c.before].id);
   }
+  std::vector<std::vector<PartIndex>> preds(as.size());
+  if (!order.empty())
+    for (const auto& p : as.physical) preds[p.after].push_back(p.before);
   std::vector<std::string> out;
   for (PartIndex b : order) {
     const auto& m = missing[b];
-    if (physically_last(as, b)) {
+    if (physically_last(preds, b)) {
       out.push_back(fmt::format("{} must come last", as.parts[b].id));
       continue;
     }

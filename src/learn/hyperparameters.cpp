@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "heed/ascii.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -19,16 +21,14 @@ std::string_view to_string(Method m) {
 }
 
 std::optional<Method> parse_method(std::string_view name) {
-  std::string lower(name);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string lower = ascii_lower(name);
   for (Method m : kAllMethods)
     if (lower == to_string(m)) return m;
   return std::nullopt;
 }
 
 std::optional<bool> parse_physics(std::string_view name) {
-  std::string lower(name);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string lower = ascii_lower(name);
   if (lower == physics_name(true)) return true;
   if (lower == physics_name(false)) return false;
   return std::nullopt;

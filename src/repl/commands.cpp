@@ -7,6 +7,7 @@
 #include <map>
 
 #include "grammar/translator.hpp"
+#include "heed/ascii.hpp"
 #include "heed/edit_distance.hpp"
 #include "session.hpp"
 
@@ -107,10 +108,7 @@ std::vector<std::string> complete(const std::vector<std::string>& words, std::st
 }
 
 std::vector<std::string> part_words(const Assembly& assembly) {
-  auto lower = [](std::string v) {
-    for (char& c : v) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return v;
-  };
+  const auto lower = [](std::string_view v) { return ascii_lower(v); };
   std::map<std::string, int> uses;  // a name counts once per part
   for (const auto& p : assembly.parts) {
     std::vector<std::string> names{lower(p.name)};

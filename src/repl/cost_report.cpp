@@ -102,9 +102,11 @@ void add_cost_json(const Session& s, const learn::Plan& plan, nlohmann::json& j)
   j["optimum_plan"] = opt;
 }
 
-std::vector<TradedWish> traded_wishes(const Session& s, const learn::Plan& plan, std::size_t limit) {
+namespace {
+/// Every wish `plan` trades, with its cost: one optimum for the plan without the wish, one per
+/// wish with it binding.
+std::vector<TradedWish> all_traded(const Session& s, const learn::Plan& plan) {
   std::vector<TradedWish> out;
-  if (!s.assembly.costs.present || !plan.tradeoff_only) return out;
   const CostModel model = learn::simulated_costs(s.assembly, s.options.seed);
   const OptimumOptions o = options_of(s);
   std::vector<Constraint> soft;
@@ -113,7 +115,7 @@ std::vector<TradedWish> traded_wishes(const Session& s, const learn::Plan& plan,
   const std::vector<PartSet> before = s.kb->predecessors(true, true);
   const Optimum free = optimal_sequence(model, before, soft, o);
   for (const Constraint& c : plan.violated) {
-    if (!c.soft || c.level != Constraint::Level::Part || out.size() == limit) continue;
+    if (!c.soft || c.level != Constraint::Level::Part) continue;
     std::vector<PartSet> bound = before;
     bound[c.after].insert(c.before);
     const Optimum met = optimal_sequence(model, bound, soft, o);
@@ -122,6 +124,19 @@ std::vector<TradedWish> traded_wishes(const Session& s, const learn::Plan& plan,
     out.push_back(w);
   }
   return out;
+}
+}  // namespace
+
+std::vector<TradedWish> traded_wishes(const Session& s, const learn::Plan& plan, std::size_t limit) {
+  if (!s.assembly.costs.present || !plan.tradeoff_only) return {};
+  auto& cache = s.traded_cache;
+  if (!cache.filled || cache.parts != plan.parts || cache.steering != s.kb->steering()) {
+    cache.wishes = all_traded(s, plan);
+    cache.steering = s.kb->steering();
+    cache.parts = plan.parts;
+    cache.filled = true;
+  }
+  return {cache.wishes.begin(), cache.wishes.begin() + static_cast<std::ptrdiff_t>(std::min(limit, cache.wishes.size()))};
 }
 
 std::string traded_text(const std::vector<TradedWish>& traded, std::size_t total) {

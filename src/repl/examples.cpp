@@ -41,14 +41,6 @@ std::vector<std::string> names_of(const Assembly& a) {
   return order;
 }
 
-/// "an" before a vowel sound as spelled ("an oak", "an orange"), "a" otherwise ("a yellow",
-/// "a uniform" is the one miss: spelling, not sound, and no colour starts so).
-std::string_view indefinite_article(std::string_view word) {
-  if (word.empty()) return "a";
-  const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(word.front())));
-  return std::string_view("aeio").find(c) != std::string_view::npos ? "an" : "a";
-}
-
 std::string sentence_case(std::string s) {
   if (!s.empty()) s.front() = static_cast<char>(std::toupper(static_cast<unsigned char>(s.front())));
   return s + ".";
@@ -170,7 +162,7 @@ std::vector<std::string> example_sentences(const Assembly& a, const Translator& 
   // "start with a <colour> <name>"
   {
     std::vector<std::string> c;
-    for (const auto& k : kinds) c.push_back(fmt::format("start with {} {} {}", indefinite_article(k.colour), k.colour, k.name));
+    for (const auto& k : kinds) c.push_back(fmt::format("start with {} {} {}", grammar::indefinite_article(k.colour), k.colour, k.name));
     picker.take(out, c);
   }
   // "<name> last": parts declared late first, they are more often last.

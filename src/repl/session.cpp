@@ -1,5 +1,6 @@
 #include "session.hpp"
 
+#include "heed/ascii.hpp"
 #include "heed/counted.hpp"
 #include "repl/questions.hpp"
 
@@ -186,11 +187,7 @@ std::chrono::milliseconds piped_guard(const ReplOptions& o) {
 }  // namespace
 
 std::optional<PartIndex> part_named(const Assembly& a, std::string_view text) {
-  auto lower = [](std::string_view v) {
-    std::string out(v);
-    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
-  };
+  const auto lower = [](std::string_view v) { return ascii_lower(v); };
   std::string t = lower(text);
   for (std::string_view article : {"the ", "a ", "an ", "one "})
     if (t.starts_with(article)) t.erase(0, article.size());

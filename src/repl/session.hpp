@@ -17,6 +17,7 @@
 #include "heed/learn/learner.hpp"
 #include "heed/store.hpp"
 #include "commands.hpp"
+#include "cost_report.hpp"
 #include "count_worker.hpp"
 #include "repl/questions.hpp"
 #include "repl/repl.hpp"
@@ -90,6 +91,15 @@ struct Session {
   learn::Hyperparameters hyper;
   std::unique_ptr<LearnerTrainer> trainer;
   std::uint64_t ticket = 0;  ///< last advice ticket sent to the trainer
+  /// traded_wishes() of the last plan asked about: the optima behind it are computed once per
+  /// plan and advice, not once for the plan line and again for its JSON and :plan.
+  struct TradedCache {
+    std::vector<Constraint> steering;  // the advice the wishes were costed under
+    std::vector<PartIndex> parts;
+    std::vector<TradedWish> wishes;
+    bool filled = false;
+  };
+  mutable TradedCache traded_cache;
   bool interactive = false;
   bool resumed = false;  ///< the session was read from an existing --db file
   /// What :undo took back, most recent last, for :redo; new advice, :reset and :load clear it.

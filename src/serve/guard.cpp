@@ -9,17 +9,15 @@
 #include <cerrno>
 #include <cmath>
 
+#include "heed/ascii.hpp"
+
 #include "serve/serve.hpp"
 
 namespace heed::serve {
 
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
+std::string lower(std::string_view s) { return ascii_lower(s); }
 
 /// A Host header split into its name (IPv6 without brackets) and port (0 when absent);
 /// nullopt when it is not a well-formed host.

@@ -21,6 +21,11 @@ struct Vocabulary;
 
 /// A control character as the REPL's translator calls one (and refuses in a line): C0, DEL
 /// and C1 (U+0000 to U+001F, U+007F, U+0080 to U+009F).
+/// "an" before a word spelled with a vowel first ("an oak", "an orange"), else "a": the
+/// article of the examples Heed suggests (spelling, not sound: "a uniform" would be missed).
+inline std::string_view indefinite_article(std::string_view word) {
+  return !word.empty() && std::string_view("aeioAEIO").find(word.front()) != std::string_view::npos ? "an" : "a";
+}
 inline bool is_control_character(char32_t c) { return c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0); }
 /// What a terminal or a reader of a log would not see as written: a control character as
 /// above, the invisible characters the translator refuses (U+200B to U+200D, U+2060, U+FEFF),
