@@ -34,6 +34,8 @@ add_library(heed_grammar
   advice.cpp
   english.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/english_data.cpp
+  freedom.cpp
+  remarks.cpp
   front.cpp
   normalise.cpp
   paraphrase.cpp

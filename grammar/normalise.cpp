@@ -599,18 +599,25 @@ class Canonicaliser {
   }
 
   /// "the sink bowl", "the flexi hoses": two names of the same part side by side, which are no
-  /// name of the assembly together, name it once.
+  /// name of the assembly together, name it once. "the shelf boards", "the dowel fittings": a
+  /// name before the name of a group or kind that holds its parts narrows it to them, in the
+  /// number of the second ("the shelves").
   void merge_same_names() {
-    auto kind_parts = [&](const std::string& t) -> std::optional<PartSet> {
+    auto noun_of = [&](const std::string& t) -> const ast::Noun* {
       for (const auto& [noun, nn] : v.nouns)
-        if (noun == t && nn.kind >= 0) return v.kinds[static_cast<std::size_t>(nn.kind)].parts;
-      return std::nullopt;
+        if (noun == t && nn.kind >= 0) return &nn;
+      return nullptr;
     };
+    auto parts_of = [&](const ast::Noun* nn) { return v.kinds[static_cast<std::size_t>(nn->kind)].parts; };
     for (std::size_t i = 0; i + 1 < w.size(); ++i) {
-      const auto a = kind_parts(w[i].text), b = kind_parts(w[i + 1].text);
-      if (!a || !b || *a != *b || w[i].canonical) continue;
+      const ast::Noun *a = noun_of(w[i].text), *b = noun_of(w[i + 1].text);
+      if (!a || !b || w[i].canonical || !parts_of(a).subset_of(parts_of(b))) continue;
       const std::string joined = w[i].text + " " + w[i + 1].text;
       if (std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& x) { return x.first.starts_with(joined); })) continue;
+      if (parts_of(a) != parts_of(b)) {
+        const auto& kind = v.kinds[static_cast<std::size_t>(a->kind)];
+        w[i + 1].text = b->plural ? kind.plural : kind.singular;
+      }
       w.erase(w.begin() + static_cast<std::ptrdiff_t>(i));
     }
   }
@@ -709,7 +716,17 @@ class Canonicaliser {
         heading = !w[k].text.empty() && !is_assembly_word(v, w[k].text) && !orders(w[k].text) && w[k].text != "not" &&
                   w[k].text != "never" && w[k].text != "no" && !contains(phrases::kInstanceAdjectives, w[k].text);
       if (heading) {
-        n.ignored.push_back(slice(0, c));
+        // "Preference: ...", "Nice to have: ...": a heading that says the advice is a wish.
+        static constexpr std::string_view kWishes[] = {"preference", "preferences", "wish", "wishes", "optional",
+                                                       "soft", "nice", "ideally", "preferably", "suggestion"};
+        bool wish = false;
+        for (std::size_t k = 0; k < c; ++k) wish = wish || contains(kWishes, w[k].text);
+        if (wish) {
+          n.soft = true;
+          n.soft_words.push_back(slice(0, c));
+        } else {
+          n.ignored.push_back(slice(0, c));
+        }
         for (std::size_t k = 0; k <= c; ++k) w[k].text = "";
       }
     }

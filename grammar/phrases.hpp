@@ -233,6 +233,18 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"whatever suit you", "anyorder"}, {"whatever you fancy", "anyorder"}, {"you fancy", "anyorder"},
     {"i do not mind", "anyorder"}, {"do not mind", "anyorder"}, {"either one first", "anyorder"},
     {"either one", "anyorder"}, {"both ways", "anyorder"}, {"whichever", "anyorder"},
+    // indifference said of the worker or of the order: "I have no preference", "it is equal to
+    // me", "I'm not fussed", "either is fine", "take them how you want", "it plays no role"
+    {"no preference", "anyorder"}, {"not fussed", "anyorder"}, {"not fussy", "anyorder"},
+    {"not bothered", "anyorder"}, {"not bother", "anyorder"}, {"is equal to me", "anyorder"},
+    {"equal to me", "anyorder"}, {"that is equal", "anyorder"}, {"is egal", "anyorder"}, {"egal", "anyorder"},
+    {"play no role", "anyorder"}, {"no role", "anyorder"}, {"all one to me", "anyorder"},
+    {"all the same to me", "anyorder"}, {"idc", "anyorder"}, {"either is fine", "anyorder"},
+    {"either is ok", "anyorder"}, {"either works", "anyorder"}, {"either one is fine", "anyorder"},
+    {"you decide", "anyorder"}, {"you choose", "anyorder"}, {"your decision", "anyorder"},
+    {"how you want", "anyorder"}, {"as you want", "anyorder"}, {"when you want", "anyorder"},
+    {"whatever you want", "anyorder"}, {"whatever you like", "anyorder"}, {"whatever is easier", "anyorder"},
+    {"whatever is easiest", "anyorder"}, {"any moment", "anyorder"}, {"at any moment", "anyorder"},
 };
 
 /// Words dropped without comment: verbs of placing, auxiliaries and modals, particles and

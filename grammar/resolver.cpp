@@ -133,6 +133,21 @@ class Resolver {
     return b < physical_closure_->size() && (*physical_closure_)[b].contains(a);
   }
 
+  /// The parts of `within` whose ids have `word` between underscores or ends ("centre" in
+  /// "centre_block").
+  PartSet with_word_in_id(const std::string& word, const PartSet& within) const {
+    PartSet named;
+    within.for_each([&](std::size_t i) {
+      const std::string& id = as().parts[i].id;
+      for (std::size_t at = id.find(word); at != std::string::npos; at = id.find(word, at + 1)) {
+        const bool starts = at == 0 || id[at - 1] == '_';
+        const bool ends = at + word.size() == id.size() || id[at + word.size()] == '_';
+        if (starts && ends) named.insert(i);
+      }
+    });
+    return named;
+  }
+
   /// Parts bound to an instance adjective other than `adjective`, within `kind`.
   PartSet bound_elsewhere(const std::string& adjective, const PartSet& kind) const {
     PartSet out;
@@ -254,19 +269,20 @@ class Resolver {
           return m;
         }
       }
+      // Several parts with one adjective ("the outer reds", "both middle ones"): the parts whose
+      // ids have the adjective in them, or refused; one part picked would be a guess.
+      if (plural || r.number >= 2 || r.det == ast::Det::Both || r.det == ast::Det::All) {
+        const PartSet by_id = with_word_in_id(r.adjective, kind);
+        if (by_id.size() < 2 || (r.number >= 2 && r.number != by_id.size()))
+          fail(r, fmt::format("'{}': '{}' does not say which {} parts here ({}); name them", m.text,
+                              r.adjective, kind.size(), ids(kind)));
+        m.kind = by_id;
+        m.parts = by_id;
+        return m;
+      }
       PartSet free = kind - bound_elsewhere(r.adjective, kind) - singled_;
       // The part whose id has the adjective in it ("centre_block" for "the centre red block").
-      PartSet named;
-      free.for_each([&](std::size_t i) {
-        const std::string& id = as().parts[i].id;
-        std::size_t at = 0;
-        while ((at = id.find(r.adjective, at)) != std::string::npos) {
-          const bool starts = at == 0 || id[at - 1] == '_';
-          const bool ends = at + r.adjective.size() == id.size() || id[at + r.adjective.size()] == '_';
-          if (starts && ends) named.insert(i);
-          at += 1;
-        }
-      });
+      const PartSet named = with_word_in_id(r.adjective, free);
       if (named.size() == 1) free = named;
       if (!free.empty()) kind = free;
       if (names_kind) single_antecedent_ = kind | bound_elsewhere(r.adjective, kind);

@@ -12,7 +12,9 @@
 #include <new>
 #include <utility>
 
+#include "freedom.hpp"
 #include "front.hpp"
+#include "remarks.hpp"
 #include "resolver.hpp"
 
 namespace heed {
@@ -211,11 +213,14 @@ bool read_retraction(const std::vector<Word>& w, std::size_t i, Frame& f) {
   for (std::size_t k = i; k < w.size(); ++k) {
     const auto t = at(k);
     if (t == ";") break;
+    // "drop", "ignore", "remove" and "scratch" take something back only when they point at it
+    // or begin a clause ("scratch that", "scratch the gear one"; "it scratched" is no correction).
+    const bool pointing = t == "drop" || t == "ignore" || t == "remove" || t == "scratch";
     const bool always = std::find(std::begin(kRetractVerbs), std::end(kRetractVerbs), t) != std::end(kRetractVerbs) &&
-                        t != "drop" && t != "ignore" && t != "remove";
-    const bool pointed = (t == "drop" || t == "ignore" || t == "remove") &&
+                        (!pointing || (t == "scratch" && (k == i || !w[k - 1].word)));
+    const bool pointed = pointing &&
                          one_of(at(k + 1), {"that", "what", "my", "it", "this", "everything", "advice", "constraint"}) ;
-    const bool pointed_the = (t == "drop" || t == "ignore" || t == "remove") && at(k + 1) == "the" &&
+    const bool pointed_the = pointing && at(k + 1) == "the" &&
                              one_of(at(k + 2), {"bit", "one", "last", "line", "part", "advice", "constraint", "wish", "rule"});
     const bool phrase = (t == "take" && (at(k + 1) == "back" || at(k + 2) == "back")) || (t == "never" && at(k + 1) == "mind") ||
                         (t == "mind" && k > 0 && at(k - 1) == "my" && at(k + 1) == "about");
@@ -420,6 +425,79 @@ Translator& Translator::operator=(const Translator&) = default;
 
 namespace {
 
+/// A statement of freedom that names no part ("it doesn't matter, honestly"): accepted, adds
+/// nothing.
+Translation left_free(Translation t, const grammar::Normalised& n) {
+  t.ok = true;
+  t.soft = n.soft;
+  t.echo = "the order is left free";
+  t.notes.push_back("adds nothing: the order is left free");
+  return t;
+}
+
+/// Parses and resolves a canonical sentence; `t` holds what canonicalisation said so far.
+Translation read_parsed(Translation t, const grammar::Vocabulary& v, const grammar::Lexed& lx,
+                        const grammar::Normalised& norm, const KnowledgeBase& kb, const DialogueContext& ctx) {
+  using namespace grammar;
+  auto tree = parse_advice(norm, v);
+  if (!tree) {
+    t.error = norm.unknown.empty() ? tree.error() : unknown_word(norm, norm.unknown.front(), v);
+    return t;
+  }
+  if (const Word* u = unknown_in_reference(norm, v)) {
+    t.error = unknown_word(norm, *u, v);
+    return t;
+  }
+  for (const Word& u : norm.unknown)
+    t.ignored.push_back(lx.original.substr(u.begin, u.end - u.begin) + " (a word Heed does not know)");
+  try {
+    Resolution r = resolve(v, norm, *tree, kb, ctx, 0);
+    if (r.ambiguous_pronoun) {
+      Resolution other = resolve(v, norm, *tree, kb, ctx, 1);
+      std::vector<std::string> a, b;
+      for (const auto& p : r.predicates) a.push_back(describe(kb.assembly(), p));
+      for (const auto& p : other.predicates) b.push_back(describe(kb.assembly(), p));
+      if (a != b) {
+        for (Resolution* x : {&r, &other}) {
+          Translation alt;
+          alt.ok = true;
+          alt.predicates = x->predicates;
+          alt.soft = norm.soft;
+          alt.weight = norm.soft ? kSoftWeight : kDefaultWeight;
+          alt.notes = x->notes;
+          alt.resolved = x->resolved;
+          alt.context = x->context;
+          alt.echo = paraphrase(kb.assembly(), alt.predicates, alt.soft);
+          t.readings_to_pick.push_back(std::move(alt));
+        }
+        t.error = Diagnostic{"", 0, 0,
+                             fmt::format("this can be read two ways; say which part you mean:\n  1) {}\n  2) {}",
+                                         t.readings_to_pick[0].echo, t.readings_to_pick[1].echo)};
+        return t;
+      }
+    }
+    t.ok = true;
+    t.predicates = std::move(r.predicates);
+    t.soft = norm.soft;
+    t.weight = norm.soft ? kSoftWeight : kDefaultWeight;
+    r.left_out.for_each([&](std::size_t i) { t.left_out.push_back(static_cast<PartIndex>(i)); });
+    t.notes = std::move(r.notes);
+    t.resolved = std::move(r.resolved);
+    t.context = std::move(r.context);
+    t.echo = paraphrase(kb.assembly(), t.predicates, t.soft);
+    if (t.predicates.empty())
+      for (const auto& note : t.notes)
+        if (note.starts_with("adds nothing: ")) t.echo = note.substr(14);
+    if (t.soft)
+      t.notes.push_back(fmt::format("soft advice ('{}'): weight {}, never a contradiction",
+                                    fmt::join(norm.soft_words, "', '"), kSoftWeight));
+  } catch (grammar::Failure& f) {
+    t.error = failure_at(norm, f);
+    t.conflict = std::move(f.conflict);
+  }
+  return t;
+}
+
 /// Translates words [first, last) of a lexed sentence as advice.
 Translation translate_advice(const grammar::Vocabulary& v, const grammar::Lexed& lx, std::size_t first,
                              std::size_t last, const KnowledgeBase& kb, const DialogueContext& ctx) {
@@ -447,63 +525,38 @@ Translation translate_advice(const grammar::Vocabulary& v, const grammar::Lexed&
     t.error = Diagnostic{"", 0, 0, "nothing in this says what should come before what"};
     return t;
   }
-  auto tree = parse_advice(*norm, v);
-  if (!tree) {
-    t.error = norm->unknown.empty() ? tree.error() : unknown_word(*norm, norm->unknown.front(), v);
-    return t;
+  Translation read = read_parsed(t, v, lx, *norm, kb, ctx);
+  if (read.ok || !read.readings_to_pick.empty()) return read;
+  // A statement of freedom the grammar cannot read as a whole ("for the nuts I have no
+  // preference, take them how you want"): the freedom of the parts it names, or, when it names
+  // none or they cannot be read, "the order is left free".
+  // Not when it also takes something back in a later sentence ("I don't mind really. ignore
+  // that one"): that is a correction the frame did not find; nor under a condition ("doesn't
+  // matter where the spacer goes as long as the blue pegs are in"), which orders: refused.
+  const bool more = std::any_of(lx.words.begin() + static_cast<std::ptrdiff_t>(first),
+                                lx.words.begin() + static_cast<std::ptrdiff_t>(std::min(last, lx.words.size())),
+                                [](const Word& x) {
+                                  return std::find(std::begin(kRetractVerbs), std::end(kRetractVerbs), x.text) !=
+                                             std::end(kRetractVerbs) ||
+                                         one_of(x.text, {"long", "provided", "providing", "unless", "once", "if",
+                                                         "only", "while", "moment", "soon"});
+                                });
+  if (const auto free = more ? std::nullopt : freedom_statement(*norm, v); free && free->unknown.empty()) {
+    if (free->text != "anyorder")
+      if (Translation named = read_parsed(t, v, lx, *free, kb, ctx); named.ok) return named;
+    return left_free(std::move(t), *free);
   }
-  if (const Word* u = unknown_in_reference(*norm, v)) {
-    t.error = unknown_word(*norm, *u, v);
-    return t;
-  }
-  for (const Word& u : norm->unknown)
-    t.ignored.push_back(lx.original.substr(u.begin, u.end - u.begin) + " (a word Heed does not know)");
-  try {
-    Resolution r = resolve(v, *norm, *tree, kb, ctx, 0);
-    if (r.ambiguous_pronoun) {
-      Resolution other = resolve(v, *norm, *tree, kb, ctx, 1);
-      std::vector<std::string> a, b;
-      for (const auto& p : r.predicates) a.push_back(describe(kb.assembly(), p));
-      for (const auto& p : other.predicates) b.push_back(describe(kb.assembly(), p));
-      if (a != b) {
-        for (Resolution* x : {&r, &other}) {
-          Translation alt;
-          alt.ok = true;
-          alt.predicates = x->predicates;
-          alt.soft = norm->soft;
-          alt.weight = norm->soft ? kSoftWeight : kDefaultWeight;
-          alt.notes = x->notes;
-          alt.resolved = x->resolved;
-          alt.context = x->context;
-          alt.echo = paraphrase(kb.assembly(), alt.predicates, alt.soft);
-          t.readings_to_pick.push_back(std::move(alt));
-        }
-        t.error = Diagnostic{"", 0, 0,
-                             fmt::format("this can be read two ways; say which part you mean:\n  1) {}\n  2) {}",
-                                         t.readings_to_pick[0].echo, t.readings_to_pick[1].echo)};
-        return t;
-      }
+  // A remark after the advice ("..., this is important", "... thats gonna wreck it"): the
+  // advice before it, with the remark listed as ignored.
+  for (const std::size_t at : remark_boundaries(*norm, lx, v)) {
+    const Normalised cut = before_remark(*norm, at);
+    Translation r = read_parsed(t, v, lx, cut, kb, ctx);
+    if (r.ok || !r.readings_to_pick.empty()) {
+      r.ignored.push_back(cut.ignored.back());
+      return r;
     }
-    t.ok = true;
-    t.predicates = std::move(r.predicates);
-    t.soft = norm->soft;
-    t.weight = norm->soft ? kSoftWeight : kDefaultWeight;
-    r.left_out.for_each([&](std::size_t i) { t.left_out.push_back(static_cast<PartIndex>(i)); });
-    t.notes = std::move(r.notes);
-    t.resolved = std::move(r.resolved);
-    t.context = std::move(r.context);
-    t.echo = paraphrase(kb.assembly(), t.predicates, t.soft);
-    if (t.predicates.empty())
-      for (const auto& note : t.notes)
-        if (note.starts_with("adds nothing: ")) t.echo = note.substr(14);
-    if (t.soft)
-      t.notes.push_back(fmt::format("soft advice ('{}'): weight {}, never a contradiction",
-                                    fmt::join(norm->soft_words, "', '"), kSoftWeight));
-  } catch (grammar::Failure& f) {
-    t.error = failure_at(*norm, f);
-    t.conflict = std::move(f.conflict);
   }
-  return t;
+  return read;
 }
 
 /// The latest advice about these parts: first one whose own words name them all, then one

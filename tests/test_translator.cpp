@@ -679,5 +679,76 @@ TEST(Lists, ArrowsAndHeadingsBeforeAColon) {
   EXPECT_EQ(say("sink-unit", "today's plan: seal > waste outlet").ignored.front(), "today's plan");
 }
 
+
+// Freedoms the grammar cannot read as a whole (grammar/freedom.cpp): accepted, adding nothing,
+// naming the parts when it can; never under a condition, a negation or another order.
+TEST(Freedoms, SaidOtherWaysAddNothing) {
+  for (const auto& [assembly, sentence] : std::vector<std::pair<std::string, std::string>>{
+           {"wheel-hub", "For the nuts I have no preference, take them how you want."},
+           {"wheel-hub", "In which order the nuts come is equal to me."},
+           {"sink-unit", "Whether the U bend comes before the tap or after it, not important."},
+           {"bookshelf", "the top can go on before the shelves or after, idc"},
+           {"shipping-box", "it doesn't matter. ok thanks, let's go"}}) {
+    const Said s = say(assembly, sentence);
+    EXPECT_TRUE(s.ok) << sentence << ": " << s.error;
+    EXPECT_TRUE(s.predicates.empty()) << sentence;
+  }
+  EXPECT_EQ(say("wheel-hub", "For the nuts I have no preference, take them how you want.").echo,
+            "the order of 'the nuts' is left free");
+  EXPECT_EQ(say("wheel-hub", "Either is fine, they're identical.").echo, "the order is left free");
+}
+
+TEST(Freedoms, AConditionOrACorrectionIsNoFreedom) {
+  EXPECT_FALSE(say("cranfield", "doesn't matter where the spacer goes as long as both blue ones are in").ok);
+  EXPECT_FALSE(say("sink-unit", "hmm actually it can, I don't mind really. ignore that one").ok);
+  EXPECT_FALSE(say("gearbox", "Plug doesn't matter, just not before the housing, obviously.").ok);
+}
+
+// A remark after the advice (grammar/remarks.cpp) is skipped and said as ignored; one that
+// hedges, asks or names a part is not.
+TEST(Remarks, ARemarkAfterTheAdviceIsIgnored) {
+  const Said w = say("wheel-hub", "The wheel must never come before the brake caliper, this is important.");
+  ASSERT_TRUE(w.ok) << w.error;
+  EXPECT_EQ(w.predicates, std::vector<std::string>{"before({caliper}, {wheel})"});
+  EXPECT_EQ(w.ignored.back(), "this is important");
+  expect_reading("gearbox", "Never put the seal in before both gears are on. Last week somebody did that and it leaked.",
+                 {"before({gear_large, gear_small}, {gasket})"});
+  EXPECT_FALSE(say("cranfield", "the shaft before the lever, but it is not important").ok);
+  EXPECT_FALSE(say("shipping-box", "and can the divider go in after the paperwork, is that allowed?").ok);
+}
+
+// An instance adjective with a plural ("the outer reds") names the parts whose ids have it, or
+// the line is refused: one part picked would be a guess.
+TEST(EnglishWords, AnAdjectiveWithAPluralNamesPartsByIdOrIsRefused) {
+  const Said outer = say("pyramid", "the outer reds first");
+  EXPECT_FALSE(outer.ok);
+  EXPECT_NE(outer.error.find("'outer' does not say which"), std::string::npos) << outer.error;
+  EXPECT_FALSE(say("bookshelf", "bottom board then the two middle ones").ok);
+  expect_reading("pyramid", "the middle blocks before the yellow block", {"before({middle_left, middle_right}, {top})"});
+}
+
+// A name before the name of a group that holds its parts narrows it: "the shelf boards".
+TEST(Groups, ANameBeforeAGroupNarrowsIt) {
+  expect_reading("bookshelf", "the two shelf boards before the back panel", {"before({shelf1, shelf2}, {back})"});
+  expect_reading("control-board", "the standoff hardware before the board", {"before({standoff1, standoff2, standoff3, standoff4}, {board})"});
+}
+
+// "it scratched" is no correction; "scratch that" and "scratch the gear one" are.
+TEST(Dialogue, ScratchTakesBackOnlyWhenItPointsOrBegins) {
+  const Said s = say_all("control-board", {"the lid last", "the board before the chip, because it scratched last time"});
+  EXPECT_TRUE(s.ok) << s.error;
+  EXPECT_EQ(s.predicates, std::vector<std::string>{"before({board}, {chip})"});
+  std::vector<std::string> advice;
+  say_all("gearbox", {"the gasket before the cover", "scratch that"}, &advice);
+  EXPECT_TRUE(advice.empty());
+}
+
+// A heading that says the advice is a wish makes it soft: "Preference: ...".
+TEST(EnglishWords, AWishHeadingMakesAPreference) {
+  const Said s = say("bookshelf", "Preference: the lower shelf before the upper shelf.");
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_TRUE(s.soft);
+}
+
 }  // namespace
 }  // namespace heed

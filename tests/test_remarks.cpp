@@ -1,0 +1,65 @@
+// remark_boundaries() and before_remark() (grammar/remarks.cpp): a remark after the advice.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "grammar/front.hpp"
+#include "grammar/remarks.hpp"
+#include "support/test_support.hpp"
+
+namespace heed::grammar {
+namespace {
+
+/// The sentence before each remark boundary, latest first, on a built-in assembly.
+std::vector<std::string> cuts(const std::string& assembly, const std::string& sentence) {
+  const Assembly a = test::builtin(assembly);
+  const Vocabulary v = make_vocabulary(a);
+  auto lx = lex(sentence, v);
+  if (!lx) return {"error: " + lx.error().message};
+  auto n = canonicalise(*lx, 0, lx->words.size(), v);
+  if (!n) return {"error: " + n.error().message};
+  std::vector<std::string> out;
+  for (const std::size_t at : remark_boundaries(*n, *lx, v)) out.push_back(before_remark(*n, at).text);
+  return out;
+}
+
+using Strings = std::vector<std::string>;
+
+TEST(Remarks, ARemarkAfterTheAdviceIsCutOff) {
+  EXPECT_EQ(cuts("wheel-hub", "The wheel must never come before the brake caliper, this is important."),
+            (Strings{"the wheel never before the brake caliper"}));
+  EXPECT_EQ(cuts("gearbox", "Never put the seal in before both gears are on. Last week somebody did that and it leaked."),
+            (Strings{"never the seal before both gears"}));
+}
+
+TEST(Remarks, TheRemarkIsListedAsIgnored) {
+  const Assembly a = test::builtin("wheel-hub");
+  const Vocabulary v = make_vocabulary(a);
+  auto lx = lex("The wheel must never come before the brake caliper, this is important.", v);
+  ASSERT_TRUE(lx);
+  auto n = canonicalise(*lx, 0, lx->words.size(), v);
+  ASSERT_TRUE(n);
+  const auto at = remark_boundaries(*n, *lx, v);
+  ASSERT_EQ(at.size(), 1u);
+  const Normalised cut = before_remark(*n, at[0]);
+  EXPECT_EQ(cut.ignored.back(), "this is important");
+  EXPECT_EQ(cut.original_slice(0, cut.text.size()), "The wheel must never come before the brake caliper");
+}
+
+TEST(Remarks, WhatOrdersFreesHedgesOrAsksIsNoRemark) {
+  EXPECT_EQ(cuts("cranfield", "the shaft before the lever, not the pegs"), Strings{});           // a part
+  EXPECT_EQ(cuts("cranfield", "the shaft before the lever, in this order"), Strings{});          // an order
+  EXPECT_EQ(cuts("cranfield", "the shaft before the lever, or the other way round"), Strings{}); // a choice
+  EXPECT_EQ(cuts("cranfield", "the shaft before the lever, but it is not important"), Strings{}); // a hedge
+  EXPECT_EQ(cuts("cranfield", "the shaft before the lever, is that allowed?"), Strings{});       // a question
+  EXPECT_EQ(cuts("cranfield", "the shaft before the lever, maybe"), Strings{});
+  EXPECT_EQ(cuts("cranfield", "the shaft before the lever, unless it rains"), Strings{});
+  EXPECT_EQ(cuts("wheel-hub", "The wheel must never come before the brake calipr, this is important."),
+            (Strings{"the wheel never before the brake caliper"}));  // a typo before the remark is still read
+  EXPECT_EQ(cuts("wheel-hub", "The wheel must never come before the brake caliper, says zorblat."),
+            Strings{});  // a word nobody knows could be a part
+}
+
+}  // namespace
+}  // namespace heed::grammar
