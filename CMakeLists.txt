@@ -41,8 +41,11 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(grammar)
+add_subdirectory(dist)  # install rules, man pages, completion, the unit (docs/design.md, "Install")
+include(cmake/package.cmake)
 
 if(HEED_BUILD_TESTS)
   enable_testing()

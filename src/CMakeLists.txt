@@ -13,6 +13,17 @@ add_custom_command(
   COMMENT "Embedding the built-in assemblies"
   VERBATIM)
 
+# The version (from project() in CMakeLists.txt, its one place) and the commit it is built
+# from (read at every build, cmake/commit.cmake): `heed --version`, `heed info --json`, the page.
+set(HEED_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+configure_file(core/version.hpp.in ${HEED_GENERATED_INCLUDE}/heed/version.hpp @ONLY)
+set(HEED_COMMIT_CPP ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp)
+add_custom_target(heed_commit
+  BYPRODUCTS ${HEED_COMMIT_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUTPUT=${HEED_COMMIT_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/commit.cmake
+  COMMENT "Reading the commit heed is built from"
+  VERBATIM)
+
 add_library(heed_core
   core/assembly.cpp
   core/closure.cpp
@@ -26,8 +37,17 @@ add_library(heed_core
   core/input_file.cpp
   core/toml_limits.cpp
   core/vocabulary.cpp
-  ${HEED_BUILTIN_CPP})
-target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+  core/version.cpp
+  core/data_dir.cpp
+  ${HEED_BUILTIN_CPP}
+  ${HEED_COMMIT_CPP})
+target_include_directories(heed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include ${HEED_GENERATED_INCLUDE}
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+add_dependencies(heed_core heed_commit)
+# Where an installed heed finds share/heed (the shipped assemblies and transcripts): relative
+# to its own binary, so that any --prefix and a DESTDIR tree work alike (docs/design.md, "Install").
+file(RELATIVE_PATH HEED_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/heed)
+set_source_files_properties(core/data_dir.cpp PROPERTIES COMPILE_DEFINITIONS "HEED_DATA_FROM_BIN=\"${HEED_DATA_FROM_BIN}\"")
 target_link_libraries(heed_core PUBLIC fmt::fmt PRIVATE heed_warnings tomlplusplus::tomlplusplus)
 
 # heed_learn: the simulated environment, MAXQ-0 with dynamic PBRS, the baselines, experiments.

@@ -7,6 +7,9 @@ target_include_directories(heed_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # the same in any checkout (and ccache can reuse them across clones).
 target_compile_definitions(heed_test_support PRIVATE
   HEED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HEED_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  HEED_CMAKE="${CMAKE_COMMAND}"
+  HEED_CPACK="${CMAKE_CPACK_COMMAND}"
   HEED_BINARY="$<TARGET_FILE:heed>")
 target_link_libraries(heed_test_support PUBLIC heed_core GTest::gtest GTest::gmock nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 
@@ -43,9 +46,10 @@ function(heed_finish_tests)
     # Batches of six files: the anonymous namespaces of a batch share one translation unit,
     # so test files name their helpers apart (the build says so when two collide).
     set_target_properties(${kind} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
-    add_dependencies(${kind} heed)
-    # The attack suite runs as one ctest of its own, Serve.Hostile (below).
-    gtest_discover_tests(${kind} DISCOVERY_TIMEOUT 120 TEST_FILTER -Hostile.*)
+    add_dependencies(${kind} heed heed_dist)  # heed_dist: the man pages and completion the install tests read
+    # The attack suite runs as one ctest of its own, Serve.Hostile, and so does the .deb,
+    # Package.Deb (below).
+    gtest_discover_tests(${kind} DISCOVERY_TIMEOUT 120 TEST_FILTER -Hostile.*:Package.*)
   endforeach()
 endfunction()
 
@@ -164,9 +168,21 @@ add_test(NAME Serve.Browser
           --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
 set_tests_properties(Serve.Security Serve.Session Serve.Soak Serve.Browser PROPERTIES TIMEOUT 600)
 
+# Installing (docs/design.md, "Install"): cmake --install into a temporary DESTDIR, the
+# installed heed run from elsewhere, its version, man pages and bash completion.
+heed_add_test(test_install)
+# Package.Deb: scripts/package's CPack run on this tree into a temporary directory, the .deb
+# read back with dpkg-deb (about 15 s). The package is made from the release build, so the
+# sanitizer trees do not build one (an ASan heed is never shipped).
+heed_add_test(test_package)
+
 heed_finish_tests()
 add_test(NAME Serve.Hostile COMMAND heed_tests --gtest_filter=Hostile.*)
 set_tests_properties(Serve.Hostile PROPERTIES TIMEOUT 600)
+if(NOT HEED_SANITIZE)
+  add_test(NAME Package.Deb COMMAND heed_tests --gtest_filter=Package.*)
+  set_tests_properties(Package.Deb PROPERTIES TIMEOUT 300 LABELS package)
+endif()
 
 if(HEED_BUILD_BENCH)
   add_subdirectory(bench)

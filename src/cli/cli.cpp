@@ -25,7 +25,7 @@ struct Command {
 
 int run(int argc, const char* const* argv, Io io) {
   CLI::App app{"heed: teach a cobot an assembly sequence with plain-English advice", "heed"};
-  app.set_version_flag("--version", std::string(kVersion));
+  app.set_version_flag("--version", version_line(), "Print the version and the commit heed was built from, and exit");
   app.require_subcommand(0, 1);
   app.fallthrough(false);
 
@@ -67,7 +67,7 @@ int run(int argc, const char* const* argv, Io io) {
     io.out << app.help("", CLI::AppFormatMode::All);
     return 0;
   } catch (const CLI::CallForVersion&) {
-    io.out << kVersion << '\n';
+    io.out << version_line() << '\n';
     return 0;
   } catch (const CLI::ParseError& e) {
     fmt::print(io.err, "heed: {}\n", e.what());

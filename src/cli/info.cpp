@@ -9,6 +9,7 @@
 #include "heed/count_json.hpp"
 #include "heed/costs.hpp"
 #include "heed/counting.hpp"
+#include "heed/version.hpp"
 #include "heed/learn/hyperparameters.hpp"
 
 namespace heed::cli {
@@ -73,6 +74,7 @@ int run_info(const InfoOptions& o, Io& io) {
 
   if (o.json) {
     nlohmann::json j;
+    j["heed"] = {{"version", std::string(kVersion)}, {"commit", std::string(build_commit())}};
     j["name"] = a.name;
     j["description"] = a.description;
     j["source"] = a.source;

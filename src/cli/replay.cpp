@@ -13,6 +13,7 @@
 #include "common.hpp"
 #include "heed/count_json.hpp"
 #include "heed/counted.hpp"
+#include "heed/data_dir.hpp"
 #include "heed/input_file.hpp"
 #include "heed/gnuplot.hpp"
 #include "heed/learn/learner.hpp"
@@ -189,7 +190,10 @@ int run_replay(const ReplayOptions& o, Io& io) {
 
 Runner register_replay(CLI::App& app) {
   auto o = std::make_shared<ReplayOptions>();
-  app.add_option("transcript", o->file, "Transcript: lines 'EPISODE: sentence' (# comments)")->required();
+  app.add_option("transcript", o->file,
+                 "Transcript: lines 'EPISODE: sentence' (# comments); an installed heed also finds a shipped one "
+                 "by name (cranfield-participant2)")
+      ->required();
   add_assembly_option(app, o->assembly);
   app.add_option("-m,--method", o->method, "irl-pbrs, irl-fb, irl-fbws or improved")->capture_default_str();
   add_number(app, "--runs", o->runs, "Independent seeded runs", 1U, 100'000U)->capture_default_str();
@@ -201,7 +205,13 @@ Runner register_replay(CLI::App& app) {
   app.add_option("--csv", o->csv, "Write per-episode statistics to FILE ('-': standard output)");
   app.add_option("--plot", o->plot, "Draw Figure 8 with gnuplot into FILE.svg or FILE.png");
   app.add_flag("--json", o->json, "Print one JSON object");
-  return [o](Io& io) { return run_replay(*o, io); };
+  return [o](Io& io) {
+    // A name that is no file here is looked up among the shipped transcripts (share/heed).
+    std::error_code ec;
+    if (!std::filesystem::exists(o->file, ec))
+      if (auto shipped = installed_data_file("transcripts", o->file, ".txt")) o->file = *shipped;
+    return run_replay(*o, io);
+  };
 }
 
 }  // namespace heed::cli

@@ -16,6 +16,7 @@
 #include <unordered_set>
 #include <toml++/toml.h>
 
+#include "heed/data_dir.hpp"
 #include "heed/input_file.hpp"
 #include "heed/reserved_words.hpp"
 #include "heed/toml_limits.hpp"
@@ -567,8 +568,14 @@ Expected<Assembly> load_assembly(const std::string& spec) {
   std::error_code ec;
   if (std::filesystem::exists(spec, ec)) return load_assembly_file(spec);
   if (auto text = builtin_assembly_text(spec)) return parse_assembly(*text, "builtin:" + spec);
+  // An installed heed also finds NAME in share/heed/assemblies (NAME.toml).
+  if (auto shipped = installed_data_file("assemblies", spec, ".toml")) return load_assembly_file(*shipped);
   std::string names;
   for (const auto& n : builtin_assembly_names()) names += (names.empty() ? "" : ", ") + n;
+  if (auto dir = installed_data_dir())
+    return Diagnostic{spec, 0, 0,
+                      fmt::format("no such file, not a built-in assembly (built-ins: {}), and not in {}/assemblies",
+                                  names, *dir)};
   return Diagnostic{spec, 0, 0, fmt::format("no such file, and not a built-in assembly (built-ins: {})", names)};
 }
 

@@ -1,5 +1,7 @@
 #include "engine.hpp"
 
+#include "heed/version.hpp"
+
 #include <fmt/format.h>
 
 #include <exception>
@@ -125,7 +127,8 @@ std::shared_ptr<const Published> Engine::publish() {
   nlohmann::json curve = nlohmann::json::array();
   for (auto [e, r] : curve_) curve.push_back({e, r});
   const nlohmann::json j = {{"version", p->version},      {"assembly", assembly_view_}, {"knowledge", knowledge_view_},
-                            {"trainer", trainer_view_},   {"curve", curve},            {"graph_version", graph_version_}};
+                            {"trainer", trainer_view_},   {"curve", curve},            {"graph_version", graph_version_},
+                            {"heed", {{"version", std::string(kVersion)}, {"commit", std::string(build_commit())}}}};
   p->json = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::shared_ptr<const Published> out = std::move(p);
   {

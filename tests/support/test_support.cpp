@@ -21,6 +21,9 @@
 namespace heed::test {
 
 std::string heed_binary() { return HEED_BINARY; }
+std::string build_path(const std::string& relative) { return std::string(HEED_BUILD_DIR) + "/" + relative; }
+std::string cmake_program() { return HEED_CMAKE; }
+std::string cpack_program() { return HEED_CPACK; }
 
 std::string source_path(const std::string& relative) { return std::string(HEED_SOURCE_DIR) + "/" + relative; }
 
@@ -71,17 +74,18 @@ std::vector<nlohmann::json> json_lines(const std::string& out) {
 }
 
 namespace {
-/// In a forked child: replaces it with the heed binary and `args`.
-[[noreturn]] void exec_heed(const std::vector<std::string>& args) {
+/// In a forked child: replaces it with `program` (a path, or a name looked up on PATH) and `args`.
+[[noreturn]] void exec_program(std::string program, const std::vector<std::string>& args) {
   std::vector<char*> argv;
-  std::string bin = HEED_BINARY;
-  argv.push_back(bin.data());
+  argv.push_back(program.data());
   std::vector<std::string> copy = args;
   for (auto& a : copy) argv.push_back(a.data());
   argv.push_back(nullptr);
-  execv(bin.c_str(), argv.data());
+  execvp(program.c_str(), argv.data());
   _exit(127);
 }
+/// In a forked child: replaces it with the heed binary and `args`.
+[[noreturn]] void exec_heed(const std::vector<std::string>& args) { exec_program(HEED_BINARY, args); }
 }  // namespace
 
 TempDir::TempDir() {
@@ -302,11 +306,12 @@ int PtyProcess::wait_exit(std::chrono::milliseconds timeout) {
   return status;
 }
 
-RunResult run_heed(const std::vector<std::string>& args, const std::string& input, int timeout_s) {
+RunResult run_program(const std::vector<std::string>& argv, const RunOptions& options) {
   TempDir dir;
   const std::string in_path = dir.file("stdin"), out_path = dir.file("stdout"), err_path = dir.file("stderr");
-  std::ofstream(in_path, std::ios::binary) << input;
+  std::ofstream(in_path, std::ios::binary) << options.input;
   RunResult r;
+  if (argv.empty()) return r;
   const pid_t pid = fork();
   if (pid < 0) return r;
   if (pid == 0) {
@@ -317,16 +322,44 @@ RunResult run_heed(const std::vector<std::string>& args, const std::string& inpu
     dup2(in, 0);
     dup2(out, 1);
     dup2(err, 2);
-    exec_heed(args);
+    if (!options.cwd.empty() && chdir(options.cwd.c_str()) != 0) _exit(127);
+    for (const auto& [name, value] : options.env) setenv(name.c_str(), value.c_str(), 1);
+    exec_program(argv.front(), {argv.begin() + 1, argv.end()});
   }
-  r.status = wait_child(pid, std::chrono::seconds(timeout_s));
+  r.status = wait_child(pid, std::chrono::seconds(options.timeout_s));
   if (r.status < 0) {
-    ADD_FAILURE() << "heed did not finish within " << timeout_s << " s";
+    ADD_FAILURE() << argv.front() << " did not finish within " << options.timeout_s << " s";
     r.status = 128 + SIGKILL;
   }
   r.out = read_file(out_path);
   r.err = read_file(err_path);
   return r;
+}
+
+std::vector<std::string> heed_subcommands() {
+  const RunResult help = run_heed({"--help"});
+  EXPECT_EQ(help.status, 0) << help.err;
+  std::vector<std::string> out;
+  std::istringstream in(help.out);
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line == "Subcommands:") inside = true;
+    else if (inside && line.starts_with("  ") && line.size() > 2 && line[2] != ' ')
+      out.push_back(line.substr(2, line.find(' ', 2) - 2));
+    else if (inside && !line.empty() && line.front() != ' ')
+      break;
+  }
+  EXPECT_FALSE(out.empty()) << help.out;
+  return out;
+}
+
+RunResult run_heed(const std::vector<std::string>& args, const std::string& input, int timeout_s) {
+  std::vector<std::string> argv{HEED_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  RunOptions options;
+  options.input = input;
+  options.timeout_s = timeout_s;
+  return run_program(argv, options);
 }
 
 }  // namespace heed::test

@@ -21,6 +21,11 @@ std::string source_path(const std::string& relative);
 std::string read_file(const std::string& path);
 /// Absolute path of the heed binary under test.
 std::string heed_binary();
+/// Absolute path of a file in the build tree, e.g. build_path("CPackConfig.cmake").
+std::string build_path(const std::string& relative);
+/// The cmake and cpack that configured the build tree (its install and package rules).
+std::string cmake_program();
+std::string cpack_program();
 
 /// Compares `actual` with tests/golden/NAME. With HEED_UPDATE_GOLDEN=1 in the environment
 /// the golden file is (re)written instead, so that a reviewed change updates it in one step.
@@ -41,9 +46,20 @@ struct RunResult {
   std::string out;
   std::string err;
 };
+struct RunOptions {
+  std::string input;  ///< fed on standard input (not a terminal)
+  std::string cwd;    ///< the working directory; empty: the test's own
+  std::vector<std::pair<std::string, std::string>> env;  ///< added to the environment
+  int timeout_s = 120;  ///< then it is killed (status 128+9) and the test fails
+};
+/// Runs `argv` (argv[0] a path, or a program looked up on PATH) as run_heed does.
+RunResult run_program(const std::vector<std::string>& argv, const RunOptions& options = {});
 /// Runs the heed binary with `args`, feeding `input` on standard input (not a terminal).
 /// `timeout_s` kills it (status 128+9) so that a hang fails the test instead of the suite.
 RunResult run_heed(const std::vector<std::string>& args, const std::string& input = "", int timeout_s = 120);
+
+/// The subcommands `heed --help` lists, in its order ("info", "generate", ...).
+std::vector<std::string> heed_subcommands();
 
 /// Waits for the child `pid` to exit, blocking (no busy loop) until it does or `timeout`
 /// passes; then SIGKILLs and reaps it. Returns its status as in RunResult, or -1 when the

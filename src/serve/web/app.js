@@ -222,6 +222,7 @@ function renderManual(s) {
   page.partsShown = true;
   const a = s.assembly;
   $('assembly-name').textContent = `· teaching the ${a.name} assembly`;
+  $('heed-version').textContent = `${s.heed.version} (commit ${s.heed.commit})`;
   document.title = `Heed · ${a.name}`;
   const parts = $('parts');
   for (const p of a.parts) {

@@ -115,7 +115,8 @@ Expected<Assembly> load_assembly_file(const std::string& path);
 /// The TOML text of a built-in assembly ("cranfield", "pyramid"), or nullopt.
 std::optional<std::string_view> builtin_assembly_text(std::string_view name);
 std::vector<std::string> builtin_assembly_names();
-/// `spec` is a built-in name or a file path; a built-in name wins when no such file exists.
+/// `spec` is a built-in name or a file path; a built-in name wins when no such file exists,
+/// and an installed heed also finds NAME or NAME.toml in share/heed/assemblies (data_dir.hpp).
 Expected<Assembly> load_assembly(const std::string& spec);
 /// Renders an assembly back to TOML (the inverse of parse_assembly).
 std::string to_toml(const Assembly& a);
