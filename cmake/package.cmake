@@ -6,15 +6,15 @@ set(CPACK_PACKAGE_NAME heed)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_CONTACT "Heed maintainers <maintainers@users.noreply.heed.example>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "teach a cobot an assembly sequence with plain-English advice")
+# The long description; CPack puts the summary above it and indents it as Debian wants.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-"teach a cobot an assembly sequence with plain-English advice
- Heed turns sentences such as \"Start with one yellow block\" into precedence
- constraints over the parts of an assembly, rejects contradictions with an
- explanation, and keeps a hierarchical Q-learner rehearsing the assembly in a
- simulator, shaped by the advice, so that after every sentence it shows the plan
- the cobot would now execute. It comes as a REPL, a teaching page in a browser
- (heed serve, also as a systemd service) and tools that reproduce the
- experiments of De Winter et al. (Robotics 8(4):104, 2019).")
+"Heed turns sentences such as 'Start with one yellow block' into precedence
+constraints over the parts of an assembly, rejects contradictions with an
+explanation, and keeps a hierarchical Q-learner rehearsing the assembly in a
+simulator, shaped by the advice, so that after every sentence it shows the plan
+the cobot would now execute. It comes as a REPL, a teaching page in a browser
+(heed serve, also as a systemd service) and tools that reproduce the
+experiments of De Winter et al. (Robotics 8(4):104, 2019).")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)       # heed_0.1.0_amd64.deb

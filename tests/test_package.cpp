@@ -48,8 +48,10 @@ std::string deb_field(const std::string& deb, const std::string& field) {
 
 TEST(Package, DebHoldsEverythingAndItsDependsComeFromShlibdeps) {
   TempDir dir;
+  RunOptions slow;
+  slow.timeout_s = 280;
   const RunResult cpack =
-      run_program({cpack_program(), "--config", build_path("CPackConfig.cmake"), "-B", dir.file("out")}, {.timeout_s = 280});
+      run_program({cpack_program(), "--config", build_path("CPackConfig.cmake"), "-B", dir.file("out")}, slow);
   ASSERT_EQ(cpack.status, 0) << cpack.out << cpack.err;
   const RunResult arch = run_program({"dpkg", "--print-architecture"});
   ASSERT_EQ(arch.status, 0);
@@ -75,7 +77,9 @@ TEST(Package, DebHoldsEverythingAndItsDependsComeFromShlibdeps) {
   ASSERT_EQ(run_program({"dpkg-deb", "-x", deb, root}).status, 0);
   fs::create_directories(dir.file("debian"));
   std::ofstream(dir.file("debian/control")) << "Source: heed\n\nPackage: heed\nArchitecture: any\n";
-  const RunResult shlibdeps = run_program({"dpkg-shlibdeps", "-O", "root/usr/bin/heed"}, {.cwd = dir.path()});
+  RunOptions in_dir;
+  in_dir.cwd = dir.path();
+  const RunResult shlibdeps = run_program({"dpkg-shlibdeps", "-O", "root/usr/bin/heed"}, in_dir);
   ASSERT_EQ(shlibdeps.status, 0) << shlibdeps.err;
   ASSERT_TRUE(shlibdeps.out.starts_with("shlibs:Depends=")) << shlibdeps.out;
   const std::string depends = deb_field(deb, "Depends");

@@ -326,14 +326,14 @@ Runner register_bench(CLI::App& app) {
                  "participants 2 and 5; elsewhere: generated advice, one constraint per step)");
   add_number(app, "--advice", o->advice, "Generated advice constraints per part", 0.0, 64.0)->capture_default_str();
   app.add_flag("--scale", o->scale, "Scaling study on generated assemblies (--sizes, --runs, --csv, --plot)");
-  app.add_option("--sizes", o->sizes, fmt::format("--scale: part counts, each between 2 and {}", kMaxParts))
+  app.add_option("--sizes", o->sizes, fmt::format("With --scale: part counts, each between 2 and {}", kMaxParts))
       ->capture_default_str();
-  app.add_option("--methods", o->methods, "--scale: irl-pbrs and/or improved")->capture_default_str();
-  add_number(app, "--runs", o->runs, "--scale: seeded runs per size", 1U, 100'000U)->capture_default_str();
-  add_number(app, "--cap", o->cap_seconds, "--scale: seconds before a run counts as not converging", 0.01, 86400.0)
+  app.add_option("--methods", o->methods, "With --scale: irl-pbrs and/or improved")->capture_default_str();
+  add_number(app, "--runs", o->runs, "With --scale: seeded runs per size", 1U, 100'000U)->capture_default_str();
+  add_number(app, "--cap", o->cap_seconds, "With --scale: seconds before a run counts as not converging", 0.01, 86400.0)
       ->capture_default_str();
-  app.add_option("--csv", o->csv, "--scale: write one row per run to FILE ('-': stdout)");
-  app.add_option("--plot", o->plot, "--scale: plot time and table memory against parts into FILE.svg or FILE.png");
+  app.add_option("--csv", o->csv, "With --scale: write one row per run to FILE ('-': stdout)");
+  app.add_option("--plot", o->plot, "With --scale: plot time and table memory against parts into FILE.svg or FILE.png");
   return [o](Io& io) { return run_bench(*o, io); };
 }
 

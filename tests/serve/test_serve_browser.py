@@ -5,7 +5,8 @@ Usage: test_serve_browser.py HEED --screenshots DIR [--pace N] [--method M]
 Loads the page, gives the paper's participant 2 dialogue and checks each answer, the plan
 tiles, the advice list and the graph; a contradiction shows the error with the offending
 words marked and changes nothing; the input line's history; undo; a second tab shows the
-same state and its forget reaches the first tab live; a reload shows the current state.
+same state and its forget reaches the first tab live; a reload shows the current state; the
+footer shows the version and commit of heed --version.
 Writes web-start.png, web-error.png and web-participant2.png (1280x800) into DIR.
 Every wait waits for a condition, with a deadline (harness.DEADLINE).
 """
@@ -13,6 +14,7 @@ import json
 import os
 import shutil
 import struct
+import subprocess
 import tempfile
 
 from harness import DEADLINE, Server, check, fail, run
@@ -138,6 +140,10 @@ def main(heed, args):
         check(advice(driver) == [], "no advice on a fresh page")
         examples = [e.text for e in driver.find_elements(By.CSS_SELECTOR, "#examples li button")]
         check(any("yellow" in e for e in examples), f"the manual speaks of Cranfield's parts: {examples}")
+        # The footer: heed --version's version and commit (issue 24).
+        v = subprocess.run([heed, "--version"], capture_output=True, text=True, timeout=DEADLINE).stdout.strip()
+        footer = driver.find_element(By.TAG_NAME, "footer").text
+        check(footer == v.replace("heed ", "Heed ", 1), f"the footer: {footer!r}, heed --version: {v!r}")
         screenshot(driver, shots, "web-start.png")
 
         # The paper's participant 2, in order: each echo, the advice list, a new graph.
