@@ -24,7 +24,7 @@ std::string trimmed(std::string s) {
   return s;
 }
 
-/// The paths dpkg-deb -c lists ("./usr/bin/heed"), files and directories.
+/// The paths dpkg-deb -c lists ("./usr/bin/heed"), files and directories, each owned by root.
 std::set<std::string> deb_paths(const std::string& deb) {
   const RunResult r = run_program({"dpkg-deb", "-c", deb});
   EXPECT_EQ(r.status, 0) << r.err;
@@ -33,6 +33,7 @@ std::set<std::string> deb_paths(const std::string& deb) {
   for (std::string line; std::getline(in, line);) {
     const auto at = line.find(" ./");
     if (at == std::string::npos) continue;
+    EXPECT_NE(line.find(" root/root "), std::string::npos) << line;  // owned by root once installed
     std::string path = line.substr(at + 1);
     if (const auto arrow = path.find(" -> "); arrow != std::string::npos) path.resize(arrow);  // a symbolic link
     out.insert(path);
