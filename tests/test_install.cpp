@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kPrefix = "/usr/local";
+const std::string kInstallPrefix = "/usr/local";
 
 /// An install of the build tree into a fresh DESTDIR, as a packager runs it.
 class Install : public ::testing::Test {
@@ -30,11 +30,11 @@ class Install : public ::testing::Test {
     RunOptions options;
     options.env = {{"DESTDIR", dest_.path()}};
     options.timeout_s = 300;
-    const RunResult r = run_program({cmake_program(), "--install", build_path(""), "--prefix", kPrefix}, options);
+    const RunResult r = run_program({cmake_program(), "--install", build_path(""), "--prefix", kInstallPrefix}, options);
     ASSERT_EQ(r.status, 0) << r.out << r.err;
   }
   /// DESTDIR + PREFIX + `relative`.
-  std::string installed(const std::string& relative) const { return dest_.path() + kPrefix + "/" + relative; }
+  std::string installed(const std::string& relative) const { return dest_.path() + kInstallPrefix + "/" + relative; }
   /// Runs the installed heed in directory `cwd`.
   RunResult heed(const std::vector<std::string>& args, const std::string& cwd) const {
     std::vector<std::string> argv{installed("bin/heed")};
@@ -55,14 +55,14 @@ class Install : public ::testing::Test {
 };
 
 /// The file names in a directory of the source tree that end in `suffix`.
-std::vector<std::string> source_files(const std::string& dir, const std::string& suffix = "") {
+std::vector<std::string> source_dir_files(const std::string& dir, const std::string& suffix = "") {
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(source_path(dir)))
     if (e.is_regular_file() && e.path().filename().string().ends_with(suffix)) out.push_back(e.path().filename());
   return out;
 }
 
-std::string gunzip(const std::string& path) {
+std::string gunzipped(const std::string& path) {
   const RunResult r = run_program({"gzip", "-dc", path});
   EXPECT_EQ(r.status, 0) << path << ": " << r.err;
   return r.out;
@@ -106,12 +106,12 @@ std::string project_version() {
 
 TEST_F(Install, HoldsEveryFileOfTheIssueAndNothingElse) {
   std::set<std::string> want;
-  const std::string p = kPrefix.substr(1) + "/";
+  const std::string p = kInstallPrefix.substr(1) + "/";
   want.insert(p + "bin/heed");
-  for (const auto& f : source_files("assemblies", ".toml")) want.insert(p + "share/heed/assemblies/" + f);
-  for (const auto& f : source_files("assemblies/transcripts")) want.insert(p + "share/heed/transcripts/" + f);
+  for (const auto& f : source_dir_files("assemblies", ".toml")) want.insert(p + "share/heed/assemblies/" + f);
+  for (const auto& f : source_dir_files("assemblies/transcripts")) want.insert(p + "share/heed/transcripts/" + f);
   want.insert(p + "share/doc/heed/README.md");
-  for (const auto& f : source_files("docs")) want.insert(p + "share/doc/heed/" + f);
+  for (const auto& f : source_dir_files("docs")) want.insert(p + "share/doc/heed/" + f);
   want.insert(p + "share/man/man1/heed.1.gz");
   for (const auto& sub : heed_subcommands()) want.insert(p + "share/man/man1/heed-" + sub + ".1.gz");
   want.insert(p + "share/man/man5/heed-assembly.5.gz");
@@ -128,14 +128,14 @@ TEST_F(Install, NothingInstalledRefersToTheBuildTree) {
   const std::string build = fs::canonical(build_path("")).string();
   for (const auto& f : files()) {
     const std::string path = dest_.path() + "/" + f;
-    const std::string text = f.ends_with(".gz") ? gunzip(path) : read_file(path);
+    const std::string text = f.ends_with(".gz") ? gunzipped(path) : read_file(path);
     EXPECT_EQ(text.find(build), std::string::npos) << f << " names the build tree " << build;
   }
 }
 
 TEST_F(Install, TheServiceRunsHeedServeAsItsOwnUserAndRestarts) {
   const std::string unit = read_file(installed("lib/systemd/system/heed.service"));
-  EXPECT_NE(unit.find("\nExecStart=" + kPrefix + "/bin/heed serve --db /var/lib/heed/session.heed\n"), std::string::npos) << unit;
+  EXPECT_NE(unit.find("\nExecStart=" + kInstallPrefix + "/bin/heed serve --db /var/lib/heed/session.heed\n"), std::string::npos) << unit;
   for (const char* line : {"\nDynamicUser=yes\n", "\nStateDirectory=heed\n", "\nRestart=on-failure\n",
                            "\nStandardOutput=journal\n", "\nWantedBy=multi-user.target\n"})
     EXPECT_NE(unit.find(line), std::string::npos) << line;
@@ -186,7 +186,7 @@ TEST_F(Install, EverySubcommandsManPageListsEveryOptionOfItsHelp) {
   for (const auto& sub : heed_subcommands()) pages.push_back(sub);
   for (const auto& sub : pages) {
     const std::string page = sub.empty() ? "heed" : "heed-" + sub;
-    const std::string roff = plain_roff(gunzip(installed("share/man/man1/" + page + ".1.gz")));
+    const std::string roff = plain_roff(gunzipped(installed("share/man/man1/" + page + ".1.gz")));
     const RunResult help = sub.empty() ? heed({"--help"}, elsewhere_.path()) : heed({sub, "--help"}, elsewhere_.path());
     ASSERT_EQ(help.status, 0);
     const auto options = help_option_lines(help.out);
@@ -196,7 +196,7 @@ TEST_F(Install, EverySubcommandsManPageListsEveryOptionOfItsHelp) {
     for (const char* hand_written : {"\n.SH EXAMPLES\n", "\n.SH FILES\n"})
       EXPECT_NE(roff.find(hand_written), std::string::npos) << page << ": " << hand_written;
   }
-  const std::string format = gunzip(installed("share/man/man5/heed-assembly.5.gz"));
+  const std::string format = gunzipped(installed("share/man/man5/heed-assembly.5.gz"));
   EXPECT_TRUE(format.starts_with(".TH HEED\\-ASSEMBLY \"5\" \"\" \"heed " + project_version() + "\"")) << format.substr(0, 80);
 }
 

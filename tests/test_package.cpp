@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string trimmed(std::string s) {
+std::string without_trailing_blanks(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
 }
@@ -44,7 +44,7 @@ std::set<std::string> deb_paths(const std::string& deb) {
 std::string deb_field(const std::string& deb, const std::string& field) {
   const RunResult r = run_program({"dpkg-deb", "-f", deb, field});
   EXPECT_EQ(r.status, 0) << r.err;
-  return trimmed(r.out);
+  return without_trailing_blanks(r.out);
 }
 
 TEST(Package, DebHoldsEverythingAndItsDependsComeFromShlibdeps) {
@@ -58,7 +58,7 @@ TEST(Package, DebHoldsEverythingAndItsDependsComeFromShlibdeps) {
   ASSERT_EQ(arch.status, 0);
   const RunResult version = run_heed({"--version"});
   const std::string v = version.out.substr(5, version.out.find(' ', 5) - 5);  // "heed 0.1.0 (commit ...)"
-  const std::string deb = dir.file("out/heed_" + v + "_" + trimmed(arch.out) + ".deb");
+  const std::string deb = dir.file("out/heed_" + v + "_" + without_trailing_blanks(arch.out) + ".deb");
   ASSERT_TRUE(fs::exists(deb)) << cpack.out;
 
   EXPECT_EQ(deb_field(deb, "Package"), "heed");
@@ -84,7 +84,7 @@ TEST(Package, DebHoldsEverythingAndItsDependsComeFromShlibdeps) {
   ASSERT_EQ(shlibdeps.status, 0) << shlibdeps.err;
   ASSERT_TRUE(shlibdeps.out.starts_with("shlibs:Depends=")) << shlibdeps.out;
   const std::string depends = deb_field(deb, "Depends");
-  EXPECT_EQ(depends, trimmed(shlibdeps.out.substr(15)));
+  EXPECT_EQ(depends, without_trailing_blanks(shlibdeps.out.substr(15)));
   for (const char* lib : {"libc6 (>= ", "libstdc++6 (>= ", "libsqlite3-0 (>= ", "libreadline8 (>= "})
     EXPECT_NE(depends.find(lib), std::string::npos) << lib << " in " << depends;
 
