@@ -163,6 +163,20 @@ TEST_F(Install, RunsFromAnotherDirectoryAndFindsTheShippedDataByName) {
   EXPECT_NE(none.err.find("and not in " + installed("share/heed") + "/assemblies"), std::string::npos) << none.err;
 }
 
+TEST_F(Install, OnlyAPlainNameIsLookedUpInTheSharedData) {
+  const std::string pyramid = read_file(source_path("assemblies/pyramid.toml"));
+  std::ofstream(installed("share/heed/assemblies/.hidden.toml")) << pyramid;
+  std::ofstream(installed("share/heed/outside.toml")) << pyramid;
+  fs::create_directories(installed("share/heed/assemblies/sub"));
+  std::ofstream(installed("share/heed/assemblies/sub/deep.toml")) << pyramid;
+  for (const char* spec : {".hidden", "../outside", "sub/deep"}) {
+    const RunResult r = heed({"info", "--assembly", spec}, elsewhere_.path());
+    EXPECT_EQ(r.status, 2) << spec;
+    EXPECT_EQ(r.err.find("heed: " + std::string(spec) + ": no such file, not a built-in assembly"), 0U) << r.err;
+  }
+  EXPECT_EQ(heed({"info", "--assembly", "pyramid.toml"}, elsewhere_.path()).status, 0) << "NAME.toml is a plain name";
+}
+
 TEST_F(Install, VersionIsTheOneInCMakeListsWithTheCommit) {
   const RunResult v = heed({"--version"}, elsewhere_.path());
   ASSERT_EQ(v.status, 0);
