@@ -172,7 +172,7 @@ set_tests_properties(Serve.Security Serve.Session Serve.Soak Serve.Browser PROPE
 # installed heed run from elsewhere, its version, man pages and bash completion.
 heed_add_test(test_install)
 # Package.Deb: scripts/package's CPack run on this tree into a temporary directory, the .deb
-# read back with dpkg-deb (about 15 s). The package is made from the release build, so the
+# read back with dpkg-deb (6 s alone, 21 s beside the suite at -j2). The package is made from the release build, so the
 # sanitizer trees do not build one (an ASan heed is never shipped).
 heed_add_test(test_package)
 

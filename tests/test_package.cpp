@@ -2,7 +2,8 @@
 // build tree into a temporary directory; the .deb read back with dpkg-deb. It holds the
 // binary, the man pages, the completion, the unit and the shipped data under /usr, and its
 // Depends are exactly what dpkg-shlibdeps reads from the packaged binary. One ctest of its
-// own, Package.Deb (label package), about 15 s; not in the sanitizer trees.
+// own, Package.Deb (label package): 6 s alone, 21 s beside the suite at -j2; not in the
+// sanitizer trees.
 #include <gtest/gtest.h>
 
 #include <filesystem>
