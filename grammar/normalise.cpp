@@ -983,6 +983,59 @@ class Canonicaliser {
     }
   }
 
+  /// "don't fit the caliper while either pad is still missing", "never seal it while anything is
+  /// still waiting to go in": "while ... missing" is "until ..." with every part it names (one
+  /// missing part is enough to wait for), read by read_until_and_wait() next.
+  void read_while_missing() {
+    static constexpr std::string_view kMissing[] = {"missing", "outstanding", "absent", "lacking", "waiting", "left"};
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      if ((out[k].text != "while" && out[k].text != "whilst") || out[k].canonical) continue;
+      std::size_t e = k + 1;
+      while (e < out.size() && out[e].word && !contains(kMissing, out[e].text)) ++e;
+      if (e >= out.size() || !out[e].word) continue;
+      out[k].text = "until";
+      out[k].canonical = true;
+      for (std::size_t j = k + 1; j < e; ++j) {
+        std::string& t = out[j].text;
+        if (t == "a" || t == "an" || t == "one" || t == "any" || t == "either" || t == "all") {
+          t = "every";
+          out[j].canonical = true;
+        } else if (t == "even" || t == "still" || t == "remain" || t == "is" || t == "are") {
+          t = "";
+        }
+      }
+      // what follows the missing word ("to go in") says nothing more
+      std::size_t f = e;
+      while (f < out.size() && out[f].word) out[f++].text = "";
+    }
+    std::erase_if(out, [](const Word& x) { return x.text.empty(); });
+  }
+
+  /// "the pads can't go on without the disc there", "the hub can't go in without the bearing":
+  /// under a negation, X without Y is X after Y.
+  void read_negated_without() {
+    std::size_t b = 0;
+    while (b < out.size()) {
+      std::size_t e = b;
+      while (e < out.size() && out[e].text != ";") ++e;
+      std::size_t without = e;
+      bool negated = false, x_names = false, y_names = false;
+      for (std::size_t k = b; k < e; ++k) {
+        if (out[k].text == "without" && without == e) without = k;
+        else if (out[k].text == "not" || out[k].text == "never") negated = true;
+        else if (noun_start_in(out, k)) (without == e ? x_names : y_names) = true;
+      }
+      if (without < e && negated && x_names && y_names) {
+        out[without].text = "after";
+        out[without].canonical = true;
+        for (std::size_t k = b; k < e; ++k)
+          if (out[k].text == "not" || out[k].text == "never") out[k].text = "";
+      }
+      b = e + 1;
+    }
+    std::erase_if(out, [](const Word& x) { return x.text.empty(); });
+  }
+
   void read_until_and_wait() {
     // "until": "don't put the lever on until the shaft is in" is "the lever after the shaft",
     // whatever the negation; "wait for X before Y" at the start of a clause is "X before Y",
@@ -1412,6 +1465,8 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   c.move_fronted_part();
   c.read_fronted_relation();
   c.read_quantifier_clauses();
+  c.read_while_missing();
+  c.read_negated_without();
   c.read_until_and_wait();
   c.drop_question_words_of_freedoms();
   c.read_clauses();

@@ -134,7 +134,12 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     // relations
     {"in front of", "before"}, {"prior to", "before"}, {"ahead of", "before"}, {"earlier than", "before"},
     {"sooner than", "before"}, {"later than", "after"}, {"before than", "before"}, {"before of", "before"}, {"after of", "after"},
-    {"after than", "after"}, {"on top of", "after"},
+    {"after than", "after"}, {"on top of", "after"}, {"subsequent to", "after"}, {"subsequently to", "after"},
+    {"upon completion of", "after"}, {"on completion of", "after"}, {"after completion of", "after"},
+    // "every single one of them" is every one; "not a single nut" is no nut
+    {"every single", "every"}, {"each single", "each"}, {"not a single", "not a"}, {"never a single", "never a"},
+    {"not one single", "not a"}, {"none of the", "never the"}, {"none of these", "never the"}, {"none of those", "never the"},
+    {"none of", "never"},
     // adjacency, which Heed does not represent: refused with that reason (docs/grammar.md)
     {"right before", "@adjacent"}, {"just before", "@adjacent"}, {"directly before", "@adjacent"},
     {"immediately before", "@adjacent"}, {"straight after", "@adjacent"}, {"right after", "@adjacent"},

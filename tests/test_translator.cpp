@@ -750,5 +750,31 @@ TEST(EnglishWords, AWishHeadingMakesAPreference) {
   EXPECT_TRUE(s.soft);
 }
 
+// Conditions said as what is missing (class 6): "never X while Y is (still) missing" is X after
+// every Y; under a negation, "X without Y" is X after Y.
+TEST(Conditions, WhileMissingAndWithout) {
+  expect_reading("wheel-hub", "Don't you dare fit the caliper while either pad is still missing.",
+                 {"before({pad1, pad2}, {caliper})"});
+  expect_reading("wheel-hub", "The cap must never go on while even one of the nuts is still missing.",
+                 {"before({nut1, nut2, nut3, nut4, nut5}, {cap})"});
+  expect_reading("bookshelf", "never fit the back panel while a cam lock is outstanding",
+                 {"before({cam1, cam2, cam3, cam4}, {back})"});
+  expect_reading("wheel-hub", "The hub can't go in without the bearing.", {"before({bearing}, {hub})"});
+  expect_reading("cranfield", "the lever cannot go on without the shaft", {"before({shaft}, {lever})"});
+  // Without a negation, "without" stays unread: the line is refused.
+  EXPECT_FALSE(say("wheel-hub", "place the five nuts one after another without a pause").ok);
+}
+
+// Formal and quantified wordings: "subsequent to" is after; "every single" is every; "none of
+// the X before Y" negates.
+TEST(EnglishWords, SubsequentToEverySingleAndNoneOf) {
+  expect_reading("bookshelf", "Shelves subsequent to the top panel.", {"before({top_panel}, {shelf1, shelf2})"});
+  expect_reading("gearbox", "the cover subsequent to the gasket", {"before({gasket}, {cover})"});
+  expect_reading("wheel-hub", "The fasteners come after the alloy, every single one of them.",
+                 {"before({wheel}, {nut1, nut2, nut3, nut4, nut5})"});
+  expect_reading("wheel-hub", "None of the nuts before the wheel", {"before({wheel}, {nut1, nut2, nut3, nut4, nut5})"});
+  expect_reading("gearbox", "none of the bolts before the cover", {"before({cover}, {bolt1, bolt2, bolt3, bolt4})"});
+}
+
 }  // namespace
 }  // namespace heed
