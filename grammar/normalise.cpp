@@ -987,7 +987,7 @@ class Canonicaliser {
   /// still waiting to go in": "while ... missing" is "until ..." with every part it names (one
   /// missing part is enough to wait for), read by read_until_and_wait() next.
   void read_while_missing() {
-    static constexpr std::string_view kMissing[] = {"missing", "outstanding", "absent", "lacking", "waiting", "left"};
+    static constexpr std::string_view kMissing[] = {"missing", "outstanding", "absent", "lacking", "wait", "left"};  // "waiting" is read as "wait"
     for (std::size_t k = 0; k < out.size(); ++k) {
       if ((out[k].text != "while" && out[k].text != "whilst") || out[k].canonical) continue;
       std::size_t e = k + 1;

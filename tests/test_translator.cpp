@@ -759,6 +759,7 @@ TEST(Conditions, WhileMissingAndWithout) {
                  {"before({nut1, nut2, nut3, nut4, nut5}, {cap})"});
   expect_reading("bookshelf", "never fit the back panel while a cam lock is outstanding",
                  {"before({cam1, cam2, cam3, cam4}, {back})"});
+  expect_reading("shipping-box", "never put the tape on while the card is still waiting", {"before({card}, {tape})"});
   expect_reading("wheel-hub", "The hub can't go in without the bearing.", {"before({bearing}, {hub})"});
   expect_reading("cranfield", "the lever cannot go on without the shaft", {"before({shaft}, {lever})"});
   // Without a negation, "without" stays unread: the line is refused.
