@@ -559,6 +559,11 @@ class Canonicaliser {
       if (!contains(phrases::kInstanceAdjectives, t) && !ordinal && t != "close" && t != "other") continue;
       if (t == "other") continue;
       if (ordinal && (i == 0 || (w[i - 1].text != "the" && w[i - 1].text != "one"))) continue;
+      // "after the last bolt", "before the first bolt": every bolt (a phrase rewrite), no one bolt
+      // ("after the first plate" is that plate: marked)
+      if (ordinal && i >= 2 && ((t == "last" && (w[i - 2].text == "after" || w[i - 2].text == "until")) ||
+                                (t == "first" && w[i - 2].text == "before")))
+        continue;
       if (ordinal && i + 1 < w.size() && (w[i + 1].text == "part" || w[i + 1].text == "one" || w[i + 1].text == "thing" ||
                                           w[i + 1].text == "piece" || w[i + 1].text == "parts"))
         continue;
@@ -1211,14 +1216,19 @@ class Canonicaliser {
   }
 
   void read_onto_and_into() {
-    // "the lever goes onto it": onto and into a part put it after that part.
+    // "the lever goes onto it": onto, into and over a part put it after that part.
     auto ref_word = [&](std::size_t j) {
       if (j >= out.size()) return false;
       const std::string& t = out[j].text;
       return t == "the" || t == "a" || t == "one" || t == "both" || t == "all" || out[j].adjective || noun_start_in(out, j);
     };
     for (std::size_t k = 0; k + 1 < out.size(); ++k) {
-      if (out[k].text != "onto" && out[k].text != "into" && out[k].text != "on") continue;
+      if (out[k].text != "onto" && out[k].text != "into" && out[k].text != "on" && out[k].text != "over") continue;
+      // "over" only after a verb of placing ("it goes over the blue"; "the cable over the charger"
+      // may be a choice)
+      static constexpr std::string_view kPlacing[] = {"go", "sit", "fit", "slide", "place", "put", "come", "lay",
+                                                      "mount", "push", "set", "seat", "drop", "lie"};
+      if (out[k].text == "over" && (k == 0 || !contains(kPlacing, out[k - 1].text))) continue;
       std::size_t j = k + 1;
       while (j < out.size() && out[j].text.empty()) ++j;
       const bool ref = j < out.size() && (out[j].text == "it" || out[j].text == "them" || out[j].text == "the" ||
@@ -1312,6 +1322,19 @@ class Canonicaliser {
         break;
       }
     }
+  }
+
+  /// ", ," and "not ," left where a rewrite took out words between commas ("shall not, under
+  /// any circumstances, be nailed"): one comma, and none after a negation.
+  void tidy_commas() {
+    std::erase_if(out, [](const Word& x) { return x.text.empty(); });
+    std::vector<Word> kept_words;
+    for (Word& x : out) {
+      const std::string* before = kept_words.empty() ? nullptr : &kept_words.back().text;
+      if (x.text == "," && before && (*before == "," || *before == "not" || *before == "never")) continue;
+      kept_words.push_back(std::move(x));
+    }
+    out = std::move(kept_words);
   }
 
   void drop_meaningless() {
@@ -1460,6 +1483,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   c.read_scope();
   c.read_purpose();
   c.rewrite_phrases();
+  c.tidy_commas();
   c.chain_lists();
   c.read_negated_indefinites();
   c.move_fronted_part();

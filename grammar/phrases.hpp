@@ -136,6 +136,13 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"sooner than", "before"}, {"later than", "after"}, {"before than", "before"}, {"before of", "before"}, {"after of", "after"},
     {"after than", "after"}, {"on top of", "after"}, {"subsequent to", "after"}, {"subsequently to", "after"},
     {"upon completion of", "after"}, {"on completion of", "after"}, {"after completion of", "after"},
+    // emphasis of a negation: "under no circumstances does the hub go on ahead of the bearing",
+    // "shall not, under any circumstances, be nailed before ..."
+    {"under no circumstances", "never"}, {"in no circumstances", "never"}, {"on no account", "never"},
+    {"under any circumstances", ""}, {"in any circumstances", ""}, {"on any account", ""},
+    // "after the last bolt" is after every bolt, "before the first bolt" before every one
+    {"after the last", "after every"}, {"after the final", "after every"}, {"before the first", "before every"},
+    {"until the last", "until every"},
     // "every single one of them" is every one; "not a single nut" is no nut
     {"every single", "every"}, {"each single", "each"}, {"not a single", "not a"}, {"never a single", "never a"},
     {"not one single", "not a"}, {"none of the", "never the"}, {"none of these", "never the"}, {"none of those", "never the"},

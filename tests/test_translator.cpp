@@ -777,5 +777,19 @@ TEST(EnglishWords, SubsequentToEverySingleAndNoneOf) {
   expect_reading("gearbox", "none of the bolts before the cover", {"before({cover}, {bolt1, bolt2, bolt3, bolt4})"});
 }
 
+// "after the last bolt" is after every bolt and "before the first" before every one (but "after
+// the first plate" is that plate); an emphasis between commas leaves the negation whole; "over"
+// after a verb of placing is after.
+TEST(EnglishWords, LastAndFirstOfAKindEmphasisAndOver) {
+  expect_reading("gearbox", "the plug after the last bolt", {"before({bolt1, bolt2, bolt3, bolt4}, {oil_plug})"});
+  expect_reading("wheel-hub", "the cap after the last nut", {"before({nut1, nut2, nut3, nut4, nut5}, {cap})"});
+  expect_reading("gearbox", "the cover before the first bolt", {"before({cover}, {bolt1, bolt2, bolt3, bolt4})"});
+  expect_reading("cranfield", "the shaft after the first plate", {"before({plate1}, {shaft})"});
+  expect_reading("bookshelf", "The backboard shall not, under any circumstances, be nailed before the cams are tightened.",
+                 {"before({cam1, cam2, cam3, cam4}, {back})"});
+  expect_reading("wheel-hub", "Under no circumstances does the hub go on ahead of the bearing.", {"before({bearing}, {hub})"});
+  expect_reading("cranfield", "the spacer goes over the blue pegs", {"before({square_peg1, square_peg2}, {spacer})"});
+}
+
 }  // namespace
 }  // namespace heed
