@@ -1019,6 +1019,7 @@ class Canonicaliser {
   /// "the pads can't go on without the disc there", "the hub can't go in without the bearing":
   /// under a negation, X without Y is X after Y.
   void read_negated_without() {
+    if (std::none_of(out.begin(), out.end(), [](const Word& x) { return x.text == "without"; })) return;
     std::size_t b = 0;
     while (b < out.size()) {
       std::size_t e = b;
@@ -1327,14 +1328,15 @@ class Canonicaliser {
   /// ", ," and "not ," left where a rewrite took out words between commas ("shall not, under
   /// any circumstances, be nailed"): one comma, and none after a negation.
   void tidy_commas() {
-    std::erase_if(out, [](const Word& x) { return x.text.empty(); });
-    std::vector<Word> kept_words;
-    for (Word& x : out) {
-      const std::string* before = kept_words.empty() ? nullptr : &kept_words.back().text;
-      if (x.text == "," && before && (*before == "," || *before == "not" || *before == "never")) continue;
-      kept_words.push_back(std::move(x));
+    std::size_t kept_to = 0;  // out[0, kept_to) is kept
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      if (out[k].text.empty()) continue;
+      const std::string* before = kept_to == 0 ? nullptr : &out[kept_to - 1].text;
+      if (out[k].text == "," && before && (*before == "," || *before == "not" || *before == "never")) continue;
+      if (kept_to != k) out[kept_to] = std::move(out[k]);
+      ++kept_to;
     }
-    out = std::move(kept_words);
+    out.resize(kept_to);
   }
 
   void drop_meaningless() {
