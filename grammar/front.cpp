@@ -246,6 +246,15 @@ void add_groups(Vocabulary& v, const Assembly& a) {
     for (const auto& name : names) {
       v.kinds.push_back({name, name, members});
       add_noun(v, name, {static_cast<int>(v.kinds.size() - 1), true});
+      // "every electronic part", "each fitting": a plural name's singular (WordNet's base of its
+      // last word) after a quantifier; read_phrase_rules() makes it the whole group. Not a noun
+      // of its own: "the brake saddle" is no brake part, and "the board" no panel.
+      const auto sp = name.rfind(' ');
+      const std::string last = sp == std::string::npos ? name : name.substr(sp + 1);
+      const auto base = english::bases(last, english::kNoun);
+      const auto other = std::find_if(base.begin(), base.end(), [&](const std::string& b) { return b != last; });
+      if (last.ends_with('s') && other != base.end())
+        v.group_singulars.emplace_back((sp == std::string::npos ? "" : name.substr(0, sp + 1)) + *other, name);
     }
   }
 }
@@ -364,6 +373,14 @@ void read_phrase_rules(Vocabulary& v) {
     v.known_words.insert(v.known_words.end(), p.begin(), p.end());
     v.rewrites.emplace_back(std::move(p), std::move(r));
   }
+  // "every electronic part" is all the electronic parts (add_groups)
+  for (const auto& [singular, name] : v.group_singulars)
+    for (std::string_view quantifier : {"every", "each", "any"}) {
+      std::vector<std::string> p{std::string(quantifier)}, r{"all", "the"};
+      add_words(p, singular);
+      add_words(r, name);
+      v.rewrites.emplace_back(std::move(p), std::move(r));
+    }
   std::stable_sort(v.rewrites.begin(), v.rewrites.end(),
                    [](const auto& x, const auto& y) { return x.first.size() > y.first.size(); });
   for (std::size_t i = 0; i < v.rewrites.size(); ++i) v.rewrites_by_first[v.rewrites[i].first.front()].push_back(i);

@@ -47,6 +47,9 @@ struct Vocabulary {
   std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> rewrites;
   /// First word of a pattern -> the rewrites that start with it, longest first.
   std::unordered_map<std::string, std::vector<std::size_t>> rewrites_by_first;
+  /// A collective name's singular and the name ("electronic part", "electronic parts"): read
+  /// as the whole group after "every", "each" or "any".
+  std::vector<std::pair<std::string, std::string>> group_singulars;
   std::unordered_set<std::string> quiet;  ///< words dropped without comment
   std::unordered_set<std::string> base_verbs;     ///< kVerbs and the quiet words: inflections are read as these
   std::unordered_set<std::string> closed_words;   ///< the grammar's closed classes: never read as inflections

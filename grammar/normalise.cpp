@@ -1143,16 +1143,33 @@ class Canonicaliser {
       std::size_t first_word = b;
       while (first_word < e && (out[first_word].text.empty() || (v.quiet.count(out[first_word].text) && !out[first_word].canonical)))
         ++first_word;
-      const bool restates = b > 0 && first_word < e && (out[first_word].text == "not" || out[first_word].text == "never") &&
-                            (e - first_word <= 2 || !std::any_of(out.begin() + static_cast<std::ptrdiff_t>(first_word),
-                                                                 out.begin() + static_cast<std::ptrdiff_t>(e),
-                                                                 [&](const Word& x) { return is_rel(x.text); }));
+      while (first_word < e && out[first_word].text == "and") ++first_word;
+      const bool negated = b > 0 && first_word < e && (out[first_word].text == "not" || out[first_word].text == "never");
+      const bool restates = negated && (e - first_word <= 2 || !std::any_of(out.begin() + static_cast<std::ptrdiff_t>(first_word),
+                                                                            out.begin() + static_cast<std::ptrdiff_t>(e),
+                                                                            [&](const Word& x) { return is_rel(x.text); }) ||
+                                        denies_the_opposite(b, first_word, e));
       if (restates) {
         n.ignored.push_back(lexed.original.substr(out[first_word].begin, out[e - 1].end - out[first_word].begin));
         for (std::size_t k = b; k < e; ++k) out[k].text = "";
       }
       b = e + 1;
     }
+  }
+
+  /// ", never before it" after "X after Y" (and ", not after them" after "X before Y"): the
+  /// negation of the opposite relation, with a pronoun at most, says the clause before again.
+  bool denies_the_opposite(std::size_t clause, std::size_t negation, std::size_t end) const {
+    if (end - negation > 3 || negation + 1 >= end) return false;
+    const std::string& rel = out[negation + 1].text;
+    if (rel != "before" && rel != "after") return false;
+    if (end - negation == 3 && out[end - 1].text != "it" && out[end - 1].text != "them" && out[end - 1].text != "that")
+      return false;
+    for (std::size_t k = clause; k-- > 0;) {
+      if (out[k].text == ";") return false;
+      if (out[k].text == "before" || out[k].text == "after") return out[k].text != rel;
+    }
+    return false;
   }
 
   /// A clause after the first that names no part and says no order, freedom or negation

@@ -791,5 +791,23 @@ TEST(EnglishWords, LastAndFirstOfAKindEmphasisAndOver) {
   expect_reading("cranfield", "the spacer goes over the blue pegs", {"before({square_peg1, square_peg2}, {spacer})"});
 }
 
+// A collective name's singular after a quantifier is the whole group ("every electronic part",
+// "every fitting"); alone it is no noun ("the brake saddle" is no brake part).
+TEST(Groups, AGroupsSingularAfterAQuantifierIsTheGroup) {
+  expect_reading("control-board", "the cover after every electronic part",
+                 {"before({board, chip, fan, cable}, {lid})"});
+  expect_reading("bookshelf", "the back panel after every fitting",
+                 {"before({dowel1, dowel2, dowel3, dowel4, cam1, cam2, cam3, cam4}, {back})"});
+  EXPECT_FALSE(say("wheel-hub", "the wheel never before the brake saddle").ok);
+}
+
+// ", never before it" after "X after Y" says it again (and ", not after them" after "before").
+TEST(Lists, TheOppositeDeniedSaysItAgain) {
+  expect_reading("wheel-hub", "Nuts after the wheel, never before it.", {"before({wheel}, {nut1, nut2, nut3, nut4, nut5})"});
+  expect_reading("shipping-box", "Lastly, the label goes on after the tape, and under no circumstances before.",
+                 {"before({tape}, {label})"});
+  expect_reading("cranfield", "the spacer before the lever, not after it", {"before({spacer}, {lever})"});
+}
+
 }  // namespace
 }  // namespace heed
