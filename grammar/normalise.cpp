@@ -1016,6 +1016,33 @@ class Canonicaliser {
     std::erase_if(out, [](const Word& x) { return x.text.empty(); });
   }
 
+  /// "the top board last among the oak panels", "cable is the last of the electronics": after
+  /// all the other parts of that kind ("first": before them).
+  void read_last_among() {
+    for (std::size_t i = 1; i + 2 < out.size(); ++i) {
+      const std::string& t = out[i].text;
+      if ((t != "last" && t != "first") || out[i].canonical) continue;
+      if (out[i + 1].text != "among" && out[i + 1].text != "amongst" && out[i + 1].text != "of") continue;
+      std::size_t the = i;  // "is the last of": the "the" before goes
+      if (out[i - 1].text == "the") {
+        if (i < 2 || (out[i - 2].text != "is" && out[i - 2].text != "are" && out[i - 2].text != "be")) continue;
+        the = i - 1;
+      }
+      std::size_t ref = i + 2;
+      if (ref < out.size() && (out[ref].text == "the" || out[ref].text == "all")) ++ref;
+      if (!noun_start_in(out, ref)) continue;
+      const bool last = t == "last";
+      std::vector<Word> words = {out[i], out[i], out[i], out[i]};
+      words[0].text = last ? "after" : "before";
+      words[1].text = "all";
+      words[2].text = "the";
+      words[3].text = "other";
+      for (Word& x : words) x.canonical = true;
+      out.erase(out.begin() + static_cast<std::ptrdiff_t>(the), out.begin() + static_cast<std::ptrdiff_t>(ref));
+      out.insert(out.begin() + static_cast<std::ptrdiff_t>(the), words.begin(), words.end());
+    }
+  }
+
   /// "the pads can't go on without the disc there", "the hub can't go in without the bearing":
   /// under a negation, X without Y is X after Y.
   void read_negated_without() {
@@ -1510,6 +1537,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   c.read_quantifier_clauses();
   c.read_while_missing();
   c.read_negated_without();
+  c.read_last_among();
   c.read_until_and_wait();
   c.drop_question_words_of_freedoms();
   c.read_clauses();

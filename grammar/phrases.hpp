@@ -111,7 +111,8 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"straight away", ""}, {"in place", ""}, {"into place", ""}, {"at once", ""}, {"in turn", ""},
     {"it is fine", ""}, {"that is fine", ""}, {"is fine", ""}, {"that is ok", ""}, {"it is ok", ""}, {"i would say", ""}, {"i mean it", ""},
     {"the order of", "~"}, {"the order between", "~"}, {"the order for", "~"}, {"the order in which", "~"},
-    {"the sequence of", "~"}, {"the order", "~"}, {"to me", "~"}, {"for me", "~"}, {"on the bench", "~"},
+    {"the sequence of", "~"}, {"the order", "~"}, {"their relative order", "~"}, {"their mutual order", "~"},
+    {"relative order", "~"}, {"mutual order", "~"}, {"their order", "~"}, {"to me", "~"}, {"for me", "~"}, {"on the bench", "~"},
     {"on the table", "~"}, {"in the fixture", "~"}, {"on the fixture", "~"}, {"in the jig", "~"},
     {"go anywhere", "~"}, {"start on", "~"}, {"next to it", "~"}, {"next to them", "~"}, {"next to each other", "~"},
     {"next to", "~"}, {"for to close", "~"}, {"to close", "~"}, {"on top", "~"}, {"versus", "and"}, {"vs", "and"},
@@ -257,6 +258,9 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"how you want", "anyorder"}, {"as you want", "anyorder"}, {"when you want", "anyorder"},
     {"whatever you want", "anyorder"}, {"whatever you like", "anyorder"}, {"whatever is easier", "anyorder"},
     {"whatever is easiest", "anyorder"}, {"any moment", "anyorder"}, {"at any moment", "anyorder"},
+    {"is immaterial", "anyorder"}, {"immaterial", "anyorder"}, {"is not specified", "anyorder"},
+    {"no particular view", "anyorder"}, {"no view", "anyorder"}, {"in the slightest", ""},
+    {"not matter very much", "anyorder"}, {"not matter much", "anyorder"},
 };
 
 /// Words dropped without comment: verbs of placing, auxiliaries and modals, particles and

@@ -115,4 +115,21 @@ Normalised before_remark(const Normalised& n, std::size_t at) {
   return out;
 }
 
+std::vector<std::size_t> sentence_boundaries(const Normalised& n) {
+  std::vector<std::size_t> out;
+  for (std::size_t at = n.text.size(); at-- > 1;)
+    if (n.text[at] == ';' && n.text[at - 1] == ' ') out.push_back(at);
+  return out;
+}
+
+Normalised after_separator(const Normalised& n, std::size_t at) {
+  Normalised out = n;
+  const std::size_t from = std::min(at + 2, n.text.size());  // past "; "
+  out.text = n.text.substr(from);
+  out.column.assign(n.column.begin() + static_cast<std::ptrdiff_t>(from), n.column.end());
+  out.source.assign(n.source.begin() + static_cast<std::ptrdiff_t>(from), n.source.end());
+  out.source_end.assign(n.source_end.begin() + static_cast<std::ptrdiff_t>(from), n.source_end.end());
+  return out;
+}
+
 }  // namespace heed::grammar

@@ -21,4 +21,11 @@ std::vector<std::size_t> remark_boundaries(const Normalised& sentence, const Lex
 /// follows listed as ignored.
 Normalised before_remark(const Normalised& sentence, std::size_t at);
 
+/// The offsets in `sentence.text` of its ';' (a full stop, '!' or '?' inside the line), latest
+/// first.
+std::vector<std::size_t> sentence_boundaries(const Normalised& sentence);
+
+/// The sentence after the separator at `at`.
+Normalised after_separator(const Normalised& sentence, std::size_t at);
+
 }  // namespace heed::grammar

@@ -546,6 +546,22 @@ Translation translate_advice(const grammar::Vocabulary& v, const grammar::Lexed&
       if (Translation named = read_parsed(t, v, lx, *free, kb, ctx); named.ok) return named;
     return left_free(std::move(t), *free);
   }
+  // Advice, then a freedom in a sentence of its own ("... then the divider. The order of the
+  // charger and the lead does not matter to me"): the advice, and the freedom's note.
+  for (const std::size_t at : more ? std::vector<std::size_t>{} : sentence_boundaries(*norm)) {
+    const auto free = freedom_statement(after_separator(*norm, at), v);
+    if (!free || !free->unknown.empty()) continue;
+    Translation r = read_parsed(t, v, lx, before_remark(*norm, at), kb, ctx);
+    if (!r.ok) continue;
+    if (free->text != "anyorder") {
+      const Translation named = read_parsed(t, v, lx, *free, kb, ctx);
+      for (const auto& note : named.notes)
+        if (named.ok && note.starts_with("adds nothing: ")) r.notes.push_back(note);
+    }
+    if (free->text == "anyorder" || r.notes.empty() || !r.notes.back().starts_with("adds nothing: "))
+      r.notes.push_back("adds nothing: the order is left free");
+    return r;
+  }
   // A remark after the advice ("..., this is important", "... thats gonna wreck it"): the
   // advice before it, with the remark listed as ignored.
   for (const std::size_t at : remark_boundaries(*norm, lx, v)) {

@@ -61,5 +61,17 @@ TEST(Remarks, WhatOrdersFreesHedgesOrAsksIsNoRemark) {
             Strings{});  // a word nobody knows could be a part
 }
 
+TEST(Remarks, SentencesAfterTheFirstAreFoundAndCut) {
+  const Assembly a = test::builtin("cranfield");
+  const Vocabulary v = make_vocabulary(a);
+  auto n = normalise("The shaft before the lever. The pegs, in any order. Thanks", v);
+  ASSERT_TRUE(n) << n.error().message;
+  const auto at = sentence_boundaries(*n);
+  ASSERT_EQ(at.size(), 1u) << n->text;  // "Thanks" is dropped with its full stop
+  EXPECT_EQ(after_separator(*n, at[0]).text, "the pegs , anyorder");
+  EXPECT_EQ(after_separator(*n, at[0]).original_slice(0, after_separator(*n, at[0]).text.size()), "The pegs, in any order");
+  EXPECT_EQ(before_remark(*n, at[0]).text, "the shaft before the lever");
+}
+
 }  // namespace
 }  // namespace heed::grammar

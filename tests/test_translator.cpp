@@ -809,5 +809,26 @@ TEST(Lists, TheOppositeDeniedSaysItAgain) {
   expect_reading("cranfield", "the spacer before the lever, not after it", {"before({spacer}, {lever})"});
 }
 
+// "X last among the Ys" and "X is the last of the Ys" put X after all the other Ys ("first":
+// before them).
+TEST(Edges, LastAmongAKind) {
+  expect_reading("control-board", "- Cable is the last of the electronics.", {"before({board, chip, fan}, {cable})"});
+  expect_reading("bookshelf", "The top board shall be fitted last among the oak panels.",
+                 {"before({side_left, base, shelf1, shelf2}, {top_panel})"});
+  expect_reading("gearbox", "the large gear first among the gears", {"before({gear_large}, {gear_small})"});
+}
+
+// Advice, then a freedom in a sentence of its own: the advice, and the freedom said as a note.
+TEST(Freedoms, AFreedomAfterTheAdviceIsANote) {
+  const Said s = say("shipping-box",
+                     "The speaker goes into the foam. The order of the charger and the USB lead does not matter to me.");
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_EQ(s.predicates, std::vector<std::string>{"before({tray}, {speaker})"});
+  expect_reading("bookshelf", "Both shelves shall be installed subsequent to the base panel. Their relative order is immaterial.",
+                 {"before({base}, {shelf1, shelf2})"});
+  // A freedom under a condition is no note: refused.
+  EXPECT_FALSE(say("cranfield", "the shaft before the lever. the pegs can go anywhere as long as the spacer is in").ok);
+}
+
 }  // namespace
 }  // namespace heed
