@@ -524,6 +524,9 @@ EnglishRole english_role(const std::vector<Word>& out, std::size_t at, const Voc
   if (!in_reference) return EnglishRole::Skipped;
   std::size_t next = at + 1;
   while (next < out.size() && out[next].text.empty()) ++next;
+  // A noun that is an adverb too, at the end of a clause, says when ("the two blues ... today",
+  // "the lead before the adapter this time, ..."): no part.
+  if ((next == out.size() || !out[next].word) && (x.english & english::kAdverb)) return EnglishRole::Skipped;
   if (next == out.size()) return EnglishRole::MaybeAPart;
   const Word& y = out[next];
   // A modifier before a noun ("the metal washer", "the rubber seal"), or a noun with "of" after

@@ -397,6 +397,13 @@ TEST(EnglishWords, AdjectivesInsideAReferenceAreSkippedAndSaid) {
             (std::vector<std::string>{"shiny", "tiny"}));
 }
 
+// A noun that is an adverb too, at the end of a clause, says when: skipped ("today").
+TEST(EnglishWords, AnAdverbAtTheEndSaysWhen) {
+  expect_reading("pyramid", "the left blue before the right blue today", {"before(middle_left, middle_right)"});
+  expect_reading("shipping-box", "the lead before the adapter tomorrow", {"before({cable}, {charger})"});
+  EXPECT_FALSE(say("cranfield", "the shaft before the spring").ok);  // a noun only: could be a part
+}
+
 TEST(EnglishWords, FrameWordsAndVerbsAreSkipped) {
   expect_reading("cranfield", "I'd be grateful if the shaft went in before the lever", {"before({shaft}, {lever})"});
   expect_reading("wheel-hub", "hey, the bearing goes in prior to the hub, cheers", {"before({bearing}, {hub})"});
