@@ -164,6 +164,15 @@ add_test(NAME Serve.Browser
           --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
 set_tests_properties(Serve.Security Serve.Session Serve.Soak Serve.Browser PROPERTIES TIMEOUT 600)
 
+# scripts/install-deps (docs/design.md, "Install sets"): the run set is part of the test set and
+# names only packages the heed target's build reads or runs, or whose programs heed starts; it
+# reads this Ninja build tree (ninja -t commands, -t deps), so it is there with Ninja only.
+if(CMAKE_GENERATOR STREQUAL "Ninja")
+  add_test(NAME Install.RunSetIsWhatHeedUses
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install_deps.py
+            ${PROJECT_SOURCE_DIR}/scripts/install-deps ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()
+
 heed_finish_tests()
 add_test(NAME Serve.Hostile COMMAND heed_tests --gtest_filter=Hostile.*)
 set_tests_properties(Serve.Hostile PROPERTIES TIMEOUT 600)
