@@ -166,8 +166,10 @@ set_tests_properties(Serve.Security Serve.Session Serve.Soak Serve.Browser PROPE
 
 # scripts/install-deps (docs/design.md, "Install sets"): the run set is part of the test set and
 # names only packages the heed target's build reads or runs, or whose programs heed starts; it
-# reads this Ninja build tree (ninja -t commands, -t deps), so it is there with Ninja only.
-if(CMAKE_GENERATOR STREQUAL "Ninja")
+# reads this Ninja build tree (ninja -t commands, -t deps), so it is there with Ninja only, and
+# in the release tree only: scripts/run builds that one (gcc); the sanitizer trees are clang's
+# or instrumented, and say nothing about what scripts/run needs.
+if(CMAKE_GENERATOR STREQUAL "Ninja" AND NOT HEED_SANITIZE)
   add_test(NAME Install.RunSetIsWhatHeedUses
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install_deps.py
             ${PROJECT_SOURCE_DIR}/scripts/install-deps ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
