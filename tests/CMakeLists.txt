@@ -177,6 +177,16 @@ heed_add_test(test_install)
 # read back with dpkg-deb (6 s alone, 21 s beside the suite at -j2). The package is made from the release build, so the
 # sanitizer trees do not build one (an ASan heed is never shipped).
 heed_add_test(test_package)
+# scripts/install-deps (docs/design.md, "Install sets"): the run set is part of the test set and
+# names only packages the heed target's build reads or runs, or whose programs heed starts; it
+# reads this Ninja build tree (ninja -t commands, -t deps), so it is there with Ninja only, and
+# in the release tree only: scripts/run builds that one (gcc); the sanitizer trees are clang's
+# or instrumented, and say nothing about what scripts/run needs.
+if(CMAKE_GENERATOR STREQUAL "Ninja" AND NOT HEED_SANITIZE)
+  add_test(NAME Install.RunSetIsWhatHeedUses
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install_deps.py
+            ${PROJECT_SOURCE_DIR}/scripts/install-deps ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()
 
 heed_finish_tests()
 add_test(NAME Serve.Hostile COMMAND heed_tests --gtest_filter=Hostile.*)
