@@ -82,6 +82,8 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"a preference", "@soft"}, {"not compulsory", "@soft"}, {"not mandatory", "@soft"}, {"not required", "@soft"},
     {"when possible", "@soft"}, {"if you can", "@soft"}, {"if you could", "@soft"}, {"if feasible", "@soft"},
     {"where feasible", "@soft"}, {"ideally", "@soft"}, {"preferably", "@soft"}, {"optionally", "@soft"},
+    {"it is preferred that", "@soft"}, {"it is preferred", "@soft"}, {"is preferred", "@soft"},
+    {"it is my preference that", "@soft"},
     {"i would prefer", "@soft"}, {"i prefer", "@soft"}, {"prefer", "@soft"}, {"i would rather have", "@soft"},
     {"i would rather", "@soft"}, {"rather", "@soft"}, {"it would be nice if", "@soft"},
     {"it would be nicer if", "@soft"}, {"it would be lovely if", "@soft"}, {"it would be good if", "@soft"},
@@ -117,6 +119,14 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"go anywhere", "~"}, {"start on", "~"}, {"next to it", "~"}, {"next to them", "~"}, {"next to each other", "~"},
     {"next to", "~"}, {"for to close", "~"}, {"to close", "~"}, {"on top", "~"}, {"versus", "and"}, {"vs", "and"},
     {"relative to each other", "~"}, {"with respect to each other", "~"}, {"among themselves", "~"},
+    {"relative to one another", "~"}, {"with respect to one another", "~"},
+    // a topic in front: "with respect to the floor panel: it shall be fitted before either shelf"
+    {"with respect to", ""}, {"with regard to", ""}, {"in respect of", ""}, {"as regards", ""},
+    // an edge said as the job's step: "nailed on as the final operation", "is the final item"
+    {"as the final operation", "last"}, {"the final operation", "last"}, {"as the final step", "last"},
+    {"the final step", "last"}, {"the final item", "last"}, {"as the last operation", "last"},
+    {"the last operation", "last"}, {"as the first operation", "first"}, {"the first operation", "first"},
+    {"the first item", "first"},
     {"amongst themselves", "~"}, {"between themselves", "~"}, {"work back to the start", "~"}, {"work back", "~"},
     {"open it", "first"}, {"open the assembly", "first"},
     {"after all of that", "last"}, {"after all that", "last"}, {"after all of this", "last"},
@@ -259,6 +269,8 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"whatever you want", "anyorder"}, {"whatever you like", "anyorder"}, {"whatever is easier", "anyorder"},
     {"whatever is easiest", "anyorder"}, {"any moment", "anyorder"}, {"at any moment", "anyorder"},
     {"is immaterial", "anyorder"}, {"immaterial", "anyorder"}, {"is not specified", "anyorder"},
+    {"is of no consequence", "anyorder"}, {"of no consequence", "anyorder"}, {"there is no requirement", "anyorder"},
+    {"no requirement", "anyorder"},
     {"no particular view", "anyorder"}, {"no view", "anyorder"}, {"in the slightest", ""},
     {"not matter very much", "anyorder"}, {"not matter much", "anyorder"},
 };

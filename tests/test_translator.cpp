@@ -837,5 +837,25 @@ TEST(Freedoms, AFreedomAfterTheAdviceIsANote) {
   EXPECT_FALSE(say("cranfield", "the shaft before the lever. the pegs can go anywhere as long as the spacer is in").ok);
 }
 
+// A specification's wordings: an edge said as the job's step, a topic in front, a freedom of
+// no consequence, a preference "it is preferred that".
+TEST(EnglishWords, ASpecificationsWordings) {
+  expect_reading("bookshelf", "The hardboard back shall be nailed on as the final operation.",
+                 {"before({side_left, side_right, base, top_panel, shelf1, shelf2, dowel1, dowel2, dowel3, dowel4, cam1, cam2, "
+                  "cam3, cam4}, {back})"});
+  expect_reading("gearbox", "the oil plug is the final item", {"before({housing, bearing1, bearing2, shaft, gear_large, gear_small, gasket, cover, bolt1, bolt2, bolt3, bolt4}, {oil_plug})"});
+  expect_reading("bookshelf", "With respect to the floor panel: it shall be fitted before either shelf.",
+                 {"before({base}, {shelf1, shelf2})"});
+  for (const auto& [assembly, sentence] : std::vector<std::pair<std::string, std::string>>{
+           {"bookshelf", "The sequence of the two shelves relative to one another is of no consequence."},
+           {"bookshelf", "There is no requirement regarding which cam is tightened first."}}) {
+    const Said s = say(assembly, sentence);
+    EXPECT_TRUE(s.ok && s.predicates.empty()) << sentence << ": " << s.error;
+  }
+  const Said p = say("bookshelf", "It is my preference that the top panel follow the shelves, though this is not mandatory.");
+  ASSERT_TRUE(p.ok) << p.error;
+  EXPECT_TRUE(p.soft);
+}
+
 }  // namespace
 }  // namespace heed
