@@ -606,6 +606,25 @@ class Canonicaliser {
     std::erase_if(w, [](const Word& x) { return x.text.empty(); });
   }
 
+  /// "the back board" for "backboard", "hard board" for "hardboard": two words that, written as
+  /// one, are a name of the assembly are that name.
+  void join_split_names() {
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+      if (!w[i].word || !w[i + 1].word || w[i].canonical || w[i + 1].canonical) continue;
+      const std::string joined = w[i].text + w[i + 1].text;
+      const bool name = std::any_of(v.nouns.begin(), v.nouns.end(), [&](const auto& noun) {
+        return noun.first == joined && noun.second.kind >= 0;
+      });
+      if (!name) continue;
+      w[i].text = joined;
+      w[i].end = w[i + 1].end;
+      w[i].end_column = w[i + 1].end_column;
+      w[i].known = true;
+      w[i].english = 0;
+      w.erase(w.begin() + static_cast<std::ptrdiff_t>(i + 1));
+    }
+  }
+
   /// "the sink bowl", "the flexi hoses": two names of the same part side by side, which are no
   /// name of the assembly together, name it once. "the shelf boards", "the dowel fittings": a
   /// name before the name of a group or kind that holds its parts narrows it to them, in the
@@ -1522,6 +1541,7 @@ class Canonicaliser {
 Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::size_t last, const Vocabulary& v) {
   Canonicaliser c(lexed, first, last, v);
   c.read_list_marker();
+  c.join_split_names();
   c.mark_instance_adjectives();
   c.move_adjectives_after_the_part();
   c.merge_same_names();

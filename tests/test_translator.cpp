@@ -857,5 +857,14 @@ TEST(EnglishWords, ASpecificationsWordings) {
   EXPECT_TRUE(p.soft);
 }
 
+// Two words that, written as one, are a name of the assembly are that name.
+TEST(EnglishWords, ANameSplitInTwoIsTheName) {
+  expect_reading("bookshelf", "the back board goes on last",
+                 {"before({side_left, side_right, base, top_panel, shelf1, shelf2, dowel1, dowel2, dowel3, dowel4, cam1, cam2, "
+                  "cam3, cam4}, {back})"});
+  expect_reading("control-board", "the heat sink after the chip", {"before({chip}, {heatsink})"});
+  expect_reading("bookshelf", "the cam locks before the back board", {"before({cam1, cam2, cam3, cam4}, {back})"});
+}
+
 }  // namespace
 }  // namespace heed
