@@ -14,6 +14,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(heed_core
+  core/asking.cpp
   core/assembly.cpp
   core/closure.cpp
   core/constraints.cpp
@@ -52,6 +53,8 @@ target_link_libraries(heed_store PUBLIC heed_core heed_learn PRIVATE SQLite::SQL
 # heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
 add_library(heed_repl
   repl/session.cpp
+  repl/session_ask.cpp
+  repl/ask.cpp
   repl/count_worker.cpp
   repl/latency.cpp
   repl/live_session.cpp

@@ -297,6 +297,37 @@ AddResult KnowledgeBase::check(const std::vector<Predicate>& preds, double weigh
   return r;
 }
 
+namespace {
+std::int64_t now_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+}  // namespace
+
+AddResult KnowledgeBase::add_free(std::string text, std::vector<std::pair<PartIndex, PartIndex>> pairs,
+                                  std::int64_t episode) {
+  Advice adv;
+  adv.id = next_id_++;
+  adv.text = std::move(text);
+  adv.free = std::move(pairs);
+  adv.episode = episode;
+  adv.unix_ms = now_ms();
+  AddResult r;
+  r.ok = true;
+  r.id = adv.id;
+  history_.push_back(std::move(adv));
+  return r;  // no constraint: nothing to rebuild
+}
+
+std::vector<PartSet> KnowledgeBase::free_pairs() const {
+  std::vector<PartSet> out(assembly_->size());
+  for (const auto& adv : history_)
+    if (!adv.retracted)
+      for (auto [a, b] : adv.free)
+        if (a < out.size() && b < out.size() && a != b) out[a].insert(b), out[b].insert(a);
+  return out;
+}
+
 AddResult KnowledgeBase::add(std::string text, const std::vector<Predicate>& preds, double weight, bool soft,
                              std::int64_t episode) {
   AddResult r = check(preds, weight, soft);
@@ -309,9 +340,7 @@ AddResult KnowledgeBase::add(std::string text, const std::vector<Predicate>& pre
   adv.weight = weight;
   adv.soft = soft;
   adv.episode = episode;
-  adv.unix_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
-                    std::chrono::system_clock::now().time_since_epoch())
-                    .count();
+  adv.unix_ms = now_ms();
   r.id = adv.id;
   for (auto* list : {&r.added, &r.duplicates, &r.unsatisfiable})
     for (auto& c : *list) c.source = adv.id;

@@ -28,6 +28,8 @@ constexpr Command kCommands[] = {
     {"graph", {}, ":graph [FILE]", "the precedence graph (FILE: .dot, .svg, .png)", Takes::Optional,
      &Session::graph_command},
     {"count", {}, ":count", "sequences that remain", Takes::Nothing, &Session::count_command},
+    {"ask", {}, ":ask", "Heed asks what it most needs", Takes::Nothing, &Session::ask_command},
+    {"show", {}, ":show PART...", "a demonstration: every part, in order", Takes::Required, &Session::show_command},
     {"pace", {}, ":pace N", "N training episodes per second (0: full speed)", Takes::Required, &Session::pace_command},
     {"reset", {}, ":reset", "forget all advice", Takes::Nothing, &Session::reset_command},
     {"quit", {"q", "exit"}, ":quit", "leave (Ctrl-D too)", Takes::Nothing, &Session::quit_command},

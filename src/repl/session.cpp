@@ -506,6 +506,14 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   Reply r;
   const auto before = trainer->snapshot();
   Translation t;
+  if (!pending && asked) {  // a question of :ask waits: an answer in words, or it is dropped
+    if (const auto word = answer_word(line)) return answer_question(raw, *word);
+    asked.reset();
+  }
+  if (!pending && asks_for_a_question(line)) return ask_command(CommandCall{raw, "ask", {}}, Reply{true, {}, {{"input", raw}, {"ok", true}, {"kind", "ask"}}, {}, false});
+  if (!pending)
+    if (const auto shown = watch_words(line))
+      return show_command(CommandCall{raw, "show", trim(*shown)}, Reply{true, {}, {{"input", raw}, {"ok", true}, {"kind", "demonstration"}}, {}, false});
   if (pending && (line == "1" || line == "2")) {
     // The user picked one reading of an ambiguous sentence.
     t = pending->readings_to_pick[line == "1" ? 0 : 1];
@@ -541,8 +549,14 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
     r.json = {{"input", raw}, {"ok", true}, {"kind", "ambiguous"}};
     return r;
   }
+  return take_translation(raw, t, pending_line);
+}
+
+Reply Session::take_translation(const std::string& raw, const Translation& t, const std::string& sentence) {
+  Reply r;
+  const auto before = trainer->snapshot();
   const KnowledgeBase kept = *kb;  // an operation that cannot be recorded leaves memory as it was
-  const std::string sentence = pending_line;
+  const bool was_open = !open_pairs(ask_state()).empty();  // to say once that teaching is complete
   auto outcome = carry_out(t, *kb, sentence, static_cast<std::int64_t>(before->episodes));
   if (!outcome.ok()) {
     dialogue->refused();
@@ -585,8 +599,11 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   std::string text = outcome.message();
   if (!text.empty() && text.back() != '\n') text += '\n';
   text += sequences_line(*this) + "\n" + plan_line(*this, *snap);
+  const std::string done = was_open ? completion_line() : std::string();
+  if (!done.empty()) text += "\n" + done;
   r.text = text;
   r.json = outcome_json(assembly, raw, outcome);  // the keys of heed translate --json
+  if (!done.empty()) r.json["teaching_complete"] = true;
   add_state(*this, *snap, r.json);
   add_physical(*this, r.json);
   return r;
@@ -743,15 +760,23 @@ Reply Session::advice_command(const CommandCall& /*call*/, Reply r) {
   for (const auto& a : kb->history()) {
     std::size_t in_force = 0;
     for (const auto& c : kb->constraints()) in_force += c.source == a.id ? 1 : 0;
-    t += fmt::format("  {:>2}. {}{}  ({} constraint{}{})\n", a.id, a.retracted ? "[retracted] " : "", a.text,
-                     a.constraints.size(), a.constraints.size() == 1 ? "" : "s",
-                     a.retracted ? "" : fmt::format(", {} first given here", in_force));
+    if (!a.free.empty())  // an answer "either way": no constraint
+      t += fmt::format("  {:>2}. {}{}  (free: not asked again)\n", a.id, a.retracted ? "[retracted] " : "", a.text);
+    else
+      t += fmt::format("  {:>2}. {}{}  ({} constraint{}{})\n", a.id, a.retracted ? "[retracted] " : "", a.text,
+                       a.constraints.size(), a.constraints.size() == 1 ? "" : "s",
+                       a.retracted ? "" : fmt::format(", {} first given here", in_force));
     nlohmann::json item = {{"id", a.id},
                            {"sentence", a.text},
                            {"constraints", a.constraints.size()},
                            {"retracted", a.retracted},
                            {"episode", a.episode}};
     if (!a.retracted) item["in_force"] = in_force;
+    if (!a.free.empty()) {
+      nlohmann::json free = nlohmann::json::array();
+      for (auto [x, y] : a.free) free.push_back({assembly.parts[x].id, assembly.parts[y].id});
+      item["free"] = free;
+    }
     list.push_back(std::move(item));
   }
   if (t.empty()) t = "no advice yet\n";

@@ -10,12 +10,14 @@
 #include <string>
 #include <utility>
 
+#include "heed/asking.hpp"
 #include "heed/assembly.hpp"
 #include "heed/constraints.hpp"
 #include "heed/diagnostic.hpp"
 #include "grammar/translator.hpp"
 #include "heed/learn/learner.hpp"
 #include "heed/store.hpp"
+#include "ask.hpp"
 #include "commands.hpp"
 #include "cost_report.hpp"
 #include "count_worker.hpp"
@@ -87,6 +89,12 @@ struct Session {
   std::optional<Translation> pending;
   std::string pending_line;
   std::string help;                        ///< the :help text, built at the first :help
+  /// The question :ask put, until it is answered (yes, no, either way) or another sentence
+  /// drops it (docs/repl.md, "Asking").
+  std::optional<PairQuestion> asked;
+  /// The demonstrations shown so far (:show, "watch: ..."): their common order is asked about
+  /// first. Not advice, and not stored in --db.
+  std::vector<std::vector<PartIndex>> demos;
   learn::Method method = learn::Method::Improved;
   learn::Hyperparameters hyper;
   std::unique_ptr<LearnerTrainer> trainer;
@@ -172,6 +180,19 @@ struct Session {
   Reply save_command(const CommandCall& call, Reply r);
   Reply load_command(const CommandCall& call, Reply r);
   Reply pace_command(const CommandCall& call, Reply r);
+  /// :ask, "what should I tell you?": the most even question, or that teaching is complete.
+  Reply ask_command(const CommandCall& call, Reply r);
+  /// :show PART...: a demonstration, checked against the physics and the advice.
+  Reply show_command(const CommandCall& call, Reply r);
+  /// An answer in words to the question `asked`, recorded as advice (a free pair for "either way").
+  Reply answer_question(const std::string& raw, AnswerWord word);
+  /// What :ask chooses from: the closure of the advice and the physics, the free pairs, the
+  /// demonstrations' common order.
+  AskState ask_state() const;
+  /// "teaching is complete: ..." when no pair is open, else "".
+  std::string completion_line() const;
+  /// handle_sentence() after the translation: records advice or a correction, or refuses it.
+  Reply take_translation(const std::string& raw, const Translation& t, const std::string& sentence);
   /// :undo and :forget: retracts advice `id`, recorded first when there is a database.
   Reply retract_command(const CommandCall& call, Reply r, AdviceId id);
   /// The relations the counts of the current advice are of.

@@ -78,7 +78,8 @@ bool decode_le(const std::string& bytes, std::vector<T>& out) {
 
 }  // namespace
 
-json predicates_json(const Assembly& a, const std::vector<Predicate>& ps) {
+json predicates_json(const Assembly& a, const std::vector<Predicate>& ps,
+                    const std::vector<std::pair<PartIndex, PartIndex>>& free) {
   json out = json::array();
   for (const auto& pred : ps) {
     out.push_back(std::visit(
@@ -95,6 +96,7 @@ json predicates_json(const Assembly& a, const std::vector<Predicate>& ps) {
         },
         pred));
   }
+  for (auto [x, y] : free) out.push_back({{"kind", "free"}, {"a", a.parts[x].id}, {"b", a.parts[y].id}});
   return out;
 }
 
@@ -139,7 +141,8 @@ json progress_json(const learn::TrainingProgress& p) {
   return j;
 }
 
-Expected<std::vector<Predicate>> parse_predicates(const Assembly& a, const std::string& text) {
+Expected<std::vector<Predicate>> parse_predicates(const Assembly& a, const std::string& text,
+                                                  std::vector<std::pair<PartIndex, PartIndex>>* free) {
   return guarded(text, [&](const json& j) {
     if (!j.is_array()) throw Bad{"the predicates are not a list"};
     std::vector<Predicate> out;
@@ -151,6 +154,7 @@ Expected<std::vector<Predicate>> parse_predicates(const Assembly& a, const std::
       else if (kind == "set_before") out.emplace_back(SetBefore{set_of(a, p.at("earlier")), set_of(a, p.at("later"))});
       else if (kind == "action_before")
         out.emplace_back(ActionBefore{set_of(a, p.at("parts")), action_of(p.at("p")), action_of(p.at("q"))});
+      else if (kind == "free" && free != nullptr) free->emplace_back(part_of(a, p.at("a")), part_of(a, p.at("b")));
       else throw Bad{fmt::format("unknown predicate '{}'", kind)};
     }
     return out;

@@ -16,14 +16,19 @@
 
 namespace heed::store::codec {
 
-nlohmann::json predicates_json(const Assembly& a, const std::vector<Predicate>& ps);
+/// `free`: an advice's free pairs ("either way"), written after its predicates as
+/// {"kind": "free", "a": ID, "b": ID}.
+nlohmann::json predicates_json(const Assembly& a, const std::vector<Predicate>& ps,
+                               const std::vector<std::pair<PartIndex, PartIndex>>& free = {});
 nlohmann::json constraints_json(const Assembly& a, const std::vector<Constraint>& cs);
 nlohmann::json hyper_json(const learn::Hyperparameters& h);
 /// The trainer's progress; the window is a string of 0 and 1, oldest first.
 nlohmann::json progress_json(const learn::TrainingProgress& p);
 
 /// The inverses; the error message says what is wrong (the caller adds the file and row).
-Expected<std::vector<Predicate>> parse_predicates(const Assembly& a, const std::string& text);
+/// parse_predicates() puts the free pairs in `free` when it is given (else they are refused).
+Expected<std::vector<Predicate>> parse_predicates(const Assembly& a, const std::string& text,
+                                                  std::vector<std::pair<PartIndex, PartIndex>>* free = nullptr);
 Expected<std::vector<Constraint>> parse_constraints(const Assembly& a, const std::string& text);
 Expected<learn::Hyperparameters> parse_hyper(const std::string& text);
 Expected<learn::TrainingProgress> parse_progress(const std::string& text);

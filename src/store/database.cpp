@@ -554,7 +554,7 @@ Expected<std::vector<Advice>> Database::advice() const {
       if (id <= 0 || id > std::int64_t{UINT32_MAX}) return diag(p, fmt::format("the database is damaged: advice id {}", id));
       a.id = static_cast<AdviceId>(id);
       a.text = st.text(1);
-      auto preds = codec::parse_predicates(impl_->assembly, st.text(2));
+      auto preds = codec::parse_predicates(impl_->assembly, st.text(2), &a.free);
       if (!preds) return diag(p, fmt::format("the database is damaged: advice {}: {}", id, preds.error().message));
       a.predicates = std::move(preds).value();
       auto cs = codec::parse_constraints(impl_->assembly, st.text(3));
@@ -592,7 +592,7 @@ std::optional<Diagnostic> Database::add_advice(const Advice& a) {
     if (rc != SQLITE_OK) return impl_->fail(rc, "cannot record the advice");
     st.bind(1, std::int64_t{a.id})
         .bind(2, a.text)
-        .bind(3, codec::predicates_json(impl_->assembly, a.predicates).dump())
+        .bind(3, codec::predicates_json(impl_->assembly, a.predicates, a.free).dump())
         .bind(4, codec::constraints_json(impl_->assembly, a.constraints).dump())
         .bind(5, a.weight)
         .bind(6, std::int64_t{a.soft ? 1 : 0})

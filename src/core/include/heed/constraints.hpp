@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -76,6 +77,9 @@ struct Advice {
   std::int64_t episode = -1;  ///< training episode when it arrived, -1 if none
   std::int64_t unix_ms = 0;   ///< wall-clock time when it was accepted
   bool retracted = false;
+  /// Pairs of parts the worker called free ("either way" to a question of :ask): no
+  /// constraint, but never asked about again while this advice is in force.
+  std::vector<std::pair<PartIndex, PartIndex>> free;
 };
 
 /// Why a piece of advice was refused: the pair that closes the cycle, and the chain of
@@ -118,6 +122,11 @@ class KnowledgeBase {
   /// Checks what add() would do without changing anything.
   AddResult check(const std::vector<Predicate>& preds, double weight = kDefaultWeight,
                   bool soft = false) const;
+  /// Records that the order of each pair does not matter (an answer "either way"): advice
+  /// with no constraint, undone and forgotten like any other. Always accepted.
+  AddResult add_free(std::string text, std::vector<std::pair<PartIndex, PartIndex>> pairs, std::int64_t episode = -1);
+  /// free[a] holds b when advice in force calls the pair free (symmetric).
+  std::vector<PartSet> free_pairs() const;
   /// Retracts one advice; false if there is no such active advice.
   bool retract(AdviceId id);
   /// Re-adds previously stored advice verbatim (used when resuming a session).

@@ -1,0 +1,206 @@
+#include "heed/asking.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <unordered_map>
+
+namespace heed {
+
+namespace {
+
+/// The parts that can come next after the downset `done`.
+PartSet addable(const std::vector<PartSet>& closure, const PartSet& done) {
+  PartSet out;
+  for (std::size_t x = 0; x < closure.size(); ++x)
+    if (!done.contains(x) && closure[x].subset_of(done)) out.insert(x);
+  return out;
+}
+
+/// Every downset, smallest first, or nothing when there are more than `limit`.
+std::optional<std::vector<PartSet>> downsets(const std::vector<PartSet>& closure, std::size_t limit) {
+  std::vector<PartSet> all{PartSet{}};
+  std::unordered_map<PartSet, std::size_t, PartSetHash> seen{{PartSet{}, 0}};
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const PartSet here = all[i];
+    bool over = false;
+    addable(closure, here).for_each([&](std::size_t x) {
+      const PartSet next = here.with(x);
+      if (over || seen.count(next) != 0) return;
+      if (all.size() >= limit) {
+        over = true;
+        return;
+      }
+      seen.emplace(next, all.size());
+      all.push_back(next);
+    });
+    if (over) return std::nullopt;
+  }
+  return all;  // breadth first: by size
+}
+
+/// Exact shares: with f(I) the sequences of the downset I and g(I) those of the rest after
+/// it, the sequences that place b right after I are f(I) g(I + b), and they put every part
+/// of I before b.
+PairShares exact_shares(const std::vector<PartSet>& closure, const std::vector<PartSet>& sets) {
+  const std::size_t n = closure.size();
+  std::unordered_map<PartSet, std::size_t, PartSetHash> index;
+  index.reserve(sets.size());
+  for (std::size_t i = 0; i < sets.size(); ++i) index.emplace(sets[i], i);
+  std::vector<long double> f(sets.size(), 0), g(sets.size(), 0);
+  f[0] = 1;
+  for (std::size_t i = 0; i < sets.size(); ++i)
+    addable(closure, sets[i]).for_each([&](std::size_t x) { f[index.at(sets[i].with(x))] += f[i]; });
+  for (std::size_t i = sets.size(); i-- > 0;) {
+    const PartSet next = addable(closure, sets[i]);
+    if (next.empty()) g[i] = 1;
+    next.for_each([&](std::size_t x) { g[i] += g[index.at(sets[i].with(x))]; });
+  }
+  std::vector<long double> count(n * n, 0);
+  for (std::size_t i = 0; i < sets.size(); ++i)
+    addable(closure, sets[i]).for_each([&](std::size_t b) {
+      const long double w = f[i] * g[index.at(sets[i].with(b))];
+      sets[i].for_each([&](std::size_t a) { count[a * n + b] += w; });
+    });
+  PairShares s;
+  s.parts = n;
+  s.exact = true;
+  s.downsets = sets.size();
+  s.before.assign(n * n, 0.0);
+  const long double total = g[0];
+  for (std::size_t k = 0; k < n * n; ++k) s.before[k] = static_cast<double>(count[k] / total);
+  return s;
+}
+
+/// One sequence that meets the closure (smallest index first).
+std::vector<PartIndex> first_sequence(const std::vector<PartSet>& closure) {
+  std::vector<PartIndex> seq;
+  PartSet done;
+  while (seq.size() < closure.size()) {
+    const PartSet next = addable(closure, done);
+    std::size_t x = closure.size();
+    next.for_each([&](std::size_t i) { x = std::min(x, i); });
+    if (x == closure.size()) break;  // a cycle: never for a relation the knowledge base accepted
+    seq.push_back(static_cast<PartIndex>(x));
+    done.insert(x);
+  }
+  return seq;
+}
+
+/// Estimated shares: the lazy chain of adjacent swaps (Karzanov and Khachiyan), whose
+/// stationary distribution is uniform on the sequences, sampled every n steps.
+PairShares sampled_shares(const std::vector<PartSet>& closure, const AskOptions& o) {
+  const std::size_t n = closure.size();
+  PairShares s;
+  s.parts = n;
+  std::vector<PartIndex> seq = first_sequence(closure);
+  std::vector<std::uint64_t> count(n * n, 0);
+  std::mt19937_64 rng(o.seed);
+  const std::size_t burn = o.chain_steps / 10;
+  for (std::size_t step = 0; step < o.chain_steps; ++step) {
+    const std::uint64_t r = rng();
+    const std::size_t i = static_cast<std::size_t>((r >> 1) % (n - 1));
+    if ((r & 1U) != 0 && !closure[seq[i + 1]].contains(seq[i])) std::swap(seq[i], seq[i + 1]);
+    if (step < burn || step % n != 0) continue;
+    ++s.samples;
+    for (std::size_t x = 0; x < n; ++x)
+      for (std::size_t y = x + 1; y < n; ++y) ++count[std::size_t{seq[x]} * n + seq[y]];
+  }
+  s.before.assign(n * n, 0.0);
+  for (std::size_t k = 0; k < n * n; ++k)
+    s.before[k] = s.samples == 0 ? 0.5 : static_cast<double>(count[k]) / static_cast<double>(s.samples);
+  return s;
+}
+
+bool settled(const AskState& s, std::size_t a, std::size_t b) {
+  return s.closure[b].contains(a) || s.closure[a].contains(b) || (a < s.free.size() && s.free[a].contains(b));
+}
+
+/// The covering pairs of the demonstrated order that are open: a before b in every
+/// demonstration with no part demonstrated between them.
+std::vector<std::pair<PartIndex, PartIndex>> open_candidates(const AskState& s) {
+  std::vector<std::pair<PartIndex, PartIndex>> out;
+  for (std::size_t b = 0; b < s.candidates.size(); ++b)
+    s.candidates[b].for_each([&](std::size_t a) {
+      bool between = false;
+      s.candidates[b].for_each([&](std::size_t c) { between = between || s.candidates[c].contains(a); });
+      if (!between && !settled(s, a, b)) out.emplace_back(static_cast<PartIndex>(a), static_cast<PartIndex>(b));
+    });
+  return out;
+}
+
+}  // namespace
+
+std::vector<PartSet> transitive_closure(const std::vector<PartSet>& pred) {
+  std::vector<PartSet> out(pred.size());
+  for (std::size_t i = 0; i < pred.size(); ++i) {
+    PartSet seen = pred[i], frontier = pred[i];
+    while (!frontier.empty()) {
+      PartSet next;
+      frontier.for_each([&](std::size_t p) { next = next | pred[p]; });
+      frontier = next - seen;
+      seen = seen | next;
+    }
+    out[i] = seen;
+  }
+  return out;
+}
+
+PairShares pair_shares(const std::vector<PartSet>& closure, const AskOptions& options) {
+  if (closure.size() < 2) {
+    PairShares s;
+    s.parts = closure.size();
+    s.exact = true;
+    s.before.assign(closure.size() * closure.size(), 0.0);
+    return s;
+  }
+  if (auto sets = downsets(closure, options.max_downsets)) return exact_shares(closure, *sets);
+  return sampled_shares(closure, options);
+}
+
+std::vector<std::pair<PartIndex, PartIndex>> open_pairs(const AskState& state) {
+  std::vector<std::pair<PartIndex, PartIndex>> out;
+  const std::size_t n = state.closure.size();
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      if (!settled(state, a, b)) out.emplace_back(static_cast<PartIndex>(a), static_cast<PartIndex>(b));
+  return out;
+}
+
+std::optional<PairQuestion> choose_question(const AskState& state, const AskOptions& options) {
+  const auto open = open_pairs(state);
+  if (open.empty()) return std::nullopt;
+  const auto demonstrated = open_candidates(state);
+  const auto& pool = demonstrated.empty() ? open : demonstrated;
+  const PairShares shares = pair_shares(state.closure, options);
+  PairQuestion best;
+  double best_gap = 2;
+  for (const auto& [a, b] : pool) {
+    const double p = shares.share(a, b);
+    const double gap = std::abs(p - 0.5);
+    if (gap < best_gap) {  // strictly: ties keep the earlier pair
+      best_gap = gap;
+      best = PairQuestion{a, b, p, shares.exact, !demonstrated.empty(), open.size()};
+    }
+  }
+  if (!best.candidate && best.share < 0.5) {  // asked with the likelier order first
+    std::swap(best.a, best.b);
+    best.share = 1.0 - best.share;
+  }
+  return best;
+}
+
+std::vector<PartSet> common_order(std::size_t parts, const std::vector<std::vector<PartIndex>>& demos) {
+  std::vector<PartSet> out(parts);
+  for (std::size_t b = 0; b < parts; ++b) out[b] = PartSet::first_n(parts) - PartSet{}.with(b);
+  for (const auto& demo : demos) {
+    PartSet seen;
+    for (PartIndex x : demo) {
+      if (x < parts) out[x] = out[x] & seen;
+      seen.insert(x);
+    }
+  }
+  return out;
+}
+
+}  // namespace heed

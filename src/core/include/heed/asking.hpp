@@ -1,0 +1,74 @@
+#pragma once
+// Heed asks (issue 23): the question whose answers split the remaining sequences most evenly.
+// A question is about one pair of parts that nothing settles yet (neither the physics, the
+// advice nor an earlier answer, "either way" included); its share is the part of the
+// remaining sequences that put its first part before its second. Shares are exact (a
+// programme over the downsets, within a work budget) or estimated from uniform samples of
+// the remaining sequences (a Karzanov-Khachiyan Markov chain, seeded). docs/repl.md, "Asking".
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "heed/partset.hpp"
+
+namespace heed {
+
+struct AskOptions {
+  /// Shares are exact when the downsets of the relation number at most this many.
+  std::size_t max_downsets = 60'000;
+  /// Else they are estimated from a Markov chain of this many steps (adjacent swaps),
+  /// sampled every `parts` steps after a burn-in of a tenth of them.
+  std::size_t chain_steps = 1'500'000;
+  std::uint64_t seed = 1;
+};
+
+/// The share of the remaining sequences with part a before part b, for every ordered pair.
+struct PairShares {
+  std::size_t parts = 0;
+  std::vector<double> before;  ///< before[a * parts + b]
+  bool exact = false;
+  std::size_t downsets = 0;  ///< counted, when exact
+  std::size_t samples = 0;   ///< sequences sampled, when estimated
+  double share(PartIndex a, PartIndex b) const { return before[std::size_t{a} * parts + b]; }
+};
+
+/// `closure[b]`: every part required before b (transitively closed, acyclic).
+PairShares pair_shares(const std::vector<PartSet>& closure, const AskOptions& options = {});
+
+/// The transitive closure of a predecessor relation (pred[b]: parts directly before b).
+std::vector<PartSet> transitive_closure(const std::vector<PartSet>& pred);
+
+/// What is known about the order beyond the relation: `free[a]` holds the parts b that the
+/// worker said may go either way round with a (symmetric), `candidates[b]` the parts a that
+/// came before b in every demonstration (not advice: asked about first).
+struct AskState {
+  std::vector<PartSet> closure;
+  std::vector<PartSet> free;
+  std::vector<PartSet> candidates;
+};
+
+/// The pairs (a < b by index) that nothing settles: unordered by the closure, not free.
+std::vector<std::pair<PartIndex, PartIndex>> open_pairs(const AskState& state);
+
+struct PairQuestion {
+  PartIndex a = 0, b = 0;  ///< "must a go on before b?"
+  double share = 0.5;      ///< of the remaining sequences with a before b
+  bool exact = false;      ///< the share is exact, not estimated
+  bool candidate = false;  ///< a demonstrated order (a came before b in every demonstration)
+  std::size_t open = 0;    ///< open pairs, this one included
+};
+
+/// The question to ask, or nullopt when no pair is open (teaching is complete). Among the
+/// open pairs that are covering pairs of the demonstrated order (a before b in every
+/// demonstration, nothing demonstrated between them) the most even one, if any; else the
+/// open pair whose share is nearest one half. Ties go to the pair asked about first in
+/// index order, so the choice depends only on the state and the seed. The question is put
+/// with the part more often first as `a`.
+std::optional<PairQuestion> choose_question(const AskState& state, const AskOptions& options = {});
+
+/// The order common to every demonstration: candidates[b] holds a when a came before b in
+/// each of `demos` (each a sequence of every part once).
+std::vector<PartSet> common_order(std::size_t parts, const std::vector<std::vector<PartIndex>>& demos);
+
+}  // namespace heed

@@ -1,0 +1,151 @@
+// The session's side of asking and watching (issue 23): :ask and its words, the answers to
+// a question recorded as advice, :show and "watch: ...". The choice of a question is
+// heed/asking.hpp's; the words are ask.hpp's.
+#include <fmt/format.h>
+
+#include "heed/count_json.hpp"
+#include "repl/outcome_json.hpp"
+#include "session.hpp"
+
+namespace heed::repl {
+
+namespace {
+
+Reply refusal(const std::string& input, const std::string& message, const char* kind) {
+  Reply r;
+  r.ok = false;
+  r.text = message;
+  r.json = {{"input", input}, {"ok", false}, {"kind", kind}, {"error", message}};
+  r.error = Diagnostic{"", 0, 1, message};
+  return r;
+}
+
+/// The first direct relation (physics, then advice) that `seq` breaks: "spacer before shaft
+/// (the physics)", or nullopt when it breaks none.
+std::optional<std::string> broken_by(const KnowledgeBase& kb, const std::vector<PartIndex>& seq) {
+  const Assembly& a = kb.assembly();
+  std::vector<std::size_t> at(a.size(), 0);
+  for (std::size_t i = 0; i < seq.size(); ++i) at[seq[i]] = i;
+  for (auto [b, af] : a.physical)
+    if (at[b] > at[af])
+      return fmt::format("it puts {} before {}, and the physics needs {} first", a.parts[af].id, a.parts[b].id,
+                         a.parts[b].id);
+  for (const auto& c : kb.constraints())
+    if (c.level == Constraint::Level::Part && !c.soft && at[c.before] > at[c.after]) {
+      const Advice* adv = kb.find(c.source);
+      return fmt::format("it puts {} before {}, against advice {}: \"{}\"", a.parts[c.after].id, a.parts[c.before].id,
+                         c.source, adv != nullptr ? adv->text : std::string());
+    }
+  return std::nullopt;
+}
+
+nlohmann::json question_json(const Assembly& a, const PairQuestion& q, const std::string& text) {
+  return {{"text", text},         {"a", a.parts[q.a].id},   {"b", a.parts[q.b].id}, {"share", q.share},
+          {"exact", q.exact},     {"candidate", q.candidate}, {"open_pairs", q.open}};
+}
+
+}  // namespace
+
+AskState Session::ask_state() const {
+  AskState s;
+  s.closure = transitive_closure(kb->predecessors(true, true));
+  s.free = kb->free_pairs();
+  if (!demos.empty()) s.candidates = common_order(assembly.size(), demos);
+  return s;
+}
+
+std::string Session::completion_line() const {
+  if (!open_pairs(ask_state()).empty()) return {};
+  const auto c = counts_to_show();
+  return fmt::format("teaching is complete: no pair is left open (the rest may go either way); {} meet the advice",
+                     c ? c->both.text() + (c->both.exact() && c->both.approx == 1 ? " sequence" : " sequences")
+                       : std::string("the sequences that"));
+}
+
+// :ask: the question whose answers split the sequences left most evenly.
+Reply Session::ask_command(const CommandCall& /*call*/, Reply r) {
+  AskOptions o;  // seeded with 1, as the counts: the question depends only on the advice
+  const auto q = choose_question(ask_state(), o);
+  if (!q) {
+    asked.reset();
+    r.text = completion_line();
+    r.json["teaching_complete"] = true;
+    if (const auto c = counts()) put_count(r.json, "sequences", c->advice);
+    return r;
+  }
+  asked = *q;
+  const std::string text = question_text(assembly, *q);
+  r.text = fmt::format("{}\n  ({} of the sequences left put {} first{}; {} pair{} still open{})", text,
+                       fmt::format("{:.0f}%", 100 * q->share), assembly.parts[q->a].id, q->exact ? "" : ", estimated",
+                       q->open, q->open == 1 ? "" : "s", q->candidate ? "; as you showed it" : "");
+  r.json["question"] = question_json(assembly, *q, text);
+  r.json["teaching_complete"] = false;
+  return r;
+}
+
+Reply Session::answer_question(const std::string& raw, AnswerWord word) {
+  const PairQuestion q = *asked;
+  asked.reset();
+  const std::string sentence = answer_sentence(assembly, q, word);
+  if (word != AnswerWord::Either) {
+    Translation t;
+    t.intent = Intent::Advice;
+    t.ok = true;
+    t.predicates = {word == AnswerWord::Yes ? Before{q.a, q.b} : Before{q.b, q.a}};
+    t.echo = paraphrase(assembly, t.predicates);
+    Reply r = take_translation(raw, t, sentence);
+    r.json["answer_to"] = question_text(assembly, q);
+    return r;
+  }
+  const bool was_open = !open_pairs(ask_state()).empty();
+  const auto episode = static_cast<std::int64_t>(trainer->snapshot()->episodes);
+  const KnowledgeBase kept = *kb;
+  const AddResult added = kb->add_free(sentence, {{q.a, q.b}}, episode);
+  if (db)
+    if (auto e = db->add_advice(*kb->find(added.id))) {
+      *kb = kept;
+      return refusal(raw, fmt::format("the answer was not taken: {}", format_as(*e)), "advice");
+    }
+  undone.clear();
+  const auto sn = settle();
+  const std::string a = name_parts(assembly, PartSet{}.with(q.a)), b = name_parts(assembly, PartSet{}.with(q.b));
+  Reply r;
+  r.text = fmt::format("understood: {} and {} in either order\n  recorded as advice {}: free({}, {}), not asked again",
+                       a, b, added.id, assembly.parts[q.a].id, assembly.parts[q.b].id);
+  r.json = {{"input", raw},         {"ok", true},
+            {"kind", "advice"},     {"advice_id", added.id},
+            {"added", nlohmann::json::array()},
+            {"free", {{assembly.parts[q.a].id, assembly.parts[q.b].id}}},
+            {"understood", fmt::format("{} and {} in either order", a, b)},
+            {"answer_to", question_text(assembly, q)}};
+  if (const std::string done = was_open ? completion_line() : std::string(); !done.empty()) {
+    r.text += "\n" + done;
+    r.json["teaching_complete"] = true;
+  }
+  return r;
+}
+
+// :show PART...: one demonstrated sequence; its order, with the others', is asked about first.
+Reply Session::show_command(const CommandCall& call, Reply r) {
+  const std::string kind = r.json.value("kind", "command") == "demonstration" ? "demonstration" : "command";
+  const Demonstration d = read_demonstration(assembly, call.arg);
+  if (!d.error.empty()) return refusal(call.raw, fmt::format("not a demonstration: {}", d.error), kind.c_str());
+  if (const auto why = broken_by(*kb, d.sequence))
+    return refusal(call.raw, fmt::format("this demonstration is refused: {}", *why), kind.c_str());
+  demos.push_back(d.sequence);
+  AskState s = ask_state();
+  std::size_t common = 0;
+  for (std::size_t b = 0; b < assembly.size(); ++b)
+    s.candidates[b].for_each([&](std::size_t a) { common += s.closure[b].contains(a) ? 0 : 1; });
+  std::vector<std::string_view> ids;
+  for (PartIndex p : d.sequence) ids.push_back(assembly.parts[p].id);
+  r.text = fmt::format("watched: {}\n  {} demonstration{}; {} pair{} in the same order in all of them, not yet advice "
+                       "(:ask asks about them first)",
+                       fmt::join(ids, " → "), demos.size(), demos.size() == 1 ? "" : "s", common, common == 1 ? "" : "s");
+  r.json["demonstration"] = ids;
+  r.json["demonstrations"] = demos.size();
+  r.json["candidate_pairs"] = common;
+  return r;
+}
+
+}  // namespace heed::repl
