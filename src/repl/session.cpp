@@ -509,6 +509,10 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   if (!pending && asked) {  // a question of :ask waits: an answer in words, or it is dropped
     if (const auto word = answer_word(line)) return answer_question(raw, *word);
     asked.reset();
+  } else if (!pending && answer_word(line)) {  // "yes" with no question waiting: not advice, not a failure
+    r.text = "(no question is waiting for an answer: :ask puts one)";
+    r.json = {{"input", raw}, {"ok", true}, {"kind", "chat"}, {"note", r.text}, {"notes", {r.text}}};
+    return r;
   }
   if (!pending && asks_for_a_question(line)) return ask_command(CommandCall{raw, "ask", {}}, Reply{true, {}, {{"input", raw}, {"ok", true}, {"kind", "ask"}}, {}, false});
   if (!pending)

@@ -110,12 +110,14 @@ Reply Session::answer_question(const std::string& raw, AnswerWord word) {
   const auto sn = settle();
   const std::string a = name_parts(assembly, PartSet{}.with(q.a)), b = name_parts(assembly, PartSet{}.with(q.b));
   Reply r;
+  nlohmann::json pair = nlohmann::json::array();
+  pair.push_back(nlohmann::json::array({assembly.parts[q.a].id, assembly.parts[q.b].id}));
   r.text = fmt::format("understood: {} and {} in either order\n  recorded as advice {}: free({}, {}), not asked again",
                        a, b, added.id, assembly.parts[q.a].id, assembly.parts[q.b].id);
   r.json = {{"input", raw},         {"ok", true},
             {"kind", "advice"},     {"advice_id", added.id},
             {"added", nlohmann::json::array()},
-            {"free", {{assembly.parts[q.a].id, assembly.parts[q.b].id}}},
+            {"free", pair},
             {"understood", fmt::format("{} and {} in either order", a, b)},
             {"answer_to", question_text(assembly, q)}};
   if (const std::string done = was_open ? completion_line() : std::string(); !done.empty()) {

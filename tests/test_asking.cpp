@@ -1,0 +1,201 @@
+// The question chooser (heed/asking.hpp): exact shares against every permutation, the most
+// even split, never a settled pair, completion exactly when no pair is open, estimates from
+// the chain, the demonstrations' common order.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "heed/asking.hpp"
+#include "heed/constraints.hpp"
+#include "support/test_support.hpp"
+
+namespace heed {
+namespace {
+
+/// Every sequence of n parts that meets `closure`, counted by brute force: how many put a before b.
+std::vector<double> brute_shares(const std::vector<PartSet>& closure) {
+  const std::size_t n = closure.size();
+  std::vector<PartIndex> seq(n);
+  std::iota(seq.begin(), seq.end(), PartIndex{0});
+  std::vector<double> count(n * n, 0);
+  double total = 0;
+  do {
+    std::vector<std::size_t> at(n);
+    for (std::size_t i = 0; i < n; ++i) at[seq[i]] = i;
+    bool ok = true;
+    for (std::size_t b = 0; b < n && ok; ++b) closure[b].for_each([&](std::size_t a) { ok = ok && at[a] < at[b]; });
+    if (!ok) continue;
+    total += 1;
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = 0; b < n; ++b)
+        if (at[a] < at[b]) count[a * n + b] += 1;
+  } while (std::next_permutation(seq.begin(), seq.end()));
+  for (auto& c : count) c /= total;
+  return count;
+}
+
+/// A random relation on n parts: each pair (i < j of a random order) with probability p.
+std::vector<PartSet> random_closure(std::size_t n, double p, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<PartIndex> order(n);
+  std::iota(order.begin(), order.end(), PartIndex{0});
+  std::shuffle(order.begin(), order.end(), rng);
+  std::bernoulli_distribution edge(p);
+  std::vector<PartSet> pred(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (edge(rng)) pred[order[j]].insert(order[i]);
+  return transitive_closure(pred);
+}
+
+AskState state_of(std::vector<PartSet> closure) {
+  AskState s;
+  s.free.assign(closure.size(), PartSet{});
+  s.closure = std::move(closure);
+  return s;
+}
+
+TEST(Asking, ExactSharesAreThoseOfEveryPermutation) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const auto closure = random_closure(7, 0.25, seed);
+    const auto shares = pair_shares(closure);
+    ASSERT_TRUE(shares.exact);
+    const auto brute = brute_shares(closure);
+    for (std::size_t k = 0; k < brute.size(); ++k) EXPECT_NEAR(shares.before[k], brute[k], 1e-12) << seed << " " << k;
+  }
+}
+
+TEST(Asking, TheChosenPairSplitsTheSequencesMostEvenly) {
+  // Cranfield's physics (840 sequences), and random relations: no open pair is more even.
+  std::vector<std::vector<PartSet>> cases;
+  const Assembly cranfield = test::builtin("cranfield");
+  cases.push_back(transitive_closure(KnowledgeBase(cranfield).predecessors(false, true)));
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) cases.push_back(random_closure(8, 0.2, seed));
+  for (const auto& closure : cases) {
+    const AskState s = state_of(closure);
+    const auto q = choose_question(s);
+    ASSERT_TRUE(q.has_value());
+    const auto brute = brute_shares(closure);
+    const std::size_t n = closure.size();
+    const double chosen = brute[std::size_t{q->a} * n + q->b];
+    EXPECT_NEAR(q->share, chosen, 1e-12);
+    EXPECT_GE(q->share, 0.5);  // put with the likelier order first
+    for (auto [a, b] : open_pairs(s)) EXPECT_LE(std::abs(chosen - 0.5), std::abs(brute[a * n + b] - 0.5) + 1e-12);
+  }
+}
+
+TEST(Asking, CranfieldsFirstQuestionHalvesItsSequences) {
+  const Assembly cranfield = test::builtin("cranfield");
+  const auto q = choose_question(state_of(transitive_closure(KnowledgeBase(cranfield).predecessors(false, true))));
+  ASSERT_TRUE(q.has_value());
+  EXPECT_DOUBLE_EQ(q->share, 0.5);  // the two round pegs, say: 420 of 840 each way
+}
+
+TEST(Asking, ASettledPairIsNeverAsked) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    AskState s = state_of(random_closure(7, 0.2, seed));
+    // Call every second open pair free; the others stay open.
+    const auto open = open_pairs(s);
+    for (std::size_t i = 0; i < open.size(); i += 2) {
+      s.free[open[i].first].insert(open[i].second);
+      s.free[open[i].second].insert(open[i].first);
+    }
+    const auto q = choose_question(s);
+    if (open.size() < 2) continue;
+    ASSERT_TRUE(q.has_value());
+    EXPECT_FALSE(s.closure[q->b].contains(q->a) || s.closure[q->a].contains(q->b)) << seed;
+    EXPECT_FALSE(s.free[q->a].contains(q->b)) << seed;
+  }
+}
+
+TEST(Asking, CompleteExactlyWhenNoPairIsOpen) {
+  // A chain: nothing to ask.
+  std::vector<PartSet> chain(5);
+  for (std::size_t b = 1; b < 5; ++b) chain[b] = chain[b - 1].with(b - 1);
+  EXPECT_FALSE(choose_question(state_of(chain)).has_value());
+  // An antichain of three: three open pairs; each called free in turn, complete at the last.
+  AskState s = state_of(std::vector<PartSet>(3));
+  for (int asked = 0; asked < 3; ++asked) {
+    const auto q = choose_question(s);
+    ASSERT_TRUE(q.has_value()) << asked;
+    EXPECT_EQ(q->open, static_cast<std::size_t>(3 - asked));
+    EXPECT_DOUBLE_EQ(q->share, 0.5);
+    s.free[q->a].insert(q->b);
+    s.free[q->b].insert(q->a);
+  }
+  EXPECT_TRUE(open_pairs(s).empty());
+  EXPECT_FALSE(choose_question(s).has_value());
+}
+
+TEST(Asking, AnsweringTheQuestionsOfATotalOrderEndsAtIt) {
+  // A worker with a hidden sequence answers truthfully: the answers pin it, and never more
+  // questions than there are pairs.
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    AskState s = state_of(random_closure(8, 0.15, seed));
+    std::vector<PartIndex> hidden;
+    {
+      std::vector<PartIndex> seq(8);
+      std::iota(seq.begin(), seq.end(), PartIndex{0});
+      std::mt19937_64 rng(seed);
+      do std::shuffle(seq.begin(), seq.end(), rng);
+      while ([&] {
+        for (std::size_t i = 0; i < 8; ++i)
+          for (std::size_t j = i + 1; j < 8; ++j)
+            if (s.closure[seq[i]].contains(seq[j])) return true;
+        return false;
+      }());
+      hidden = seq;
+    }
+    std::vector<std::size_t> at(8);
+    for (std::size_t i = 0; i < 8; ++i) at[hidden[i]] = i;
+    int questions = 0;
+    while (const auto q = choose_question(s)) {
+      ++questions;
+      std::vector<PartSet> pred = s.closure;
+      if (at[q->a] < at[q->b]) pred[q->b].insert(q->a);
+      else pred[q->a].insert(q->b);
+      s.closure = transitive_closure(pred);
+      ASSERT_LE(questions, 28);
+    }
+    for (std::size_t i = 0; i + 1 < 8; ++i) EXPECT_TRUE(s.closure[hidden[i + 1]].contains(hidden[i])) << seed;
+  }
+}
+
+TEST(Asking, SampledSharesAreNearTheExactOnes) {
+  const auto closure = random_closure(12, 0.12, 3);
+  const auto exact = pair_shares(closure);
+  ASSERT_TRUE(exact.exact);
+  AskOptions o;
+  o.max_downsets = 1;  // force the chain
+  const auto sampled = pair_shares(closure, o);
+  EXPECT_FALSE(sampled.exact);
+  EXPECT_GT(sampled.samples, 10'000u);
+  double worst = 0;
+  for (std::size_t k = 0; k < exact.before.size(); ++k) worst = std::max(worst, std::abs(exact.before[k] - sampled.before[k]));
+  EXPECT_LT(worst, 0.03);
+  // Seeded: the same seed, the same estimate.
+  EXPECT_EQ(pair_shares(closure, o).before, sampled.before);
+}
+
+TEST(Asking, DemonstrationsKeepTheOrderCommonToAll) {
+  const std::vector<std::vector<PartIndex>> demos{{0, 1, 2, 3}, {1, 0, 2, 3}};
+  const auto c = common_order(4, demos);
+  EXPECT_TRUE(c[0].empty());
+  EXPECT_TRUE(c[1].empty());
+  EXPECT_EQ(c[2], PartSet{}.with(0).with(1));
+  EXPECT_EQ(c[3], PartSet{}.with(0).with(1).with(2));
+  // Asked first: a covering pair of the common order (2 before 3, or 0/1 before 2), put as shown.
+  AskState s = state_of(std::vector<PartSet>(4));
+  s.candidates = c;
+  const auto q = choose_question(s);
+  ASSERT_TRUE(q.has_value());
+  EXPECT_TRUE(q->candidate);
+  EXPECT_TRUE(c[q->b].contains(q->a));
+  EXPECT_FALSE(q->a == 0 && q->b == 3);  // 0 before 3 is not a covering pair: 2 lies between
+}
+
+}  // namespace
+}  // namespace heed
