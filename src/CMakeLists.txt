@@ -91,7 +91,7 @@ target_link_libraries(heed_cli PUBLIC heed_store)
 target_link_libraries(heed_repl PUBLIC heed_store)
 
 # heed bench: speed and memory figures (docs/performance.md).
-target_sources(heed_cli PRIVATE cli/bench.cpp cli/bench_scale.cpp cli/metrics.cpp)
+target_sources(heed_cli PRIVATE cli/bench.cpp cli/bench_ask.cpp cli/bench_scale.cpp cli/metrics.cpp)
 # Every subcommand compiles the header-only CLI11 and nlohmann/json: built as a few unity
 # translation units, they are compiled a few times instead of once per file (in a sanitizer
 # build this was half of the build's CPU time).

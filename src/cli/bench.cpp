@@ -30,23 +30,6 @@ namespace heed::cli {
 
 namespace {
 
-// The paper's participant 2 and 5 dialogues on Cranfield (Table 2), as in
-// assemblies/transcripts/cranfield-participant{2,5}.txt: the default advice-latency input.
-constexpr const char* kParticipant2 =
-    "0: Start with one yellow block\n"
-    "155: Place all red, blue and white objects before the green, purple and yellow block\n"
-    "203: End with a yellow block\n";
-constexpr const char* kParticipant5 =
-    "0: Start with yellow\n"
-    "56: Yellow after red\n"
-    "113: Blue before yellow\n"
-    "147: White before yellow\n"
-    "179: Green before yellow\n"
-    "200: Purple before yellow\n"
-    "283: Green after blue\n"
-    "322: Purple after white\n";
-
-
 /// The advice a benchmark trains with: the reference chain when the assembly has a complete
 /// reference order (Cranfield: the paper's 8 constraints), else nothing to stand on.
 Expected<std::vector<Constraint>> full_advice(const Assembly& a) {
@@ -198,6 +181,7 @@ int run_bench(const BenchOptions& o, Io& io) {
     return 2;
   }
   if (o.scale) return run_scale(o, io);
+  if (o.ask) return run_ask_bench(o, io);
   auto loaded = load_or_report(o.assembly, io);
   if (!loaded) return 2;
   const Assembly& a = *loaded;
@@ -325,6 +309,11 @@ Runner register_bench(CLI::App& app) {
                  "Advice latency over this transcript's sentences (repeatable; default on Cranfield: the paper's "
                  "participants 2 and 5; elsewhere: generated advice, one constraint per step)");
   add_number(app, "--advice", o->advice, "Generated advice constraints per part", 0.0, 64.0)->capture_default_str();
+  app.add_flag("--ask", o->ask, "Questions asked of simulated workers until the advice is their target (--targets, --ask-sizes)");
+  add_number(app, "--targets", o->targets, "--ask: total orders per assembly", 1U, 100'000U)->capture_default_str();
+  add_number(app, "--partial-targets", o->partial_targets, "--ask: random partial orders per generated assembly", 1U, 100'000U)
+      ->capture_default_str();
+  app.add_option("--ask-sizes", o->ask_sizes, "--ask: generated assemblies' part counts, beside Cranfield")->capture_default_str();
   app.add_flag("--scale", o->scale, "Scaling study on generated assemblies (--sizes, --runs, --csv, --plot)");
   app.add_option("--sizes", o->sizes, fmt::format("--scale: part counts, each between 2 and {}", kMaxParts))
       ->capture_default_str();

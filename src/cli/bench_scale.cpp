@@ -44,23 +44,6 @@ struct ScaleRow {
   double repl_startup_ms = 0.0, repl_answer_ms = 0.0, peak_rss_mib = 0.0;
 };
 
-std::optional<std::vector<std::size_t>> parse_sizes(const std::string& text) {
-  std::vector<std::size_t> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      const unsigned long v = std::stoul(item, &used);
-      if (used != item.size() || v < 2 || v > kMaxParts) return std::nullopt;
-      out.push_back(v);
-    } catch (...) {
-      return std::nullopt;
-    }
-  }
-  if (out.empty()) return std::nullopt;
-  return out;
-}
 
 Expected<ScaleRow> scale_run(std::size_t n, learn::Method m, std::uint32_t run, const BenchOptions& o) {
   auto a = generate_assembly({.parts = n, .kinds = std::min<std::size_t>(n, 8), .seed = o.seed + run, .relations_per_part = 1.0});
@@ -263,6 +246,24 @@ std::string scale_gnuplot(const std::string& csv, const std::string& output, con
 }
 
 }  // namespace
+
+std::optional<std::vector<std::size_t>> parse_sizes(const std::string& text) {
+  std::vector<std::size_t> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const unsigned long v = std::stoul(item, &used);
+      if (used != item.size() || v < 2 || v > kMaxParts) return std::nullopt;
+      out.push_back(v);
+    } catch (...) {
+      return std::nullopt;
+    }
+  }
+  if (out.empty()) return std::nullopt;
+  return out;
+}
 
 int run_scale(const BenchOptions& o, Io& io) {
   auto sizes = parse_sizes(o.sizes);

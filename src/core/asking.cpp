@@ -168,11 +168,15 @@ std::vector<std::pair<PartIndex, PartIndex>> open_pairs(const AskState& state) {
 }
 
 std::optional<PairQuestion> choose_question(const AskState& state, const AskOptions& options) {
+  if (open_pairs(state).empty()) return std::nullopt;
+  return choose_question(state, pair_shares(state.closure, options));
+}
+
+std::optional<PairQuestion> choose_question(const AskState& state, const PairShares& shares) {
   const auto open = open_pairs(state);
   if (open.empty()) return std::nullopt;
   const auto demonstrated = open_candidates(state);
   const auto& pool = demonstrated.empty() ? open : demonstrated;
-  const PairShares shares = pair_shares(state.closure, options);
   PairQuestion best;
   double best_gap = 2;
   for (const auto& [a, b] : pool) {
@@ -188,6 +192,19 @@ std::optional<PairQuestion> choose_question(const AskState& state, const AskOpti
     best.share = 1.0 - best.share;
   }
   return best;
+}
+
+std::vector<PartIndex> random_sequence(const std::vector<PartSet>& closure, std::uint64_t seed, std::size_t steps) {
+  std::vector<PartIndex> seq = first_sequence(closure);
+  const std::size_t n = seq.size();
+  if (n < 2) return seq;
+  std::mt19937_64 rng(seed);
+  for (std::size_t step = 0; step < steps; ++step) {
+    const std::uint64_t r = rng();
+    const std::size_t i = static_cast<std::size_t>((r >> 1) % (n - 1));
+    if ((r & 1U) != 0 && !closure[seq[i + 1]].contains(seq[i])) std::swap(seq[i], seq[i + 1]);
+  }
+  return seq;
 }
 
 std::vector<PartSet> common_order(std::size_t parts, const std::vector<std::vector<PartIndex>>& demos) {

@@ -19,7 +19,7 @@ struct AskOptions {
   std::size_t max_downsets = 60'000;
   /// Else they are estimated from a Markov chain of this many steps (adjacent swaps),
   /// sampled every `parts` steps after a burn-in of a tenth of them.
-  std::size_t chain_steps = 1'500'000;
+  std::size_t chain_steps = 1'000'000;
   std::uint64_t seed = 1;
 };
 
@@ -66,6 +66,13 @@ struct PairQuestion {
 /// index order, so the choice depends only on the state and the seed. The question is put
 /// with the part more often first as `a`.
 std::optional<PairQuestion> choose_question(const AskState& state, const AskOptions& options = {});
+/// The same with the shares of `state.closure` given (a caller whose relation did not change
+/// since, after an answer "either way", need not count them again).
+std::optional<PairQuestion> choose_question(const AskState& state, const PairShares& shares);
+
+/// A sequence that meets `closure`, nearly uniform among them: the chain of pair_shares()
+/// run `steps` steps (a few times parts³ is plenty) from the first sequence, seeded.
+std::vector<PartIndex> random_sequence(const std::vector<PartSet>& closure, std::uint64_t seed, std::size_t steps);
 
 /// The order common to every demonstration: candidates[b] holds a when a came before b in
 /// each of `demos` (each a sequence of every part once).

@@ -1,0 +1,276 @@
+// heed bench --ask (issue 23): simulated workers with a hidden target answer Heed's
+// questions truthfully; the rows say how many questions each kind of target needs, beside
+// the information-theoretic bound and a naive questioner (docs/performance.md, "Asking").
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "bench.hpp"
+#include "common.hpp"
+#include "grammar/translator.hpp"
+#include "heed/asking.hpp"
+#include "heed/counting.hpp"
+#include "heed/generate.hpp"
+#include "repl/replay.hpp"
+
+namespace heed::cli {
+
+namespace {
+
+/// A hidden target: the closure of the order the worker has in mind (a total order, or a
+/// partial one whose free pairs the worker calls "either way").
+using Target = std::vector<PartSet>;
+
+struct Asked {
+  std::size_t questions = 0;
+  std::vector<double> choose_ms;  ///< the time each choice took
+};
+
+/// The worker's answer to "must a go on before b?", applied to the state.
+void apply_answer(AskState& s, const Target& t, PartIndex a, PartIndex b) {
+  if (t[b].contains(a) || t[a].contains(b)) {
+    std::vector<PartSet> pred = s.closure;
+    if (t[b].contains(a)) pred[b].insert(a);
+    else pred[a].insert(b);
+    s.closure = transitive_closure(pred);
+  } else {
+    s.free[a].insert(b);
+    s.free[b].insert(a);
+  }
+}
+
+/// Heed's questions until no pair is open; the shares are counted again only when an answer
+/// changed the relation ("either way" does not).
+Asked ask_until_done(AskState s, const Target& t) {
+  Asked out;
+  std::optional<PairShares> shares;
+  std::vector<PartSet> counted_for;
+  for (;;) {
+    const auto start = std::chrono::steady_clock::now();
+    if (!shares || counted_for != s.closure) {
+      if (open_pairs(s).empty()) break;
+      shares = pair_shares(s.closure);
+      counted_for = s.closure;
+    }
+    const auto q = choose_question(s, *shares);
+    out.choose_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (!q) break;
+    ++out.questions;
+    apply_answer(s, t, q->a, q->b);
+  }
+  return out;
+}
+
+/// The naive questioner: the pairs in index order, each asked unless settled by then.
+std::size_t naive_questions(AskState s, const Target& t) {
+  std::size_t n = 0;
+  for (PartIndex a = 0; a < s.closure.size(); ++a)
+    for (PartIndex b = static_cast<PartIndex>(a + 1); b < s.closure.size(); ++b)
+      if (!s.closure[b].contains(a) && !s.closure[a].contains(b) && !s.free[a].contains(b)) {
+        ++n;
+        apply_answer(s, t, a, b);
+      }
+  return n;
+}
+
+/// The closure of a sequence.
+Target chain_of(const std::vector<PartIndex>& seq, std::size_t parts) {
+  Target t(parts);
+  PartSet seen;
+  for (PartIndex x : seq) {
+    t[x] = seen;
+    seen.insert(x);
+  }
+  return t;
+}
+
+std::size_t chain_steps(std::size_t parts) { return 20 * parts * parts * parts + 1000; }
+
+struct Row {
+  std::string assembly, target, of;  ///< of: the kind of target a demos row starts from
+  std::size_t parts = 0;
+  std::vector<double> questions, naive;
+  std::vector<double> choose_ms;
+  double bound_bits = 0;
+};
+
+nlohmann::json row_json(const Row& r) {
+  const auto mean = [](const std::vector<double>& v) {
+    return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  };
+  std::vector<double> ms = r.choose_ms;
+  std::sort(ms.begin(), ms.end());
+  const double qmean = mean(r.questions), nmean = mean(r.naive);
+  return {{"assembly", r.assembly},
+          {"parts", r.parts},
+          {"target", r.target},
+          {"of", r.of},
+          {"targets", r.questions.size()},
+          {"questions_mean", qmean},
+          {"questions_max", r.questions.empty() ? 0.0 : *std::max_element(r.questions.begin(), r.questions.end())},
+          {"bound_bits", r.bound_bits},
+          {"ratio_to_bound", r.bound_bits > 0 ? qmean / r.bound_bits : 0.0},
+          {"naive_mean", nmean},
+          {"ratio_to_naive", nmean > 0 ? qmean / nmean : 0.0},
+          {"choose_ms_median", ms.empty() ? 0.0 : ms[ms.size() / 2]},
+          {"choose_ms_max", ms.empty() ? 0.0 : ms.back()}};
+}
+
+/// One kind of target on one assembly: each target asked from the physics alone, and after
+/// one and after three demonstrations drawn from the target's sequences.
+void play(const std::string& name, const std::vector<PartSet>& physics, const std::vector<Target>& targets,
+          const std::string& kind, std::uint64_t seed, std::vector<Row>& rows) {
+  const std::size_t n = physics.size();
+  AskState start;
+  start.closure = physics;
+  start.free.assign(n, PartSet{});
+  const SequenceCount e = count_sequences(physics);
+  const double bits = e.log10 * std::log2(10.0);
+  Row plain{name, kind, kind, n, {}, {}, {}, bits}, one{name, "demos1", kind, n, {}, {}, {}, bits},
+      three{name, "demos3", kind, n, {}, {}, {}, bits};
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const Target& t = targets[i];
+    const std::size_t naive = naive_questions(start, t);
+    const Asked asked = ask_until_done(start, t);
+    plain.questions.push_back(static_cast<double>(asked.questions));
+    plain.naive.push_back(static_cast<double>(naive));
+    plain.choose_ms.insert(plain.choose_ms.end(), asked.choose_ms.begin(), asked.choose_ms.end());
+    std::vector<std::vector<PartIndex>> demos;
+    for (int d = 0; d < 3; ++d) {
+      demos.push_back(random_sequence(t, seed * 1000 + i * 3 + static_cast<std::uint64_t>(d), chain_steps(n)));
+      if (d == 1) continue;
+      AskState shown = start;
+      shown.candidates = common_order(n, demos);
+      const Asked after = ask_until_done(shown, t);
+      Row& row = d == 0 ? one : three;
+      row.questions.push_back(static_cast<double>(after.questions));
+      row.naive.push_back(static_cast<double>(naive));
+      row.choose_ms.insert(row.choose_ms.end(), after.choose_ms.begin(), after.choose_ms.end());
+    }
+  }
+  rows.push_back(std::move(plain));
+  rows.push_back(std::move(one));
+  rows.push_back(std::move(three));
+}
+
+/// The advice in force at the end of a transcript, with the physics, as a target.
+Target transcript_target(const Assembly& a, const char* transcript) {
+  KnowledgeBase kb(a);
+  heed::Dialogue dialogue(a);
+  auto lines = repl::parse_transcript(transcript, "participant");
+  if (lines)
+    for (const auto& l : *lines) give_advice(dialogue, kb, l.sentence);
+  return transitive_closure(kb.predecessors(true, true));
+}
+
+/// Random partial orders: the physics and generated advice from a worker who knows one
+/// random valid sequence (generate_advice: mostly between near positions).
+std::vector<Target> partial_targets(const Assembly& a, const std::vector<PartSet>& physics, std::size_t count,
+                                    std::uint64_t seed) {
+  std::vector<Target> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    Assembly with = a;
+    with.reference = random_sequence(physics, seed * 7919 + i, chain_steps(a.size()));
+    AdviceOptions ao;
+    ao.per_part = 1.0;
+    ao.seed = seed + i;
+    std::vector<PartSet> pred = physics;
+    if (auto advice = generate_advice(with, ao))
+      for (const auto& c : *advice) pred[c.after].insert(c.before);
+    out.push_back(transitive_closure(pred));
+  }
+  return out;
+}
+
+/// The time of the first question at `parts` generated parts (the physics only), median of five.
+nlohmann::json speed_row(std::size_t parts, std::uint64_t seed) {
+  std::vector<double> ms;
+  for (std::uint64_t s = 0; s < 5; ++s) {
+    GenerateOptions g;
+    g.parts = parts;
+    g.seed = seed + s;
+    auto a = generate_assembly(g);
+    if (!a) continue;
+    AskState st;
+    st.closure = transitive_closure(KnowledgeBase(*a).predecessors(false, true));
+    st.free.assign(parts, PartSet{});
+    const auto start = std::chrono::steady_clock::now();
+    (void)choose_question(st);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return {{"assembly", fmt::format("generated-{}", parts)}, {"parts", parts}, {"target", "first_question"},
+          {"targets", ms.size()}, {"choose_ms_median", ms.empty() ? 0.0 : ms[ms.size() / 2]},
+          {"choose_ms_max", ms.empty() ? 0.0 : ms.back()}};
+}
+
+}  // namespace
+
+int run_ask_bench(const BenchOptions& o, Io& io) {
+  const auto sizes = parse_sizes(o.ask_sizes);
+  if (!sizes) {
+    fmt::print(io.err, "heed: --ask-sizes must be a comma-separated list of part counts, not '{}'\n", o.ask_sizes);
+    return 2;
+  }
+  std::vector<Row> rows;
+  const Assembly cranfield = *load_assembly("cranfield");
+  std::vector<std::pair<std::string, Assembly>> assemblies{{"cranfield", cranfield}};
+  for (std::size_t parts : *sizes) {
+    GenerateOptions g;
+    g.parts = parts;
+    g.seed = o.seed;
+    auto a = generate_assembly(g);
+    if (!a) {
+      fmt::print(io.err, "heed: {}\n", a.error().message);
+      return 2;
+    }
+    assemblies.emplace_back(fmt::format("generated-{}", parts), std::move(a).value());
+  }
+  for (const auto& [name, a] : assemblies) {
+    const auto physics = transitive_closure(KnowledgeBase(a).predecessors(false, true));
+    std::vector<Target> total;
+    for (std::uint32_t i = 0; i < o.targets; ++i)
+      total.push_back(chain_of(random_sequence(physics, o.seed * 104729 + i, chain_steps(a.size())), a.size()));
+    play(name, physics, total, "total", o.seed, rows);
+    std::vector<Target> partial;
+    if (name == "cranfield") {
+      partial = {transcript_target(a, kParticipant2), transcript_target(a, kParticipant5)};
+    } else {
+      partial = partial_targets(a, physics, o.partial_targets, o.seed);
+    }
+    play(name, physics, partial, "partial", o.seed, rows);
+  }
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& r : rows) out.push_back(row_json(r));
+  out.push_back(speed_row(60, o.seed));
+  out.push_back(speed_row(9, o.seed));
+  if (o.json) {
+    fmt::print(io.out, "{}\n", out.dump(1));
+    return 0;
+  }
+  fmt::print(io.out, "{:<14} {:>5} {:<16} {:>7} {:>9} {:>7} {:>8} {:>7} {:>8} {:>9}\n", "assembly", "parts", "target",
+             "targets", "questions", "max", "bound", "ratio", "naive", "ms/choice");
+  for (const auto& j : out) {
+    if (j["target"] == "first_question") {
+      fmt::print(io.out, "{:<14} {:>5} {:<16} {:>7} {:>9} {:>7} {:>8} {:>7} {:>8} {:>9.2f}\n", j["assembly"].get<std::string>(),
+                 j["parts"].get<std::size_t>(), "first question", j["targets"].get<std::size_t>(), "", "", "", "", "",
+                 j["choose_ms_median"].get<double>());
+      continue;
+    }
+    fmt::print(io.out, "{:<14} {:>5} {:<16} {:>7} {:>9.2f} {:>7.0f} {:>8.2f} {:>7.3f} {:>8.2f} {:>9.2f}\n",
+               j["assembly"].get<std::string>(), j["parts"].get<std::size_t>(),
+               j["target"] == j["of"] ? j["target"].get<std::string>() : fmt::format("{} ({})", j["target"].get<std::string>(), j["of"].get<std::string>()),
+               j["targets"].get<std::size_t>(), j["questions_mean"].get<double>(), j["questions_max"].get<double>(),
+               j["bound_bits"].get<double>(), j["ratio_to_bound"].get<double>(), j["naive_mean"].get<double>(),
+               j["choose_ms_median"].get<double>());
+  }
+  return 0;
+}
+
+}  // namespace heed::cli
