@@ -110,6 +110,7 @@ heed_add_test(test_database LIBS heed_store SQLite::SQLite3)
 
 # heed_repl
 heed_add_test(test_commands INTERNALS LIBS heed_repl)
+heed_add_test(test_ask INTERNALS LIBS heed_repl)
 heed_add_test(test_session INTERNALS LIBS heed_repl SQLite::SQLite3)
 heed_add_test(test_trainer INTERNALS LIBS heed_repl)
 heed_add_test(test_count_worker INTERNALS LIBS heed_repl)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,42 @@ TEST(BenchCli, JsonFiguresOnCranfield) {
   EXPECT_GT(j["methods"]["irl-pbrs"]["episodes_per_second"].get<double>(), 0.0);
   // exact: the seeded learners converge at the same episode every time
   EXPECT_EQ(j["methods"]["improved"]["converged_after_episodes"], 20);
+}
+
+TEST(BenchCli, AskRowsHaveTheirFieldsAndCranfieldIsNearTheBound) {
+  const auto r = run_heed({"bench", "--ask", "--json", "--targets", "20", "--partial-targets", "2", "--ask-sizes", "10"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(rows.is_array());
+  std::size_t asked = 0;
+  for (const auto& row : rows) {
+    if (row["target"] == "first_question") continue;
+    ++asked;
+    for (const char* key : {"assembly", "parts", "target", "targets", "questions_mean", "questions_max", "bound_bits",
+                            "naive_mean"})
+      EXPECT_TRUE(row.contains(key)) << key << " " << row.dump();
+    EXPECT_LE(row["questions_mean"].get<double>(), row["questions_max"].get<double>()) << row.dump();
+    if (row["assembly"] == "cranfield" && row["target"] == "total") {
+      EXPECT_EQ(row["targets"], 20);
+      EXPECT_NEAR(row["bound_bits"].get<double>(), std::log2(840.0), 1e-9);
+      // A total order needs at least ceil-free log2(840) = 9.71 questions on average, and
+      // the even splits need hardly more; the naive questioner more.
+      EXPECT_GE(row["questions_mean"].get<double>(), 9.0);
+      EXPECT_LE(row["questions_mean"].get<double>(), 1.05 * std::log2(840.0));
+      EXPECT_GT(row["naive_mean"].get<double>(), row["questions_mean"].get<double>());
+    }
+    if (row["assembly"] == "cranfield" && row["target"] == "partial") {
+      EXPECT_EQ(row["targets"], 2);  // participants 2 and 5
+    }
+  }
+  EXPECT_EQ(asked, 12u);  // {cranfield, generated-10} x {total, partial} x {no, 1, 3 demonstrations}
+  // The same seed, the same questions (the times aside).
+  const auto again = nlohmann::json::parse(
+      run_heed({"bench", "--ask", "--json", "--targets", "20", "--partial-targets", "2", "--ask-sizes", "10"}).out);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].contains("questions_mean")) {
+      EXPECT_EQ(rows[i]["questions_mean"], again[i]["questions_mean"]);
+    }
 }
 
 TEST(BenchCli, GeneratedAssemblyUsesGeneratedAdvice) {

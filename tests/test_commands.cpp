@@ -16,7 +16,7 @@ namespace {
 
 TEST(Commands, HelpListsEveryCommandOfTheTableWithItsHelpLine) {
   const std::string help = commands_help();
-  ASSERT_EQ(commands().size(), 15u);
+  ASSERT_EQ(commands().size(), 17u);
   for (const Command& c : commands()) {
     EXPECT_NE(help.find(std::string(c.usage)), std::string::npos) << c.name;
     EXPECT_NE(help.find(std::string(c.help)), std::string::npos) << c.name;

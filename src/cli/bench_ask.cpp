@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -250,8 +251,23 @@ int run_ask_bench(const BenchOptions& o, Io& io) {
   for (const auto& r : rows) out.push_back(row_json(r));
   out.push_back(speed_row(60, o.seed));
   out.push_back(speed_row(9, o.seed));
+  if (!o.csv.empty()) {  // one line per row, for docs/ask.svg.gp
+    std::ofstream csv(o.csv, std::ios::binary | std::ios::trunc);
+    csv << "assembly,parts,target,of,targets,questions_mean,questions_max,bound_bits,naive_mean,choose_ms_median\n";
+    for (const auto& j : out)
+      if (j.contains("questions_mean"))
+        csv << fmt::format("{},{},{},{},{},{:.3f},{},{:.3f},{:.3f},{:.3f}\n", j["assembly"].get<std::string>(),
+                           j["parts"].get<std::size_t>(), j["target"].get<std::string>(), j["of"].get<std::string>(),
+                           j["targets"].get<std::size_t>(), j["questions_mean"].get<double>(),
+                           j["questions_max"].get<double>(), j["bound_bits"].get<double>(),
+                           j["naive_mean"].get<double>(), j["choose_ms_median"].get<double>());
+    if (!csv) {
+      fmt::print(io.err, "heed: {}: cannot write the file\n", o.csv);
+      return 1;
+    }
+  }
   if (o.json) {
-    fmt::print(io.out, "{}\n", out.dump(1));
+    fmt::print(io.out, "{}\n", out.dump());
     return 0;
   }
   fmt::print(io.out, "{:<14} {:>5} {:<16} {:>7} {:>9} {:>7} {:>8} {:>7} {:>8} {:>9}\n", "assembly", "parts", "target",

@@ -57,14 +57,20 @@ bool among(const std::string& s, const std::array<const char*, N>& list) {
 
 /// The parts an item names: a part id, a name only one part has (the part), or a kind's name
 /// (singular: the first of its parts not placed yet; plural: all of them not placed yet).
-std::vector<PartIndex> parts_of_item(const Assembly& a, std::string item, const PartSet& placed) {
-  for (std::string_view article : {"the", "a", "an", "one", "both", "all", "all the", "then", "and", "next"})
-    while (drop_front(item, article)) {
-    }
+std::string without_articles(std::string item) {
+  for (bool dropped = true; dropped;) {
+    dropped = false;
+    for (std::string_view article : {"the", "a", "an", "one", "both", "all", "then", "and", "next"})
+      dropped = drop_front(item, article) || dropped;
+  }
+  return item;
+}
+
+std::vector<PartIndex> parts_of_item(const Assembly& a, const std::string& item, const PartSet& placed) {
   std::vector<PartIndex> out;
   for (std::size_t i = 0; i < a.size(); ++i)
     if (ascii_lower(a.parts[i].id) == item) {
-      out.push_back(static_cast<PartIndex>(i));
+      if (!placed.contains(i)) out.push_back(static_cast<PartIndex>(i));
       return out;
     }
   bool plural = false;
@@ -167,7 +173,8 @@ std::string answer_sentence(const Assembly& a, const PairQuestion& q, AnswerWord
 Demonstration read_demonstration(const Assembly& a, std::string_view text) {
   Demonstration d;
   PartSet placed;
-  for (const auto& item : demonstration_items(text)) {
+  for (const auto& words : demonstration_items(text)) {
+    const std::string item = without_articles(words);
     const auto parts = parts_of_item(a, item, placed);
     if (parts.empty()) {
       bool known = !parts_of_item(a, item, PartSet{}).empty();
