@@ -199,3 +199,36 @@ TEST(Asking, DemonstrationsKeepTheOrderCommonToAll) {
 
 }  // namespace
 }  // namespace heed
+
+namespace heed {
+namespace {
+
+TEST(AskingSets, ASetIsAskedOnlyAfterEitherWayAndOnlyWhenWorthMore) {
+  AskState s = state_of(std::vector<PartSet>(6));  // an antichain: 15 open pairs
+  const auto pair = choose_question(s);
+  ASSERT_TRUE(pair.has_value());
+  EXPECT_FALSE(choose_set_question(s, *pair).has_value());  // no "either way" yet
+  s.free_rate = 0.5;  // a pair's three answers tell more than any set's two
+  EXPECT_FALSE(choose_set_question(s, *pair).has_value());
+  s.free_rate = 0.9;
+  const auto set = choose_set_question(s, *pair);
+  ASSERT_TRUE(set.has_value());
+  EXPECT_GE(set->open, 2u);
+  EXPECT_LE(set->open, 7u);  // near one half: 0.9^7 = 0.48
+  EXPECT_NEAR(set->p_free, std::pow(0.9, static_cast<double>(set->open)), 1e-12);
+  // Never a set holding one the worker said matters, nor one with an ordered pair.
+  s.matter.push_back(set->parts);
+  const auto next = choose_set_question(s, *pair);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_FALSE(set->parts.subset_of(next->parts));
+  std::vector<PartSet> chain(6);
+  chain[1].insert(0);
+  AskState ordered = state_of(chain);
+  ordered.free_rate = 0.9;
+  const auto q = choose_set_question(ordered, *choose_question(ordered));
+  ASSERT_TRUE(q.has_value());
+  EXPECT_FALSE(q->parts.contains(0) && q->parts.contains(1));
+}
+
+}  // namespace
+}  // namespace heed

@@ -80,7 +80,7 @@ TEST(ReplAsk, AnEitherWayPairIsNeverAskedAgainAndCanBeUndone) {
 }
 
 TEST(ReplAsk, TeachingIsCompleteExactlyWhenEveryOpenPairIsFree) {
-  // Cranfield's physics leaves some pairs open; "either way" to each: the last answer says
+  // Cranfield's physics leaves some pairs open; "it doesn't matter" to each question: the last answer says
   // that teaching is complete, with the 840 sequences of the physics, and none before it.
   std::string script;
   for (int i = 0; i < 40; ++i) script += "what should I tell you?\ndoesn't matter\n";
@@ -99,9 +99,23 @@ TEST(ReplAsk, TeachingIsCompleteExactlyWhenEveryOpenPairIsFree) {
   }
   ASSERT_LT(first_complete, json.size());
   EXPECT_EQ(json[first_complete]["kind"], "advice");  // said by the answer that closed the last pair
-  EXPECT_EQ(json[first_complete - 1]["question"]["open_pairs"], 1);
-  EXPECT_EQ(questions, json[0]["question"]["open_pairs"].get<std::size_t>());  // one question per open pair
+  EXPECT_TRUE(json[first_complete - 1]["question"].is_object());
+  // Fewer questions than open pairs: after a few "either way"s Heed asks about sets.
+  EXPECT_LT(questions, json[0]["question"]["open_pairs"].get<std::size_t>());
   EXPECT_TRUE(json[first_complete + 1].value("teaching_complete", false));  // :ask then says so
+}
+
+TEST(ReplAsk, AfterSeveralEitherWaysASetIsAskedAndNoFreesItsPairs) {
+  const auto lines = json_lines(
+      run_heed({"--json"}, ":ask\neither way\n:ask\neither way\n:ask\neither way\n:ask\neither way\n:ask\nno\n:advice\n").out);
+  ASSERT_EQ(lines.size(), 11u);
+  const auto& q = lines[8]["question"];
+  ASSERT_EQ(q["kind"], "set") << lines[8].dump();
+  EXPECT_EQ(lines[9]["kind"], "advice");
+  EXPECT_EQ(lines[9]["free"].size(), q["open_pairs"].get<std::size_t>());
+  const auto& advice = lines[10]["advice"];
+  EXPECT_EQ(advice.back()["free"], lines[9]["free"]);  // one advice, undone as one
+  EXPECT_NE(advice.back()["sentence"].get<std::string>().find("in any order"), std::string::npos);
 }
 
 TEST(ReplAsk, AnotherSentenceDropsTheQuestion) {

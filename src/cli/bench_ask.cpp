@@ -46,23 +46,49 @@ void apply_answer(AskState& s, const Target& t, PartIndex a, PartIndex b) {
   }
 }
 
+/// The worker's answer to "does the order among these parts matter at all?".
+void apply_set_answer(AskState& s, const Target& t, const SetQuestion& q) {
+  bool matters = false;
+  q.parts.for_each([&](std::size_t b) { matters = matters || t[b].intersects(q.parts); });
+  if (matters) {
+    s.matter.push_back(q.parts);
+    return;
+  }
+  q.parts.for_each([&](std::size_t a) { s.free[a] = s.free[a] | (q.parts - PartSet{}.with(a)); });
+}
+
 /// Heed's questions until no pair is open; the shares are counted again only when an answer
-/// changed the relation ("either way" does not).
+/// changed the relation ("either way" does not). The free rate, as the REPL's, is the share
+/// of "either way" among the answers to pair questions, once there is one.
 Asked ask_until_done(AskState s, const Target& t) {
   Asked out;
   std::optional<PairShares> shares;
   std::vector<PartSet> counted_for;
+  std::size_t pair_answers = 0, free_answers = 0;
   for (;;) {
     const auto start = std::chrono::steady_clock::now();
-    if (!shares || counted_for != s.closure) {
-      if (open_pairs(s).empty()) break;
-      shares = pair_shares(s.closure);
-      counted_for = s.closure;
+    std::optional<PairQuestion> q;
+    if (!demonstrated_pairs(s).empty()) {
+      q = choose_question(s);
+    } else {
+      if (!shares || counted_for != s.closure) {
+        if (open_pairs(s).empty()) break;
+        shares = pair_shares(s.closure);
+        counted_for = s.closure;
+      }
+      q = choose_question(s, *shares);
     }
-    const auto q = choose_question(s, *shares);
+    s.free_rate = free_answers == 0 ? 0.0 : static_cast<double>(free_answers + 1) / static_cast<double>(pair_answers + 2);
+    const auto set = q ? choose_set_question(s, *q) : std::nullopt;
     out.choose_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     if (!q) break;
     ++out.questions;
+    if (set) {
+      apply_set_answer(s, t, *set);
+      continue;
+    }
+    ++pair_answers;
+    free_answers += t[q->b].contains(q->a) || t[q->a].contains(q->b) ? 0 : 1;
     apply_answer(s, t, q->a, q->b);
   }
   return out;

@@ -101,7 +101,7 @@ PairShares sampled_shares(const std::vector<PartSet>& closure, const AskOptions&
     const std::uint64_t r = rng();
     const std::size_t i = static_cast<std::size_t>((r >> 1) % (n - 1));
     if ((r & 1U) != 0 && !closure[seq[i + 1]].contains(seq[i])) std::swap(seq[i], seq[i + 1]);
-    if (step < burn || step % n != 0) continue;
+    if (step < burn || step % (2 * n) != 0) continue;
     ++s.samples;
     for (std::size_t x = 0; x < n; ++x)
       for (std::size_t y = x + 1; y < n; ++y) ++count[std::size_t{seq[x]} * n + seq[y]];
@@ -116,9 +116,9 @@ bool settled(const AskState& s, std::size_t a, std::size_t b) {
   return s.closure[b].contains(a) || s.closure[a].contains(b) || (a < s.free.size() && s.free[a].contains(b));
 }
 
-/// The covering pairs of the demonstrated order that are open: a before b in every
-/// demonstration with no part demonstrated between them.
-std::vector<std::pair<PartIndex, PartIndex>> open_candidates(const AskState& s) {
+}  // namespace
+
+std::vector<std::pair<PartIndex, PartIndex>> demonstrated_pairs(const AskState& s) {
   std::vector<std::pair<PartIndex, PartIndex>> out;
   for (std::size_t b = 0; b < s.candidates.size(); ++b)
     s.candidates[b].for_each([&](std::size_t a) {
@@ -128,8 +128,6 @@ std::vector<std::pair<PartIndex, PartIndex>> open_candidates(const AskState& s) 
     });
   return out;
 }
-
-}  // namespace
 
 std::vector<PartSet> transitive_closure(const std::vector<PartSet>& pred) {
   std::vector<PartSet> out(pred.size());
@@ -169,13 +167,19 @@ std::vector<std::pair<PartIndex, PartIndex>> open_pairs(const AskState& state) {
 
 std::optional<PairQuestion> choose_question(const AskState& state, const AskOptions& options) {
   if (open_pairs(state).empty()) return std::nullopt;
+  if (const auto shown = demonstrated_pairs(state); !shown.empty() && state.closure.size() >= 2) {
+    if (auto sets = downsets(state.closure, options.max_downsets)) return choose_question(state, exact_shares(state.closure, *sets));
+    PairQuestion q{shown.front().first, shown.front().second, 0.5, false, true, open_pairs(state).size()};
+    q.share_known = false;
+    return q;
+  }
   return choose_question(state, pair_shares(state.closure, options));
 }
 
 std::optional<PairQuestion> choose_question(const AskState& state, const PairShares& shares) {
   const auto open = open_pairs(state);
   if (open.empty()) return std::nullopt;
-  const auto demonstrated = open_candidates(state);
+  const auto demonstrated = demonstrated_pairs(state);
   const auto& pool = demonstrated.empty() ? open : demonstrated;
   PairQuestion best;
   double best_gap = 2;
@@ -190,6 +194,63 @@ std::optional<PairQuestion> choose_question(const AskState& state, const PairSha
   if (!best.candidate && best.share < 0.5) {  // asked with the likelier order first
     std::swap(best.a, best.b);
     best.share = 1.0 - best.share;
+  }
+  return best;
+}
+
+namespace {
+
+double entropy(double p) {
+  if (p <= 0 || p >= 1) return 0;
+  return -p * std::log2(p) - (1 - p) * std::log2(1 - p);
+}
+
+/// The set grown from `seed`: parts unordered with every member, most free pairs first, while
+/// the open pairs stay within `max_open`.
+SetQuestion grow_set(const AskState& s, std::size_t seed, std::size_t max_open) {
+  const std::size_t n = s.closure.size();
+  SetQuestion q;
+  q.parts.insert(seed);
+  for (;;) {
+    std::size_t best = n, best_free = 0, best_open = 0;
+    for (std::size_t y = 0; y < n; ++y) {
+      if (q.parts.contains(y)) continue;
+      std::size_t free = 0, open = 0;
+      bool ok = true;
+      q.parts.for_each([&](std::size_t x) {
+        if (s.closure[y].contains(x) || s.closure[x].contains(y)) ok = false;
+        else if (s.free[y].contains(x)) ++free;
+        else ++open;
+      });
+      if (!ok || q.open + open > max_open) continue;
+      if (best == n || free > best_free || (free == best_free && open < best_open)) best = y, best_free = free, best_open = open;
+    }
+    if (best == n) return q;
+    q.parts.insert(best);
+    q.open += best_open;
+  }
+}
+
+bool holds_a_mattering_set(const AskState& s, const PartSet& parts) {
+  return std::any_of(s.matter.begin(), s.matter.end(), [&](const PartSet& m) { return m.subset_of(parts); });
+}
+
+}  // namespace
+
+std::optional<SetQuestion> choose_set_question(const AskState& s, const PairQuestion& pair) {
+  const double r = s.free_rate;
+  const std::size_t n = s.closure.size();
+  if (r <= 0 || r >= 1 || n > 128) return std::nullopt;
+  const double pair_bits = entropy(r) + (1 - r) * entropy(pair.share);
+  const auto half = static_cast<std::size_t>(std::max(2.0, std::round(std::log(0.5) / std::log(r))));
+  std::optional<SetQuestion> best;
+  double best_bits = pair_bits;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    SetQuestion q = grow_set(s, seed, half);
+    if (q.open < 2 || holds_a_mattering_set(s, q.parts)) continue;
+    q.p_free = std::pow(r, static_cast<double>(q.open));
+    const double bits = entropy(q.p_free);
+    if (bits > best_bits + 1e-12) best_bits = bits, best = q;
   }
   return best;
 }

@@ -159,6 +159,19 @@ std::string question_text(const Assembly& a, const PairQuestion& q) {
                      name_parts(a, PartSet{}.with(q.a)), name_parts(a, PartSet{}.with(q.b)));
 }
 
+std::string set_question_text(const Assembly& a, const SetQuestion& q) {
+  return fmt::format("Does the order among {} matter at all? (yes / no, any order)", name_parts(a, q.parts));
+}
+
+std::string set_answer_sentence(const Assembly& a, const SetQuestion& q) {
+  std::vector<std::string_view> ids;
+  q.parts.for_each([&](std::size_t i) { ids.push_back(a.parts[i].id); });
+  std::string list;
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    list += fmt::format("{}{}", i == 0 ? "" : i + 1 == ids.size() ? " and " : ", ", ids[i]);
+  return list + " in any order";
+}
+
 std::string answer_sentence(const Assembly& a, const PairQuestion& q, AnswerWord word) {
   const std::string& x = a.parts[q.a].id;
   const std::string& y = a.parts[q.b].id;

@@ -32,6 +32,11 @@ bool asks_for_a_question(std::string_view line);
 /// "Must the white shaft go on before one red round peg (round_peg1)? (yes / no, the other way round / either way)"
 std::string question_text(const Assembly& assembly, const PairQuestion& q);
 
+/// "Does the order among the white shaft, ... and ... matter at all? (yes / no, any order)"
+std::string set_question_text(const Assembly& assembly, const SetQuestion& q);
+/// "shaft, round_peg1 and round_peg2 in any order": what "no" to it is recorded as.
+std::string set_answer_sentence(const Assembly& assembly, const SetQuestion& q);
+
 /// The sentence an answer is recorded as (it reads back as the same advice): "shaft before
 /// round_peg1", or for "either way" "shaft and round_peg1 in either order".
 std::string answer_sentence(const Assembly& assembly, const PairQuestion& q, AnswerWord word);

@@ -506,9 +506,10 @@ Reply Session::handle_sentence(const std::string& raw, const std::string& line) 
   Reply r;
   const auto before = trainer->snapshot();
   Translation t;
-  if (!pending && asked) {  // a question of :ask waits: an answer in words, or it is dropped
-    if (const auto word = answer_word(line)) return answer_question(raw, *word);
+  if (!pending && (asked || asked_set)) {  // a question of :ask waits: an answer in words, or it is dropped
+    if (const auto word = answer_word(line)) return asked ? answer_question(raw, *word) : answer_set_question(raw, *word);
     asked.reset();
+    asked_set.reset();
   } else if (!pending && answer_word(line)) {  // "yes" with no question waiting: not advice, not a failure
     r.text = "(no question is waiting for an answer: :ask puts one)";
     r.json = {{"input", raw}, {"ok", true}, {"kind", "chat"}, {"note", r.text}, {"notes", {r.text}}};

@@ -92,6 +92,12 @@ struct Session {
   /// The question :ask put, until it is answered (yes, no, either way) or another sentence
   /// drops it (docs/repl.md, "Asking").
   std::optional<PairQuestion> asked;
+  /// Or the question about a set :ask put ("does the order among ... matter at all?").
+  std::optional<SetQuestion> asked_set;
+  /// The sets the worker said the order among matters, and the answers "yes"/"no" to pair
+  /// questions: with the free pairs, the free rate that decides whether a set is worth asking.
+  std::vector<PartSet> matter;
+  std::size_t ordered_answers = 0;
   /// The demonstrations shown so far (:show, "watch: ..."): their common order is asked about
   /// first. Not advice, and not stored in --db.
   std::vector<std::vector<PartIndex>> demos;
@@ -186,6 +192,12 @@ struct Session {
   Reply show_command(const CommandCall& call, Reply r);
   /// An answer in words to the question `asked`, recorded as advice (a free pair for "either way").
   Reply answer_question(const std::string& raw, AnswerWord word);
+  /// Records `pairs` as free, as one advice with the text `sentence` (answers "either way" and
+  /// "no" to a set): echoed, stored with --db, and the completion said when it comes.
+  Reply record_free(const std::string& raw, const std::string& sentence, std::vector<std::pair<PartIndex, PartIndex>> pairs,
+                    const std::string& understood, const std::string& question);
+  /// An answer to the question about a set: "no" frees every open pair among it.
+  Reply answer_set_question(const std::string& raw, AnswerWord word);
   /// What :ask chooses from: the closure of the advice and the physics, the free pairs, the
   /// demonstrations' common order.
   AskState ask_state() const;

@@ -51,6 +51,10 @@ AskState Session::ask_state() const {
   s.closure = transitive_closure(kb->predecessors(true, true));
   s.free = kb->free_pairs();
   if (!demos.empty()) s.candidates = common_order(assembly.size(), demos);
+  std::size_t free = 0;
+  for (const auto* adv : kb->active()) free += adv->free.empty() ? 0 : 1;
+  if (free > 0) s.free_rate = static_cast<double>(free + 1) / static_cast<double>(free + ordered_answers + 2);
+  s.matter = matter;
   return s;
 }
 
@@ -73,11 +77,25 @@ Reply Session::ask_command(const CommandCall& /*call*/, Reply r) {
     if (const auto c = counts()) put_count(r.json, "sequences", c->advice);
     return r;
   }
+  asked.reset();
+  asked_set.reset();
+  if (const auto set = choose_set_question(ask_state(), *q)) {
+    asked_set = *set;
+    const std::string text = set_question_text(assembly, *set);
+    r.text = fmt::format("{}\n  (\"no\" frees the {} pairs among them that are still open)", text, set->open);
+    nlohmann::json parts = nlohmann::json::array();
+    set->parts.for_each([&](std::size_t i) { parts.push_back(assembly.parts[i].id); });
+    r.json["question"] = {{"text", text}, {"kind", "set"}, {"parts", parts}, {"open_pairs", set->open}};
+    r.json["teaching_complete"] = false;
+    return r;
+  }
   asked = *q;
   const std::string text = question_text(assembly, *q);
-  r.text = fmt::format("{}\n  ({} of the sequences left put {} first{}; {} pair{} still open{})", text,
-                       fmt::format("{:.0f}%", 100 * q->share), assembly.parts[q->a].id, q->exact ? "" : ", estimated",
-                       q->open, q->open == 1 ? "" : "s", q->candidate ? "; as you showed it" : "");
+  const std::string share = q->share_known ? fmt::format("{:.0f}% of the sequences left put {} first{}; ", 100 * q->share,
+                                                         assembly.parts[q->a].id, q->exact ? "" : ", estimated")
+                                           : std::string();
+  r.text = fmt::format("{}\n  ({}{} pair{} still open{})", text, share, q->open, q->open == 1 ? "" : "s",
+                       q->candidate ? "; as you showed it" : "");
   r.json["question"] = question_json(assembly, *q, text);
   r.json["teaching_complete"] = false;
   return r;
@@ -88,6 +106,7 @@ Reply Session::answer_question(const std::string& raw, AnswerWord word) {
   asked.reset();
   const std::string sentence = answer_sentence(assembly, q, word);
   if (word != AnswerWord::Either) {
+    ++ordered_answers;
     Translation t;
     t.intent = Intent::Advice;
     t.ok = true;
@@ -97,29 +116,57 @@ Reply Session::answer_question(const std::string& raw, AnswerWord word) {
     r.json["answer_to"] = question_text(assembly, q);
     return r;
   }
+  return record_free(raw, answer_sentence(assembly, q, word), {{q.a, q.b}},
+                     fmt::format("{} and {} in either order", name_parts(assembly, PartSet{}.with(q.a)),
+                                 name_parts(assembly, PartSet{}.with(q.b))),
+                     question_text(assembly, q));
+}
+
+Reply Session::answer_set_question(const std::string& raw, AnswerWord word) {
+  const SetQuestion q = *asked_set;
+  asked_set.reset();
+  if (word == AnswerWord::Yes) {
+    matter.push_back(q.parts);
+    Reply r;
+    r.text = "noted: the order among them matters (not advice: :ask now asks about pairs among them)";
+    r.json = {{"input", raw}, {"ok", true}, {"kind", "answer"}, {"note", r.text}, {"answer_to", set_question_text(assembly, q)}};
+    return r;
+  }
+  const AskState s = ask_state();
+  std::vector<std::pair<PartIndex, PartIndex>> pairs;
+  q.parts.for_each([&](std::size_t a) {
+    q.parts.for_each([&](std::size_t b) {
+      if (a < b && !s.free[a].contains(b)) pairs.emplace_back(static_cast<PartIndex>(a), static_cast<PartIndex>(b));
+    });
+  });
+  return record_free(raw, set_answer_sentence(assembly, q), pairs, name_parts(assembly, q.parts) + " in any order",
+                     set_question_text(assembly, q));
+}
+
+Reply Session::record_free(const std::string& raw, const std::string& sentence,
+                           std::vector<std::pair<PartIndex, PartIndex>> pairs, const std::string& understood,
+                           const std::string& question) {
   const bool was_open = !open_pairs(ask_state()).empty();
   const auto episode = static_cast<std::int64_t>(trainer->snapshot()->episodes);
   const KnowledgeBase kept = *kb;
-  const AddResult added = kb->add_free(sentence, {{q.a, q.b}}, episode);
+  nlohmann::json free = nlohmann::json::array();
+  std::vector<std::string> listed;
+  for (auto [a, b] : pairs) {
+    free.push_back(nlohmann::json::array({assembly.parts[a].id, assembly.parts[b].id}));
+    listed.push_back(fmt::format("free({}, {})", assembly.parts[a].id, assembly.parts[b].id));
+  }
+  const AddResult added = kb->add_free(sentence, std::move(pairs), episode);
   if (db)
     if (auto e = db->add_advice(*kb->find(added.id))) {
       *kb = kept;
       return refusal(raw, fmt::format("the answer was not taken: {}", format_as(*e)), "advice");
     }
   undone.clear();
-  const auto sn = settle();
-  const std::string a = name_parts(assembly, PartSet{}.with(q.a)), b = name_parts(assembly, PartSet{}.with(q.b));
   Reply r;
-  nlohmann::json pair = nlohmann::json::array();
-  pair.push_back(nlohmann::json::array({assembly.parts[q.a].id, assembly.parts[q.b].id}));
-  r.text = fmt::format("understood: {} and {} in either order\n  recorded as advice {}: free({}, {}), not asked again",
-                       a, b, added.id, assembly.parts[q.a].id, assembly.parts[q.b].id);
-  r.json = {{"input", raw},         {"ok", true},
-            {"kind", "advice"},     {"advice_id", added.id},
-            {"added", nlohmann::json::array()},
-            {"free", pair},
-            {"understood", fmt::format("{} and {} in either order", a, b)},
-            {"answer_to", question_text(assembly, q)}};
+  r.text = fmt::format("understood: {}\n  recorded as advice {}: {}, not asked again", understood, added.id,
+                       fmt::join(listed, "; "));
+  r.json = {{"input", raw},           {"ok", true},   {"kind", "advice"},         {"advice_id", added.id},
+            {"added", nlohmann::json::array()}, {"free", free}, {"understood", understood}, {"answer_to", question}};
   if (const std::string done = was_open ? completion_line() : std::string(); !done.empty()) {
     r.text += "\n" + done;
     r.json["teaching_complete"] = true;

@@ -18,8 +18,8 @@ struct AskOptions {
   /// Shares are exact when the downsets of the relation number at most this many.
   std::size_t max_downsets = 60'000;
   /// Else they are estimated from a Markov chain of this many steps (adjacent swaps),
-  /// sampled every `parts` steps after a burn-in of a tenth of them.
-  std::size_t chain_steps = 1'000'000;
+  /// sampled every 2 x `parts` steps after a burn-in of a tenth of them.
+  std::size_t chain_steps = 800'000;
   std::uint64_t seed = 1;
 };
 
@@ -46,10 +46,19 @@ struct AskState {
   std::vector<PartSet> closure;
   std::vector<PartSet> free;
   std::vector<PartSet> candidates;
+  /// The share of the worker's answers to pair questions that were "either way" (0 until one
+  /// was: then no question about a set is asked).
+  double free_rate = 0;
+  /// Sets the worker said the order among matters (no set that holds one is asked about).
+  std::vector<PartSet> matter;
 };
 
 /// The pairs (a < b by index) that nothing settles: unordered by the closure, not free.
 std::vector<std::pair<PartIndex, PartIndex>> open_pairs(const AskState& state);
+
+/// The open covering pairs of the demonstrated order (a before b in every demonstration,
+/// nothing demonstrated between them), asked about before any other pair.
+std::vector<std::pair<PartIndex, PartIndex>> demonstrated_pairs(const AskState& state);
 
 struct PairQuestion {
   PartIndex a = 0, b = 0;  ///< "must a go on before b?"
@@ -57,6 +66,9 @@ struct PairQuestion {
   bool exact = false;      ///< the share is exact, not estimated
   bool candidate = false;  ///< a demonstrated order (a came before b in every demonstration)
   std::size_t open = 0;    ///< open pairs, this one included
+  /// False for a demonstrated pair chosen without counting (the shares would have to be
+  /// sampled): the first open covering pair of the demonstrated order, `share` unknown.
+  bool share_known = true;
 };
 
 /// The question to ask, or nullopt when no pair is open (teaching is complete). Among the
@@ -64,11 +76,26 @@ struct PairQuestion {
 /// demonstration, nothing demonstrated between them) the most even one, if any; else the
 /// open pair whose share is nearest one half. Ties go to the pair asked about first in
 /// index order, so the choice depends only on the state and the seed. The question is put
-/// with the part more often first as `a`.
+/// with the part more often first as `a`. Demonstrated pairs are chosen by exact shares when
+/// the downsets are few, else the first one is taken without counting (the chain is slow, and
+/// a demonstrated order is asked about in any case).
 std::optional<PairQuestion> choose_question(const AskState& state, const AskOptions& options = {});
 /// The same with the shares of `state.closure` given (a caller whose relation did not change
 /// since, after an answer "either way", need not count them again).
 std::optional<PairQuestion> choose_question(const AskState& state, const PairShares& shares);
+
+/// "Does the order among these parts matter at all?": "no" frees every open pair among them.
+struct SetQuestion {
+  PartSet parts;
+  std::size_t open = 0;  ///< open pairs among them
+  double p_free = 0;     ///< the chance of "no" if each open pair is free with state.free_rate
+};
+
+/// A set question worth more than `pair` (in expected bits: a set's H(r^k) against a pair's
+/// H(r) + (1 - r) H(share), r the free rate), or nullopt. Only after an "either way", and on
+/// at most 128 parts. The set is grown from each part in turn, adding the part unordered with
+/// all of it that has the most free pairs with it, while the chance of "no" stays near one half.
+std::optional<SetQuestion> choose_set_question(const AskState& state, const PairQuestion& pair);
 
 /// A sequence that meets `closure`, nearly uniform among them: the chain of pair_shares()
 /// run `steps` steps (a few times parts³ is plenty) from the first sequence, seeded.
