@@ -949,6 +949,7 @@ Reply Session::graph_command(const CommandCall& call, Reply r) {
 // :reset: forgets all advice and starts a new agent (recorded first when there is a database).
 Reply Session::reset_command(const CommandCall& call, Reply r) {
   undone.clear();
+  asked.reset(), asked_set.reset(), matter.clear(), demos.clear(), ordered_answers = 0;
   // Stopped first: its last checkpoint goes in before the session is emptied. The learner
   // is kept until the reset is recorded: a reset that fails goes on training it.
   auto learner = trainer->take_learner();
@@ -996,6 +997,7 @@ Reply Session::save_command(const CommandCall& call, Reply r) {
 // :load FILE: replaces the session by the one stored in FILE (same assembly).
 Reply Session::load_command(const CommandCall& call, Reply r) {
   undone.clear();
+  asked.reset(), asked_set.reset(), matter.clear(), ordered_answers = 0;
   if (call.arg.empty()) return command_error(call.raw, ":load needs the name of a session file, e.g. :load monday.heed");
   auto in = store::Database::open(call.arg, store::Mode::ReadOnly, &assembly);
   if (!in) return command_error(call.raw, format_as(in.error()));
