@@ -78,7 +78,8 @@ add_library(heed_cli
   cli/generate.cpp
   cli/replay.cpp
   cli/experiment.cpp
-  cli/translate.cpp)
+  cli/translate.cpp
+  cli/demo.cpp)
 target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(heed_cli PUBLIC heed_core heed_grammar heed_learn heed_repl CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 

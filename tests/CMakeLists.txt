@@ -124,6 +124,7 @@ heed_add_test(test_live_session LIBS heed_repl)
 # editor), a session file, and the durability kill test.
 heed_add_test(test_repl)
 heed_add_test(test_repl_ask)
+heed_add_test(test_cli_demo)
 heed_add_test(test_line_editor)
 heed_add_test(test_repl_db LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
 heed_add_test(test_durability LIBS nlohmann_json::nlohmann_json)

@@ -56,6 +56,7 @@ int run(int argc, const char* const* argv, Io io) {
   add("plan", "The Greedy Action Selector: the plan and primitive actions from a session database", register_plan);
   add("export", "Print a session database's advice history and current plan as JSON", register_export);
   add("bench", "Measure training speed, advice-to-plan latency and memory on one core (--scale: growth with parts)", register_bench);
+  add("demo", "Show the sequences of FILE (one a line) to Heed as demonstrations, then let it ask", register_demo);
   add("serve", "Serve the teaching screen as a page in a browser (docs/web.md)", register_serve);
 
   try {

@@ -36,6 +36,7 @@ Runner register_plan(CLI::App& app);    // heed plan --db FILE: the Greedy Actio
 Runner register_export(CLI::App& app);  // heed export --db FILE --json
 Runner register_translate(CLI::App& app);
 Runner register_bench(CLI::App& app);  // heed bench: speed and memory figures
+Runner register_demo(CLI::App& app);   // heed demo FILE: logged sequences as demonstrations, then a question
 Runner register_serve(CLI::App& app);  // heed serve: the teaching page in a browser
 
 /// Parses argv, runs the chosen subcommand, and turns every error into a message and an

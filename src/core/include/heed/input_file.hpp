@@ -28,6 +28,9 @@ struct InputKind {
 inline constexpr InputKind kAssemblyFile{"an assembly file", "the assembly file", "assembly files", 16 * kMiB};
 /// Transcripts (heed replay, heed bench --transcript): lines of "EPISODE: sentence".
 inline constexpr InputKind kTranscriptFile{"a transcript", "the transcript", "transcripts", 16 * kMiB};
+/// Demonstration files (heed demo): one sequence of part ids a line, as a cell logs them.
+inline constexpr InputKind kDemonstrationFile{"a demonstration file", "the demonstration file", "demonstration files",
+                                              16 * kMiB};
 /// Session files (--db, :load, heed plan, heed export), checked before SQLite opens them; SQLite
 /// reads pages as it needs them, so this bounds the file, not what is held in memory.
 inline constexpr InputKind kSessionFile{"a session file", "the session file", "session files", 4096 * kMiB};
