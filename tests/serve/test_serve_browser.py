@@ -5,7 +5,8 @@ Usage: test_serve_browser.py HEED --screenshots DIR [--pace N] [--method M]
 Loads the page, gives the paper's participant 2 dialogue and checks each answer, the plan
 tiles, the advice list and the graph; a contradiction shows the error with the offending
 words marked and changes nothing; the input line's history; undo; a second tab shows the
-same state and its forget reaches the first tab live; a reload shows the current state.
+same state and its forget reaches the first tab live; a reload shows the current state; the Ask
+button puts a question and "either way" answers it (issue 23).
 Writes web-start.png, web-error.png and web-participant2.png (1280x800) into DIR.
 Every wait waits for a condition, with a deadline (harness.DEADLINE).
 """
@@ -218,6 +219,17 @@ def main(heed, args):
         shown = advice(driver)
         driver.refresh()
         wait(driver, lambda d: advice(d) == shown and len(tiles(d)) == 9, "the reloaded page")
+
+        # Issue 23: the Ask button puts the question; an answer in the input line is advice.
+        js(driver, "document.getElementById('answer').dataset.ok = 'waiting'")
+        driver.find_element(By.ID, "ask").click()
+        wait(driver, lambda d: js(d, "return document.getElementById('answer').dataset.ok") == "true", "the question")
+        question = driver.find_element(By.ID, "answer-text").text
+        check(question.startswith("Must ") or question.startswith("Does the order"), f"the question: {question}")
+        count = len(advice(driver))
+        a = say(driver, "either way")
+        check(a["ok"] and "not asked again" in a["text"], f"the answer 'either way': {a}")
+        wait(driver, lambda d: len(advice(d)) == count + 1, "the answer in the advice list")
 
         errors = [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
         check(not errors, f"the browser reported errors: {errors}")

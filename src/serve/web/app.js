@@ -328,6 +328,13 @@ $('advice-form').addEventListener('submit', (ev) => {
   page.draft = '';
   send(line);
 });
+// Heed asks (issue 23): the answer area shows the question; the worker answers in the input line.
+$('ask').addEventListener('click', () => {
+  if (page.busy) return;
+  remember(':ask');
+  send(':ask');
+  $('line').focus();
+});
 $('line').addEventListener('keydown', (ev) => {
   const input = $('line');
   if (ev.key === 'ArrowUp') {
