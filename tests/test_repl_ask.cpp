@@ -138,6 +138,9 @@ TEST(ReplAsk, AnAnsweredPairIsKeptInTheSessionFile) {
   EXPECT_EQ(again[0]["advice"][0]["free"], first[1]["free"]);
   EXPECT_NE(again[1]["question"]["a"].get<std::string>() + again[1]["question"]["b"].get<std::string>(),
             first[0]["question"]["a"].get<std::string>() + first[0]["question"]["b"].get<std::string>());
+  const auto exported = run_heed({"export", "--db", db, "--json"});
+  ASSERT_EQ(exported.status, 0) << exported.err;
+  EXPECT_EQ(nlohmann::json::parse(exported.out)["advice"][0]["free"], first[1]["free"]);
   std::filesystem::remove_all(dir);
 }
 

@@ -66,6 +66,8 @@ int run_export(const ExportOptions& o, Io& io) {
   for (const auto& adv : s->kb->history()) {
     nlohmann::json preds = nlohmann::json::array();
     for (const auto& p : adv.predicates) preds.push_back(describe(a, p));
+    nlohmann::json free = nlohmann::json::array();  // pairs an answer "either way" called free
+    for (auto [x, y] : adv.free) free.push_back(nlohmann::json::array({a.parts[x].id, a.parts[y].id}));
     j["advice"].push_back({{"id", adv.id},
                            {"sentence", adv.text},
                            {"episode", adv.episode},
@@ -74,6 +76,7 @@ int run_export(const ExportOptions& o, Io& io) {
                            {"soft", adv.soft},
                            {"weight", adv.weight},
                            {"predicates", preds},
+                           {"free", free},
                            {"constraints", adv.constraints.size()}});
   }
   nlohmann::json constraints = nlohmann::json::array();
