@@ -561,7 +561,9 @@ Reply Session::take_translation(const std::string& raw, const Translation& t, co
   Reply r;
   const auto before = trainer->snapshot();
   const KnowledgeBase kept = *kb;  // an operation that cannot be recorded leaves memory as it was
-  const bool was_open = !open_pairs(ask_state()).empty();  // to say once that teaching is complete
+  // To say once that teaching is complete; on a big assembly only once :ask was used (the
+  // closure of 500 parts is not free, and every answer there has 50 ms).
+  const bool was_open = (asking_started || assembly.size() <= kAskAlways) && !open_pairs(ask_state()).empty();
   auto outcome = carry_out(t, *kb, sentence, static_cast<std::int64_t>(before->episodes));
   if (!outcome.ok()) {
     dialogue->refused();

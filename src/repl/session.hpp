@@ -98,6 +98,10 @@ struct Session {
   /// questions: with the free pairs, the free rate that decides whether a set is worth asking.
   std::vector<PartSet> matter;
   std::size_t ordered_answers = 0;
+  /// :ask was used in this session: advice then says when it completes the teaching (always on
+  /// assemblies of at most kAskAlways parts).
+  bool asking_started = false;
+  static constexpr std::size_t kAskAlways = 128;
   /// The demonstrations shown so far (:show, "watch: ..."): their common order is asked about
   /// first. Not advice, and not stored in --db.
   std::vector<std::vector<PartIndex>> demos;

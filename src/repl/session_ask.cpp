@@ -68,6 +68,7 @@ std::string Session::completion_line() const {
 
 // :ask: the question whose answers split the sequences left most evenly.
 Reply Session::ask_command(const CommandCall& /*call*/, Reply r) {
+  asking_started = true;
   AskOptions o;  // seeded with 1, as the counts: the question depends only on the advice
   const auto q = choose_question(ask_state(), o);
   if (!q) {
