@@ -40,8 +40,14 @@ std::optional<std::string> broken_by(const KnowledgeBase& kb, const std::vector<
 }
 
 nlohmann::json question_json(const Assembly& a, const PairQuestion& q, const std::string& text) {
-  return {{"text", text},         {"a", a.parts[q.a].id},   {"b", a.parts[q.b].id}, {"share", q.share},
-          {"exact", q.exact},     {"candidate", q.candidate}, {"open_pairs", q.open}};
+  return {{"text", text},
+          {"kind", "pair"},
+          {"a", a.parts[q.a].id},
+          {"b", a.parts[q.b].id},
+          {"share", q.share_known ? nlohmann::json(q.share) : nlohmann::json(nullptr)},
+          {"exact", q.exact},
+          {"candidate", q.candidate},
+          {"open_pairs", q.open}};
 }
 
 }  // namespace
@@ -73,6 +79,7 @@ Reply Session::ask_command(const CommandCall& /*call*/, Reply r) {
   const auto q = choose_question(ask_state(), o);
   if (!q) {
     asked.reset();
+    asked_set.reset();
     r.text = completion_line();
     r.json["teaching_complete"] = true;
     if (const auto c = counts()) put_count(r.json, "sequences", c->advice);
