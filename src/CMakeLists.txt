@@ -25,6 +25,7 @@ add_custom_target(heed_commit
   VERBATIM)
 
 add_library(heed_core
+  core/asking.cpp
   core/assembly.cpp
   core/closure.cpp
   core/constraints.cpp
@@ -72,6 +73,8 @@ target_link_libraries(heed_store PUBLIC heed_core heed_learn PRIVATE SQLite::SQL
 # heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
 add_library(heed_repl
   repl/session.cpp
+  repl/session_ask.cpp
+  repl/ask.cpp
   repl/count_worker.cpp
   repl/latency.cpp
   repl/live_session.cpp
@@ -95,7 +98,8 @@ add_library(heed_cli
   cli/generate.cpp
   cli/replay.cpp
   cli/experiment.cpp
-  cli/translate.cpp)
+  cli/translate.cpp
+  cli/demo.cpp)
 target_include_directories(heed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(heed_cli PUBLIC heed_core heed_grammar heed_learn heed_repl CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE heed_warnings)
 
@@ -108,7 +112,7 @@ target_link_libraries(heed_cli PUBLIC heed_store)
 target_link_libraries(heed_repl PUBLIC heed_store)
 
 # heed bench: speed and memory figures (docs/performance.md).
-target_sources(heed_cli PRIVATE cli/bench.cpp cli/bench_scale.cpp cli/metrics.cpp)
+target_sources(heed_cli PRIVATE cli/bench.cpp cli/bench_ask.cpp cli/bench_scale.cpp cli/metrics.cpp)
 # Every subcommand compiles the header-only CLI11 and nlohmann/json: built as a few unity
 # translation units, they are compiled a few times instead of once per file (in a sanitizer
 # build this was half of the build's CPU time).
