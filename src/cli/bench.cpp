@@ -310,10 +310,10 @@ Runner register_bench(CLI::App& app) {
                  "participants 2 and 5; elsewhere: generated advice, one constraint per step)");
   add_number(app, "--advice", o->advice, "Generated advice constraints per part", 0.0, 64.0)->capture_default_str();
   app.add_flag("--ask", o->ask, "Questions asked of simulated workers until the advice is their target (--targets, --ask-sizes)");
-  add_number(app, "--targets", o->targets, "--ask: total orders per assembly", 1U, 100'000U)->capture_default_str();
-  add_number(app, "--partial-targets", o->partial_targets, "--ask: random partial orders per generated assembly", 1U, 100'000U)
+  add_number(app, "--targets", o->targets, "With --ask: total orders per assembly", 1U, 100'000U)->capture_default_str();
+  add_number(app, "--partial-targets", o->partial_targets, "With --ask: random partial orders per generated assembly", 1U, 100'000U)
       ->capture_default_str();
-  app.add_option("--ask-sizes", o->ask_sizes, "--ask: generated assemblies' part counts, beside Cranfield")->capture_default_str();
+  app.add_option("--ask-sizes", o->ask_sizes, "With --ask: generated assemblies' part counts, beside Cranfield")->capture_default_str();
   app.add_flag("--scale", o->scale, "Scaling study on generated assemblies (--sizes, --runs, --csv, --plot)");
   app.add_option("--sizes", o->sizes, fmt::format("With --scale: part counts, each between 2 and {}", kMaxParts))
       ->capture_default_str();
