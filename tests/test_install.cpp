@@ -124,7 +124,22 @@ TEST_F(Install, HoldsEveryFileOfTheIssueAndNothingElse) {
                                                                    fs::perms::others_exec));
 }
 
+// The sanitizer trees (RelWithDebInfo -g1, instrumented) build a heed whose line tables and
+// the sanitizers' own metadata of generated sources name the build tree; such a heed is never
+// installed or shipped (the package is made from the release tree), so the check is the release
+// tree's.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define HEED_INSTRUMENTED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define HEED_INSTRUMENTED 1
+#endif
+#endif
+
 TEST_F(Install, NothingInstalledRefersToTheBuildTree) {
+#ifdef HEED_INSTRUMENTED
+  GTEST_SKIP() << "an instrumented heed is never installed; the release tree checks this";
+#endif
   const std::string build = fs::canonical(build_path("")).string();
   for (const auto& f : files()) {
     const std::string path = dest_.path() + "/" + f;
