@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <exception>
 #include <new>
+#include <optional>
 #include <utility>
 
 #include "freedom.hpp"
@@ -498,6 +499,80 @@ Translation read_parsed(Translation t, const grammar::Vocabulary& v, const gramm
   return t;
 }
 
+/// A retraction verb ("I don't mind really. ignore that one": a correction the frame did not
+/// find) or a condition ("doesn't matter where the spacer goes as long as the blue pegs are
+/// in", which orders) in words [first, last): such a line is no statement of freedom.
+bool says_more_than_a_freedom(const grammar::Lexed& lx, std::size_t first, std::size_t last) {
+  using grammar::kRetractVerbs;
+  using grammar::one_of;
+  return std::any_of(lx.words.begin() + static_cast<std::ptrdiff_t>(first),
+                     lx.words.begin() + static_cast<std::ptrdiff_t>(std::min(last, lx.words.size())),
+                     [](const grammar::Word& x) {
+                       return std::find(std::begin(kRetractVerbs), std::end(kRetractVerbs), x.text) !=
+                                  std::end(kRetractVerbs) ||
+                              one_of(x.text, {"long", "provided", "providing", "unless", "once", "if", "only", "while",
+                                              "moment", "soon"});
+                     });
+}
+
+/// The readings tried, in this order, when the grammar refused a whole line (docs/grammar.md,
+/// "Pipeline", stage 6). Each returns nothing when it does not apply.
+struct SecondReadings {
+  const grammar::Vocabulary& v;
+  const grammar::Lexed& lx;
+  const KnowledgeBase& kb;
+  const DialogueContext& ctx;
+  const Translation& said;  ///< what canonicalisation said of the line (ignored words, readings)
+  bool more;                ///< says_more_than_a_freedom()
+
+  /// A statement of freedom ("for the nuts I have no preference, take them how you want"): the
+  /// freedom of the parts it names, or, when it names none or they cannot be read, "the order
+  /// is left free".
+  std::optional<Translation> as_a_freedom(const grammar::Normalised& n) const {
+    const auto free = more ? std::nullopt : grammar::freedom_statement(n, v);
+    if (!free || !free->unknown.empty()) return std::nullopt;
+    if (free->text != "anyorder")
+      if (Translation named = read_parsed(said, v, lx, *free, kb, ctx); named.ok) return named;
+    return left_free(said, *free);
+  }
+
+  /// Advice, then a freedom in a sentence of its own ("... then the divider. The order of the
+  /// charger and the lead does not matter to me"): the advice, and the freedom as a note.
+  std::optional<Translation> before_a_freedom(const grammar::Normalised& n) const {
+    if (more) return std::nullopt;
+    for (const std::size_t at : grammar::sentence_boundaries(n)) {
+      const auto free = grammar::freedom_statement(grammar::after_separator(n, at), v);
+      if (!free || !free->unknown.empty()) continue;
+      Translation r = read_parsed(said, v, lx, grammar::before_remark(n, at), kb, ctx);
+      if (!r.ok) continue;
+      const Translation named = free->text == "anyorder" ? Translation{} : read_parsed(said, v, lx, *free, kb, ctx);
+      bool noted = false;
+      for (const auto& note : named.notes)
+        if (named.ok && note.starts_with("adds nothing: ")) {
+          r.notes.push_back(note);
+          noted = true;
+        }
+      if (!noted) r.notes.push_back("adds nothing: the order is left free");
+      return r;
+    }
+    return std::nullopt;
+  }
+
+  /// A remark after the advice ("..., this is important", "... thats gonna wreck it"): the
+  /// advice before it, with the remark listed as ignored.
+  std::optional<Translation> before_a_remark(const grammar::Normalised& n) const {
+    for (const std::size_t at : grammar::remark_boundaries(n, lx, v)) {
+      const grammar::Normalised cut = grammar::before_remark(n, at);
+      Translation r = read_parsed(said, v, lx, cut, kb, ctx);
+      if (r.ok || !r.readings_to_pick.empty()) {
+        r.ignored.push_back(cut.ignored.back());
+        return r;
+      }
+    }
+    return std::nullopt;
+  }
+};
+
 /// Translates words [first, last) of a lexed sentence as advice.
 Translation translate_advice(const grammar::Vocabulary& v, const grammar::Lexed& lx, std::size_t first,
                              std::size_t last, const KnowledgeBase& kb, const DialogueContext& ctx) {
@@ -527,51 +602,10 @@ Translation translate_advice(const grammar::Vocabulary& v, const grammar::Lexed&
   }
   Translation read = read_parsed(t, v, lx, *norm, kb, ctx);
   if (read.ok || !read.readings_to_pick.empty()) return read;
-  // A statement of freedom the grammar cannot read as a whole ("for the nuts I have no
-  // preference, take them how you want"): the freedom of the parts it names, or, when it names
-  // none or they cannot be read, "the order is left free".
-  // Not when it also takes something back in a later sentence ("I don't mind really. ignore
-  // that one"): that is a correction the frame did not find; nor under a condition ("doesn't
-  // matter where the spacer goes as long as the blue pegs are in"), which orders: refused.
-  const bool more = std::any_of(lx.words.begin() + static_cast<std::ptrdiff_t>(first),
-                                lx.words.begin() + static_cast<std::ptrdiff_t>(std::min(last, lx.words.size())),
-                                [](const Word& x) {
-                                  return std::find(std::begin(kRetractVerbs), std::end(kRetractVerbs), x.text) !=
-                                             std::end(kRetractVerbs) ||
-                                         one_of(x.text, {"long", "provided", "providing", "unless", "once", "if",
-                                                         "only", "while", "moment", "soon"});
-                                });
-  if (const auto free = more ? std::nullopt : freedom_statement(*norm, v); free && free->unknown.empty()) {
-    if (free->text != "anyorder")
-      if (Translation named = read_parsed(t, v, lx, *free, kb, ctx); named.ok) return named;
-    return left_free(std::move(t), *free);
-  }
-  // Advice, then a freedom in a sentence of its own ("... then the divider. The order of the
-  // charger and the lead does not matter to me"): the advice, and the freedom's note.
-  for (const std::size_t at : more ? std::vector<std::size_t>{} : sentence_boundaries(*norm)) {
-    const auto free = freedom_statement(after_separator(*norm, at), v);
-    if (!free || !free->unknown.empty()) continue;
-    Translation r = read_parsed(t, v, lx, before_remark(*norm, at), kb, ctx);
-    if (!r.ok) continue;
-    if (free->text != "anyorder") {
-      const Translation named = read_parsed(t, v, lx, *free, kb, ctx);
-      for (const auto& note : named.notes)
-        if (named.ok && note.starts_with("adds nothing: ")) r.notes.push_back(note);
-    }
-    if (free->text == "anyorder" || r.notes.empty() || !r.notes.back().starts_with("adds nothing: "))
-      r.notes.push_back("adds nothing: the order is left free");
-    return r;
-  }
-  // A remark after the advice ("..., this is important", "... thats gonna wreck it"): the
-  // advice before it, with the remark listed as ignored.
-  for (const std::size_t at : remark_boundaries(*norm, lx, v)) {
-    const Normalised cut = before_remark(*norm, at);
-    Translation r = read_parsed(t, v, lx, cut, kb, ctx);
-    if (r.ok || !r.readings_to_pick.empty()) {
-      r.ignored.push_back(cut.ignored.back());
-      return r;
-    }
-  }
+  const SecondReadings second{v, lx, kb, ctx, t, says_more_than_a_freedom(lx, first, last)};
+  if (auto r = second.as_a_freedom(*norm)) return *r;
+  if (auto r = second.before_a_freedom(*norm)) return *r;
+  if (auto r = second.before_a_remark(*norm)) return *r;
   return read;
 }
 
