@@ -66,10 +66,12 @@ bool is_remark(const Lexed& lexed, std::size_t from, const Normalised& n, const 
   const auto& w = lexed.words;
   std::size_t said = 0;
   bool negated = false, firmness = false;
+  const std::string* last_word = nullptr;
   for (std::size_t i = from; i < w.size(); ++i) {
     const std::string& t = w[i].text;
     if (!w[i].word) continue;
     ++said;
+    last_word = &t;
     if (is_assembly_word(v, t) || (says_more(t) && !says_when(w, i))) return false;
     negated = negated || t == "not" || t == "never" || t == "no";
     firmness = firmness || says_how_firm(t);
@@ -79,7 +81,7 @@ bool is_remark(const Lexed& lexed, std::size_t from, const Normalised& n, const 
     if (u.begin >= (from < w.size() ? w[from].begin : lexed.original.size())) return false;
   // A question after the advice ("..., is that allowed?") asks about it.
   if (from < w.size() && lexed.original.find('?', w[from].begin) != std::string::npos) return false;
-  const bool lone_no = said == 1 && w[w.size() - 1].text == "no";
+  const bool lone_no = said == 1 && *last_word == "no";
   return said > 0 && !lone_no;
 }
 
