@@ -10,28 +10,6 @@ namespace heed::grammar {
 
 namespace {
 
-/// One canonical word of a normalised sentence and the bytes of `text` it spans.
-struct Token {
-  std::string text;
-  std::size_t begin = 0, end = 0;
-};
-
-std::vector<Token> tokens_of(const std::string& text) {
-  std::vector<Token> out;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    std::size_t j = text.find(' ', i);
-    if (j == std::string::npos) j = text.size();
-    if (j > i) out.push_back({text.substr(i, j - i), i, j});
-    i = j + 1;
-  }
-  return out;
-}
-
-bool one_of(std::string_view w, std::initializer_list<std::string_view> set) {
-  return std::find(set.begin(), set.end(), w) != set.end();
-}
-
 /// Words a freedom statement may have besides its references and freedom words: joining words,
 /// pronouns and the question words of "which one goes first" (drop_question_words_of_freedoms
 /// leaves them). Any other word (a relation, a negation, "except", "or", a verb the grammar
@@ -47,12 +25,6 @@ bool begins_reference(std::string_view t) {
   return one_of(t, {"the", "a", "an", "all", "every", "each", "both", "another", "two", "three", "four", "five", "six",
                     "seven", "eight", "nine", "ten"}) ||
          (!t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; }));
-}
-
-/// `t` is one of the words of `phrase` ("board" of "top board").
-bool has_word(const std::string& phrase, const std::string& t) {
-  return phrase == t || phrase.starts_with(t + " ") || phrase.ends_with(" " + t) ||
-         phrase.find(" " + t + " ") != std::string::npos;
 }
 
 /// A word of a reference: a determiner, a number, an instance adjective, "one", "other", or a

@@ -2,7 +2,9 @@
 // The non-template front of the grammar: the vocabulary of a loaded assembly, the
 // normalisation of a sentence (lower case, one space between words, columns kept), and
 // parse_advice(), which runs the Spirit X3 parser compiled in advice.cpp. No Spirit here.
+#include <algorithm>
 #include <cstddef>
+#include <initializer_list>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -20,6 +22,41 @@
 #include "grammar/translator.hpp"
 
 namespace heed::grammar {
+
+/// `w` is one of `set`.
+inline bool one_of(std::string_view w, std::initializer_list<std::string_view> set) {
+  return std::find(set.begin(), set.end(), w) != set.end();
+}
+
+/// `t` is one of the words of `phrase` ("board" of "top board").
+inline bool has_word(std::string_view phrase, std::string_view t) {
+  if (phrase == t) return true;
+  for (std::size_t at = phrase.find(t); at != std::string_view::npos; at = phrase.find(t, at + 1)) {
+    const bool starts = at == 0 || phrase[at - 1] == ' ';
+    const bool ends = at + t.size() == phrase.size() || phrase[at + t.size()] == ' ';
+    if (starts && ends) return true;
+  }
+  return false;
+}
+
+/// One canonical word of a normalised text and the bytes of the text it spans.
+struct Token {
+  std::string text;
+  std::size_t begin = 0, end = 0;
+};
+
+/// The canonical words of a normalised text, one per token, with where each stands.
+inline std::vector<Token> tokens_of(const std::string& text) {
+  std::vector<Token> out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t j = text.find(' ', i);
+    if (j == std::string::npos) j = text.size();
+    if (j > i) out.push_back({text.substr(i, j - i), i, j});
+    i = j + 1;
+  }
+  return out;
+}
 
 /// Longest sentence accepted, in bytes.
 inline constexpr std::size_t kMaxSentenceBytes = 1000;
@@ -61,6 +98,11 @@ struct Vocabulary {
   std::string example_part, example_colour;
   std::shared_ptr<const CompiledSymbols> symbols;
 };
+
+/// One of the assembly's own words (a colour, a word of a name).
+inline bool is_assembly_word(const Vocabulary& v, std::string_view w) {
+  return std::binary_search(v.assembly_words.begin(), v.assembly_words.end(), w);
+}
 
 Vocabulary make_vocabulary(const Assembly& assembly);
 /// The base form of an inflected verb that the rules name ("placing" -> "place", "went" -> "go",

@@ -43,9 +43,6 @@ bool contains(const Range& r, std::string_view w) {
   return false;
 }
 
-bool is_assembly_word(const Vocabulary& v, std::string_view w) {
-  return std::binary_search(v.assembly_words.begin(), v.assembly_words.end(), w);
-}
 bool is_known(const Vocabulary& v, std::string_view w) {
   return is_digits(w) || std::binary_search(v.known_words.begin(), v.known_words.end(), w);
 }

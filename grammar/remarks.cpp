@@ -1,4 +1,4 @@
-// remark_boundaries() and before_remark(): a remark after the advice (remarks.hpp).
+// remark_boundaries(), before_separator(), after_separator(): a remark after the advice (remarks.hpp).
 #include "remarks.hpp"
 
 #include <algorithm>
@@ -9,14 +9,6 @@
 namespace heed::grammar {
 
 namespace {
-
-bool one_of(std::string_view w, std::initializer_list<std::string_view> set) {
-  return std::find(set.begin(), set.end(), w) != set.end();
-}
-
-bool is_assembly_word(const Vocabulary& v, std::string_view w) {
-  return std::binary_search(v.assembly_words.begin(), v.assembly_words.end(), w);
-}
 
 /// Words that order, free, condition, hedge, correct or count: a clause with one says more than
 /// a remark.
@@ -102,11 +94,10 @@ std::vector<std::size_t> remark_boundaries(const Normalised& n, const Lexed& lex
   return out;
 }
 
-Normalised before_remark(const Normalised& n, std::size_t at) {
+Normalised before_separator(const Normalised& n, std::size_t at) {
   Normalised out = n;
   std::size_t end = at;
   while (end > 0 && n.text[end - 1] == ' ') --end;
-  out.ignored.push_back(n.original_slice(at + 1 < n.text.size() ? at + 2 : at, n.text.size()));
   out.text.resize(end);
   out.column.resize(end + 1);
   out.source.resize(end + 1);

@@ -17,15 +17,15 @@ namespace heed::grammar {
 /// was made from.
 std::vector<std::size_t> remark_boundaries(const Normalised& sentence, const Lexed& lexed, const Vocabulary& vocabulary);
 
-/// The sentence up to the separator at `at` (an offset remark_boundaries() gave), with what
-/// follows listed as ignored.
-Normalised before_remark(const Normalised& sentence, std::size_t at);
+/// The sentence up to the separator at `at` (an offset remark_boundaries() or
+/// sentence_boundaries() gave).
+Normalised before_separator(const Normalised& sentence, std::size_t at);
 
 /// The offsets in `sentence.text` of its ';' (a full stop, '!' or '?' inside the line), latest
 /// first.
 std::vector<std::size_t> sentence_boundaries(const Normalised& sentence);
 
-/// The sentence after the separator at `at`.
+/// The sentence after the separator at `at` (its original_slice() is what it says).
 Normalised after_separator(const Normalised& sentence, std::size_t at);
 
 }  // namespace heed::grammar

@@ -33,10 +33,6 @@ int width_of(const Normalised& n, std::size_t begin, std::size_t end) {
   return std::max(1, detail::display_cells(said));
 }
 
-bool one_of(std::string_view w, std::initializer_list<std::string_view> set) {
-  return std::find(set.begin(), set.end(), w) != set.end();
-}
-
 /// Words that open a line without changing what it is: "ok, so", "wait,", "hmm".
 bool discourse(std::string_view w) {
   return one_of(w, {",", ";", "ok", "okay", "so", "well", "right", "hmm", "um", "and", "then", "oh", "now", "alright",
@@ -47,13 +43,7 @@ bool discourse(std::string_view w) {
 /// The canonical words of a normalised text, one per token.
 std::vector<std::string> tokens(const std::string& text) {
   std::vector<std::string> out;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    std::size_t j = text.find(' ', i);
-    if (j == std::string::npos) j = text.size();
-    if (j > i) out.push_back(text.substr(i, j - i));
-    i = j + 1;
-  }
+  for (auto& t : tokens_of(text)) out.push_back(std::move(t.text));
   return out;
 }
 
@@ -543,7 +533,7 @@ struct SecondReadings {
     for (const std::size_t at : grammar::sentence_boundaries(n)) {
       const auto free = grammar::freedom_statement(grammar::after_separator(n, at), v);
       if (!free || !free->unknown.empty()) continue;
-      Translation r = read_parsed(said, v, lx, grammar::before_remark(n, at), kb, ctx);
+      Translation r = read_parsed(said, v, lx, grammar::before_separator(n, at), kb, ctx);
       if (!r.ok) continue;
       const Translation named = free->text == "anyorder" ? Translation{} : read_parsed(said, v, lx, *free, kb, ctx);
       bool noted = false;
@@ -562,10 +552,10 @@ struct SecondReadings {
   /// advice before it, with the remark listed as ignored.
   std::optional<Translation> before_a_remark(const grammar::Normalised& n) const {
     for (const std::size_t at : grammar::remark_boundaries(n, lx, v)) {
-      const grammar::Normalised cut = grammar::before_remark(n, at);
-      Translation r = read_parsed(said, v, lx, cut, kb, ctx);
+      Translation r = read_parsed(said, v, lx, grammar::before_separator(n, at), kb, ctx);
       if (r.ok || !r.readings_to_pick.empty()) {
-        r.ignored.push_back(cut.ignored.back());
+        const grammar::Normalised remark = grammar::after_separator(n, at);
+        r.ignored.push_back(remark.original_slice(0, remark.text.size()));
         return r;
       }
     }

@@ -1,4 +1,4 @@
-// remark_boundaries() and before_remark() (grammar/remarks.cpp): a remark after the advice.
+// remark_boundaries(), before_separator() and after_separator() (grammar/remarks.cpp): a remark after the advice.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -20,7 +20,7 @@ std::vector<std::string> cuts(const std::string& assembly, const std::string& se
   auto n = canonicalise(*lx, 0, lx->words.size(), v);
   if (!n) return {"error: " + n.error().message};
   std::vector<std::string> out;
-  for (const std::size_t at : remark_boundaries(*n, *lx, v)) out.push_back(before_remark(*n, at).text);
+  for (const std::size_t at : remark_boundaries(*n, *lx, v)) out.push_back(before_separator(*n, at).text);
   return out;
 }
 
@@ -33,7 +33,7 @@ TEST(Remarks, ARemarkAfterTheAdviceIsCutOff) {
             (Strings{"never the seal before both gears"}));
 }
 
-TEST(Remarks, TheRemarkIsListedAsIgnored) {
+TEST(Remarks, TheRemarkIsWhatFollowsTheSeparator) {
   const Assembly a = test::builtin("wheel-hub");
   const Vocabulary v = make_vocabulary(a);
   auto lx = lex("The wheel must never come before the brake caliper, this is important.", v);
@@ -42,8 +42,9 @@ TEST(Remarks, TheRemarkIsListedAsIgnored) {
   ASSERT_TRUE(n);
   const auto at = remark_boundaries(*n, *lx, v);
   ASSERT_EQ(at.size(), 1u);
-  const Normalised cut = before_remark(*n, at[0]);
-  EXPECT_EQ(cut.ignored.back(), "this is important");
+  const Normalised cut = before_separator(*n, at[0]);
+  const Normalised remark = after_separator(*n, at[0]);
+  EXPECT_EQ(remark.original_slice(0, remark.text.size()), "this is important");
   EXPECT_EQ(cut.original_slice(0, cut.text.size()), "The wheel must never come before the brake caliper");
 }
 
@@ -70,7 +71,7 @@ TEST(Remarks, SentencesAfterTheFirstAreFoundAndCut) {
   ASSERT_EQ(at.size(), 1u) << n->text;  // "Thanks" is dropped with its full stop
   EXPECT_EQ(after_separator(*n, at[0]).text, "the pegs , anyorder");
   EXPECT_EQ(after_separator(*n, at[0]).original_slice(0, after_separator(*n, at[0]).text.size()), "The pegs, in any order");
-  EXPECT_EQ(before_remark(*n, at[0]).text, "the shaft before the lever");
+  EXPECT_EQ(before_separator(*n, at[0]).text, "the shaft before the lever");
 }
 
 }  // namespace

@@ -17,8 +17,6 @@ namespace heed::serve {
 
 namespace {
 
-std::string lower(std::string_view s) { return ascii_lower(s); }
-
 /// A Host header split into its name (IPv6 without brackets) and port (0 when absent);
 /// nullopt when it is not a well-formed host.
 struct HostPort {
@@ -32,11 +30,11 @@ std::optional<HostPort> split_host(std::string_view h) {
   if (h.front() == '[') {
     const auto close = h.find(']');
     if (close == std::string_view::npos) return std::nullopt;
-    hp.name = lower(h.substr(1, close - 1));
+    hp.name = ascii_lower(h.substr(1, close - 1));
     rest = h.substr(close + 1);
   } else {
     const auto colon = h.find(':');
-    hp.name = lower(h.substr(0, colon));
+    hp.name = ascii_lower(h.substr(0, colon));
     rest = colon == std::string_view::npos ? std::string_view{} : h.substr(colon);
   }
   if (hp.name.empty()) return std::nullopt;
@@ -58,7 +56,7 @@ std::optional<HostPort> split_host(std::string_view h) {
 }  // namespace
 
 bool is_loopback_host(std::string_view host) {
-  const std::string h = lower(host);
+  const std::string h = ascii_lower(host);
   if (h == "localhost" || h == "::1" || h == "[::1]") return true;
   in_addr a{};
   if (inet_pton(AF_INET, h.c_str(), &a) == 1) return (ntohl(a.s_addr) >> 24) == 127;
@@ -73,11 +71,11 @@ std::string check_host(std::string_view host_header, const Binding& b) {
   if (hp->port != 0 && hp->port != b.port)
     return fmt::format("the Host header names port {}, but this server listens on {}", hp->port, b.port);
   const bool loopback_name = hp->name == "localhost" || hp->name == "127.0.0.1" || hp->name == "::1" ||
-                             (is_loopback_host(b.host) && hp->name == lower(b.host));
+                             (is_loopback_host(b.host) && hp->name == ascii_lower(b.host));
   if (loopback_name) return {};
   if (!b.token.empty()) {
     if (is_wildcard_host(b.host)) return {};
-    std::string bound = lower(b.host);
+    std::string bound = ascii_lower(b.host);
     if (bound.size() > 2 && bound.front() == '[' && bound.back() == ']') bound = bound.substr(1, bound.size() - 2);
     if (hp->name == bound) return {};
   }
@@ -91,7 +89,7 @@ std::string check_origin(std::string_view origin, std::string_view sec_fetch_sit
   if (!sec_fetch_site.empty() && sec_fetch_site != "same-origin" && sec_fetch_site != "none")
     return fmt::format("a request from a page of another site (Sec-Fetch-Site: {}) is refused", sec_fetch_site.substr(0, 40));
   if (origin.empty()) return {};
-  if (lower(origin) == "http://" + lower(host_header)) return {};
+  if (ascii_lower(origin) == "http://" + ascii_lower(host_header)) return {};
   return fmt::format("a request from the page at '{}' is refused: only this server's own page may send requests",
                      origin.substr(0, 80));
 }
@@ -135,7 +133,7 @@ std::string cookie_value(std::string_view header, std::string_view name) {
 
 std::string bearer_token(std::string_view authorization) {
   constexpr std::string_view prefix = "Bearer ";
-  if (authorization.size() <= prefix.size() || lower(authorization.substr(0, prefix.size())) != "bearer ") return {};
+  if (authorization.size() <= prefix.size() || ascii_lower(authorization.substr(0, prefix.size())) != "bearer ") return {};
   return std::string(authorization.substr(prefix.size()));
 }
 
