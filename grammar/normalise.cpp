@@ -455,6 +455,26 @@ void read_list_marker(std::vector<Word>& w, const std::string& original) {
   if (!says_order && !w.empty()) w.insert(w.begin(), marker);
 }
 
+/// Words [begin, end) are parts said with commas only: three comma-separated pieces or more
+/// that each name a part, and no word that joins, frees, offers a choice, negates or excepts.
+bool is_bare_list(const std::vector<Word>& w, std::size_t begin, std::size_t end, const Vocabulary& v) {
+  std::size_t items = 0;  // pieces between commas that name a part
+  bool names_a_part = false;
+  for (std::size_t k = begin; k <= end; ++k) {
+    if (k == end || w[k].text == ",") {
+      items += names_a_part ? 1 : 0;
+      names_a_part = false;
+      continue;
+    }
+    const std::string& t = w[k].text;
+    if (one_of(t, {"and", "or", "anyorder", "not", "never", "no", "nor", "either", "neither", "except", "but",
+                   "same", "any", "free", "matter", "only", "if", "once", "when", "while", "unless", "between"}))
+      return false;
+    names_a_part = names_a_part || is_assembly_word(v, t);
+  }
+  return items >= 3;
+}
+
 /// "seal, lid, then all the fasteners": a list of parts said with commas before a "then" is
 /// the start of the chain, not one set (a comma with a part on each side, before the first
 /// "then" of a clause that says nothing else of order).
@@ -474,7 +494,11 @@ void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v) {
         if (is_assembly_word(v, w[k].text)) return true;
       return false;
     };
-    if (then < end && !other_order) {
+    // A bare list ("so blues, spacer, reds", "the order: plate, square pegs, spacer, ..."): three
+    // parts or more said with commas only, in a clause that says nothing else of order, freedom,
+    // choice or negation, is the sequence in that order.
+    const bool bare_list = then == end && !other_order && is_bare_list(w, begin, end, v);
+    if ((then < end && !other_order) || bare_list) {
       std::vector<std::size_t> commas;
       for (std::size_t k = begin; k < then; ++k)
         if (w[k].text == ",") commas.push_back(k);

@@ -457,6 +457,19 @@ TEST(Lists, ACommaListBeforeThenIsAChain) {
   EXPECT_EQ(c.predicates.size(), 1u);
 }
 
+// A bare list of three parts or more, commas only, is the sequence in that order; an "and",
+// a choice, a freedom or a negation keeps it something else.
+TEST(Lists, ABareCommaListOfThreeIsTheSequence) {
+  expect_reading("cranfield", "so blues, spacer, reds",
+                 {"before({square_peg1, square_peg2}, {spacer})", "before({spacer}, {round_peg1, round_peg2})"});
+  expect_reading("gearbox", "Housing, bearings, shaft.", {"before({housing}, {bearing1, bearing2})", "before({bearing1, bearing2}, {shaft})"});
+  expect_reading("wheel-hub", "the order: upright, bearing, hub",
+                 {"before({knuckle}, {bearing})", "before({bearing}, {hub})"});
+  EXPECT_TRUE(say("gearbox", "housing, bearings, shaft, in any order").predicates.empty());  // a freedom
+  EXPECT_FALSE(say("cranfield", "the shaft, the lever or the spacer").ok);
+  EXPECT_FALSE(say("cranfield", "shaft, lever").ok);  // two are no sequence said
+}
+
 // One subject, two relations (issue 26, item 15: the parser stopped at the end of the line):
 // "X after Y and (but) before Z" is X after Y and X before Z. A subject that could name a
 // different part when said twice ("one red peg") is not shared: the line stays refused.
