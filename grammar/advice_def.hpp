@@ -218,8 +218,11 @@ auto const mid = x3::matches[neg] >> omit[*kw("anyorder")];
 auto const precedence_def = (x3::matches[neg] >> lhs_list >> -lit(',') >> mid >> rel) > rhs_list;
 /// The anchor of a fronted clause ends at its comma: "After the shaft, (place) the lever".
 auto const anchor_list_def = ref % (kw("and") | kw("or"));
+/// "after X, Y first" is Y before every other part; "after X, Y first, then Z" only orders the
+/// parts it lists (a chain), as "Y first, then Z" does.
+auto const first_then = kw("first") >> &(-lit(',') >> -kw("and") >> then_word);
 auto const fronted_def = (((x3::matches[neg] >> rel > anchor_list) >> -lit(',') >> omit[*kw("anyorder")]) > lhs_list) >>
-                         x3::matches[kw("first")];
+                         x3::matches[!first_then >> kw("first")] >> omit[-kw("first")];
 
 auto const start_word = kw("start") | kw("begin") | kw("starting") | kw("beginning") | kw("starts") | kw("begins");
 auto const end_word = kw("end") | kw("finish") | kw("ending") | kw("finishing") | kw("ends") | kw("finishes");

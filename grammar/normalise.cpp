@@ -120,6 +120,13 @@ Expected<std::vector<Raw>> split(std::string_view s, bool& question_mark) {
       out.push_back({"and", cp.offset, cp.offset + 1, col, col + 1, true});
       continue;
     }
+    // A dash with a space on each side, after a word, parts clauses like a comma ("hub before
+    // disc - you know it"); one inside a word ("cam-lock") or a bullet's ("- the shaft") is a space.
+    const bool dash = c == '-' || c == 0x2013 || c == 0x2014;
+    if (dash && !out.empty() && i > 0 && is_space(cps[i - 1].value) && (i + 1 == cps.size() || is_space(cps[i + 1].value))) {
+      out.push_back({",", cp.offset, cp.offset + cp.length, col, col + 1, false});
+      continue;
+    }
     if (is_space(c) || c == '-' || c == '(' || c == ')' || c == '"' || c == '/' || c == '*' || c == 0x201C ||
         c == 0x201D || c == 0x2013 || c == 0x2014)
       continue;
@@ -1339,6 +1346,28 @@ class Canonicaliser {
     }
   }
 
+  /// "open the carton first", "after the box is opened": opening a part is placing it, as
+  /// "put" is ("open with" is "start with", a rewrite). Not in a clause about the order itself
+  /// ("the order of the nuts is open", "leave it open": a freedom).
+  void read_opening_as_placing() {
+    std::size_t begin = 0;
+    while (begin < out.size()) {
+      std::size_t end = begin;
+      while (end < out.size() && out[end].text != ";" && out[end].text != ",") ++end;
+      const bool about_the_order = std::any_of(out.begin() + static_cast<std::ptrdiff_t>(begin),
+                                               out.begin() + static_cast<std::ptrdiff_t>(end), [&](const Word& x) {
+                                                 return one_of(x.text, {"order", "sequence", "leave", "left", "free",
+                                                                        "question", "to", "anyorder"});
+                                               });
+      bool names_a_part = false;
+      for (std::size_t k = begin; k < end; ++k) names_a_part = names_a_part || is_assembly_word(v, out[k].text);
+      if (!about_the_order && names_a_part)
+        for (std::size_t k = begin; k < end; ++k)
+          if (out[k].text == "open" && !out[k].canonical) out[k].text = "place";
+      begin = end + 1;
+    }
+  }
+
   void drop_repeated_pronouns() {
     // A pronoun right after the part it repeats ("the shaft it goes before"), and a floating
     // quantifier ("the reds all have to", "those two both go") add nothing.
@@ -1588,6 +1617,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   c.drop_remarks();
   c.drop_reasons();
   c.read_onto_and_into();
+  c.read_opening_as_placing();
   c.drop_repeated_pronouns();
   c.read_same_goes_for();
   c.share_the_subject();

@@ -470,6 +470,26 @@ TEST(Lists, ABareCommaListOfThreeIsTheSequence) {
   EXPECT_FALSE(say("cranfield", "shaft, lever").ok);  // two are no sequence said
 }
 
+// Opening a part is placing it; "the order ... open" is no placing (and stays unread).
+TEST(Verbs, OpeningAPartIsPlacingIt) {
+  expect_reading("shipping-box", "box open 1st", {"before({carton}, {tray, speaker, divider, charger, cable, manual, card, sachet1, sachet2, tape, label})"});
+  expect_reading("control-board", "open the case first",
+                 {"before({enclosure}, {standoff1, standoff2, standoff3, standoff4, board, chip, heatsink, fan, cable, lid})"});
+  EXPECT_FALSE(say("shipping-box", "the order of the sachets is open").ok);
+}
+
+// "after X, Y first" puts Y before every other part; "after X, Y first, then Z" is a chain,
+// as "Y first, then Z" is.
+TEST(Lists, AFrontedFirstThenIsAChain) {
+  expect_reading("shipping-box", "after the carton, tray first then the speaker", {"before({carton}, {tray})", "before({tray}, {speaker})"});
+  expect_reading("control-board", "after the case, the standoffs first, then the board",
+                 {"before({enclosure}, {standoff1, standoff2, standoff3, standoff4})",
+                  "before({standoff1, standoff2, standoff3, standoff4}, {board})"});
+  expect_reading("cranfield", "once the bottom plate is down, the square pegs first",
+                 {"before({plate1}, {square_peg1, square_peg2})",
+                  "before({square_peg1, square_peg2}, {plate2, round_peg1, round_peg2, shaft, spacer, lever})"});
+}
+
 // One subject, two relations (issue 26, item 15: the parser stopped at the end of the line):
 // "X after Y and (but) before Z" is X after Y and X before Z. A subject that could name a
 // different part when said twice ("one red peg") is not shared: the line stays refused.
