@@ -744,6 +744,18 @@ class Canonicaliser {
     }
   }
 
+  /// "But the extras must go after the partition": a "but" that opens the line only joins it to
+  /// what was said before, and is listed as ignored. Not before what restricts ("but not the
+  /// lever", "but only after the shaft", "but except ...").
+  void drop_opening_but() {
+    if (w.size() < 3 || w[0].text != "but" || !w[1].word) return;
+    if (one_of(w[1].text, {"not", "no", "only", "except", "without", "if", "unless", "rather", "instead", "first",
+                           "last", "before", "after", "then"}))
+      return;
+    n.ignored.push_back(lexed.original.substr(w[0].begin, w[0].end - w[0].begin));
+    w.erase(w.begin());
+  }
+
   void drop_labels() {
     // "Constraint two: ...", "Final constraint: ...", "Rule 3: ...": a label, not advice.
     {
@@ -1591,6 +1603,7 @@ class Canonicaliser {
 Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::size_t last, const Vocabulary& v) {
   Canonicaliser c(lexed, first, last, v);
   c.read_list_marker();
+  c.drop_opening_but();
   c.join_split_names();
   c.mark_instance_adjectives();
   c.move_adjectives_after_the_part();

@@ -281,9 +281,14 @@ class Resolver {
         return m;
       }
       PartSet free = kind - bound_elsewhere(r.adjective, kind) - singled_;
-      // The part whose id has the adjective in it ("centre_block" for "the centre red block").
+      // The part whose id has the adjective in it ("centre_block" for "the centre red block");
+      // with several such ids ("the right block": right_block, middle_right), one of them, never
+      // a part whose id says otherwise.
       const PartSet named = with_word_in_id(r.adjective, free);
-      if (named.size() == 1) free = named;
+      if (!named.empty()) free = named;
+      // "the left blue ... the right one": "one" stands for the kind said (the blues), not for
+      // the part the adjective picked.
+      if (names_kind) antecedent_ = kind;
       if (!free.empty()) kind = free;
       if (names_kind) single_antecedent_ = kind | bound_elsewhere(r.adjective, kind);
       m.single = true;

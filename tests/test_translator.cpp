@@ -432,6 +432,17 @@ TEST(EnglishWords, AdjacencyIsRefusedWithTheReason) {
   }
 }
 
+// An instance adjective that several ids have ("right": right_block and middle_right) picks
+// one of those, never a part whose id says otherwise (it picked left_block); "the right one"
+// after "the left blue" is the right blue.
+TEST(EnglishWords, AnInstanceAdjectiveNeverPicksAPartItDoesNotName) {
+  expect_reading("pyramid", "the right block first", {"first(right_block)"});
+  expect_reading("pyramid", "the right one first", {"first(right_block)"});
+  expect_reading("pyramid", "the left blue before the right one", {"before(middle_left, middle_right)"});
+  expect_reading("bookshelf", "the left side panel before the right one", {"before(side_left, side_right)"});
+  EXPECT_FALSE(say("pyramid", "the right blue first").ok);  // the physics: a blue rests on two reds
+}
+
 TEST(EnglishWords, MeaningfulWordsThatCannotBeReadAreNotDropped) {
   const Said s = say("cranfield", "the spacer before the lever, alternately");
   EXPECT_FALSE(s.ok);
