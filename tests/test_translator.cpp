@@ -481,6 +481,17 @@ TEST(Lists, ABareCommaListOfThreeIsTheSequence) {
   EXPECT_FALSE(say("cranfield", "shaft, lever").ok);  // two are no sequence said
 }
 
+// A "but" that opens the line joins it to the one before, and is listed as ignored; "but not
+// X" restricts what was said and is not read without it.
+TEST(Lists, AnOpeningButIsListedAsIgnored) {
+  const Said s = say("shipping-box", "but the extras must go after the partition");
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_EQ(s.predicates, std::vector<std::string>{"before({divider}, {charger, cable})"});
+  EXPECT_EQ(s.ignored, std::vector<std::string>{"but"});
+  expect_reading("cranfield", "but keep the spacer after the shaft", {"before({shaft}, {spacer})"});
+  EXPECT_FALSE(say("cranfield", "but not the lever").ok);
+}
+
 // Opening a part is placing it; "the order ... open" is no placing (and stays unread).
 TEST(Verbs, OpeningAPartIsPlacingIt) {
   expect_reading("shipping-box", "box open 1st", {"before({carton}, {tray, speaker, divider, charger, cable, manual, card, sachet1, sachet2, tape, label})"});
