@@ -580,6 +580,54 @@ class Canonicaliser {
   }
 
   void read_list_marker() { heed::grammar::read_list_marker(w, lexed.original); }
+
+  /// ", in this order" after a list: "the bearing, the hub, the disc, in this order" and "then
+  /// processor, cooler, fan, in that order" are chains. In a clause that says nothing else of
+  /// order, the commas and "and"s between its parts become "then"; where it already has a "then",
+  /// the words only say it again. A clause with another order word keeps them (the grammar
+  /// reads "X and Y in that order" itself).
+  void read_in_that_order() {
+    for (std::size_t at = 0; at + 2 < out.size(); ++at) {
+      if (out[at].text != "in" || out[at + 1].text != "that" || out[at + 2].text != "order") continue;
+      std::size_t begin = at;
+      while (begin > 0 && out[begin - 1].text != ";") --begin;
+      bool then = false, other = false;
+      for (std::size_t k = begin; k < at; ++k) {
+        then = then || (out[k].text == "then" && k > begin);
+        other = other || (orders(out[k].text) && out[k].text != "then");
+      }
+      std::size_t end = at + 3;
+      bool parts_follow = false;  // "in this order: board, CPU, fan" names the list after it
+      for (std::size_t k = end; k < out.size() && out[k].text != ";"; ++k)
+        parts_follow = parts_follow || is_assembly_word(v, out[k].text);
+      if (other || parts_follow) continue;
+      if (at > begin && out[at - 1].text == ",") --at;
+      out.erase(out.begin() + static_cast<std::ptrdiff_t>(at), out.begin() + static_cast<std::ptrdiff_t>(end));
+      if (!then) chain_joined_parts(begin, at);
+      --at;
+    }
+  }
+
+  /// The "," and "and" in out[begin, end) that have a part on each side become "then".
+  void chain_joined_parts(std::size_t begin, std::size_t end) {
+    auto names_a_part = [&](std::size_t b, std::size_t e) {
+      for (std::size_t k = b; k < e; ++k)
+        if (is_assembly_word(v, out[k].text)) return true;
+      return false;
+    };
+    std::size_t from = begin;
+    for (std::size_t k = begin; k < end; ++k) {
+      if (out[k].text != "," && out[k].text != "and") continue;
+      std::size_t next = k + 1;
+      while (next < end && out[next].text != "," && out[next].text != "and") ++next;
+      if (names_a_part(from, k) && names_a_part(k + 1, next)) {
+        out[k].text = "then";
+        out[k].word = true;
+        out[k].canonical = true;
+      }
+      from = k + 1;
+    }
+  }
   void chain_lists() { chain_comma_lists(out, v); }
 
   void mark_instance_adjectives() {
@@ -1616,6 +1664,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   c.read_purpose();
   c.rewrite_phrases();
   c.tidy_commas();
+  c.read_in_that_order();
   c.chain_lists();
   c.read_negated_indefinites();
   c.move_fronted_part();

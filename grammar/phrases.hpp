@@ -141,6 +141,8 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     // prohibitions: "it is forbidden to put the disc on before the hub" is "never ..."
     {"it is forbidden to", "never"}, {"forbidden to", "never"}, {"it is not allowed to", "never"},
     {"not allowed to", "never"}, {"it is not permitted to", "never"}, {"not permitted to", "never"},
+    {"not allowed", "never"}, {"not permitted", "never"}, {"nothing else is allowed to", "not every other part"},
+    {"nothing is allowed to", "not every other part"}, {"nothing else is permitted to", "not every other part"},
     {"it is prohibited to", "never"}, {"is forbidden", "never"}, {"1st", "first"},
     // relations
     {"in front of", "before"}, {"prior to", "before"}, {"ahead of", "before"}, {"earlier than", "before"},

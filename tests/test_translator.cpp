@@ -492,6 +492,25 @@ TEST(Lists, AnOpeningButIsListedAsIgnored) {
   EXPECT_FALSE(say("cranfield", "but not the lever").ok);
 }
 
+// ", in that order" after a list makes it a chain, with commas or "and"; after a chain it says
+// it again. Before the list ("in this order: board, chip, fan") the list is read as before.
+TEST(Lists, InThatOrderAfterAListIsAChain) {
+  expect_reading("shipping-box", "The foam, the speaker and the divider go in as usual, in that order.",
+                 {"before({tray}, {speaker})", "before({speaker}, {divider})"});
+  expect_reading("control-board", "the chip, the heatsink, the fan, in this order",
+                 {"before({chip}, {heatsink})", "before({heatsink}, {fan})"});
+  expect_reading("wheel-hub", "the bearing then the hub, in that order", {"before({bearing}, {hub})"});
+  expect_reading("control-board", "in this order: board, chip, fan", {"before({board}, {chip})", "before({chip}, {fan})"});
+}
+
+// Class 2: "not allowed" and "nothing else is allowed to" are prohibitions.
+TEST(Edges, NotAllowedAndNothingElseIsAllowed) {
+  expect_reading("wheel-hub", "Pads: not allowed before the disc.", {"before({disc}, {pad1, pad2})"});
+  expect_reading("gearbox", "the cover: not permitted before the gears", {"before({gear_large, gear_small}, {cover})"});
+  expect_reading("gearbox", "nothing else is allowed to go before the housing",
+                 {"before({housing}, {bearing1, bearing2, shaft, gear_large, gear_small, gasket, cover, bolt1, bolt2, bolt3, bolt4, oil_plug})"});
+}
+
 // Opening a part is placing it; "the order ... open" is no placing (and stays unread).
 TEST(Verbs, OpeningAPartIsPlacingIt) {
   expect_reading("shipping-box", "box open 1st", {"before({carton}, {tray, speaker, divider, charger, cable, manual, card, sachet1, sachet2, tape, label})"});
