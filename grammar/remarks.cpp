@@ -77,7 +77,47 @@ bool is_remark(const Lexed& lexed, std::size_t from, const Normalised& n, const 
   return said > 0 && !lone_no;
 }
 
+/// Words [from, end) of `lexed` say only that the advice before them is a wish: "This is not a
+/// hard requirement", "but it is not essential", "but this is only a preference and not a
+/// strict rule". Every word is one of a remark about firmness, and the remark negates firmness
+/// or calls the advice only a preference.
+bool softens(const Lexed& lexed, std::size_t from) {
+  const auto& w = lexed.words;
+  bool negated = false, firm = false, only = false, wish = false, said = false;
+  for (std::size_t i = from; i < w.size(); ++i) {
+    if (!w[i].word) continue;
+    const std::string& t = w[i].text;
+    said = true;
+    if (one_of(t, {"not", "no", "never"})) negated = true;
+    else if (one_of(t, {"only", "just", "merely", "simply"})) only = true;
+    else if (one_of(t, {"preference", "wish", "suggestion", "nicety"})) wish = true;
+    // "not important", "no big deal", "not critical" could say the order is free as well:
+    // those are no softening
+    else if (says_how_firm(t) && !one_of(t, {"preference", "optional", "flexible", "negotiable", "important",
+                                             "big", "deal", "critical", "crucial", "vital"}))
+      firm = true;
+    else if (!one_of(t, {"but", "though", "however", "although", "this", "it", "that", "thats", "is", "be", "are",
+                         "a", "an", "the", "and", "really", "very", "so", "at", "all", "of", "course", "mind",
+                         "you", "please", "remember", "note", "to", "my", "personal", "particular"}))
+      return false;
+  }
+  return said && ((negated && firm) || (only && wish) || (wish && !negated && !firm));
+}
+
 }  // namespace
+
+std::vector<std::size_t> softening_boundaries(const Normalised& n, const Lexed& lexed) {
+  std::vector<std::size_t> out;
+  if (n.source.empty()) return out;
+  for (std::size_t at = n.text.size(); at-- > 1;) {
+    const char c = n.text[at];
+    if ((c != ',' && c != ';') || n.text[at - 1] != ' ') continue;
+    std::size_t from = 0;
+    while (from < lexed.words.size() && lexed.words[from].begin <= n.source[at]) ++from;
+    if (softens(lexed, from)) out.push_back(at);
+  }
+  return out;
+}
 
 std::vector<std::size_t> remark_boundaries(const Normalised& n, const Lexed& lexed, const Vocabulary& v) {
   std::vector<std::size_t> out;

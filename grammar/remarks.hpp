@@ -17,6 +17,11 @@ namespace heed::grammar {
 /// was made from.
 std::vector<std::size_t> remark_boundaries(const Normalised& sentence, const Lexed& lexed, const Vocabulary& vocabulary);
 
+/// The offsets in `sentence.text` of the ',' and ';' after which the rest only says that the
+/// advice before it is a wish ("This is not a hard requirement", "but it is not essential",
+/// "but this is only a preference and not a strict rule"), latest first.
+std::vector<std::size_t> softening_boundaries(const Normalised& sentence, const Lexed& lexed);
+
 /// The sentence up to the separator at `at` (an offset remark_boundaries() or
 /// sentence_boundaries() gave).
 Normalised before_separator(const Normalised& sentence, std::size_t at);

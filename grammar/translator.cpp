@@ -548,6 +548,27 @@ struct SecondReadings {
     return std::nullopt;
   }
 
+  /// Advice, then a remark that it is only a wish ("... before the upper shelf. This is not a
+  /// hard requirement"): soft advice, with the remark as what made it soft.
+  std::optional<Translation> before_a_softening(const grammar::Normalised& n) const {
+    for (const std::size_t at : grammar::softening_boundaries(n, lx)) {
+      grammar::Normalised advice = grammar::before_separator(n, at);
+      // Only the advice of one sentence: "X. I would prefer Y, but this is only a preference"
+      // softens Y alone, which these words cannot tell apart.
+      if (advice.text.find(';') != std::string::npos) return std::nullopt;
+      const grammar::Normalised remark = grammar::after_separator(n, at);
+      advice.soft = true;
+      advice.soft_words.push_back(remark.original_slice(0, remark.text.size()));
+      Translation r = read_parsed(said, v, lx, advice, kb, ctx);
+      if (!r.ok && r.readings_to_pick.empty()) continue;
+      // The remark's own words were what made the advice soft, not words ignored.
+      const std::string& why = advice.soft_words.back();
+      std::erase_if(r.ignored, [&](const std::string& x) { return why.find(x) != std::string::npos; });
+      return r;
+    }
+    return std::nullopt;
+  }
+
   /// A remark after the advice ("..., this is important", "... thats gonna wreck it"): the
   /// advice before it, with the remark listed as ignored.
   std::optional<Translation> before_a_remark(const grammar::Normalised& n) const {
@@ -595,6 +616,7 @@ Translation translate_advice(const grammar::Vocabulary& v, const grammar::Lexed&
   const SecondReadings second{v, lx, kb, ctx, t, says_more_than_a_freedom(lx, first, last)};
   if (auto r = second.as_a_freedom(*norm)) return *r;
   if (auto r = second.before_a_freedom(*norm)) return *r;
+  if (auto r = second.before_a_softening(*norm)) return *r;
   if (auto r = second.before_a_remark(*norm)) return *r;
   return read;
 }

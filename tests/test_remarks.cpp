@@ -1,4 +1,4 @@
-// remark_boundaries(), before_separator() and after_separator() (grammar/remarks.cpp): a remark after the advice.
+// remark_boundaries(), softening_boundaries(), before_separator() and after_separator() (grammar/remarks.cpp): a remark after the advice.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -31,6 +31,29 @@ TEST(Remarks, ARemarkAfterTheAdviceIsCutOff) {
             (Strings{"the wheel never before the brake caliper"}));
   EXPECT_EQ(cuts("gearbox", "Never put the seal in before both gears are on. Last week somebody did that and it leaked."),
             (Strings{"never the seal before both gears"}));
+}
+
+/// The sentence before each softening boundary, latest first.
+std::vector<std::string> softened(const std::string& assembly, const std::string& sentence) {
+  const Assembly a = test::builtin(assembly);
+  const Vocabulary v = make_vocabulary(a);
+  auto lx = lex(sentence, v);
+  if (!lx) return {"error: " + lx.error().message};
+  auto n = canonicalise(*lx, 0, lx->words.size(), v);
+  if (!n) return {"error: " + n.error().message};
+  std::vector<std::string> out;
+  for (const std::size_t at : softening_boundaries(*n, *lx)) out.push_back(before_separator(*n, at).text);
+  return out;
+}
+
+TEST(Remarks, ARemarkThatTheAdviceIsOnlyAWishSoftensIt) {
+  EXPECT_EQ(softened("bookshelf", "the lower shelf before the upper shelf. This is not a hard requirement."),
+            (Strings{"the ^lower shelf before the ^upper shelf"}));
+  EXPECT_EQ(softened("gearbox", "the seal before the cover, but this is only a preference and not a strict rule"),
+            (Strings{"the seal before the cover"}));
+  // Firmness said, or a remark about something else: nothing softens.
+  EXPECT_EQ(softened("gearbox", "the seal before the cover, this is important"), Strings{});
+  EXPECT_EQ(softened("gearbox", "the seal before the cover, it is not the bolts"), Strings{});
 }
 
 TEST(Remarks, TheRemarkIsWhatFollowsTheSeparator) {

@@ -511,6 +511,20 @@ TEST(Edges, NotAllowedAndNothingElseIsAllowed) {
                  {"before({housing}, {bearing1, bearing2, shaft, gear_large, gear_small, gasket, cover, bolt1, bolt2, bolt3, bolt4, oil_plug})"});
 }
 
+// A sentence after the advice that says it is only a wish makes it soft; after two sentences
+// of advice it cannot say which, and nothing is read.
+TEST(Remarks, AnAdviceCalledOnlyAWishIsSoft) {
+  const Said s = say("bookshelf", "the lower shelf before the upper shelf. This is not a hard requirement.");
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_TRUE(s.soft);
+  EXPECT_EQ(s.predicates, std::vector<std::string>{"before(shelf1, shelf2)"});
+  EXPECT_TRUE(s.ignored.empty());
+  const Said g = say("gearbox", "the seal before the cover, but it is not essential");
+  ASSERT_TRUE(g.ok) << g.error;
+  EXPECT_TRUE(g.soft);
+  EXPECT_FALSE(say("shipping-box", "The manual after the speaker. I would prefer the manual before the card, but this is only a preference.").soft);
+}
+
 // Opening a part is placing it; "the order ... open" is no placing (and stays unread).
 TEST(Verbs, OpeningAPartIsPlacingIt) {
   expect_reading("shipping-box", "box open 1st", {"before({carton}, {tray, speaker, divider, charger, cable, manual, card, sachet1, sachet2, tape, label})"});
