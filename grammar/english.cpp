@@ -88,7 +88,9 @@ std::uint8_t classify(std::string_view word) {
     if (flags & pos) continue;
     for (const auto& b : bases(word, pos)) {
       const std::uint8_t f = flags_of(b);
-      flags = static_cast<std::uint8_t>(flags | (f & (pos | inherited)));
+      // A noun's plural names a thing as its singular does ("packets").
+      const std::uint8_t thing = pos == kNoun ? kThing : 0;
+      flags = static_cast<std::uint8_t>(flags | (f & (pos | inherited | thing)));
     }
   }
   return flags;

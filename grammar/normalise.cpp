@@ -535,7 +535,8 @@ EnglishRole english_role(const std::vector<Word>& out, std::size_t at, const Voc
   const Word& x = out[at];
   if (contains(kNeverSkipped, x.text)) return EnglishRole::ChangesTheMeaning;
   if (x.english & english::kColour) return EnglishRole::MaybeAPart;
-  if (!(x.english & english::kNoun)) return EnglishRole::Skipped;
+  // A noun that names no thing ("the customer", "the foreman", "in other words") is no part.
+  if (!(x.english & english::kNoun) || !(x.english & english::kThing)) return EnglishRole::Skipped;
   // A noun inside a reference: after a determiner, a number, a colour or an adjective.
   // Back over other English words of the same phrase ("the flux capacitor").
   std::size_t prev = at;

@@ -97,6 +97,9 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"i like", "@soft"}, {"i would like it if", "@soft"}, {"a wish", "@soft"}, {"my wish", "@soft"},
     // emphasis and request frames: no ordering meaning
     {"that is a must", ""}, {"that one is a must", ""}, {"this one is a must", ""}, {"is a must", ""}, {"a must", ""},
+    // when the advice holds, not what it orders: "the lead before the adapter this time"
+    {"this time", ""}, {"this week", ""}, {"this morning", ""}, {"this afternoon", ""}, {"this shift", ""},
+    {"this batch", ""}, {"this round", ""}, {"every time", ""}, {"each time", ""}, {"for now", ""},
     {"no exceptions", ""}, {"that is not negotiable", ""}, {"not negotiable", ""}, {"of course", ""},
     {"for sure", ""}, {"at all", ""}, {"would you mind", ""}, {"would you be so kind as to", ""},
     {"would you be so kind", ""}, {"could you please", ""}, {"could you", ""}, {"can you please", ""},

@@ -507,6 +507,12 @@ bool says_more_than_a_freedom(const grammar::Lexed& lx, std::size_t first, std::
 
 /// The readings tried, in this order, when the grammar refused a whole line (docs/grammar.md,
 /// "Pipeline", stage 6). Each returns nothing when it does not apply.
+/// Drops from what `t` lists as ignored the words that are part of `remark` (which is listed,
+/// or said, as a whole).
+void forget_ignored_within(Translation& t, const std::string& remark) {
+  std::erase_if(t.ignored, [&](const std::string& x) { return remark.find(x) != std::string::npos; });
+}
+
 struct SecondReadings {
   const grammar::Vocabulary& v;
   const grammar::Lexed& lx;
@@ -562,8 +568,7 @@ struct SecondReadings {
       Translation r = read_parsed(said, v, lx, advice, kb, ctx);
       if (!r.ok && r.readings_to_pick.empty()) continue;
       // The remark's own words were what made the advice soft, not words ignored.
-      const std::string& why = advice.soft_words.back();
-      std::erase_if(r.ignored, [&](const std::string& x) { return why.find(x) != std::string::npos; });
+      forget_ignored_within(r, advice.soft_words.back());
       return r;
     }
     return std::nullopt;
@@ -576,7 +581,9 @@ struct SecondReadings {
       Translation r = read_parsed(said, v, lx, grammar::before_separator(n, at), kb, ctx);
       if (r.ok || !r.readings_to_pick.empty()) {
         const grammar::Normalised remark = grammar::after_separator(n, at);
-        r.ignored.push_back(remark.original_slice(0, remark.text.size()));
+        const std::string said_aside = remark.original_slice(0, remark.text.size());
+        forget_ignored_within(r, said_aside);  // listed once, as the whole remark
+        r.ignored.push_back(said_aside);
         return r;
       }
     }

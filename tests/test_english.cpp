@@ -45,6 +45,15 @@ TEST(English, UndoesInflectionsAsMorphyDoes) {
   EXPECT_TRUE(classify("thicker") & kAdjective);
 }
 
+TEST(English, TellsNounsThatNameThingsFromOthers) {
+  EXPECT_TRUE(classify("washer") & kThing);
+  EXPECT_TRUE(classify("spring") & kThing);
+  EXPECT_TRUE(classify("packets") & kThing);  // through its singular
+  EXPECT_FALSE(classify("customer") & kThing);  // noun.person only
+  EXPECT_FALSE(classify("concern") & kThing);
+  EXPECT_TRUE(classify("customer") & kNoun);
+}
+
 TEST(English, TellsCommonWordsFromRareOnes) {
   EXPECT_TRUE(classify("spring") & kCommon);
   EXPECT_FALSE(classify("mater") & kCommon);  // rare: may still be a typo of "matter"

@@ -525,6 +525,20 @@ TEST(Remarks, AnAdviceCalledOnlyAWishIsSoft) {
   EXPECT_FALSE(say("shipping-box", "The manual after the speaker. I would prefer the manual before the card, but this is only a preference.").soft);
 }
 
+// Class 1: a noun that names no thing (WordNet: a person, a feeling, an act, ...) is no part
+// and is skipped; one that could be a thing the assembly lacks is still refused. A time said
+// with "this" ("this time") is when the advice holds.
+TEST(EnglishWords, ANounThatNamesNoThingIsSkipped) {
+  const Said g = say("gearbox", "the seal before the cover, the foreman wants it that way");
+  ASSERT_TRUE(g.ok) << g.error;
+  EXPECT_EQ(g.ignored, std::vector<std::string>{"the foreman wants it that way"});
+  expect_reading("shipping-box", "the lead before the adapter this time, the customer wants it that way", {"before({cable}, {charger})"});
+  expect_reading("gearbox", "the seal before the cover this time", {"before({gasket}, {cover})"});
+  const Said s = say("gearbox", "the spring before the cover");
+  EXPECT_FALSE(s.ok);
+  EXPECT_NE(s.error.find("unknown word 'spring'"), std::string::npos) << s.error;
+}
+
 // Opening a part is placing it; "the order ... open" is no placing (and stays unread).
 TEST(Verbs, OpeningAPartIsPlacingIt) {
   expect_reading("shipping-box", "box open 1st", {"before({carton}, {tray, speaker, divider, charger, cable, manual, card, sachet1, sachet2, tape, label})"});

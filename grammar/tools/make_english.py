@@ -5,7 +5,8 @@ Usage: make_english.py WORDNET_DIR HUNSPELL_DIC OUTPUT.cpp
 
 From WordNet (Debian's wordnet-base): every one-word lemma with its parts of speech, whether it
 is common (tagged at least once in WordNet's sense-tagged corpus), whether it names a colour
-(a hyponym of WordNet's first sense of "color"), and the irregular forms of the four *.exc
+(a hyponym of WordNet's first sense of "color"), whether a noun can name a thing (a sense in
+the lexicographer files of artifacts, objects, substances and the like, THING_FILES), and the irregular forms of the four *.exc
 lists. From Hunspell's en_US dictionary (hunspell-en-us): the lower-case words WordNet lacks
 (function words, interjections, slang such as "hey", "gonna", "whatever"), as known English
 words without a part of speech. The output is sorted string blobs with offset arrays, looked up by
@@ -13,7 +14,12 @@ binary search: nothing is read or built when Heed starts.
 """
 import os, re, sys
 
-NOUN, VERB, ADJ, ADV, COLOUR, COMMON, OTHER = 1, 2, 4, 8, 16, 32, 64
+NOUN, VERB, ADJ, ADV, COLOUR, COMMON, OTHER, THING = 1, 2, 4, 8, 16, 32, 64, 128
+# WordNet's lexicographer files of nouns that name something one could hold, fit or pack: an
+# artifact (06), an animal (05), a body part (08), food (13), a natural object (17), a plant
+# (20), a possession such as a coin (21), a shape (25), a substance (27). A noun with no sense
+# in these ("customer": noun.person, "concern", "words") can be no part of an assembly.
+THING_FILES = {"05", "06", "08", "13", "17", "20", "21", "25", "27"}
 POS = {"noun": NOUN, "verb": VERB, "adj": ADJ, "adv": ADV}
 WORD = re.compile(r"^[a-z][a-z'-]*[a-z]$|^[a-z]$")
 
@@ -56,6 +62,18 @@ def colour_words(wn, offsets_of):
         out |= {w.lower() for w in words if WORD.match(w.lower())}
         todo += below
     return out
+
+
+def thing_nouns(wn, offsets_of):
+    """Noun lemmas with at least one sense in THING_FILES."""
+    lexfile = {}
+    with open(os.path.join(wn, "data.noun"), encoding="latin-1") as fh:
+        for line in fh:
+            if not line.startswith(" "):
+                f = line.split(" ", 2)
+                lexfile[f[0]] = f[1]
+    return {lemma for (pos, lemma), offs in offsets_of.items()
+            if pos == "noun" and any(lexfile.get(o) in THING_FILES for o in offs)}
 
 
 def exceptions(wn):
@@ -115,6 +133,9 @@ def main():
     for w in colour_words(wn, offsets_of):
         if w in flags:
             flags[w] |= COLOUR
+    for w in thing_nouns(wn, offsets_of):
+        if w in flags:
+            flags[w] |= THING
     for w in hunspell_words(dic):
         if w not in flags:
             flags[w] = OTHER | COMMON
