@@ -463,7 +463,10 @@ void read_list_marker(std::vector<Word>& w, const std::string& original) {
 }
 
 /// Words [begin, end) are parts said with commas only: three comma-separated pieces or more
-/// that each name a part, and no word that joins, frees, offers a choice, negates or excepts.
+/// that each name a part, with nothing else but the words of a reference, a particle of placing
+/// ("dowels in, base on") or a lead-in ("so", "the order:"). A verb ("we need the bolts, the
+/// seal, the cover") or a word that joins, frees, offers a choice, negates or excepts makes it
+/// no sequence.
 bool is_bare_list(const std::vector<Word>& w, std::size_t begin, std::size_t end, const Vocabulary& v) {
   std::size_t items = 0;  // pieces between commas that name a part
   bool names_a_part = false;
@@ -474,25 +477,44 @@ bool is_bare_list(const std::vector<Word>& w, std::size_t begin, std::size_t end
       continue;
     }
     const std::string& t = w[k].text;
-    if (one_of(t, {"and", "or", "anyorder", "not", "never", "no", "nor", "either", "neither", "except", "but",
-                   "same", "any", "free", "matter", "only", "if", "once", "when", "while", "unless", "between"}))
-      return false;
-    names_a_part = names_a_part || is_assembly_word(v, t);
+    if (is_assembly_word(v, t) || is_digits(t) || w[k].adjective) {
+      names_a_part = names_a_part || is_assembly_word(v, t);
+      continue;
+    }
+    const bool reference_word = one_of(t, {"the", "a", "an", "both", "all", "each", "every", "one", "two", "three",
+                                           "four", "five", "six", "seven", "eight", "of", "them", "ones"});
+    const bool placing = one_of(t, {"in", "on", "down", "up", "flat", "place", "open"});
+    const bool lead_in = one_of(t, {"so", "ok", "okay", "right", "well", "order", "sequence", "plan", "is", "be",
+                                    "go", "with", "let", "us", "usual", "normal", "as"});
+    const bool adjective = (w[k].english & english::kAdjective) && !(w[k].english & english::kNoun);
+    if (!reference_word && !placing && !lead_in && !adjective) return false;
   }
   return items >= 3;
 }
 
-/// "seal, lid, then all the fasteners": a list of parts said with commas before a "then" is
-/// the start of the chain, not one set (a comma with a part on each side, before the first
-/// "then" of a clause that says nothing else of order).
-void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v) {
+/// "disc, pads, caliper, after the hub": a bare list with a relation after its last comma could
+/// be one set after the hub or the sequence, after the hub. The offset of that relation's word
+/// in words [begin, end) (one clause), or `end`.
+std::size_t list_with_a_trailing_relation(const std::vector<Word>& w, std::size_t begin, std::size_t end,
+                                          const Vocabulary& v) {
+  std::size_t last_comma = end;
+  for (std::size_t k = begin; k < end; ++k)
+    if (w[k].text == ",") last_comma = k;
+  if (last_comma == end || last_comma + 1 >= end) return end;
+  const std::string& rel = w[last_comma + 1].text;
+  if (rel != "after" && rel != "before") return end;
+  return is_bare_list(w, begin, last_comma, v) ? last_comma + 1 : end;
+}
+
+void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v, const std::string& original) {
   std::size_t begin = 0;
   while (begin < w.size()) {
     std::size_t end = begin;
     while (end < w.size() && w[end].text != ";") ++end;
+    const std::size_t list_begin = begin;
     std::size_t then = end;
     bool other_order = false;
-    for (std::size_t k = begin; k < end; ++k) {
+    for (std::size_t k = list_begin; k < end; ++k) {
       if (w[k].text == "then" && then == end) then = k;
       else if (orders(w[k].text)) other_order = true;
     }
@@ -504,12 +526,18 @@ void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v) {
     // A bare list ("so blues, spacer, reds", "the order: plate, square pegs, spacer, ..."): three
     // parts or more said with commas only, in a clause that says nothing else of order, freedom,
     // choice or negation, is the sequence in that order.
-    const bool bare_list = then == end && !other_order && is_bare_list(w, begin, end, v);
+    // A heading before a colon ("Brakes: disc, pads, caliper") names the list; it is no item.
+    std::size_t items_begin = list_begin;
+    for (std::size_t k = list_begin; k < end; ++k)
+      if (w[k].text == "," && w[k].begin < original.size() && original[w[k].begin] == ':') items_begin = k + 1;
+    const bool bare_list = then == end && !other_order && is_bare_list(w, items_begin, end, v) &&
+                           (items_begin == list_begin || !is_bare_list(w, list_begin, items_begin, v));
     if ((then < end && !other_order) || bare_list) {
+      const std::size_t first = bare_list ? items_begin : list_begin;
       std::vector<std::size_t> commas;
-      for (std::size_t k = begin; k < then; ++k)
+      for (std::size_t k = first; k < then; ++k)
         if (w[k].text == ",") commas.push_back(k);
-      std::size_t from = begin;
+      std::size_t from = first;
       for (std::size_t c = 0; c < commas.size(); ++c) {
         const std::size_t to = c + 1 < commas.size() ? commas[c + 1] : then;
         if (has_part(from, commas[c]) && has_part(commas[c] + 1, to)) {
@@ -584,19 +612,15 @@ class Canonicaliser {
 
   /// ", in this order" after a list: "the bearing, the hub, the disc, in this order" and "then
   /// processor, cooler, fan, in that order" are chains. In a clause that says nothing else of
-  /// order, the commas and "and"s between its parts become "then"; where it already has a "then",
-  /// the words only say it again. A clause with another order word keeps them (the grammar
-  /// reads "X and Y in that order" itself).
+  /// order, the commas and "and"s between its parts become "then". A clause with another order
+  /// word keeps the words (the grammar reads "X and Y in that order" itself).
   void read_in_that_order() {
     for (std::size_t at = 0; at + 2 < out.size(); ++at) {
       if (out[at].text != "in" || out[at + 1].text != "that" || out[at + 2].text != "order") continue;
       std::size_t begin = at;
       while (begin > 0 && out[begin - 1].text != ";") --begin;
-      bool then = false, other = false;
-      for (std::size_t k = begin; k < at; ++k) {
-        then = then || (out[k].text == "then" && k > begin);
-        other = other || (orders(out[k].text) && out[k].text != "then");
-      }
+      bool other = false;
+      for (std::size_t k = begin; k < at; ++k) other = other || (orders(out[k].text) && out[k].text != "then");
       std::size_t end = at + 3;
       bool parts_follow = false;  // "in this order: board, CPU, fan" names the list after it
       for (std::size_t k = end; k < out.size() && out[k].text != ";"; ++k)
@@ -604,7 +628,8 @@ class Canonicaliser {
       if (other || parts_follow) continue;
       if (at > begin && out[at - 1].text == ",") --at;
       out.erase(out.begin() + static_cast<std::ptrdiff_t>(at), out.begin() + static_cast<std::ptrdiff_t>(end));
-      if (!then) chain_joined_parts(begin, at);
+      // "the seal, then the lid and the bolts, in that order": the lid before the bolts too
+      chain_joined_parts(begin, at);
       --at;
     }
   }
@@ -619,6 +644,7 @@ class Canonicaliser {
     std::size_t from = begin;
     for (std::size_t k = begin; k < end; ++k) {
       if (out[k].text != "," && out[k].text != "and") continue;
+      if (k + 1 < end && (out[k + 1].text == "then" || out[k + 1].text == "and")) continue;  // ", then", ", and then"
       std::size_t next = k + 1;
       while (next < end && out[next].text != "," && out[next].text != "and") ++next;
       if (names_a_part(from, k) && names_a_part(k + 1, next)) {
@@ -629,7 +655,22 @@ class Canonicaliser {
       from = k + 1;
     }
   }
-  void chain_lists() { chain_comma_lists(out, v); }
+  void chain_lists() {
+    // A list then a relation: a set or a sequence? Refused with both readings.
+    for (std::size_t begin = 0; begin < out.size();) {
+      std::size_t end = begin;
+      while (end < out.size() && out[end].text != ";") ++end;
+      const std::size_t rel = list_with_a_trailing_relation(out, begin, end, v);
+      if (rel < end && rel >= begin + 2) {
+        const std::size_t from = out[begin].begin, to = out[rel - 2].end;
+        n.unread.emplace_back(out[rel], fmt::format("'{}': one set or a sequence? Say 'and' between the parts for one "
+                                                    "set, or 'then' for a sequence",
+                                                    lexed.original.substr(from, to - from)));
+      }
+      begin = end + 1;
+    }
+    chain_comma_lists(out, v, lexed.original);
+  }
 
   void mark_instance_adjectives() {
     // Instance adjectives: "the top plate", "the second faceplate", "the left red block".
@@ -1049,8 +1090,13 @@ class Canonicaliser {
         out[k + 1].text = "";
         std::erase_if(out, [](const Word& x) { return x.text.empty(); });
       }
+      // A freedom about the fronted parts themselves ("either one first is fine"), not about a
+      // part named after the comma ("once the disc is on, the pads whenever you like": after
+      // the disc).
       const bool free = std::any_of(out.begin(), out.end(), [](const Word& x) { return x.text == "anyorder"; });
-      if (free && out[0].text == "after" && out[0].canonical && c < out.size()) out.erase(out.begin());
+      bool names_another = false;
+      for (std::size_t j = c; j < out.size(); ++j) names_another = names_another || is_assembly_word(v, out[j].text);
+      if (free && !names_another && out[0].text == "after" && out[0].canonical && c < out.size()) out.erase(out.begin());
     }
   }
 
@@ -1178,6 +1224,47 @@ class Canonicaliser {
       b = e + 1;
     }
     std::erase_if(out, [](const Word& x) { return x.text.empty(); });
+  }
+
+  /// The length of a condition marker at w[at] ("as long as", "so long as", "long as",
+  /// "provided (that)", "providing", "the moment"), 0 if none.
+  std::size_t condition_marker(std::size_t at) const {
+    auto is = [&](std::size_t k, std::string_view t) { return at + k < w.size() && w[at + k].text == t; };
+    if ((is(0, "as") || is(0, "so")) && is(1, "long") && is(2, "as")) return 3;
+    if (is(0, "long") && is(1, "as") && (at == 0 || w[at - 1].text == "," || w[at - 1].text == ";")) return 2;
+    if (is(0, "provided") || is(0, "providing")) return is(1, "that") ? 2 : 1;
+    if (is(0, "the") && (is(1, "moment") || is(1, "minute") || is(1, "instant")) && at + 2 < w.size() &&
+        w[at + 2].word && !is(2, "of"))
+      return 2;
+    return 0;
+  }
+
+  /// Conditions: "the fan whenever, as long as it is after the heatsink" and "as long as all
+  /// five nuts are on before the cap, I don't mind what order they go in": a condition that
+  /// orders is the advice, said beside a freedom; "doesn't matter where the spacer lands as long
+  /// as both blue ones are in" and "the disc, the moment the hub's on": a condition that only
+  /// says a part is in is "once".
+  void read_conditions() {
+    for (std::size_t at = 0; at < w.size(); ++at) {
+      const std::size_t len = condition_marker(at);
+      if (len == 0) continue;
+      const bool fronted = at == 0 || w[at - 1].text == ";";
+      std::size_t end = at + len;  // the condition: to the comma of a fronted one, else to the sentence's end
+      while (end < w.size() && w[end].text != ";" && !(fronted && w[end].text == ",")) ++end;
+      bool orders_itself = false;
+      for (std::size_t k = at + len; k < end; ++k) orders_itself = orders_itself || orders(w[k].text);
+      // "as long as the board's already there": whether that is "once" or a remark depends on
+      // more than these words; left as said.
+      if (!orders_itself && w[at].text != "the") continue;
+      Word marker = w[at];
+      marker.text = "once";  // as the worker might have said it
+      w.erase(w.begin() + static_cast<std::ptrdiff_t>(at), w.begin() + static_cast<std::ptrdiff_t>(at + len));
+      // An ordering condition is the advice: said after the freedom, it follows it as its
+      // relation ("the fan whenever after the heatsink"); said in front, it is a sentence of its
+      // own before the freedom.
+      if (!orders_itself) w.insert(w.begin() + static_cast<std::ptrdiff_t>(at), marker);
+      else if (fronted && end - len < w.size()) w[end - len].text = ";";
+    }
   }
 
   void read_until_and_wait() {
@@ -1423,8 +1510,12 @@ class Canonicaliser {
       bool names_a_part = false;
       for (std::size_t k = begin; k < end; ++k) names_a_part = names_a_part || is_assembly_word(v, out[k].text);
       if (!about_the_order && names_a_part)
-        for (std::size_t k = begin; k < end; ++k)
-          if (out[k].text == "open" && !out[k].canonical) out[k].text = "place";
+        for (std::size_t k = begin; k < end; ++k) {
+          // A verb, not an adjective before a noun ("the open end of the pipe")
+          const bool before_a_noun = k + 1 < end && out[k + 1].word && (out[k + 1].english & english::kNoun) &&
+                                     !is_assembly_word(v, out[k + 1].text);
+          if (out[k].text == "open" && !out[k].canonical && !before_a_noun) out[k].text = "place";
+        }
       begin = end + 1;
     }
   }
@@ -1663,6 +1754,7 @@ Expected<Normalised> canonicalise(const Lexed& lexed, std::size_t first, std::si
   c.drop_labels();
   c.read_scope();
   c.read_purpose();
+  c.read_conditions();
   c.rewrite_phrases();
   c.tidy_commas();
   c.read_in_that_order();

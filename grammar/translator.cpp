@@ -505,14 +505,14 @@ bool says_more_than_a_freedom(const grammar::Lexed& lx, std::size_t first, std::
                      });
 }
 
-/// The readings tried, in this order, when the grammar refused a whole line (docs/grammar.md,
-/// "Pipeline", stage 6). Each returns nothing when it does not apply.
 /// Drops from what `t` lists as ignored the words that are part of `remark` (which is listed,
 /// or said, as a whole).
 void forget_ignored_within(Translation& t, const std::string& remark) {
   std::erase_if(t.ignored, [&](const std::string& x) { return remark.find(x) != std::string::npos; });
 }
 
+/// The readings tried, in this order, when the grammar refused a whole line (docs/grammar.md,
+/// "Pipeline", stage 6). Each returns nothing when it does not apply.
 struct SecondReadings {
   const grammar::Vocabulary& v;
   const grammar::Lexed& lx;

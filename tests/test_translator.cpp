@@ -539,6 +539,28 @@ TEST(EnglishWords, ANounThatNamesNoThingIsSkipped) {
   EXPECT_NE(s.error.find("unknown word 'spring'"), std::string::npos) << s.error;
 }
 
+// Class 6: "the moment X is in" is "once"; a condition that orders ("as long as the fan is
+// after the heatsink") is the advice, beside a freedom or a remark.
+TEST(Conditions, TheMomentAndAsLongAs) {
+  expect_reading("wheel-hub", "The moment the bearing's in, the hub can go on.", {"before({bearing}, {hub})"});
+  expect_reading("gearbox", "the cover, the moment the gears are in", {"before({gear_large, gear_small}, {cover})"});
+  expect_reading("control-board", "as long as the fan is after the heatsink, I'm happy", {"before({heatsink}, {fan})"});
+  expect_reading("wheel-hub", "As long as the bearing is pressed in before the hub goes on, I'm happy.", {"before({bearing}, {hub})"});
+}
+
+// A bare list with a relation after it could be one set or the sequence: refused with both.
+// A list said with a verb of its own ("we need ...") is no sequence.
+TEST(Lists, AListThenARelationIsRefusedAsAmbiguous) {
+  for (const auto& [assembly, sentence] : std::vector<std::pair<std::string, std::string>>{
+           {"wheel-hub", "disc, pads, caliper, after the hub"}, {"gearbox", "seal, cover, bolts, after the gears"}}) {
+    const Said s = say(assembly, sentence);
+    EXPECT_FALSE(s.ok) << sentence;
+    EXPECT_NE(s.error.find("one set or a sequence?"), std::string::npos) << s.error;
+  }
+  expect_reading("wheel-hub", "disc, pads and caliper after the hub", {"before({hub}, {disc, pad1, pad2, caliper})"});
+  EXPECT_FALSE(say("gearbox", "we need the bolts, the seal, the cover today").ok);
+}
+
 // Opening a part is placing it; "the order ... open" is no placing (and stays unread).
 TEST(Verbs, OpeningAPartIsPlacingIt) {
   expect_reading("shipping-box", "box open 1st", {"before({carton}, {tray, speaker, divider, charger, cable, manual, card, sachet1, sachet2, tape, label})"});
