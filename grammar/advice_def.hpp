@@ -248,10 +248,15 @@ auto const edge_def =
     (lhs_list >> the_last >> clause_end)[make_edge(true)] |
     (lhs_list >> at_start)[make_edge(false)] |
     (lhs_list >> at_end)[make_edge(true)] |
-    (kw("first") >> -lit(',') >> lhs_list >> omit[-kw("first")])[make_edge(false)] |
-    (kw("last") >> -lit(',') >> lhs_list >> omit[-kw("last")])[make_edge(true)];
+    // "last the trap and the pipe, trap then pipe": the list ends before a part that a "then"
+    // follows (rhs_list), as after "start with"
+    (kw("first") >> -lit(',') >> rhs_list >> omit[-kw("first")])[make_edge(false)] |
+    (kw("last") >> -lit(',') >> rhs_list >> omit[-kw("last")])[make_edge(true)];
 
-auto const then_sep = (-lit(',') >> -kw("and") >> then_word) | (-lit(',') >> kw("and") >> kw("after") >> &ref);
+/// "X then Y"; a "next" that ends its clause ("start with the housing, bearings next") says
+/// what comes next itself and separates nothing.
+auto const then_sep = (-lit(',') >> -kw("and") >> then_word >> !(lit(',') | lit(';') | x3::eoi)) |
+                      (-lit(',') >> kw("and") >> kw("after") >> &ref);
 auto const make_chain = [](bool pinned) {
   return [pinned](auto& ctx) {
     auto& a = x3::_attr(ctx);

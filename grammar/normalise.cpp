@@ -506,6 +506,24 @@ std::size_t list_with_a_trailing_relation(const std::vector<Word>& w, std::size_
   return is_bare_list(w, begin, last_comma, v) ? last_comma + 1 : end;
 }
 
+/// Whether the heading before the colon that ends just before byte `at` of `original` (back to
+/// the sentence's start) says an order: "The order:", "Everything else as normal:", "let's go
+/// with:". No colon there: true.
+bool heading_says_order(const std::string& original, std::size_t at) {
+  std::size_t colon = std::string::npos;
+  std::size_t start = 0;
+  for (std::size_t k = 0; k < std::min(at, original.size()); ++k) {
+    const char c = original[k];
+    if (c == '.' || c == '!' || c == '?' || c == ';') start = k + 1, colon = std::string::npos;
+    else if (c == ':') colon = k;
+  }
+  if (colon == std::string::npos) return true;
+  const std::string heading = lower_ascii(std::string_view(original).substr(start, colon - start));
+  for (std::string_view word : {"order", "sequence", "plan", "steps", "normal", "usual", "go with", "as before"})
+    if (heading.find(word) != std::string::npos) return true;
+  return false;
+}
+
 void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v, const std::string& original) {
   std::size_t begin = 0;
   while (begin < w.size()) {
@@ -530,8 +548,11 @@ void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v, const std::str
     std::size_t items_begin = list_begin;
     for (std::size_t k = list_begin; k < end; ++k)
       if (w[k].text == "," && w[k].begin < original.size() && original[w[k].begin] == ':') items_begin = k + 1;
-    const bool bare_list = then == end && !other_order && is_bare_list(w, items_begin, end, v) &&
-                           (items_begin == list_begin || !is_bare_list(w, list_begin, items_begin, v));
+    // ... and says the list is an order ("the order:", "as normal:", "let's go with:"); "job
+    // today: enclosure, standoffs, board, ..." lists the parts (its heading may be gone already,
+    // dropped as a label: the original says).
+    const bool heading_orders = list_begin < end && heading_says_order(original, w[items_begin].begin);
+    const bool bare_list = then == end && !other_order && heading_orders && is_bare_list(w, items_begin, end, v);
     if ((then < end && !other_order) || bare_list) {
       const std::size_t first = bare_list ? items_begin : list_begin;
       std::vector<std::size_t> commas;

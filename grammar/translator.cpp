@@ -210,7 +210,8 @@ bool read_retraction(const std::vector<Word>& w, std::size_t i, Frame& f) {
     const bool always = std::find(std::begin(kRetractVerbs), std::end(kRetractVerbs), t) != std::end(kRetractVerbs) &&
                         (!pointing || (t == "scratch" && (k == i || !w[k - 1].word)));
     const bool pointed = pointing &&
-                         one_of(at(k + 1), {"that", "what", "my", "it", "this", "everything", "advice", "constraint"}) ;
+                         one_of(at(k + 1), {"that", "what", "my", "it", "this", "everything", "advice", "constraint",
+                                            "rule", "line", "item", "point", "requirement"});
     const bool pointed_the = pointing && at(k + 1) == "the" &&
                              one_of(at(k + 2), {"bit", "one", "last", "line", "part", "advice", "constraint", "wish", "rule"});
     const bool phrase = (t == "take" && (at(k + 1) == "back" || at(k + 2) == "back")) || (t == "never" && at(k + 1) == "mind") ||

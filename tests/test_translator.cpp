@@ -561,6 +561,26 @@ TEST(Lists, AListThenARelationIsRefusedAsAmbiguous) {
   EXPECT_FALSE(say("gearbox", "we need the bolts, the seal, the cover today").ok);
 }
 
+// Class 2: "next" at the end of a clause says what comes next, it joins nothing; "last X, Y
+// then Z" ends the list before Y; "kick off with" and "finish off with" are the edges.
+TEST(Edges, NextAtTheEndAndTheListOfAnEdge) {
+  expect_reading("gearbox", "start with the housing, bearings next",
+                 {"before({housing}, {bearing1, bearing2, shaft, gear_large, gear_small, gasket, cover, bolt1, bolt2, bolt3, bolt4, oil_plug})",
+                  "before({housing}, {bearing1, bearing2})"});
+  expect_reading("sink-unit", "finish off with the trap and the pipe, trap then pipe",
+                 {"before({basin, tap, hose1, hose2, valve1, valve2, seal, waste}, {trap, pipe})", "before({trap}, {pipe})"});
+  expect_reading("sink-unit", "kick off with the basin", {"before({basin}, {tap, hose1, hose2, valve1, valve2, seal, waste, trap, pipe})"});
+}
+
+// A heading that says the list is no order ("job today: enclosure, standoffs, board") keeps
+// it from being a sequence; "the order:" makes it one.
+TEST(Lists, AnInventoryIsNoSequence) {
+  EXPECT_FALSE(say("control-board", "controller job today: enclosure, standoffs, board, chip").ok);
+  expect_reading("control-board", "the order: enclosure, standoffs, board",
+                 {"before({enclosure}, {standoff1, standoff2, standoff3, standoff4})",
+                  "before({standoff1, standoff2, standoff3, standoff4}, {board})"});
+}
+
 // Opening a part is placing it; "the order ... open" is no placing (and stays unread).
 TEST(Verbs, OpeningAPartIsPlacingIt) {
   expect_reading("shipping-box", "box open 1st", {"before({carton}, {tray, speaker, divider, charger, cable, manual, card, sachet1, sachet2, tape, label})"});
@@ -871,6 +891,17 @@ TEST(Dialogue, ScratchTakesBackOnlyWhenItPointsOrBegins) {
   EXPECT_EQ(s.predicates, std::vector<std::string>{"before({board}, {chip})"});
   std::vector<std::string> advice;
   say_all("gearbox", {"the gasket before the cover", "scratch that"}, &advice);
+  EXPECT_TRUE(advice.empty());
+}
+
+// "Remove rule three" takes back the advice labelled "Rule three:", a remark after it or not.
+TEST(Dialogue, RemoveRuleNTakesBackThatRule) {
+  std::vector<std::string> advice;
+  say_all("pyramid", {"Rule one: yellow last", "Rule three: the left red before the right red",
+                      "Remove rule three, the auditor says so."}, &advice);
+  EXPECT_EQ(advice, std::vector<std::string>{"Rule one: yellow last"});
+  advice.clear();
+  say_all("gearbox", {"Rule two: the seal before the cover", "drop rule two"}, &advice);
   EXPECT_TRUE(advice.empty());
 }
 
