@@ -24,7 +24,7 @@ enum Flag : std::uint8_t {
   kCommon = 32,  ///< tagged in WordNet's sense-tagged corpus, or a Hunspell-only word: not a rarity
   kOther = 64,   ///< an English word of no open class (Hunspell only): "hey", "whatever", "gonna"
   kThing = 128,  ///< a noun with a sense that names a thing (an artifact, object, substance, ...):
-                 ///< "spring", "washer"; not "customer", "concern", "words"
+                 ///< "spring", "washer", "leaflet"; not "customer", "foreman", "audit"
 };
 
 namespace detail {

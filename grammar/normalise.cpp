@@ -584,7 +584,12 @@ EnglishRole english_role(const std::vector<Word>& out, std::size_t at, const Voc
   const Word& x = out[at];
   if (contains(kNeverSkipped, x.text)) return EnglishRole::ChangesTheMeaning;
   if (x.english & english::kColour) return EnglishRole::MaybeAPart;
-  // A noun that names no thing ("the customer", "the foreman", "in other words") is no part.
+  // A verb made of a part's name ("before the box is taped", "once it is bolted down") says
+  // that part is on: never skipped.
+  if (x.english & english::kVerb)
+    for (const auto& base : english::bases(x.text, english::kVerb))
+      if (is_assembly_word(v, base)) return EnglishRole::ChangesTheMeaning;
+  // A noun that names no thing ("the customer", "the foreman", "the audit") is no part.
   if (!(x.english & english::kNoun) || !(x.english & english::kThing)) return EnglishRole::Skipped;
   // A noun inside a reference: after a determiner, a number, a colour or an adjective.
   // Back over other English words of the same phrase ("the flux capacitor").
@@ -1076,6 +1081,9 @@ class Canonicaliser {
       if (fronted && noun) {
         for (std::size_t k = comma + 1; k < out.size() && out[k].text != ";"; ++k) {
           const std::string& t = out[k].text;
+          // A pronoun in a reason ("..., because the heatsink clamps down on top of it") is no
+          // place for the fronted part: the reason is dropped later, and the part with it.
+          if (one_of(t, {"because", "since", "otherwise", "cos", "cause"})) break;
           if (t != "it" && t != "them" && t != "that") continue;
           std::size_t p = k, q = k + 1;
           while (p > comma + 1 && v.quiet.count(out[p - 1].text) && !out[p - 1].canonical) --p;

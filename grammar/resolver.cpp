@@ -100,6 +100,16 @@ class Resolver {
     return a != b && scratch_.implies_before(static_cast<PartIndex>(b), static_cast<PartIndex>(a), true);
   }
 
+  /// The kind (the parts of one kind) of the last single part the dialogue mentioned; empty if none.
+  PartSet kind_of_last_single_mention() const {
+    for (auto it = ctx_.mentions.rbegin(); it != ctx_.mentions.rend(); ++it) {
+      // A mention within one kind of several parts ("one sachet": sachet1, or the sachets)
+      for (const auto& k : v_.kinds)
+        if (k.parts.size() > 1 && !it->parts.empty() && (it->parts - k.parts).empty()) return k.parts;
+    }
+    return {};
+  }
+
   PartSet earlier_singled() {
     if (given_singled_) return *given_singled_;
     if (!earlier_cache_) {
@@ -240,6 +250,14 @@ class Resolver {
     } else if ((r.det == ast::Det::Other || r.det == ast::Det::AllOther) && r.noun.kind != ast::kGeneric &&
                (single_antecedent_ || antecedent_)) {
       kind = single_antecedent_ ? *single_antecedent_ : *antecedent_;
+      names_kind = false;
+    } else if (r.det == ast::Det::Other && r.noun.kind == ast::kOne && !plural) {
+      // "The other one goes in after the paperwork" after "one sachet before the tray": the
+      // other part of the kind last singled out in the dialogue, never every other part.
+      kind = kind_of_last_single_mention();
+      if (kind.empty())
+        fail(r, fmt::format("'{}': nothing was named before it that 'one' could stand for; name the part", m.text));
+      antecedent_ = kind;  // what "one" stands for
       names_kind = false;
     } else if (r.det == ast::Det::Other || r.det == ast::Det::AllOther ||
                (r.det == ast::Det::All && r.noun.kind == ast::kGeneric && r.noun.plural)) {

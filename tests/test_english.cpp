@@ -50,7 +50,8 @@ TEST(English, TellsNounsThatNameThingsFromOthers) {
   EXPECT_TRUE(classify("spring") & kThing);
   EXPECT_TRUE(classify("packets") & kThing);  // through its singular
   EXPECT_FALSE(classify("customer") & kThing);  // noun.person only
-  EXPECT_FALSE(classify("concern") & kThing);
+  EXPECT_FALSE(classify("foreman") & kThing);
+  EXPECT_TRUE(classify("leaflet") & kThing);  // printed matter may be a part
   EXPECT_TRUE(classify("customer") & kNoun);
 }
 

@@ -581,6 +581,33 @@ TEST(Lists, AnInventoryIsNoSequence) {
                   "before({standoff1, standoff2, standoff3, standoff4}, {board})"});
 }
 
+// Class 7: a verb made of a part's name ("before the box is taped") says that part is on; it
+// is never skipped. A pronoun inside a reason is no place for a fronted part.
+TEST(EnglishWords, AVerbMadeOfAPartsNameIsNeverSkipped) {
+  for (const auto& [assembly, sentence] : std::vector<std::pair<std::string, std::string>>{
+           {"shipping-box", "the shipping label never goes on before the box is taped"},
+           {"gearbox", "the plug once the cover is bolted down"}}) {
+    const Said s = say(assembly, sentence);
+    EXPECT_FALSE(s.ok) << sentence;
+    EXPECT_NE(s.error.find("may change what this means"), std::string::npos) << s.error;
+  }
+  expect_reading("control-board",
+                 "The processor, the black square one, comes before the silver heatsink, because the heatsink clamps down on top of it.",
+                 {"before({chip}, {heatsink})"});
+}
+
+// "The other one" is the other part of the kind last singled out, never every other part; with
+// nothing singled out it is refused.
+TEST(Dialogue, TheOtherOneIsOneOtherPart) {
+  const Said s = say_all("shipping-box", {"one sachet after the tray", "The other one goes in after the paperwork."});
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_EQ(s.predicates, std::vector<std::string>{"before({manual, card}, {sachet2})"});
+  EXPECT_FALSE(say("shipping-box", "The other one goes in after the paperwork.").ok);
+  const Said p = say_all("pyramid", {"the left red first", "then the other one"});
+  ASSERT_TRUE(p.ok) << p.error;
+  EXPECT_EQ(p.predicates, std::vector<std::string>{"before(left_block, centre_block)"});
+}
+
 // Opening a part is placing it; "the order ... open" is no placing (and stays unread).
 TEST(Verbs, OpeningAPartIsPlacingIt) {
   expect_reading("shipping-box", "box open 1st", {"before({carton}, {tray, speaker, divider, charger, cable, manual, card, sachet1, sachet2, tape, label})"});

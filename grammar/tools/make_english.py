@@ -16,10 +16,11 @@ import os, re, sys
 
 NOUN, VERB, ADJ, ADV, COLOUR, COMMON, OTHER, THING = 1, 2, 4, 8, 16, 32, 64, 128
 # WordNet's lexicographer files of nouns that name something one could hold, fit or pack: an
-# artifact (06), an animal (05), a body part (08), food (13), a natural object (17), a plant
-# (20), a possession such as a coin (21), a shape (25), a substance (27). A noun with no sense
-# in these ("customer": noun.person, "concern", "words") can be no part of an assembly.
-THING_FILES = {"05", "06", "08", "13", "17", "20", "21", "25", "27"}
+# animal (05), an artifact (06), a body part (08), a communication, which may be printed
+# ("leaflet", "booklet", "instructions": 10), food (13), a natural object (17), a plant (20), a
+# possession such as a coin (21), a shape (25), a substance (27). A noun with no sense in these
+# ("customer", "foreman": noun.person; "concern", "audit") can be no part of an assembly.
+THING_FILES = {"05", "06", "08", "10", "13", "17", "20", "21", "25", "27"}
 POS = {"noun": NOUN, "verb": VERB, "adj": ADJ, "adv": ADV}
 WORD = re.compile(r"^[a-z][a-z'-]*[a-z]$|^[a-z]$")
 
