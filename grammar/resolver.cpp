@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "heed/closure.hpp"
+#include "phrases.hpp"
 
 namespace heed::grammar {
 
@@ -145,6 +146,64 @@ class Resolver {
 
   /// The parts of `within` whose ids have `word` between underscores or ends ("centre" in
   /// "centre_block").
+  /// The parts of `within` with `word` as a word of their name or of a synonym ("top" in "top
+  /// board", "base" in "base panel").
+  PartSet with_word_in_name(const std::string& word, const PartSet& within) const {
+    PartSet named;
+    auto has = [&](const std::string& name) {
+      for (std::size_t at = name.find(word); at != std::string::npos; at = name.find(word, at + 1))
+        if ((at == 0 || name[at - 1] == ' ') && (at + word.size() == name.size() || name[at + word.size()] == ' '))
+          return true;
+      return false;
+    };
+    within.for_each([&](std::size_t i) {
+      const Part& part = as().parts[i];
+      bool yes = has(part.name);
+      for (const auto& syn : part.synonyms) yes = yes || has(syn);
+      if (yes) named.insert(i);
+    });
+    return named;
+  }
+
+  /// Whether a part of `within` has another instance adjective than `adjective` in its id or name
+  /// ("the bottom board" when the only board is the "top board").
+  bool says_another_place(const std::string& adjective, const PartSet& within) const {
+    static constexpr std::string_view kPlaces[] = {"left", "right", "top", "bottom", "front", "back", "inner", "outer",
+                                                   "centre"};
+    const std::string_view said = place_word(adjective);
+    if (std::find(std::begin(kPlaces), std::end(kPlaces), said) == std::end(kPlaces)) return false;  // "second"
+    for (std::string_view other : kPlaces) {
+      if (other == said) continue;
+      const std::string o(other);
+      if (!with_word_in_id(o, within).empty() || !with_word_in_name(o, within).empty()) return true;
+    }
+    return false;
+  }
+
+  /// One word for each place: "middle" and "center" are "centre", "upper" is "top", "lower"
+  /// "bottom", "lefthand" "left", "righthand" "right".
+  static std::string_view place_word(std::string_view adjective) {
+    if (adjective == "middle" || adjective == "center") return "centre";
+    if (adjective == "upper") return "top";
+    if (adjective == "lower") return "bottom";
+    if (adjective == "lefthand") return "left";
+    if (adjective == "righthand") return "right";
+    return adjective;
+  }
+
+  /// Whether every part of `within` has the same colour and name: identical parts, which only
+  /// the dialogue can tell apart ("the top plate" of two plates).
+  bool identical(const PartSet& within) const {
+    const Part* first = nullptr;
+    bool same = true;
+    within.for_each([&](std::size_t i) {
+      const Part& part = as().parts[i];
+      if (!first) first = &part;
+      else same = same && part.colour == first->colour && part.name == first->name;
+    });
+    return same;
+  }
+
   PartSet with_word_in_id(const std::string& word, const PartSet& within) const {
     PartSet named;
     within.for_each([&](std::size_t i) {
@@ -302,7 +361,19 @@ class Resolver {
       // The part whose id has the adjective in it ("centre_block" for "the centre red block");
       // with several such ids ("the right block": right_block, middle_right), one of them, never
       // a part whose id says otherwise.
-      const PartSet named = with_word_in_id(r.adjective, free);
+      PartSet named = with_word_in_id(r.adjective, free);
+      if (named.empty()) named = with_word_in_name(r.adjective, free);
+      if (named.empty() && place_word(r.adjective) != r.adjective) {  // "the middle red": centre_block
+        const std::string place(place_word(r.adjective));
+        named = with_word_in_id(place, free);
+        if (named.empty()) named = with_word_in_name(place, free);
+      }
+      // Among parts that are not identical, an adjective that no id or name has picks nothing
+      // ("the bottom panel" of side, base, top and back panels; "the bottom board" that is only
+      // the top board): a part would be a guess.
+      if (named.empty() && (!identical(free.empty() ? kind : free) || says_another_place(r.adjective, kind)))
+        fail(r, fmt::format("'{}': '{}' does not say which part here ({}); name it", m.text, r.adjective,
+                            ids(free.empty() ? kind : free)));
       if (!named.empty()) free = named;
       // "the left blue ... the right one": "one" stands for the kind said (the blues), not for
       // the part the adjective picked.

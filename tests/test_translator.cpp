@@ -443,6 +443,19 @@ TEST(EnglishWords, AnInstanceAdjectiveNeverPicksAPartItDoesNotName) {
   EXPECT_FALSE(say("pyramid", "the right blue first").ok);  // the physics: a blue rests on two reds
 }
 
+// Among parts that are not identical, a place adjective that no id or name has picks nothing:
+// "the bottom panel" (side, base, top and back panels) and "the bottom board" (the only board
+// is the top board) were read as a guessed panel and as the top board. "Middle" is "centre".
+TEST(EnglishWords, APlaceNoPartHasIsRefused) {
+  for (const std::string sentence : {"the dowels before the bottom board", "the dowels before the bottom panel"}) {
+    const Said s = say("bookshelf", sentence);
+    EXPECT_FALSE(s.ok) << sentence;
+    EXPECT_NE(s.error.find("'bottom' does not say which part here"), std::string::npos) << s.error;
+  }
+  expect_reading("pyramid", "the middle red first", {"first(centre_block)"});
+  expect_reading("cranfield", "the top plate last", {"last(plate2)"});  // identical plates: bound by the dialogue
+}
+
 TEST(EnglishWords, MeaningfulWordsThatCannotBeReadAreNotDropped) {
   const Said s = say("cranfield", "the spacer before the lever, alternately");
   EXPECT_FALSE(s.ok);
