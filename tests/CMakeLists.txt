@@ -91,14 +91,14 @@ add_test(NAME Language.DevelopmentCorpus
 add_test(NAME Language.MeasuringOnlyCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
           ${CMAKE_CURRENT_SOURCE_DIR}/corpus/measure --max-wrong 0.03)
-# The broad corpus (tests/corpus/README.md): eight assemblies, 29 writers split by writer. Its
+# The broad corpus (tests/corpus/README.md): eight assemblies, 41 writers split by writer. Its
 # figures are far from the issue's goal (docs/grammar.md); these floors only stop them falling.
 add_test(NAME Language.BroadDevelopmentCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
-          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/dev --need 0.605 --max-wrong 0.018)
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/dev --need 0.64 --max-wrong 0.017)
 add_test(NAME Language.BroadMeasuringOnlyCorpus
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/corpus/score.py $<TARGET_FILE:heed>
-          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/measure --need 0.595 --max-wrong 0.021)
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/broad/measure --need 0.62 --max-wrong 0.022)
 
 # heed_learn
 heed_add_test(test_rng INTERNALS LIBS heed_learn)
