@@ -1077,6 +1077,19 @@ class Canonicaliser {
                    t == "four" || v.quiet.count(t) || is_assembly_word(v, t)))
           fronted = false;
       }
+      // "The back panel: nailed last", "the lid, last": a part, then an edge alone, is that
+      // part's edge.
+      if (fronted && noun) {
+        std::size_t edges = 0, others = 0, k = comma + 1;
+        for (; k < out.size() && out[k].text != ";"; ++k) {
+          if (out[k].text == "first" || out[k].text == "last") ++edges;
+          else if (out[k].word && (out[k].canonical || !v.quiet.count(out[k].text)) && out[k].english == 0) ++others;
+        }
+        if (edges == 1 && others == 0) {
+          out.erase(out.begin() + static_cast<std::ptrdiff_t>(comma));
+          return;
+        }
+      }
       std::size_t pronoun = out.size();
       if (fronted && noun) {
         for (std::size_t k = comma + 1; k < out.size() && out[k].text != ";"; ++k) {
@@ -1084,7 +1097,11 @@ class Canonicaliser {
           // A pronoun in a reason ("..., because the heatsink clamps down on top of it") is no
           // place for the fronted part: the reason is dropped later, and the part with it.
           if (one_of(t, {"because", "since", "otherwise", "cos", "cause"})) break;
-          if (t != "it" && t != "them" && t != "that") continue;
+          // "shelves: both after the plinth": a quantifier standing alone for the fronted parts
+          const bool alone = (t == "both" || t == "all") && k + 1 < out.size() && !noun_start_in(out, k + 1) &&
+                             !one_of(out[k + 1].text, {"of", "the", "two", "three", "four", "five", "six", "other"}) &&
+                             !is_digits(out[k + 1].text);
+          if (t != "it" && t != "them" && t != "that" && !alone) continue;
           std::size_t p = k, q = k + 1;
           while (p > comma + 1 && v.quiet.count(out[p - 1].text) && !out[p - 1].canonical) --p;
           while (q < out.size() && v.quiet.count(out[q].text) && !out[q].canonical) ++q;

@@ -621,6 +621,18 @@ TEST(Dialogue, TheOtherOneIsOneOtherPart) {
   EXPECT_EQ(p.predicates, std::vector<std::string>{"before(left_block, centre_block)"});
 }
 
+// A part in front, then an edge alone ("The back panel: nailed last") or a quantifier standing
+// for it ("shelves: both after the plinth"), is that part's advice.
+TEST(Edges, APartInFrontThenItsEdgeOrItsRelation) {
+  expect_reading("bookshelf", "The back panel: nailed last.",
+                 {"before({side_left, side_right, base, top_panel, shelf1, shelf2, dowel1, dowel2, dowel3, dowel4, cam1, cam2, cam3, cam4}, {back})"});
+  expect_reading("control-board", "the lid, last",
+                 {"before({enclosure, standoff1, standoff2, standoff3, standoff4, board, chip, heatsink, fan, cable}, {lid})"});
+  expect_reading("bookshelf", "shelves: both after the plinth", {"before({base}, {shelf1, shelf2})"});
+  expect_reading("wheel-hub", "the nuts: all after the wheel", {"before({wheel}, {nut1, nut2, nut3, nut4, nut5})"});
+  expect_reading("gearbox", "the drain plug, wait for all four bolts before that", {"before({bolt1, bolt2, bolt3, bolt4}, {oil_plug})"});
+}
+
 // Opening a part is placing it; "the order ... open" is no placing (and stays unread).
 TEST(Verbs, OpeningAPartIsPlacingIt) {
   expect_reading("shipping-box", "box open 1st", {"before({carton}, {tray, speaker, divider, charger, cable, manual, card, sachet1, sachet2, tape, label})"});
