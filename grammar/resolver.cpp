@@ -292,6 +292,60 @@ class Resolver {
     return m;
   }
 
+  /// A reference with an instance adjective ("the top plate", "the outer reds", "the right
+  /// block"), of the parts `kind`: the part the dialogue bound to the adjective, the parts whose
+  /// ids have it, or one part that its id or name picks; refused where that would be a guess.
+  Meaning with_adjective(const ast::Ref& r, Meaning m, PartSet kind, bool plural, bool names_kind) {
+    // "the top plate": the part this adjective was bound to, or one not bound to another.
+    for (const auto& b : out_.context.adjectives) {
+      if (b.adjective == r.adjective && kind.contains(b.part)) {
+        m.single = true;
+        m.kind = kind;
+        m.chosen = b.part;
+        singled_.insert(b.part);
+        return m;
+      }
+    }
+    // Several parts with one adjective ("the outer reds", "both middle ones"): the parts whose
+    // ids have the adjective in them, or refused; one part picked would be a guess.
+    if (plural || r.number >= 2 || r.det == ast::Det::Both || r.det == ast::Det::All) {
+      const PartSet by_id = with_word_in_id(r.adjective, kind);
+      if (by_id.size() < 2 || (r.number >= 2 && r.number != by_id.size()))
+        fail(r, fmt::format("'{}': '{}' does not say which {} parts here ({}); name them", m.text,
+                            r.adjective, kind.size(), ids(kind)));
+      m.kind = by_id;
+      m.parts = by_id;
+      return m;
+    }
+    PartSet free = kind - bound_elsewhere(r.adjective, kind) - singled_;
+    // The part whose id has the adjective in it ("centre_block" for "the centre red block");
+    // with several such ids ("the right block": right_block, middle_right), one of them, never
+    // a part whose id says otherwise.
+    PartSet named = with_word_in_id(r.adjective, free);
+    if (named.empty()) named = with_word_in_name(r.adjective, free);
+    if (named.empty() && place_word(r.adjective) != r.adjective) {  // "the middle red": centre_block
+      const std::string place(place_word(r.adjective));
+      named = with_word_in_id(place, free);
+      if (named.empty()) named = with_word_in_name(place, free);
+    }
+    // Among parts that are not identical, an adjective that no id or name has picks nothing
+    // ("the bottom panel" of side, base, top and back panels; "the bottom board" that is only
+    // the top board): a part would be a guess.
+    if (named.empty() && (!identical(free.empty() ? kind : free) || says_another_place(r.adjective, kind)))
+      fail(r, fmt::format("'{}': '{}' does not say which part here ({}); name it", m.text, r.adjective,
+                          ids(free.empty() ? kind : free)));
+    if (!named.empty()) free = named;
+    // "the left blue ... the right one": "one" stands for the kind said (the blues), not for
+    // the part the adjective picked.
+    if (names_kind) antecedent_ = kind;
+    if (!free.empty()) kind = free;
+    if (names_kind) single_antecedent_ = kind | bound_elsewhere(r.adjective, kind);
+    m.single = true;
+    m.kind = kind;
+    adjective_ = &r.adjective;
+    return m;
+  }
+
   Meaning meaning(const ast::Ref& r, bool edge) {
     if (r.pronoun != 0) return pronoun(r);
     Meaning m;
@@ -335,56 +389,7 @@ class Resolver {
     if (r.noun.kind == ast::kOne && !r.colours.empty() && antecedent_ && !(kind & *antecedent_).empty())
       kind = kind & *antecedent_;
     if (kind.empty()) fail(r, fmt::format("'{}' names no part of {}", m.text, as().name));
-    if (!r.adjective.empty()) {
-      // "the top plate": the part this adjective was bound to, or one not bound to another.
-      for (const auto& b : out_.context.adjectives) {
-        if (b.adjective == r.adjective && kind.contains(b.part)) {
-          m.single = true;
-          m.kind = kind;
-          m.chosen = b.part;
-          singled_.insert(b.part);
-          return m;
-        }
-      }
-      // Several parts with one adjective ("the outer reds", "both middle ones"): the parts whose
-      // ids have the adjective in them, or refused; one part picked would be a guess.
-      if (plural || r.number >= 2 || r.det == ast::Det::Both || r.det == ast::Det::All) {
-        const PartSet by_id = with_word_in_id(r.adjective, kind);
-        if (by_id.size() < 2 || (r.number >= 2 && r.number != by_id.size()))
-          fail(r, fmt::format("'{}': '{}' does not say which {} parts here ({}); name them", m.text,
-                              r.adjective, kind.size(), ids(kind)));
-        m.kind = by_id;
-        m.parts = by_id;
-        return m;
-      }
-      PartSet free = kind - bound_elsewhere(r.adjective, kind) - singled_;
-      // The part whose id has the adjective in it ("centre_block" for "the centre red block");
-      // with several such ids ("the right block": right_block, middle_right), one of them, never
-      // a part whose id says otherwise.
-      PartSet named = with_word_in_id(r.adjective, free);
-      if (named.empty()) named = with_word_in_name(r.adjective, free);
-      if (named.empty() && place_word(r.adjective) != r.adjective) {  // "the middle red": centre_block
-        const std::string place(place_word(r.adjective));
-        named = with_word_in_id(place, free);
-        if (named.empty()) named = with_word_in_name(place, free);
-      }
-      // Among parts that are not identical, an adjective that no id or name has picks nothing
-      // ("the bottom panel" of side, base, top and back panels; "the bottom board" that is only
-      // the top board): a part would be a guess.
-      if (named.empty() && (!identical(free.empty() ? kind : free) || says_another_place(r.adjective, kind)))
-        fail(r, fmt::format("'{}': '{}' does not say which part here ({}); name it", m.text, r.adjective,
-                            ids(free.empty() ? kind : free)));
-      if (!named.empty()) free = named;
-      // "the left blue ... the right one": "one" stands for the kind said (the blues), not for
-      // the part the adjective picked.
-      if (names_kind) antecedent_ = kind;
-      if (!free.empty()) kind = free;
-      if (names_kind) single_antecedent_ = kind | bound_elsewhere(r.adjective, kind);
-      m.single = true;
-      m.kind = kind;
-      adjective_ = &r.adjective;
-      return m;
-    }
+    if (!r.adjective.empty()) return with_adjective(r, std::move(m), kind, plural, names_kind);
     if (r.det == ast::Det::Both && kind.size() != 2)
       fail(r, fmt::format("'{}': 'both' means two parts, but there are {} ({})", m.text, kind.size(), ids(kind)));
     if (r.number >= 2 && r.number != kind.size() && r.det != ast::Det::Other && r.det != ast::Det::AllOther)
