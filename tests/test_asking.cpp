@@ -89,9 +89,43 @@ TEST(Asking, TheChosenPairSplitsTheSequencesMostEvenly) {
 
 TEST(Asking, CranfieldsFirstQuestionHalvesItsSequences) {
   const Assembly cranfield = test::builtin("cranfield");
-  const auto q = choose_question(state_of(transitive_closure(KnowledgeBase(cranfield).predecessors(false, true))));
+  AskState s = state_of(transitive_closure(KnowledgeBase(cranfield).predecessors(false, true)));
+  const auto q = choose_question(s);
   ASSERT_TRUE(q.has_value());
-  EXPECT_DOUBLE_EQ(q->share, 0.5);  // the two round pegs, say: 420 of 840 each way
+  EXPECT_DOUBLE_EQ(q->share, 0.5);  // the two round pegs: 420 of 840 each way
+  EXPECT_EQ(cranfield.parts[q->a].name, cranfield.parts[q->b].name);
+  // Identical parts the physics cannot tell apart are not asked about: then the first
+  // question is about two different parts, as even a split as is left.
+  describe_parts(s, cranfield);
+  const auto distinct = choose_question(s);
+  ASSERT_TRUE(distinct.has_value());
+  EXPECT_NE(cranfield.parts[distinct->a].name, cranfield.parts[distinct->b].name);
+  EXPECT_EQ(distinct->open, q->open - 2);  // the round pegs' pair and the square pegs'
+}
+
+TEST(Asking, IdenticalPartsAreAskedAboutOnlyOnceTheRelationTellsThemApart) {
+  const Assembly cranfield = test::builtin("cranfield");
+  const auto id = [&](std::string_view name) { return static_cast<std::size_t>(*cranfield.find(name)); };
+  AskState s = state_of(transitive_closure(KnowledgeBase(cranfield).predecessors(false, true)));
+  describe_parts(s, cranfield);
+  const std::size_t r1 = id("round_peg1"), r2 = id("round_peg2"), p1 = id("plate1"), p2 = id("plate2");
+  EXPECT_EQ(s.identical.size(), 3u);  // the plates, the round pegs, the square pegs
+  EXPECT_TRUE(interchangeable(s, r1, r2));
+  EXPECT_FALSE(interchangeable(s, p1, p2));  // the physics puts plate1 first
+  EXPECT_FALSE(interchangeable(s, r1, id("shaft")));
+  const auto open = open_pairs(s);
+  EXPECT_EQ(std::count(open.begin(), open.end(), std::pair{static_cast<PartIndex>(std::min(r1, r2)), static_cast<PartIndex>(std::max(r1, r2))}), 0);
+  // Advice that names one of them ("round_peg1 before X", X unordered with both) tells them apart.
+  std::size_t x = 0;
+  while (x < cranfield.size() && (x == r1 || x == r2 || s.closure[x].contains(r1) || s.closure[r1].contains(x))) ++x;
+  ASSERT_LT(x, cranfield.size());
+  std::vector<PartSet> pred = s.closure;
+  pred[x].insert(r1);
+  s.closure = transitive_closure(pred);
+  EXPECT_FALSE(s.closure[x].contains(r2));
+  EXPECT_FALSE(interchangeable(s, r1, r2));
+  const auto now = open_pairs(s);
+  EXPECT_EQ(std::count(now.begin(), now.end(), std::pair{static_cast<PartIndex>(std::min(r1, r2)), static_cast<PartIndex>(std::max(r1, r2))}), 1);
 }
 
 TEST(Asking, ASettledPairIsNeverAsked) {
@@ -214,7 +248,7 @@ TEST(AskingSets, ASetIsAskedOnlyAfterEitherWayAndOnlyWhenWorthMore) {
   const auto set = choose_set_question(s, *pair);
   ASSERT_TRUE(set.has_value());
   EXPECT_GE(set->open, 2u);
-  EXPECT_LE(set->open, 7u);  // near one half: 0.9^7 = 0.48
+  EXPECT_LE(set->open, 14u);  // at most twice the pairs at which "no" is an even chance: 0.9^7 = 0.48
   EXPECT_NEAR(set->p_free, std::pow(0.9, static_cast<double>(set->open)), 1e-12);
   // Never a set holding one the worker said matters, nor one with an ordered pair.
   s.matter.push_back(set->parts);
@@ -228,6 +262,70 @@ TEST(AskingSets, ASetIsAskedOnlyAfterEitherWayAndOnlyWhenWorthMore) {
   const auto q = choose_set_question(ordered, *choose_question(ordered));
   ASSERT_TRUE(q.has_value());
   EXPECT_FALSE(q->parts.contains(0) && q->parts.contains(1));
+}
+
+TEST(AskingSets, AYesIsNarrowedDownByHalves) {
+  AskState s = state_of(std::vector<PartSet>(8));  // an antichain: 28 open pairs
+  s.free_rate = 0.9;
+  const auto pair = choose_question(s);
+  ASSERT_TRUE(pair.has_value());
+  const auto first = choose_set_question(s, *pair);
+  ASSERT_TRUE(first.has_value());
+  s.matter.push_back(first->parts);  // "yes": some pair among them is ordered
+  const auto next = choose_set_question(s, *pair);
+  ASSERT_TRUE(next.has_value());
+  // The next set is a half of the one that matters, with the chance of "no" given that "yes".
+  std::vector<std::size_t> members;
+  first->parts.for_each([&](std::size_t x) { members.push_back(x); });
+  PartSet low, high;
+  for (std::size_t i = 0; i < members.size(); ++i) (i < members.size() / 2 ? low : high).insert(members[i]);
+  EXPECT_TRUE(next->parts == low || next->parts == high) << next->parts.size();
+  const double r = 0.9, k = static_cast<double>(next->open), m = static_cast<double>(first->open);
+  EXPECT_NEAR(next->p_free, std::pow(r, k) * (1 - std::pow(r, m - k)) / (1 - std::pow(r, m)), 1e-12);
+  EXPECT_LT(next->p_free, std::pow(r, k));  // less likely "no" than before the "yes"
+  // Both halves "no": the pair questions are left; a set holding every open pair of the one
+  // that matters is never asked (its "no" is impossible).
+  for (const PartSet& h : {low, high})
+    h.for_each([&](std::size_t a) { s.free[a] = s.free[a] | (h - PartSet{}.with(a)); });
+  const auto after = choose_set_question(s, *pair);
+  if (after) {
+    EXPECT_FALSE(first->parts.subset_of(after->parts));
+  }
+}
+
+TEST(AskingSets, ASetIsALayerOfTheRelationOrWithinOne) {
+  // Two layers of four parts, each lower part before each upper one: the only sets with open
+  // pairs are within a layer, and at this free rate a whole layer is worth asking about.
+  std::vector<PartSet> pred(8);
+  for (std::size_t b = 4; b < 8; ++b) pred[b] = PartSet::first_n(4);
+  AskState s = state_of(transitive_closure(pred));
+  s.free_rate = 0.9;
+  const auto pair = choose_question(s);
+  ASSERT_TRUE(pair.has_value());
+  const auto set = choose_set_question(s, *pair);
+  ASSERT_TRUE(set.has_value());
+  const PartSet lower = PartSet::first_n(4), upper = PartSet::first_n(8) - lower;
+  EXPECT_TRUE(set->parts.subset_of(lower) || set->parts.subset_of(upper));
+  EXPECT_EQ(set->parts.size(), 4u);
+  EXPECT_EQ(set->open, 6u);
+}
+
+TEST(AskingDemonstrations, BothOrdersShownMeanBothAreAllowed) {
+  const std::vector<std::vector<PartIndex>> demos{{0, 1, 2, 3}, {1, 0, 2, 3}, {0, 1, 3, 2}};
+  const auto free = demonstrated_free(4, demos);
+  EXPECT_EQ(free[0], PartSet{}.with(1));
+  EXPECT_EQ(free[1], PartSet{}.with(0));
+  EXPECT_EQ(free[2], PartSet{}.with(3));
+  EXPECT_EQ(free[3], PartSet{}.with(2));
+  EXPECT_TRUE(demonstrated_free(4, {{0, 1, 2, 3}})[0].empty());
+  // Demonstrated pairs go first only until the worker says "either way" to one.
+  AskState s = state_of(std::vector<PartSet>(4));
+  s.candidates = common_order(4, {{0, 1, 2, 3}});
+  EXPECT_TRUE(choose_question(s)->candidate);
+  s.free_rate = free_rate_of(1, 1);
+  EXPECT_DOUBLE_EQ(s.free_rate, 2.0 / 3.0);
+  EXPECT_FALSE(choose_question(s)->candidate);
+  EXPECT_DOUBLE_EQ(free_rate_of(0, 5), 0.0);
 }
 
 }  // namespace

@@ -112,7 +112,19 @@ TEST(ReplAsk, AfterSeveralEitherWaysASetIsAskedAndNoFreesItsPairs) {
   const auto& q = lines[8]["question"];
   ASSERT_EQ(q["kind"], "set") << lines[8].dump();
   EXPECT_EQ(lines[9]["kind"], "advice");
-  EXPECT_EQ(lines[9]["free"].size(), q["open_pairs"].get<std::size_t>());
+  // "no" frees every pair among them not free yet: the open ones, and a pair of identical
+  // parts the relation cannot tell apart (never asked, but not to be asked later either).
+  std::set<std::set<std::string>> before;
+  for (std::size_t i = 1; i < 8; i += 2)
+    for (const auto& p : lines[i]["free"]) before.insert({p[0].get<std::string>(), p[1].get<std::string>()});
+  std::size_t among = 0, free_before = 0;
+  for (std::size_t i = 0; i < q["parts"].size(); ++i)
+    for (std::size_t j = i + 1; j < q["parts"].size(); ++j) {
+      ++among;
+      free_before += before.count({q["parts"][i].get<std::string>(), q["parts"][j].get<std::string>()});
+    }
+  EXPECT_EQ(lines[9]["free"].size(), among - free_before);
+  EXPECT_GE(lines[9]["free"].size(), q["open_pairs"].get<std::size_t>());
   const auto& advice = lines[10]["advice"];
   EXPECT_EQ(advice.back()["free"], lines[9]["free"]);  // one advice, undone as one
   EXPECT_NE(advice.back()["sentence"].get<std::string>().find("in any order"), std::string::npos);

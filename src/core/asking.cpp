@@ -5,6 +5,8 @@
 #include <random>
 #include <unordered_map>
 
+#include "heed/assembly.hpp"
+
 namespace heed {
 
 namespace {
@@ -113,10 +115,73 @@ PairShares sampled_shares(const std::vector<PartSet>& closure, const AskOptions&
 }
 
 bool settled(const AskState& s, std::size_t a, std::size_t b) {
-  return s.closure[b].contains(a) || s.closure[a].contains(b) || (a < s.free.size() && s.free[a].contains(b));
+  return s.closure[b].contains(a) || s.closure[a].contains(b) || (a < s.free.size() && s.free[a].contains(b)) ||
+         interchangeable(s, a, b);
 }
 
 }  // namespace
+
+bool interchangeable(const AskState& s, std::size_t a, std::size_t b) {
+  const bool same = std::any_of(s.identical.begin(), s.identical.end(),
+                                [&](const PartSet& c) { return c.contains(a) && c.contains(b); });
+  if (!same || a == b) return same;
+  const PartSet both = PartSet{}.with(a).with(b);
+  if ((s.closure[a] - both) != (s.closure[b] - both)) return false;
+  for (std::size_t x = 0; x < s.closure.size(); ++x)
+    if (s.closure[x].contains(a) != s.closure[x].contains(b)) return false;
+  return true;
+}
+
+void describe_parts(AskState& state, const Assembly& assembly) {
+  state.identical.clear();
+  state.groups.clear();
+  std::vector<bool> placed(assembly.size(), false);
+  for (std::size_t i = 0; i < assembly.size(); ++i) {
+    if (placed[i]) continue;
+    PartSet same;
+    const Part& p = assembly.parts[i];
+    for (std::size_t j = i; j < assembly.size(); ++j) {
+      const Part& q = assembly.parts[j];
+      if (!placed[j] && q.name == p.name && q.colour == p.colour && q.recipe == p.recipe) same.insert(j), placed[j] = true;
+    }
+    if (same.size() >= 2) state.identical.push_back(same);
+  }
+  for (std::size_t i = 0; i < assembly.size(); ++i) {  // the kinds, by name: "the pegs" may be of two colours
+    PartSet kind;
+    for (std::size_t j = 0; j < assembly.size(); ++j)
+      if (assembly.parts[j].name == assembly.parts[i].name) kind.insert(j);
+    if (kind.size() >= 2 && std::find(state.groups.begin(), state.groups.end(), kind) == state.groups.end())
+      state.groups.push_back(kind);
+  }
+  for (const auto& g : assembly.groups) {
+    PartSet set;
+    for (PartIndex x : g.parts) set.insert(x);
+    if (set.size() >= 2) state.groups.push_back(set);
+  }
+}
+
+double free_rate_of(std::size_t free_answers, std::size_t pair_answers) {
+  if (free_answers == 0) return 0;
+  return static_cast<double>(free_answers + 1) / static_cast<double>(pair_answers + 2);
+}
+
+std::vector<PartSet> demonstrated_free(std::size_t parts, const std::vector<std::vector<PartIndex>>& demos) {
+  std::vector<PartSet> before(parts), after(parts);  // before[b]: a before b in some demonstration
+  for (const auto& demo : demos) {
+    PartSet seen;
+    for (PartIndex x : demo) {
+      if (x >= parts) continue;
+      before[x] = before[x] | seen;
+      seen.insert(x);
+    }
+  }
+  std::vector<PartSet> out(parts);
+  for (std::size_t b = 0; b < parts; ++b)
+    before[b].for_each([&](std::size_t a) {
+      if (before[a].contains(b)) out[b].insert(a);
+    });
+  return out;
+}
 
 std::vector<std::pair<PartIndex, PartIndex>> demonstrated_pairs(const AskState& s) {
   std::vector<std::pair<PartIndex, PartIndex>> out;
@@ -167,7 +232,7 @@ std::vector<std::pair<PartIndex, PartIndex>> open_pairs(const AskState& state) {
 
 std::optional<PairQuestion> choose_question(const AskState& state, const AskOptions& options) {
   if (open_pairs(state).empty()) return std::nullopt;
-  if (const auto shown = demonstrated_pairs(state); !shown.empty() && state.closure.size() >= 2) {
+  if (const auto shown = demonstrated_pairs(state); !shown.empty() && state.closure.size() >= 2 && state.free_rate <= 0) {
     if (auto sets = downsets(state.closure, options.max_downsets)) return choose_question(state, exact_shares(state.closure, *sets));
     PairQuestion q{shown.front().first, shown.front().second, 0.5, false, true, open_pairs(state).size()};
     q.share_known = false;
@@ -179,7 +244,7 @@ std::optional<PairQuestion> choose_question(const AskState& state, const AskOpti
 std::optional<PairQuestion> choose_question(const AskState& state, const PairShares& shares) {
   const auto open = open_pairs(state);
   if (open.empty()) return std::nullopt;
-  const auto demonstrated = demonstrated_pairs(state);
+  const auto demonstrated = state.free_rate > 0 ? std::vector<std::pair<PartIndex, PartIndex>>{} : demonstrated_pairs(state);
   const auto& pool = demonstrated.empty() ? open : demonstrated;
   PairQuestion best;
   double best_gap = 2;
@@ -205,34 +270,89 @@ double entropy(double p) {
   return -p * std::log2(p) - (1 - p) * std::log2(1 - p);
 }
 
-/// The set grown from `seed`: parts unordered with every member, most free pairs first, while
-/// the open pairs stay within `max_open`.
-SetQuestion grow_set(const AskState& s, std::size_t seed, std::size_t max_open) {
+/// The set grown from `seed` within `within`: parts unordered with every member, most free
+/// pairs first, while the open pairs stay within `max_open`.
+SetQuestion grow_set(const AskState& s, std::size_t seed, std::size_t max_open, const PartSet& within) {
   const std::size_t n = s.closure.size();
   SetQuestion q;
   q.parts.insert(seed);
   for (;;) {
     std::size_t best = n, best_free = 0, best_open = 0;
-    for (std::size_t y = 0; y < n; ++y) {
-      if (q.parts.contains(y)) continue;
+    within.for_each([&](std::size_t y) {
+      if (q.parts.contains(y)) return;
       std::size_t free = 0, open = 0;
       bool ok = true;
       q.parts.for_each([&](std::size_t x) {
         if (s.closure[y].contains(x) || s.closure[x].contains(y)) ok = false;
-        else if (s.free[y].contains(x)) ++free;
+        else if (s.free[y].contains(x) || interchangeable(s, x, y)) ++free;
         else ++open;
       });
-      if (!ok || q.open + open > max_open) continue;
+      if (!ok || q.open + open > max_open) return;
       if (best == n || free > best_free || (free == best_free && open < best_open)) best = y, best_free = free, best_open = open;
-    }
+    });
     if (best == n) return q;
     q.parts.insert(best);
     q.open += best_open;
   }
 }
 
-bool holds_a_mattering_set(const AskState& s, const PartSet& parts) {
-  return std::any_of(s.matter.begin(), s.matter.end(), [&](const PartSet& m) { return m.subset_of(parts); });
+std::size_t open_among(const AskState& s, const PartSet& parts) {
+  std::size_t open = 0;
+  parts.for_each([&](std::size_t a) {
+    parts.for_each([&](std::size_t b) { open += a < b && !settled(s, a, b) ? 1 : 0; });
+  });
+  return open;
+}
+
+bool unordered_among(const AskState& s, const PartSet& parts) {
+  bool ok = true;
+  parts.for_each([&](std::size_t b) { ok = ok && !s.closure[b].intersects(parts); });
+  return ok;
+}
+
+/// The chance of "no" for `parts` (docs in asking.hpp): 0 when it holds a set that matters.
+double chance_of_no(const AskState& s, const PartSet& parts, std::size_t open) {
+  const double r = s.free_rate;
+  double p = std::pow(r, static_cast<double>(open));
+  std::size_t inside = 0;  // the open pairs of the smallest set that matters and holds these parts
+  for (const PartSet& m : s.matter) {
+    if (m.subset_of(parts)) return 0;
+    if (parts.subset_of(m)) {
+      const std::size_t mo = open_among(s, m);
+      if (inside == 0 || mo < inside) inside = mo;
+    }
+  }
+  if (inside > open) p = p * (1 - std::pow(r, static_cast<double>(inside - open))) / (1 - std::pow(r, static_cast<double>(inside)));
+  return inside == open && inside > 0 ? 0 : p;
+}
+
+/// The sets to try: grown from each part, the layers and groups cut down to `max_open`, the
+/// halves of each set that matters.
+std::vector<PartSet> candidate_sets(const AskState& s, std::size_t max_open) {
+  const std::size_t n = s.closure.size();
+  const PartSet all = PartSet::first_n(n);
+  std::vector<PartSet> out;
+  for (std::size_t seed = 0; seed < n; ++seed) out.push_back(grow_set(s, seed, max_open, all).parts);
+  std::vector<std::size_t> depth(n, 0);
+  for (std::size_t round = 0; round < n; ++round)  // the longest chain below each part
+    for (std::size_t b = 0; b < n; ++b) s.closure[b].for_each([&](std::size_t a) { depth[b] = std::max(depth[b], depth[a] + 1); });
+  std::vector<PartSet> within = s.groups;
+  for (std::size_t d = 0; d < n; ++d) {
+    PartSet layer;
+    for (std::size_t x = 0; x < n; ++x)
+      if (depth[x] == d) layer.insert(x);
+    if (layer.size() >= 2) within.push_back(layer);
+  }
+  for (const PartSet& w : within) w.for_each([&](std::size_t seed) { out.push_back(grow_set(s, seed, max_open, w).parts); });
+  for (const PartSet& m : s.matter) {
+    std::vector<std::size_t> members;
+    m.for_each([&](std::size_t x) { members.push_back(x); });
+    PartSet low, high;
+    for (std::size_t i = 0; i < members.size(); ++i) (i < members.size() / 2 ? low : high).insert(members[i]);
+    out.push_back(low);
+    out.push_back(high);
+  }
+  return out;
 }
 
 }  // namespace
@@ -242,13 +362,17 @@ std::optional<SetQuestion> choose_set_question(const AskState& s, const PairQues
   const std::size_t n = s.closure.size();
   if (r <= 0 || r >= 1 || n > 128) return std::nullopt;
   const double pair_bits = entropy(r) + (1 - r) * entropy(pair.share);
-  const auto half = static_cast<std::size_t>(std::max(2.0, std::round(std::log(0.5) / std::log(r))));
+  // Sets of up to twice the open pairs at which the chance of "no" is one half: on the
+  // participants' targets this saved one question in eight against once (heed bench --ask).
+  const auto half = static_cast<std::size_t>(std::max(2.0, std::round(2 * std::log(0.5) / std::log(r))));
   std::optional<SetQuestion> best;
   double best_bits = pair_bits;
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    SetQuestion q = grow_set(s, seed, half);
-    if (q.open < 2 || holds_a_mattering_set(s, q.parts)) continue;
-    q.p_free = std::pow(r, static_cast<double>(q.open));
+  for (const PartSet& parts : candidate_sets(s, half)) {
+    SetQuestion q;
+    q.parts = parts;
+    q.open = open_among(s, parts);
+    if (q.open < 2 || !unordered_among(s, parts)) continue;
+    q.p_free = chance_of_no(s, parts, q.open);
     const double bits = entropy(q.p_free);
     if (bits > best_bits + 1e-12) best_bits = bits, best = q;
   }

@@ -56,11 +56,16 @@ AskState Session::ask_state() const {
   AskState s;
   s.closure = transitive_closure(kb->predecessors(true, true));
   s.free = kb->free_pairs();
-  if (!demos.empty()) s.candidates = common_order(assembly.size(), demos);
+  if (!demos.empty()) {
+    s.candidates = common_order(assembly.size(), demos);
+    const auto shown = demonstrated_free(assembly.size(), demos);  // both orders shown: both allowed
+    for (std::size_t a = 0; a < assembly.size(); ++a) s.free[a] = s.free[a] | shown[a];
+  }
   std::size_t free = 0;
   for (const auto* adv : kb->active()) free += adv->free.empty() ? 0 : 1;
-  if (free > 0) s.free_rate = static_cast<double>(free + 1) / static_cast<double>(free + ordered_answers + 2);
+  s.free_rate = free_rate_of(free, free + ordered_answers);
   s.matter = matter;
+  describe_parts(s, assembly);
   return s;
 }
 
@@ -136,7 +141,7 @@ Reply Session::answer_set_question(const std::string& raw, AnswerWord word) {
   if (word == AnswerWord::Yes) {
     matter.push_back(q.parts);
     Reply r;
-    r.text = "noted: the order among them matters (not advice: :ask now asks about pairs among them)";
+    r.text = "noted: the order among them matters (not advice: :ask narrows down where, a half of them at a time)";
     r.json = {{"input", raw}, {"ok", true}, {"kind", "answer"}, {"note", r.text}, {"answer_to", set_question_text(assembly, q)}};
     return r;
   }

@@ -14,6 +14,8 @@
 
 namespace heed {
 
+struct Assembly;
+
 struct AskOptions {
   /// Shares are exact when the downsets of the relation number at most this many.
   std::size_t max_downsets = 60'000;
@@ -49,9 +51,33 @@ struct AskState {
   /// The share of the worker's answers to pair questions that were "either way" (0 until one
   /// was: then no question about a set is asked).
   double free_rate = 0;
-  /// Sets the worker said the order among matters (no set that holds one is asked about).
+  /// Sets the worker said the order among matters (no set that holds one is asked about; its
+  /// halves are, to narrow it down).
   std::vector<PartSet> matter;
+  /// Classes of identical parts (the same name, colour and recipe): a pair of them that the
+  /// closure cannot tell apart (the same parts before and after each) is never asked about,
+  /// since swapping them changes nothing a worker can see (docs/repl.md, "Identical parts").
+  std::vector<PartSet> identical;
+  /// Sets worth asking about as a whole beside the relation's layers: the assembly's kinds
+  /// and groups.
+  std::vector<PartSet> groups;
 };
+
+/// `identical` and `groups` of an assembly.
+void describe_parts(AskState& state, const Assembly& assembly);
+
+/// The free rate for choose_set_question from the answers to pair questions so far: 0 until
+/// one was "either way", else the share of "either way" among them with one of each added
+/// (Laplace). A rate over only the last few answers was tried (it rises as the relation
+/// fills in) and asked more questions on the generated partial orders.
+double free_rate_of(std::size_t free_answers, std::size_t pair_answers);
+
+/// The pairs that some demonstration puts each way round: the worker showed both orders, so
+/// both are allowed (free[a] holds b, symmetric).
+std::vector<PartSet> demonstrated_free(std::size_t parts, const std::vector<std::vector<PartIndex>>& demos);
+
+/// Whether a and b are identical parts that the closure cannot tell apart (never asked).
+bool interchangeable(const AskState& state, std::size_t a, std::size_t b);
 
 /// The pairs (a < b by index) that nothing settles: unordered by the closure, not free.
 std::vector<std::pair<PartIndex, PartIndex>> open_pairs(const AskState& state);
@@ -71,9 +97,12 @@ struct PairQuestion {
   bool share_known = true;
 };
 
-/// The question to ask, or nullopt when no pair is open (teaching is complete). Among the
-/// open pairs that are covering pairs of the demonstrated order (a before b in every
-/// demonstration, nothing demonstrated between them) the most even one, if any; else the
+/// The question to ask, or nullopt when no pair is open (teaching is complete). Until the
+/// worker first says "either way" (`state.free_rate` 0), among the open pairs that are
+/// covering pairs of the demonstrated order (a before b in every demonstration, nothing
+/// demonstrated between them) the most even one, if any (once the worker has said "either
+/// way", the demonstrations are not the target, and asking their order first asked more
+/// questions than no demonstration at all); else the
 /// open pair whose share is nearest one half. Ties go to the pair asked about first in
 /// index order, so the choice depends only on the state and the seed. The question is put
 /// with the part more often first as `a`. Demonstrated pairs are chosen by exact shares when
@@ -91,10 +120,14 @@ struct SetQuestion {
   double p_free = 0;     ///< the chance of "no" if each open pair is free with state.free_rate
 };
 
-/// A set question worth more than `pair` (in expected bits: a set's H(r^k) against a pair's
-/// H(r) + (1 - r) H(share), r the free rate), or nullopt. Only after an "either way", and on
-/// at most 128 parts. The set is grown from each part in turn, adding the part unordered with
-/// all of it that has the most free pairs with it, while the chance of "no" stays near one half.
+/// A set question worth more than `pair` (in expected bits: a set's H(p) against a pair's
+/// H(r) + (1 - r) H(share), r the free rate, p the chance of "no": r^k for k open pairs
+/// among the set, and for a set inside one the worker said matters, r^k (1 - r^(m-k)) /
+/// (1 - r^m) with m the open pairs of that one), or nullopt. Only after an "either way", and
+/// on at most 128 parts. The sets tried: the one grown from each part in turn (adding the part
+/// unordered with all of it that has the most free pairs with it, while the chance of "no"
+/// stays near one half), the layers of the relation (parts by the longest chain below them)
+/// and `state.groups`, each cut down the same way, and the halves of each set that matters.
 std::optional<SetQuestion> choose_set_question(const AskState& state, const PairQuestion& pair);
 
 /// A sequence that meets `closure`, nearly uniform among them: the chain of pair_shares()
