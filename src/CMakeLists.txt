@@ -75,6 +75,7 @@ add_library(heed_repl
   repl/session.cpp
   repl/session_ask.cpp
   repl/ask.cpp
+  repl/demonstrations.cpp
   repl/count_worker.cpp
   repl/latency.cpp
   repl/live_session.cpp

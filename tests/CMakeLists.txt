@@ -126,6 +126,7 @@ heed_add_test(test_examples INTERNALS LIBS heed_repl)
 heed_add_test(test_replay LIBS heed_repl)
 heed_add_test(test_defaults INTERNALS LIBS heed_repl)
 heed_add_test(test_live_session LIBS heed_repl)
+heed_add_test(test_demonstrations LIBS heed_repl)
 # The REPL as a user meets it, through the heed binary: pipes, a pseudo-terminal (the line
 # editor), a session file, and the durability kill test.
 heed_add_test(test_repl)

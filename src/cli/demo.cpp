@@ -8,6 +8,7 @@
 
 #include "common.hpp"
 #include "heed/input_file.hpp"
+#include "repl/demonstrations.hpp"
 #include "repl/repl.hpp"
 
 namespace heed::cli {
@@ -20,21 +21,6 @@ struct DemoOptions {
   bool json = false;
 };
 
-/// The REPL script of a demonstration file: ":show LINE" for each line with a sequence, blank
-/// and '#' lines as they are (so that an error's line number is the file's), then ":ask".
-std::string demo_script(const std::string& text) {
-  std::istringstream in(text);
-  std::string script, line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto first = line.find_first_not_of(" \t");
-    const bool comment = first == std::string::npos || line[first] == '#';
-    script += comment ? line : ":show " + line.substr(first);
-    script += '\n';
-  }
-  return script + ":ask\n";
-}
-
 int run_demo(const DemoOptions& o, Io& io) {
   auto text = read_input_file(o.file, kDemonstrationFile);
   if (!text) {
@@ -45,7 +31,7 @@ int run_demo(const DemoOptions& o, Io& io) {
   ro.assembly = o.assembly;
   ro.json = o.json;
   ro.source = o.file;
-  std::istringstream script(demo_script(*text));
+  std::istringstream script(repl::demonstration_script(*text));
   return repl::run_repl(ro, repl::Streams{script, io.out, io.err, -1, -1});
 }
 
