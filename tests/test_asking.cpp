@@ -330,3 +330,59 @@ TEST(AskingDemonstrations, BothOrdersShownMeanBothAreAllowed) {
 
 }  // namespace
 }  // namespace heed
+
+#include "heed/generate.hpp"
+
+namespace heed {
+namespace {
+
+TEST(AskingCosts, AmongNearEqualSplitsTheQuestionThatCanChangeTheOptimalPlan) {
+  std::size_t preferred = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    GenerateOptions g;
+    g.parts = 8;
+    g.seed = seed;
+    g.costs = true;
+    const Assembly a = *generate_assembly(g);
+    const CostModel model(a);
+    ASSERT_TRUE(model.present());
+    AskState s = state_of(transitive_closure(KnowledgeBase(a).predecessors(false, true)));
+    const auto plain = choose_question(s);
+    AskCosts costs;
+    costs.model = &model;
+    s.costs = &costs;
+    const auto q = choose_question(s);
+    ASSERT_TRUE(plain && q) << seed;
+    const PairShares shares = pair_shares(s.closure);
+    const Optimum now = optimal_sequence(model, s.closure, {}, costs.optimum);
+    ASSERT_TRUE(now.exact());
+    std::vector<std::size_t> at(a.size());
+    for (std::size_t i = 0; i < now.sequence.size(); ++i) at[now.sequence[i]] = i;
+    const auto slower = [&](PartIndex x, PartIndex y) {  // the optimum with the plan's order of x, y reversed
+      const PartIndex first = at[x] < at[y] ? x : y, second = first == x ? y : x;
+      std::vector<PartSet> other = s.closure;
+      other[first].insert(second);
+      return optimal_sequence(model, other, {}, costs.optimum).objective - now.objective;
+    };
+    const double best_gap = std::abs(plain->share - 0.5), gap = std::abs(q->share - 0.5);
+    EXPECT_LE(gap, best_gap + costs.near + 1e-12) << seed;
+    if (!q->changes_plan) {
+      EXPECT_EQ(std::pair(q->a, q->b), std::pair(plain->a, plain->b)) << seed;
+      continue;
+    }
+    EXPECT_NEAR(q->slower_by, slower(q->a, q->b), 1e-9) << seed;
+    EXPECT_GT(q->slower_by, 0.0);
+    EXPECT_TRUE(at[q->slow_first] > at[q->a == q->slow_first ? q->b : q->a]) << seed;  // the plan puts it second
+    // Every pair more even than the chosen one leaves the optimum as it is.
+    for (auto [x, y] : open_pairs(s)) {
+      if (std::abs(shares.share(x, y) - 0.5) < gap - 1e-12) {
+        EXPECT_LE(slower(x, y), 1e-9) << seed << ": " << x << ", " << y;
+      }
+    }
+    preferred += std::pair(q->a, q->b) != std::pair(plain->a, plain->b) && std::pair(q->b, q->a) != std::pair(plain->a, plain->b) ? 1 : 0;
+  }
+  EXPECT_GT(preferred, 0u);  // some seed's most even pair cannot change the plan, and another is asked
+}
+
+}  // namespace
+}  // namespace heed

@@ -184,5 +184,17 @@ TEST(ReplAsk, PipedAskingIsTheSameEveryRun) {
   EXPECT_EQ(big_a.out, big_b.out);
 }
 
+TEST(ReplAsk, WithCostsTheQuestionSaysWhatTheOtherAnswerCosts) {
+  const auto r = run_heed({"-a", "cranfield-cell"}, ":ask\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("16 pairs still open; square_peg1 first makes the fastest plan 5.5 s slower)"), std::string::npos) << r.out;
+  const auto q = last_question(json_lines(run_heed({"-a", "cranfield-cell", "--json"}, ":ask\n").out));
+  EXPECT_TRUE(q["changes_plan"].get<bool>());
+  EXPECT_NEAR(q["slower_by"].get<double>(), 5.5, 0.05);
+  const auto plain = last_question(json_lines(run_heed({"--json"}, ":ask\n").out));  // no costs
+  EXPECT_FALSE(plain["changes_plan"].get<bool>());
+  EXPECT_TRUE(plain["slower_by"].is_null());
+}
+
 }  // namespace
 }  // namespace heed

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "heed/assembly.hpp"
+#include "heed/costs.hpp"
 
 namespace heed {
 
@@ -241,6 +242,40 @@ std::optional<PairQuestion> choose_question(const AskState& state, const AskOpti
   return choose_question(state, pair_shares(state.closure, options));
 }
 
+namespace {
+
+/// With costs: the most even of the near-equal pairs whose other answer slows the optimum, in
+/// place of `best` (kept when none does, or the optimum is not known).
+void prefer_plan_changing(const AskState& state, const PairShares& shares,
+                          const std::vector<std::pair<PartIndex, PartIndex>>& pool, double best_gap, PairQuestion& best) {
+  const AskCosts& c = *state.costs;
+  const Optimum now = optimal_sequence(*c.model, state.closure, c.soft, c.optimum);
+  if (!now.exact()) return;
+  std::vector<std::size_t> at(state.closure.size(), 0);
+  for (std::size_t i = 0; i < now.sequence.size(); ++i) at[now.sequence[i]] = i;
+  std::vector<std::pair<double, std::size_t>> near;  // (gap, index in pool): the most even first
+  for (std::size_t i = 0; i < pool.size(); ++i)
+    if (const double gap = std::abs(shares.share(pool[i].first, pool[i].second) - 0.5); gap <= best_gap + c.near)
+      near.emplace_back(gap, i);
+  std::stable_sort(near.begin(), near.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  if (near.size() > c.max_tried) near.resize(c.max_tried);
+  for (const auto& [gap, i] : near) {
+    const auto [a, b] = pool[i];
+    const PartIndex first = at[a] < at[b] ? a : b, second = first == a ? b : a;
+    std::vector<PartSet> other = state.closure;  // the other answer: second before first
+    other[first].insert(second);
+    const Optimum then = optimal_sequence(*c.model, other, c.soft, c.optimum);
+    if (!then.exact() || then.objective <= now.objective + 1e-9) continue;
+    best = PairQuestion{a, b, shares.share(a, b), shares.exact, best.candidate, best.open};
+    best.changes_plan = true;
+    best.slow_first = second;
+    best.slower_by = then.objective - now.objective;
+    return;
+  }
+}
+
+}  // namespace
+
 std::optional<PairQuestion> choose_question(const AskState& state, const PairShares& shares) {
   const auto open = open_pairs(state);
   if (open.empty()) return std::nullopt;
@@ -256,6 +291,8 @@ std::optional<PairQuestion> choose_question(const AskState& state, const PairSha
       best = PairQuestion{a, b, p, shares.exact, !demonstrated.empty(), open.size()};
     }
   }
+  if (state.costs != nullptr && state.costs->model != nullptr && state.costs->model->present())
+    prefer_plan_changing(state, shares, pool, best_gap, best);
   if (!best.candidate && best.share < 0.5) {  // asked with the likelier order first
     std::swap(best.a, best.b);
     best.share = 1.0 - best.share;

@@ -79,6 +79,17 @@ TimeReason time_reason(const CostModel& model, const std::vector<PartSet>& befor
   return r;
 }
 
+const AskCosts* ask_costs(const Session& s, CostModel& model, AskCosts& out) {
+  if (!s.assembly.costs.present) return nullptr;
+  model = learn::simulated_costs(s.assembly, s.options.seed);
+  out.model = &model;
+  out.soft.clear();
+  for (const Constraint& k : s.kb->steering())
+    if (k.soft) out.soft.push_back(k);
+  out.optimum = options_of(s);
+  return &out;
+}
+
 std::optional<PlanCost> session_plan_cost(const Session& s, const learn::Plan& plan) {
   if (!s.assembly.costs.present) return std::nullopt;
   const CostModel model = learn::simulated_costs(s.assembly, s.options.seed);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "heed/asking.hpp"
 #include "heed/costs.hpp"
 #include "heed/learn/learner.hpp"
 
@@ -16,6 +17,9 @@ namespace heed::repl {
 
 struct Session;
 
+/// The cost preference of :ask (heed/asking.hpp) under the session's simulated cell: fills
+/// `model` and `out` and returns &out, or nullptr without costs.
+const AskCosts* ask_costs(const Session& s, CostModel& model, AskCosts& out);
 /// The cost of `plan` under the session's simulated cell, or nullopt without costs.
 std::optional<PlanCost> session_plan_cost(const Session& s, const learn::Plan& plan);
 /// "      expected time: 44.0 s, 3.5% above the optimum 42.5 s" (with a leading newline), or "".

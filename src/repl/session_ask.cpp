@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "heed/count_json.hpp"
+#include "cost_report.hpp"
 #include "repl/outcome_json.hpp"
 #include "session.hpp"
 
@@ -47,7 +48,9 @@ nlohmann::json question_json(const Assembly& a, const PairQuestion& q, const std
           {"share", q.share_known ? nlohmann::json(q.share) : nlohmann::json(nullptr)},
           {"exact", q.exact},
           {"candidate", q.candidate},
-          {"open_pairs", q.open}};
+          {"open_pairs", q.open},
+          {"changes_plan", q.changes_plan},
+          {"slower_by", q.changes_plan ? nlohmann::json(q.slower_by) : nlohmann::json(nullptr)}};
 }
 
 }  // namespace
@@ -81,7 +84,11 @@ std::string Session::completion_line() const {
 Reply Session::ask_command(const CommandCall& /*call*/, Reply r) {
   asking_started = true;
   AskOptions o;  // seeded with 1, as the counts: the question depends only on the advice
-  const auto q = choose_question(ask_state(), o);
+  AskState state = ask_state();
+  CostModel model;
+  AskCosts costs;
+  state.costs = ask_costs(*this, model, costs);
+  const auto q = choose_question(state, o);
   if (!q) {
     asked.reset();
     asked_set.reset();
@@ -107,8 +114,11 @@ Reply Session::ask_command(const CommandCall& /*call*/, Reply r) {
   const std::string share = q->share_known ? fmt::format("{:.0f}% of the sequences left put {} first{}; ", 100 * q->share,
                                                          assembly.parts[q->a].id, q->exact ? "" : ", estimated")
                                            : std::string();
-  r.text = fmt::format("{}\n  ({}{} pair{} still open{})", text, share, q->open, q->open == 1 ? "" : "s",
-                       q->candidate ? "; as you showed it" : "");
+  const std::string plan = q->changes_plan ? fmt::format("; {} first makes the fastest plan {:.1f} s slower",
+                                                          assembly.parts[q->slow_first].id, q->slower_by)
+                                           : std::string();
+  r.text = fmt::format("{}\n  ({}{} pair{} still open{}{})", text, share, q->open, q->open == 1 ? "" : "s",
+                       q->candidate ? "; as you showed it" : "", plan);
   r.json["question"] = question_json(assembly, *q, text);
   r.json["teaching_complete"] = false;
   return r;

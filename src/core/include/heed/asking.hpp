@@ -10,11 +10,10 @@
 #include <utility>
 #include <vector>
 
+#include "heed/costs.hpp"
 #include "heed/partset.hpp"
 
 namespace heed {
-
-struct Assembly;
 
 struct AskOptions {
   /// Shares are exact when the downsets of the relation number at most this many.
@@ -41,6 +40,18 @@ PairShares pair_shares(const std::vector<PartSet>& closure, const AskOptions& op
 /// The transitive closure of a predecessor relation (pred[b]: parts directly before b).
 std::vector<PartSet> transitive_closure(const std::vector<PartSet>& pred);
 
+/// A cost model for the choice (docs/repl.md, "Asking and watching", "Costs"): among the
+/// open pairs whose split is within `near` of the most even one, the most even whose other
+/// answer would make the fastest plan slower is asked (its answer can change the optimal
+/// plan); the optimum is computed for at most `max_tried` of them, the most even first.
+struct AskCosts {
+  const CostModel* model = nullptr;
+  std::vector<Constraint> soft;  ///< the soft wishes that steer
+  OptimumOptions optimum;
+  double near = 0.05;
+  std::size_t max_tried = 8;
+};
+
 /// What is known about the order beyond the relation: `free[a]` holds the parts b that the
 /// worker said may go either way round with a (symmetric), `candidates[b]` the parts a that
 /// came before b in every demonstration (not advice: asked about first).
@@ -61,6 +72,8 @@ struct AskState {
   /// Sets worth asking about as a whole beside the relation's layers: the assembly's kinds
   /// and groups.
   std::vector<PartSet> groups;
+  /// With a cost model, the pair questions prefer those that can change the optimal plan.
+  const AskCosts* costs = nullptr;
 };
 
 /// `identical` and `groups` of an assembly.
@@ -95,6 +108,11 @@ struct PairQuestion {
   /// False for a demonstrated pair chosen without counting (the shares would have to be
   /// sampled): the first open covering pair of the demonstrated order, `share` unknown.
   bool share_known = true;
+  /// With costs: the fastest plan orders the pair one way, and the other answer (`slow_first`
+  /// first) would make the optimum `slower_by` seconds (soft penalties included) slower.
+  bool changes_plan = false;
+  PartIndex slow_first = 0;
+  double slower_by = 0;
 };
 
 /// The question to ask, or nullopt when no pair is open (teaching is complete). Until the
