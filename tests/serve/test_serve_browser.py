@@ -7,8 +7,9 @@ tiles, the advice list and the graph; a contradiction shows the error with the o
 words marked and changes nothing; the input line's history; undo; a second tab shows the
 same state and its forget reaches the first tab live; a reload shows the current state; the
 footer shows the version and commit of heed --version; the Ask button puts a question and
-"either way" answers it (issue 23).
-Writes web-start.png, web-error.png and web-participant2.png (1280x800) into DIR.
+"either way" answers it, the parts dragged into an order are a demonstration, and the
+question's answer buttons answer it (issue 23).
+Writes web-start.png, web-error.png, web-participant2.png and web-demonstration.png (1280x800) into DIR.
 Every wait waits for a condition, with a deadline (harness.DEADLINE).
 """
 import json
@@ -25,6 +26,7 @@ try:
     from selenium.common.exceptions import WebDriverException
     from selenium.webdriver.chrome.options import Options
     from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.by import By
     from selenium.webdriver.common.keys import Keys
     from selenium.webdriver.support.ui import WebDriverWait
@@ -89,6 +91,10 @@ def graph_loaded(driver):
 
 def version(driver):
     return int(js(driver, "return Number(document.body.dataset.version || 0)"))
+
+
+def demo(driver):
+    return js(driver, "return [...document.querySelectorAll('#demo-list li')].map(li => li.dataset.part)")
 
 
 def say(driver, line):
@@ -236,6 +242,61 @@ def main(heed, args):
         a = say(driver, "either way")
         check(a["ok"] and "not asked again" in a["text"], f"the answer 'either way': {a}")
         wait(driver, lambda d: len(advice(d)) == count + 1, "the answer in the advice list")
+        settled(driver, "after the answer")
+
+        # A demonstration by dragging (issue 23): the parts in the plan's order; the second round
+        # peg dragged onto the left half of the first goes just before it (the two are identical
+        # and interchangeable in the relation, so the order stays valid); Watch sends :show.
+        check(js(driver, "return document.getElementById('demo').hidden"), "the demonstration area is closed at first")
+        driver.find_element(By.ID, "demo-start").click()
+        wait(driver, lambda d: demo(d) == tiles(d), "the parts to drag, in the plan's order")
+        order = demo(driver)
+        early, late = sorted(("round_peg1", "round_peg2"), key=order.index)  # the later one is dragged
+        target, dragged = (driver.find_element(By.CSS_SELECTOR, f"#demo-list li[data-part='{p}']") for p in (early, late))
+        width = target.size["width"]
+        ActionChains(driver).click_and_hold(dragged).move_to_element_with_offset(target, -width // 4, 0).release().perform()
+        moved = [p for p in order if p != late]
+        moved.insert(moved.index(early), late)
+        check(moved != order, f"the drag changes the order: {order}")
+        wait(driver, lambda d: demo(d) == moved, f"{late} dragged before {early}: {demo(driver)}")
+        screenshot(driver, shots, "web-demonstration.png")
+        check(js(driver, "return [...document.querySelectorAll('#demo-list li .step')].map(s => s.textContent)")
+              == [f"{i + 1}." for i in range(9)], "the steps numbered again after the drag")
+        # Alt+Right moves the focused part one place on, Alt+Left back.
+        first = driver.find_element(By.CSS_SELECTOR, "#demo-list li:nth-child(2)")  # not plate1: it cannot move
+        first.send_keys(Keys.ALT, Keys.ARROW_RIGHT)
+        again = list(moved)
+        again[1], again[2] = again[2], again[1]
+        check(demo(driver) == again, f"Alt+Right: {demo(driver)}")
+        first.send_keys(Keys.ALT, Keys.ARROW_LEFT)
+        check(demo(driver) == moved, f"Alt+Left: {demo(driver)}")
+        js(driver, "document.getElementById('answer').dataset.ok = 'waiting'")
+        driver.find_element(By.ID, "demo-watch").click()
+        wait(driver, lambda d: js(d, "return document.getElementById('answer').dataset.ok") in ("true", "false"), "watched")
+        text = driver.find_element(By.ID, "answer-text").text
+        check(text.startswith("watched: " + " → ".join(moved) + "\n") and "1 demonstration;" in text, f"the demonstration: {text}")
+        check(driver.find_element(By.ID, "answer-input").text == ":show " + " ".join(moved), "the line sent")
+        check(js(driver, "return document.getElementById('demo').hidden"), "the demonstration area closes on Watch")
+
+        # The question's answers as buttons (issue 23): Yes to a pair question is advice; a set
+        # question's "No, any order" frees its pairs.
+        js(driver, "document.getElementById('answer').dataset.ok = 'waiting'")
+        driver.find_element(By.ID, "ask").click()
+        wait(driver, lambda d: js(d, "return document.getElementById('answer').dataset.ok") == "true", "the second question")
+        kind = js(driver, "return document.getElementById('answer-buttons').dataset.kind")
+        labels = [b.text for b in driver.find_elements(By.CSS_SELECTOR, "#answer-buttons button")]
+        expected = {"pair": ["Yes", "No, the other way round", "Either way"], "set": ["Yes, it matters", "No, any order"]}
+        check(kind in expected and labels == expected[kind], f"the answer buttons of a {kind} question: {labels}")
+        question = driver.find_element(By.ID, "answer-text").text
+        count = len(advice(driver))
+        js(driver, "document.getElementById('answer').dataset.ok = 'waiting'")
+        driver.find_element(By.CSS_SELECTOR, "#answer-buttons button[data-answer='%s']" % ("yes" if kind == "pair" else "no")).click()
+        wait(driver, lambda d: js(d, "return document.getElementById('answer').dataset.ok") in ("true", "false"), "the answer")
+        a = driver.find_element(By.ID, "answer-text").text
+        check(driver.find_element(By.ID, "answer-input").text == ("yes" if kind == "pair" else "no"), "the button's words sent")
+        check(("accepted as advice" in a) if kind == "pair" else ("in any order" in a), f"the answer to {question!r}: {a}")
+        check(not driver.find_element(By.ID, "answer-buttons").is_displayed(), "no answer buttons under an answer")
+        wait(driver, lambda d: len(advice(d)) == count + 1, "the button's answer in the advice list")
 
         errors = [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
         check(not errors, f"the browser reported errors: {errors}")

@@ -5,6 +5,7 @@
 
 const $ = (id) => document.getElementById(id);
 const SVG = 'http://www.w3.org/2000/svg';
+const MAX_LINE = 1000;  // bytes of one line, as the server takes (kMaxLine, docs/web.md "Limits")
 
 // Part colours as the assembly file names them, drawn in friendlier tones.
 const PALETTE = {
@@ -288,6 +289,23 @@ function showAnswer(line, reply, failure) {
     said.append(line);
   }
   $('answer-text').textContent = failure || reply.text || reply.error || '';
+  showAnswerButtons(failure ? null : reply.question);
+}
+
+// ---- Heed asks (issue 23): the question's answers as buttons, each sending its words ----
+const ANSWERS = {
+  pair: [['yes', 'Yes'], ['no, the other way round', 'No, the other way round'], ['either way', 'Either way']],
+  set: [['yes', 'Yes, it matters'], ['no', 'No, any order']],
+};
+function showAnswerButtons(question) {
+  const box = $('answer-buttons');
+  box.replaceChildren();
+  const answers = question && typeof question === 'object' ? ANSWERS[question.kind] : null;
+  box.hidden = !answers;
+  if (!answers) return;
+  box.dataset.kind = question.kind;
+  for (const [words, label] of answers)
+    box.append(el('button', { type: 'button', text: label, 'data-answer': words, onclick: () => { box.hidden = true; send(words); } }));
 }
 
 async function send(line) {
@@ -335,6 +353,73 @@ $('ask').addEventListener('click', () => {
   remember(':ask');
   send(':ask');
   $('line').focus();
+});
+// ---- Heed watches (issue 23): the parts dragged into the order of a demonstration ----
+function demoIds() { return [...$('demo-list').children].map((li) => li.dataset.part); }
+function renumberDemo() { [...$('demo-list').children].forEach((li, i) => { li.querySelector('.step').textContent = `${i + 1}.`; }); }
+function openDemo() {
+  const s = page.state;
+  if (!s) return;
+  const byId = new Map(s.assembly.parts.map((p) => [p.id, p]));
+  const planned = s.trainer.plan.parts.filter((id) => byId.has(id));  // the plan's order first, then the rest
+  const order = planned.concat(s.assembly.parts.map((p) => p.id).filter((id) => !planned.includes(id)));
+  const list = $('demo-list');
+  list.replaceChildren();
+  for (const id of order) {
+    const p = byId.get(id);
+    const li = el('li', { tabIndex: 0, title: `${p.colour} ${p.name}`, 'data-part': id }, el('span', { class: 'step' }), id);
+    li.style.setProperty('--c', colourOf(p.colour));
+    li.style.setProperty('--t', inkOf(p.colour));
+    list.append(li);
+  }
+  renumberDemo();
+  $('demo').hidden = false;
+}
+function moveDemo(item, over, after) {
+  if (!item || !over || item === over) return;
+  over.parentNode.insertBefore(item, after ? over.nextSibling : over);
+  renumberDemo();
+}
+$('demo-list').addEventListener('pointerdown', (ev) => {
+  const item = ev.target.closest('#demo-list li');
+  if (!item) return;
+  ev.preventDefault();
+  page.dragging = item;
+  item.classList.add('dragging');
+  item.focus();
+});
+document.addEventListener('pointermove', (ev) => {
+  const item = page.dragging;
+  if (!item) return;
+  const hit = document.elementFromPoint(ev.clientX, ev.clientY);
+  const over = hit && hit.closest('#demo-list li');
+  if (!over || over === item) return;
+  const box = over.getBoundingClientRect();
+  moveDemo(item, over, ev.clientX > box.left + box.width / 2);
+});
+document.addEventListener('pointerup', () => {
+  if (page.dragging) page.dragging.classList.remove('dragging');
+  page.dragging = null;
+});
+$('demo-list').addEventListener('keydown', (ev) => {
+  const item = ev.target.closest('#demo-list li');
+  if (!item || !ev.altKey || (ev.key !== 'ArrowLeft' && ev.key !== 'ArrowRight')) return;
+  ev.preventDefault();
+  if (ev.key === 'ArrowLeft') moveDemo(item, item.previousElementSibling, false);
+  else moveDemo(item, item.nextElementSibling, true);
+  item.focus();
+});
+$('demo-start').addEventListener('click', openDemo);
+$('demo-cancel').addEventListener('click', () => { $('demo').hidden = true; });
+$('demo-watch').addEventListener('click', () => {
+  if (page.busy) return;
+  const line = ':show ' + demoIds().join(' ');
+  if (new TextEncoder().encode(line).length > MAX_LINE) {  // the server's limit on a line (docs/web.md)
+    showAnswer(line.slice(0, 80) + '…', {}, `this order is longer than the ${MAX_LINE} bytes a line may have: type it with "watch:" in parts' names, or use heed demo FILE`);
+    return;
+  }
+  $('demo').hidden = true;
+  send(line);
 });
 $('line').addEventListener('keydown', (ev) => {
   const input = $('line');
