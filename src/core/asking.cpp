@@ -167,7 +167,7 @@ double free_rate_of(std::size_t free_answers, std::size_t pair_answers) {
 }
 
 std::vector<PartSet> demonstrated_free(std::size_t parts, const std::vector<std::vector<PartIndex>>& demos) {
-  std::vector<PartSet> before(parts), after(parts);  // before[b]: a before b in some demonstration
+  std::vector<PartSet> before(parts);  // before[b]: the parts a before b in some demonstration
   for (const auto& demo : demos) {
     PartSet seen;
     for (PartIndex x : demo) {
@@ -399,8 +399,8 @@ std::optional<SetQuestion> choose_set_question(const AskState& s, const PairQues
   const std::size_t n = s.closure.size();
   if (r <= 0 || r >= 1 || n > 128) return std::nullopt;
   const double pair_bits = entropy(r) + (1 - r) * entropy(pair.share);
-  // Sets of up to twice the open pairs at which the chance of "no" is one half: on the
-  // participants' targets this saved one question in eight against once (heed bench --ask).
+  // Sets of up to twice the open pairs at which "no" is an even chance: on the participants'
+  // targets 10.5 questions against 11.5 with sets of up to once (heed bench --ask).
   const auto half = static_cast<std::size_t>(std::max(2.0, std::round(2 * std::log(0.5) / std::log(r))));
   std::optional<SetQuestion> best;
   double best_bits = pair_bits;

@@ -143,8 +143,8 @@ struct SetQuestion {
 /// among the set, and for a set inside one the worker said matters, r^k (1 - r^(m-k)) /
 /// (1 - r^m) with m the open pairs of that one), or nullopt. Only after an "either way", and
 /// on at most 128 parts. The sets tried: the one grown from each part in turn (adding the part
-/// unordered with all of it that has the most free pairs with it, while the chance of "no"
-/// stays near one half), the layers of the relation (parts by the longest chain below them)
+/// unordered with all of it that has the most free pairs with it, while k stays at most twice
+/// log(1/2) / log(r)), the layers of the relation (parts by the longest chain below them)
 /// and `state.groups`, each cut down the same way, and the halves of each set that matters.
 std::optional<SetQuestion> choose_set_question(const AskState& state, const PairQuestion& pair);
 
