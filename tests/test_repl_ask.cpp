@@ -196,5 +196,23 @@ TEST(ReplAsk, WithCostsTheQuestionSaysWhatTheOtherAnswerCosts) {
   EXPECT_TRUE(plain["slower_by"].is_null());
 }
 
+TEST(ReplAsk, APairShownBothWaysIsFreeAndIdenticalPartsAreNotCounted) {
+  // The second demonstration swaps the shaft and the spacer, and the two square pegs: the
+  // shaft and the spacer may go either way, so they are not asked about; the square pegs are
+  // identical and not asked about in any case.
+  const auto lines = json_lines(run_heed(
+      {"--json"}, ":show plate1 square_peg1 square_peg2 spacer shaft lever round_peg1 round_peg2 plate2\n:ask\n"
+                  ":show plate1 square_peg2 square_peg1 shaft spacer lever round_peg1 round_peg2 plate2\n:ask\n")
+                                    .out);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0]["candidate_pairs"], 16);  // 18 in the order shown, less the two pairs of identical pegs
+  EXPECT_EQ(lines[1]["question"]["open_pairs"], 16);
+  EXPECT_EQ(lines[2]["candidate_pairs"], 15);  // the shaft and the spacer shown both ways
+  EXPECT_EQ(lines[3]["question"]["open_pairs"], 15);
+  const std::set<std::string> asked{lines[3]["question"]["a"], lines[3]["question"]["b"]};
+  EXPECT_NE(asked, (std::set<std::string>{"shaft", "spacer"}));
+  EXPECT_TRUE(lines[3]["question"]["candidate"].get<bool>());  // no "either way" yet: the order shown first
+}
+
 }  // namespace
 }  // namespace heed

@@ -208,7 +208,9 @@ Reply Session::show_command(const CommandCall& call, Reply r) {
   AskState s = ask_state();
   std::size_t common = 0;
   for (std::size_t b = 0; b < assembly.size(); ++b)
-    s.candidates[b].for_each([&](std::size_t a) { common += s.closure[b].contains(a) || s.free[b].contains(a) ? 0 : 1; });
+    s.candidates[b].for_each([&](std::size_t a) {
+      common += s.closure[b].contains(a) || s.free[b].contains(a) || interchangeable(s, a, b) ? 0 : 1;
+    });
   std::vector<std::string_view> ids;
   for (PartIndex p : d.sequence) ids.push_back(assembly.parts[p].id);
   r.text = fmt::format("watched: {}\n  {} demonstration{}; {} pair{} in the same order in all of them, not yet advice "
