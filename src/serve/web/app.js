@@ -414,8 +414,9 @@ $('demo-cancel').addEventListener('click', () => { $('demo').hidden = true; });
 $('demo-watch').addEventListener('click', () => {
   if (page.busy) return;
   const line = ':show ' + demoIds().join(' ');
-  if (new TextEncoder().encode(line).length > MAX_LINE) {  // the server's limit on a line (docs/web.md)
-    showAnswer(line.slice(0, 80) + '…', {}, `this order is longer than the ${MAX_LINE} bytes a line may have: type it with "watch:" in parts' names, or use heed demo FILE`);
+  const bytes = new TextEncoder().encode(line).length;
+  if (bytes > MAX_LINE) {  // the server's limit on a line (docs/web.md)
+    showAnswer(line.slice(0, 80) + '…', {}, `this order's :show line is ${bytes} bytes, more than the ${MAX_LINE} a line may have: give it in a file to heed demo FILE`);
     return;
   }
   $('demo').hidden = true;
