@@ -7,8 +7,8 @@ tiles, the advice list and the graph; a contradiction shows the error with the o
 words marked and changes nothing; the input line's history; undo; a second tab shows the
 same state and its forget reaches the first tab live; a reload shows the current state; the
 footer shows the version and commit of heed --version; the Ask button puts a question and
-"either way" answers it, the parts dragged into an order are a demonstration, and the
-question's answer buttons answer it (issue 23).
+"either way" answers it, the parts dragged into an order are a demonstration, the
+question's answer buttons answer it, and an order too long for one line is not sent (issue 23).
 Writes web-start.png, web-error.png, web-participant2.png and web-demonstration.png (1280x800) into DIR.
 Every wait waits for a condition, with a deadline (harness.DEADLINE).
 """
@@ -300,6 +300,27 @@ def main(heed, args):
 
         errors = [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
         check(not errors, f"the browser reported errors: {errors}")
+        s.stop()
+
+        # An order of 150 parts is longer than a line may be: the page says so and sends nothing.
+        path = os.path.join(profile, "g150.toml")
+        subprocess.run([heed, "generate", "-n", "150", "-s", "1", "-o", path], check=True, timeout=DEADLINE)
+        big = Server(heed, "--seed", "1", "--pace", pace, "--assembly", path)
+        try:
+            driver.get(big.base)
+            wait(driver, lambda d: version(d) > 0, "the 150-part page")
+            driver.find_element(By.ID, "demo-start").click()
+            wait(driver, lambda d: len(demo(d)) == 150, "150 parts to drag")
+            before = version(driver)
+            driver.find_element(By.ID, "demo-watch").click()
+            wait(driver, lambda d: js(d, "return document.getElementById('answer').dataset.ok") == "false", "the refusal")
+            text = driver.find_element(By.ID, "answer-text").text
+            check("bytes, more than the 1000 a line may have: give it in a file to heed demo FILE" in text, f"too long: {text}")
+            check(driver.find_element(By.ID, "answer-input").text.endswith("…"), "the line shown cut short")
+            check(not js(driver, "return document.getElementById('demo').hidden"), "the order stays open to change")
+            check(version(driver) == before and advice(driver) == [], "nothing was sent")
+        finally:
+            big.stop()
     finally:
         if driver is not None:
             driver.quit()
