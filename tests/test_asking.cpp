@@ -248,7 +248,7 @@ TEST(AskingSets, ASetIsAskedOnlyAfterEitherWayAndOnlyWhenWorthMore) {
   const auto set = choose_set_question(s, *pair);
   ASSERT_TRUE(set.has_value());
   EXPECT_GE(set->open, 2u);
-  EXPECT_LE(set->open, 14u);  // at most twice the pairs at which "no" is an even chance: 0.9^7 = 0.48
+  EXPECT_LE(set->open, 13u);  // at most twice the pairs at which "no" is an even chance: round(2 log 0.5 / log 0.9)
   EXPECT_NEAR(set->p_free, std::pow(0.9, static_cast<double>(set->open)), 1e-12);
   // Never a set holding one the worker said matters, nor one with an ordered pair.
   s.matter.push_back(set->parts);
