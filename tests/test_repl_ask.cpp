@@ -112,7 +112,19 @@ TEST(ReplAsk, AfterSeveralEitherWaysASetIsAskedAndNoFreesItsPairs) {
   const auto& q = lines[8]["question"];
   ASSERT_EQ(q["kind"], "set") << lines[8].dump();
   EXPECT_EQ(lines[9]["kind"], "advice");
-  EXPECT_EQ(lines[9]["free"].size(), q["open_pairs"].get<std::size_t>());
+  // "no" frees every pair among them not free yet: the open ones, and a pair of identical
+  // parts the relation cannot tell apart (never asked, but not to be asked later either).
+  std::set<std::set<std::string>> before;
+  for (std::size_t i = 1; i < 8; i += 2)
+    for (const auto& p : lines[i]["free"]) before.insert({p[0].get<std::string>(), p[1].get<std::string>()});
+  std::size_t among = 0, free_before = 0;
+  for (std::size_t i = 0; i < q["parts"].size(); ++i)
+    for (std::size_t j = i + 1; j < q["parts"].size(); ++j) {
+      ++among;
+      free_before += before.count({q["parts"][i].get<std::string>(), q["parts"][j].get<std::string>()});
+    }
+  EXPECT_EQ(lines[9]["free"].size(), among - free_before);
+  EXPECT_GE(lines[9]["free"].size(), q["open_pairs"].get<std::size_t>());
   const auto& advice = lines[10]["advice"];
   EXPECT_EQ(advice.back()["free"], lines[9]["free"]);  // one advice, undone as one
   EXPECT_NE(advice.back()["sentence"].get<std::string>().find("in any order"), std::string::npos);
@@ -170,6 +182,36 @@ TEST(ReplAsk, PipedAskingIsTheSameEveryRun) {
   const auto big_a = run_heed({"--assembly", "sink-unit", "--json"}, ":ask\nyes\n:ask\n");
   const auto big_b = run_heed({"--assembly", "sink-unit", "--json"}, ":ask\nyes\n:ask\n");
   EXPECT_EQ(big_a.out, big_b.out);
+}
+
+TEST(ReplAsk, WithCostsTheQuestionSaysWhatTheOtherAnswerCosts) {
+  const auto r = run_heed({"-a", "cranfield-cell"}, ":ask\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("16 pairs still open; square_peg1 first makes the fastest plan 5.5 s slower)"), std::string::npos) << r.out;
+  const auto q = last_question(json_lines(run_heed({"-a", "cranfield-cell", "--json"}, ":ask\n").out));
+  EXPECT_TRUE(q["changes_plan"].get<bool>());
+  EXPECT_NEAR(q["slower_by"].get<double>(), 5.5, 0.05);
+  const auto plain = last_question(json_lines(run_heed({"--json"}, ":ask\n").out));  // no costs
+  EXPECT_FALSE(plain["changes_plan"].get<bool>());
+  EXPECT_TRUE(plain["slower_by"].is_null());
+}
+
+TEST(ReplAsk, APairShownBothWaysIsFreeAndIdenticalPartsAreNotCounted) {
+  // The second demonstration swaps the shaft and the spacer, and the two square pegs: the
+  // shaft and the spacer may go either way, so they are not asked about; the square pegs are
+  // identical and not asked about in any case.
+  const auto lines = json_lines(run_heed(
+      {"--json"}, ":show plate1 square_peg1 square_peg2 spacer shaft lever round_peg1 round_peg2 plate2\n:ask\n"
+                  ":show plate1 square_peg2 square_peg1 shaft spacer lever round_peg1 round_peg2 plate2\n:ask\n")
+                                    .out);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0]["candidate_pairs"], 16);  // 18 in the order shown, less the two pairs of identical pegs
+  EXPECT_EQ(lines[1]["question"]["open_pairs"], 16);
+  EXPECT_EQ(lines[2]["candidate_pairs"], 15);  // the shaft and the spacer shown both ways
+  EXPECT_EQ(lines[3]["question"]["open_pairs"], 15);
+  const std::set<std::string> asked{lines[3]["question"]["a"], lines[3]["question"]["b"]};
+  EXPECT_NE(asked, (std::set<std::string>{"shaft", "spacer"}));
+  EXPECT_TRUE(lines[3]["question"]["candidate"].get<bool>());  // no "either way" yet: the order shown first
 }
 
 }  // namespace

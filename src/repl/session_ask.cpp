@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "heed/count_json.hpp"
+#include "cost_report.hpp"
 #include "repl/outcome_json.hpp"
 #include "session.hpp"
 
@@ -47,7 +48,9 @@ nlohmann::json question_json(const Assembly& a, const PairQuestion& q, const std
           {"share", q.share_known ? nlohmann::json(q.share) : nlohmann::json(nullptr)},
           {"exact", q.exact},
           {"candidate", q.candidate},
-          {"open_pairs", q.open}};
+          {"open_pairs", q.open},
+          {"changes_plan", q.changes_plan},
+          {"slower_by", q.changes_plan ? nlohmann::json(q.slower_by) : nlohmann::json(nullptr)}};
 }
 
 }  // namespace
@@ -56,11 +59,16 @@ AskState Session::ask_state() const {
   AskState s;
   s.closure = transitive_closure(kb->predecessors(true, true));
   s.free = kb->free_pairs();
-  if (!demos.empty()) s.candidates = common_order(assembly.size(), demos);
+  if (!demos.empty()) {
+    s.candidates = common_order(assembly.size(), demos);
+    const auto shown = demonstrated_free(assembly.size(), demos);  // both orders shown: both allowed
+    for (std::size_t a = 0; a < assembly.size(); ++a) s.free[a] = s.free[a] | shown[a];
+  }
   std::size_t free = 0;
   for (const auto* adv : kb->active()) free += adv->free.empty() ? 0 : 1;
-  if (free > 0) s.free_rate = static_cast<double>(free + 1) / static_cast<double>(free + ordered_answers + 2);
+  s.free_rate = free_rate_of(free, free + ordered_answers);
   s.matter = matter;
+  describe_parts(s, assembly);
   return s;
 }
 
@@ -76,7 +84,11 @@ std::string Session::completion_line() const {
 Reply Session::ask_command(const CommandCall& /*call*/, Reply r) {
   asking_started = true;
   AskOptions o;  // seeded with 1, as the counts: the question depends only on the advice
-  const auto q = choose_question(ask_state(), o);
+  AskState state = ask_state();
+  CostModel model;
+  AskCosts costs;
+  state.costs = ask_costs(*this, model, costs);
+  const auto q = choose_question(state, o);
   if (!q) {
     asked.reset();
     asked_set.reset();
@@ -102,8 +114,11 @@ Reply Session::ask_command(const CommandCall& /*call*/, Reply r) {
   const std::string share = q->share_known ? fmt::format("{:.0f}% of the sequences left put {} first{}; ", 100 * q->share,
                                                          assembly.parts[q->a].id, q->exact ? "" : ", estimated")
                                            : std::string();
-  r.text = fmt::format("{}\n  ({}{} pair{} still open{})", text, share, q->open, q->open == 1 ? "" : "s",
-                       q->candidate ? "; as you showed it" : "");
+  const std::string plan = q->changes_plan ? fmt::format("; {} first makes the fastest plan {:.1f} s slower",
+                                                          assembly.parts[q->slow_first].id, q->slower_by)
+                                           : std::string();
+  r.text = fmt::format("{}\n  ({}{} pair{} still open{}{})", text, share, q->open, q->open == 1 ? "" : "s",
+                       q->candidate ? "; as you showed it" : "", plan);
   r.json["question"] = question_json(assembly, *q, text);
   r.json["teaching_complete"] = false;
   return r;
@@ -136,7 +151,7 @@ Reply Session::answer_set_question(const std::string& raw, AnswerWord word) {
   if (word == AnswerWord::Yes) {
     matter.push_back(q.parts);
     Reply r;
-    r.text = "noted: the order among them matters (not advice: :ask now asks about pairs among them)";
+    r.text = "noted: the order among them matters (not advice: :ask narrows down where, a half of them at a time)";
     r.json = {{"input", raw}, {"ok", true}, {"kind", "answer"}, {"note", r.text}, {"answer_to", set_question_text(assembly, q)}};
     return r;
   }
@@ -193,7 +208,9 @@ Reply Session::show_command(const CommandCall& call, Reply r) {
   AskState s = ask_state();
   std::size_t common = 0;
   for (std::size_t b = 0; b < assembly.size(); ++b)
-    s.candidates[b].for_each([&](std::size_t a) { common += s.closure[b].contains(a) || s.free[b].contains(a) ? 0 : 1; });
+    s.candidates[b].for_each([&](std::size_t a) {
+      common += s.closure[b].contains(a) || s.free[b].contains(a) || interchangeable(s, a, b) ? 0 : 1;
+    });
   std::vector<std::string_view> ids;
   for (PartIndex p : d.sequence) ids.push_back(assembly.parts[p].id);
   r.text = fmt::format("watched: {}\n  {} demonstration{}; {} pair{} in the same order in all of them, not yet advice "
