@@ -179,6 +179,7 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     // the start and the end
     {"to start with", "first"}, {"to begin with", "first"}, {"to start", "first"}, {"to begin", "first"},
     {"the first thing is", "first"}, {"first thing is", "first"}, {"first thing", "first"},
+    {"the last thing is", "last"}, {"last thing is", "last"}, {"last part is", "last"}, {"last step is", "last"},
     {"to finish", "last"}, {"to finish off", "last"}, {"to finish up", "last"}, {"to end", "last"},
     {"at the finish", "last"}, {"at end", "last"}, {"at the close", "last"}, {"the closing part", "the last part"},
     {"the closing piece", "the last part"}, {"the final part", "the last part"}, {"the final piece", "the last part"},
@@ -271,7 +272,8 @@ inline constexpr std::pair<std::string_view, std::string_view> kRewrites[] = {
     {"all the same to me", "anyorder"}, {"idc", "anyorder"}, {"either is fine", "anyorder"},
     {"either is ok", "anyorder"}, {"either works", "anyorder"}, {"either one is fine", "anyorder"},
     {"you decide", "anyorder"}, {"you choose", "anyorder"}, {"your decision", "anyorder"},
-    {"how you want", "anyorder"}, {"as you want", "anyorder"}, {"when you want", "anyorder"},
+    {"how you want", "anyorder"}, {"how you like", "anyorder"}, {"whichever way", "anyorder"},
+    {"any way you like", "anyorder"}, {"as you want", "anyorder"}, {"when you want", "anyorder"},
     {"whatever you want", "anyorder"}, {"whatever you like", "anyorder"}, {"whatever is easier", "anyorder"},
     {"whatever is easiest", "anyorder"}, {"any moment", "anyorder"}, {"at any moment", "anyorder"},
     {"is immaterial", "anyorder"}, {"immaterial", "anyorder"}, {"is not specified", "anyorder"},

@@ -583,6 +583,9 @@ TEST(Edges, NextAtTheEndAndTheListOfAnEdge) {
   expect_reading("sink-unit", "finish off with the trap and the pipe, trap then pipe",
                  {"before({basin, tap, hose1, hose2, valve1, valve2, seal, waste}, {trap, pipe})", "before({trap}, {pipe})"});
   expect_reading("sink-unit", "kick off with the basin", {"before({basin}, {tap, hose1, hose2, valve1, valve2, seal, waste, trap, pipe})"});
+  expect_reading("sink-unit", "last thing is the valves", {"before({basin, tap, hose1, hose2, seal, waste, trap, pipe}, {valve1, valve2})"});
+  expect_reading("gearbox", "last thing is the oil plug",
+                 {"before({housing, bearing1, bearing2, shaft, gear_large, gear_small, gasket, cover, bolt1, bolt2, bolt3, bolt4}, {oil_plug})"});
 }
 
 // A heading that says the list is no order ("job today: enclosure, standoffs, board") keeps
@@ -899,6 +902,16 @@ TEST(Freedoms, SaidOtherWaysAddNothing) {
   EXPECT_EQ(say("wheel-hub", "For the nuts I have no preference, take them how you want.").echo,
             "the order of 'the nuts' is left free");
   EXPECT_EQ(say("wheel-hub", "Either is fine, they're identical.").echo, "the order is left free");
+}
+
+TEST(Freedoms, WhicheverWayAndHowYouLike) {
+  for (const auto& [assembly, sentence] : std::vector<std::pair<std::string, std::string>>{
+           {"pyramid", "Order of the two blues doesn't matter to me, do them whichever way is quicker."},
+           {"wheel-hub", "the nuts, do them how you like"}}) {
+    const Said s = say(assembly, sentence);
+    EXPECT_TRUE(s.ok) << sentence << ": " << s.error;
+    EXPECT_TRUE(s.predicates.empty()) << sentence;
+  }
 }
 
 TEST(Freedoms, AConditionOrACorrectionIsNoFreedom) {
