@@ -529,10 +529,9 @@ void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v, const std::str
   while (begin < w.size()) {
     std::size_t end = begin;
     while (end < w.size() && w[end].text != ";") ++end;
-    const std::size_t list_begin = begin;
     std::size_t then = end;
     bool other_order = false;
-    for (std::size_t k = list_begin; k < end; ++k) {
+    for (std::size_t k = begin; k < end; ++k) {
       if (w[k].text == "then" && then == end) then = k;
       else if (orders(w[k].text)) other_order = true;
     }
@@ -542,19 +541,18 @@ void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v, const std::str
       return false;
     };
     // A bare list ("so blues, spacer, reds", "the order: plate, square pegs, spacer, ..."): three
-    // parts or more said with commas only, in a clause that says nothing else of order, freedom,
-    // choice or negation, is the sequence in that order.
-    // A heading before a colon ("Brakes: disc, pads, caliper") names the list; it is no item.
-    std::size_t items_begin = list_begin;
-    for (std::size_t k = list_begin; k < end; ++k)
+    // parts or more said with commas only, in a clause that says nothing else of order, is the
+    // sequence in that order (is_bare_list). A heading before a colon ("Brakes: disc, pads,
+    // caliper") names the list and is no item; it must say the list is an order ("the order:",
+    // "as normal:", "let's go with:"), for "job today: enclosure, standoffs, board, ..." lists
+    // the parts. The heading may be gone already, dropped as a label: the original says.
+    std::size_t items_begin = begin;
+    for (std::size_t k = begin; k < end; ++k)
       if (w[k].text == "," && w[k].begin < original.size() && original[w[k].begin] == ':') items_begin = k + 1;
-    // ... and says the list is an order ("the order:", "as normal:", "let's go with:"); "job
-    // today: enclosure, standoffs, board, ..." lists the parts (its heading may be gone already,
-    // dropped as a label: the original says).
-    const bool heading_orders = list_begin < end && heading_says_order(original, w[items_begin].begin);
+    const bool heading_orders = items_begin < end && heading_says_order(original, w[items_begin].begin);
     const bool bare_list = then == end && !other_order && heading_orders && is_bare_list(w, items_begin, end, v);
     if ((then < end && !other_order) || bare_list) {
-      const std::size_t first = bare_list ? items_begin : list_begin;
+      const std::size_t first = bare_list ? items_begin : begin;
       std::vector<std::size_t> commas;
       for (std::size_t k = first; k < then; ++k)
         if (w[k].text == ",") commas.push_back(k);
@@ -1080,8 +1078,8 @@ class Canonicaliser {
       // "The back panel: nailed last", "the lid, last": a part, then an edge alone, is that
       // part's edge.
       if (fronted && noun) {
-        std::size_t edges = 0, others = 0, k = comma + 1;
-        for (; k < out.size() && out[k].text != ";"; ++k) {
+        std::size_t edges = 0, others = 0;
+        for (std::size_t k = comma + 1; k < out.size() && out[k].text != ";"; ++k) {
           if (out[k].text == "first" || out[k].text == "last") ++edges;
           else if (out[k].word && (out[k].canonical || !v.quiet.count(out[k].text)) && out[k].english == 0) ++others;
         }
@@ -1287,9 +1285,9 @@ class Canonicaliser {
 
   /// Conditions: "the fan whenever, as long as it is after the heatsink" and "as long as all
   /// five nuts are on before the cap, I don't mind what order they go in": a condition that
-  /// orders is the advice, said beside a freedom; "doesn't matter where the spacer lands as long
-  /// as both blue ones are in" and "the disc, the moment the hub's on": a condition that only
-  /// says a part is in is "once".
+  /// orders is the advice, said beside a freedom; "the disc, the moment the hub's on" is "once".
+  /// "As long as" with a condition that only says a part is in ("as long as the board's already
+  /// there") is left as said.
   void read_conditions() {
     for (std::size_t at = 0; at < w.size(); ++at) {
       const std::size_t len = condition_marker(at);
@@ -1301,7 +1299,8 @@ class Canonicaliser {
       for (std::size_t k = at + len; k < end; ++k) orders_itself = orders_itself || orders(w[k].text);
       // "as long as the board's already there": whether that is "once" or a remark depends on
       // more than these words; left as said.
-      if (!orders_itself && w[at].text != "the") continue;
+      const bool the_moment = w[at].text == "the";
+      if (!orders_itself && !the_moment) continue;
       Word marker = w[at];
       marker.text = "once";  // as the worker might have said it
       w.erase(w.begin() + static_cast<std::ptrdiff_t>(at), w.begin() + static_cast<std::ptrdiff_t>(at + len));

@@ -507,9 +507,11 @@ bool says_more_than_a_freedom(const grammar::Lexed& lx, std::size_t first, std::
 }
 
 /// Drops from what `t` lists as ignored the words that are part of `remark` (which is listed,
-/// or said, as a whole).
-void forget_ignored_within(Translation& t, const std::string& remark) {
-  std::erase_if(t.ignored, [&](const std::string& x) { return remark.find(x) != std::string::npos; });
+/// or said, as a whole) and not of `advice`, the words before it.
+void forget_ignored_within(Translation& t, const std::string& remark, const std::string& advice) {
+  std::erase_if(t.ignored, [&](const std::string& x) {
+    return remark.find(x) != std::string::npos && advice.find(x) == std::string::npos;
+  });
 }
 
 /// The readings tried, in this order, when the grammar refused a whole line (docs/grammar.md,
@@ -569,7 +571,7 @@ struct SecondReadings {
       Translation r = read_parsed(said, v, lx, advice, kb, ctx);
       if (!r.ok && r.readings_to_pick.empty()) continue;
       // The remark's own words were what made the advice soft, not words ignored.
-      forget_ignored_within(r, advice.soft_words.back());
+      forget_ignored_within(r, advice.soft_words.back(), advice.original_slice(0, advice.text.size()));
       return r;
     }
     return std::nullopt;
@@ -579,11 +581,13 @@ struct SecondReadings {
   /// advice before it, with the remark listed as ignored.
   std::optional<Translation> before_a_remark(const grammar::Normalised& n) const {
     for (const std::size_t at : grammar::remark_boundaries(n, lx, v)) {
-      Translation r = read_parsed(said, v, lx, grammar::before_separator(n, at), kb, ctx);
+      const grammar::Normalised advice = grammar::before_separator(n, at);
+      Translation r = read_parsed(said, v, lx, advice, kb, ctx);
       if (r.ok || !r.readings_to_pick.empty()) {
         const grammar::Normalised remark = grammar::after_separator(n, at);
         const std::string said_aside = remark.original_slice(0, remark.text.size());
-        forget_ignored_within(r, said_aside);  // listed once, as the whole remark
+        // listed once, as the whole remark
+        forget_ignored_within(r, said_aside, advice.original_slice(0, advice.text.size()));
         r.ignored.push_back(said_aside);
         return r;
       }
