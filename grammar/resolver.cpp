@@ -9,7 +9,6 @@
 #include <utility>
 
 #include "heed/closure.hpp"
-#include "phrases.hpp"
 
 namespace heed::grammar {
 
