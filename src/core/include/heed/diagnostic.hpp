@@ -7,6 +7,22 @@
 #include <utility>
 #include <variant>
 
+// {fmt} 9 compiles its formatting engine, detail::vformat_to<char> (with the integer and
+// floating-point writers it calls: about 70 KB of object code, 3 CPU seconds at -O3), into
+// every unit that calls fmt::print on a stream or fmt::format_to, although libfmt exports
+// it (later versions declare it extern themselves). Declared so here, every unit (all
+// include this header) calls the library's copy (docs/design.md, "Where the time goes").
+#if FMT_VERSION >= 90000 && FMT_VERSION < 100000 && !defined(FMT_HEADER_ONLY)
+namespace fmt {
+inline namespace v9 {
+namespace detail {
+extern template void vformat_to<char>(buffer<char>&, basic_string_view<char>,
+                                      basic_format_args<FMT_BUFFER_CONTEXT(type_identity_t<char>)>, locale_ref);
+}  // namespace detail
+}  // namespace v9
+}  // namespace fmt
+#endif
+
 namespace heed {
 
 struct Diagnostic {
