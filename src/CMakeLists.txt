@@ -114,10 +114,12 @@ target_link_libraries(heed_repl PUBLIC heed_store)
 
 # heed bench: speed and memory figures (docs/performance.md).
 target_sources(heed_cli PRIVATE cli/bench.cpp cli/bench_ask.cpp cli/bench_scale.cpp cli/metrics.cpp)
-# Every subcommand compiles the header-only CLI11 and nlohmann/json: built as a few unity
-# translation units, they are compiled a few times instead of once per file (in a sanitizer
-# build this was half of the build's CPU time).
-set_target_properties(heed_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+# Every subcommand compiles the header-only CLI11 and nlohmann/json: built as one unity
+# translation unit, they are compiled once instead of once per file (in a sanitizer build
+# this was half of the build's CPU time). One unit, not batches of 6: CLI11's inline code is
+# generated again in each (a cold release build: 30 CPU s as one unit, 56 as three; docs/design.md,
+# "Where the time goes").
+set_target_properties(heed_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
 # heed_serve: heed serve, the teaching page in a browser (docs/web.md): HTTP on Boost.Beast
 # (header-only, in Debian's libboost-dev), one thread owning the REPL's session, the page

@@ -1,6 +1,7 @@
 // How the store writes heed values (store/codec.hpp): exact bytes and JSON on tiny cases,
 // and the inverses.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <string>
 #include <vector>

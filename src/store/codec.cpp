@@ -1,5 +1,7 @@
 #include "codec.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <fmt/format.h>
 
 #include <bit>
@@ -140,6 +142,16 @@ json progress_json(const learn::TrainingProgress& p) {
   j["adapted_after"] = p.adapted_after ? json(*p.adapted_after) : json(nullptr);
   return j;
 }
+
+std::string predicates_text(const Assembly& a, const std::vector<Predicate>& ps,
+                            const std::vector<std::pair<PartIndex, PartIndex>>& free) {
+  return predicates_json(a, ps, free).dump();
+}
+std::string constraints_text(const Assembly& a, const std::vector<Constraint>& cs) {
+  return constraints_json(a, cs).dump();
+}
+std::string hyper_text(const learn::Hyperparameters& h) { return hyper_json(h).dump(); }
+std::string progress_text(const learn::TrainingProgress& p) { return progress_json(p).dump(); }
 
 Expected<std::vector<Predicate>> parse_predicates(const Assembly& a, const std::string& text,
                                                   std::vector<std::pair<PartIndex, PartIndex>>* free) {

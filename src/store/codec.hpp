@@ -2,7 +2,9 @@
 // How heed values are written into the database (internal to heed_store): predicates and
 // constraints as JSON naming parts by id (readable with the sqlite3 shell, independent of
 // part indices), tables as little-endian blobs, hyperparameters as JSON.
-#include <nlohmann/json.hpp>
+// nlohmann/json is included by codec.cpp alone (and the tests): database.cpp, which only
+// writes the text, compiles without it (docs/design.md, "Where the time goes").
+#include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
 #include <string>
@@ -24,6 +26,12 @@ nlohmann::json constraints_json(const Assembly& a, const std::vector<Constraint>
 nlohmann::json hyper_json(const learn::Hyperparameters& h);
 /// The trainer's progress; the window is a string of 0 and 1, oldest first.
 nlohmann::json progress_json(const learn::TrainingProgress& p);
+/// The same, as the text a column holds (`dump()` of the above).
+std::string predicates_text(const Assembly& a, const std::vector<Predicate>& ps,
+                            const std::vector<std::pair<PartIndex, PartIndex>>& free = {});
+std::string constraints_text(const Assembly& a, const std::vector<Constraint>& cs);
+std::string hyper_text(const learn::Hyperparameters& h);
+std::string progress_text(const learn::TrainingProgress& p);
 
 /// The inverses; the error message says what is wrong (the caller adds the file and row).
 /// parse_predicates() puts the free pairs in `free` when it is given (else they are refused).

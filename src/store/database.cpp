@@ -219,7 +219,7 @@ struct Database::Impl {
   }
   std::map<std::string, std::string> settings_meta(const SessionSettings& s) const {
     return {{"method", std::string(learn::to_string(s.method))},
-            {"hyper", codec::hyper_json(s.hyper).dump()},
+            {"hyper", codec::hyper_text(s.hyper)},
             {"seed", std::to_string(s.seed)}};
   }
 
@@ -592,8 +592,8 @@ std::optional<Diagnostic> Database::add_advice(const Advice& a) {
     if (rc != SQLITE_OK) return impl_->fail(rc, "cannot record the advice");
     st.bind(1, std::int64_t{a.id})
         .bind(2, a.text)
-        .bind(3, codec::predicates_json(impl_->assembly, a.predicates, a.free).dump())
-        .bind(4, codec::constraints_json(impl_->assembly, a.constraints).dump())
+        .bind(3, codec::predicates_text(impl_->assembly, a.predicates, a.free))
+        .bind(4, codec::constraints_text(impl_->assembly, a.constraints))
         .bind(5, a.weight)
         .bind(6, std::int64_t{a.soft ? 1 : 0})
         .bind(7, a.episode)
@@ -669,15 +669,15 @@ std::optional<Diagnostic> insert_checkpoint(Database::Impl& d, const Checkpoint&
                                             codec::encode(s.low_counts)};
   const CheckpointColumns cols{static_cast<std::int64_t>(s.episodes),
                               std::string(learn::to_string(s.method)),
-                              codec::hyper_json(s.hyper).dump(),
+                              codec::hyper_text(s.hyper),
                               static_cast<std::int64_t>(c.kb_revision),
-                              codec::constraints_json(d.assembly, c.constraints).dump(),
+                              codec::constraints_text(d.assembly, c.constraints),
                               codec::hex64(constraints_fingerprint(c.constraints)),
                               std::int64_t{s.parts},
                               std::int64_t{s.low_contexts},
                               std::int64_t{s.low_classes}};
   std::optional<std::string> trainer;
-  if (c.progress) trainer = codec::progress_json(*c.progress).dump();
+  if (c.progress) trainer = codec::progress_text(*c.progress);
   Statement st;
   int rc = Statement::prepare(
       d.db(),
