@@ -42,6 +42,19 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
 
 include(GNUInstallDirs)
+
+# heed_unity_group(TARGET GROUP SOURCE...): the sources of one unity translation unit of TARGET
+# (UNITY_BUILD_MODE GROUP; sources in no group are compiled alone). Most of a unit's CPU is
+# the headers it shares with its neighbours (the standard library, {fmt}, nlohmann/json, the
+# session): compiled once per group instead of once per file (docs/design.md, "Where the
+# time goes"). The anonymous namespaces of a group share one unit, so their helpers are
+# named apart (the build says so when two collide). A group is kept at most about 25 CPU
+# seconds, so that the two cores stay busy to the end.
+function(heed_unity_group target group)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set_source_files_properties(${ARGN} PROPERTIES UNITY_GROUP ${target}_${group})
+endfunction()
+
 add_subdirectory(src)
 add_subdirectory(grammar)
 add_subdirectory(dist)  # install rules, man pages, completion, the unit (docs/design.md, "Install")

@@ -43,6 +43,9 @@ add_library(heed_grammar
   translator.cpp)
 target_include_directories(heed_grammar PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heed_grammar PUBLIC heed_core PRIVATE Boost::headers heed_warnings)
+# advice.cpp (Spirit X3) and the lexicon's data stay alone (heed_unity_group, CMakeLists.txt).
+heed_unity_group(heed_grammar words english.cpp freedom.cpp remarks.cpp front.cpp normalise.cpp paraphrase.cpp
+  resolver.cpp translator.cpp)
 
 if(HEED_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

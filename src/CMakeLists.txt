@@ -50,6 +50,11 @@ add_dependencies(heed_core heed_commit)
 file(RELATIVE_PATH HEED_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/heed)
 set_source_files_properties(core/data_dir.cpp PROPERTIES COMPILE_DEFINITIONS "HEED_DATA_FROM_BIN=\"${HEED_DATA_FROM_BIN}\"")
 target_link_libraries(heed_core PUBLIC fmt::fmt PRIVATE heed_warnings tomlplusplus::tomlplusplus)
+# data_dir.cpp (its own definition) and the generated units stay alone.
+heed_unity_group(heed_core model core/assembly.cpp core/input_file.cpp core/toml_limits.cpp core/vocabulary.cpp
+  core/version.cpp core/edit_distance.cpp core/graph.cpp core/asking.cpp core/closure.cpp)
+heed_unity_group(heed_core constraints core/constraints.cpp core/costs.cpp core/counting.cpp core/potential.cpp
+  core/generate.cpp)
 
 # heed_learn: the simulated environment, MAXQ-0 with dynamic PBRS, the baselines, experiments.
 add_library(heed_learn
@@ -61,6 +66,8 @@ add_library(heed_learn
   learn/schedule.cpp)
 target_include_directories(heed_learn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/learn/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/learn)
 target_link_libraries(heed_learn PUBLIC heed_core Threads::Threads PRIVATE heed_warnings)
+heed_unity_group(heed_learn all learn/environment.cpp learn/hyperparameters.cpp learn/agent.cpp learn/learner.cpp
+  learn/experiment.cpp learn/schedule.cpp)
 
 # heed_store: sessions in an embedded SQLite database (WAL): advice, fitness-table checkpoints.
 add_library(heed_store
@@ -69,6 +76,7 @@ add_library(heed_store
   store/database.cpp)
 target_include_directories(heed_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/store/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/store)
 target_link_libraries(heed_store PUBLIC heed_core heed_learn PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json heed_warnings)
+heed_unity_group(heed_store all store/sqlite.cpp store/codec.cpp store/database.cpp)
 
 # heed_repl: the advice REPL (readline), the background trainer thread, transcript replay.
 add_library(heed_repl
@@ -90,6 +98,11 @@ add_library(heed_repl
 target_include_directories(heed_repl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/repl/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/repl)
 target_link_libraries(heed_repl PUBLIC heed_core heed_learn heed_grammar nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE heed_warnings PkgConfig::READLINE)
+# The units that include session.hpp, and the others.
+heed_unity_group(heed_repl session repl/session.cpp repl/session_ask.cpp repl/commands.cpp repl/cost_report.cpp
+  repl/latency.cpp repl/live_session.cpp repl/repl.cpp)
+heed_unity_group(heed_repl parts repl/ask.cpp repl/count_worker.cpp repl/examples.cpp repl/line_editor.cpp
+  repl/outcome_json.cpp repl/questions.cpp repl/replay.cpp)
 
 # heed_cli: the subcommands; main.cpp only hands argv over.
 add_library(heed_cli
@@ -145,6 +158,9 @@ add_library(heed_serve
   ${HEED_WEB_CPP})
 target_include_directories(heed_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/serve/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/serve)
 target_link_libraries(heed_serve PUBLIC heed_repl PRIVATE heed_warnings Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+# server.cpp (Boost.Beast) stays alone: it does not compile in a unit with the others (a type
+# in an anonymous namespace in a member of HttpServer::Impl: -Werror=subobject-linkage).
+heed_unity_group(heed_serve app serve/serve.cpp serve/routes.cpp serve/engine.cpp serve/guard.cpp serve/dot_svg.cpp)
 # ThreadSanitizer does not model std::atomic_thread_fence (gcc refuses it with -Werror=tsan).
 # Asio uses one only in its "fenced blocks" around a handler, which its scheduler's mutex
 # already orders (a happens-before TSan sees); under TSan the blocks are left out.
