@@ -49,7 +49,7 @@ include(GNUInstallDirs)
 # session): compiled once per group instead of once per file (docs/design.md, "Where the
 # time goes"). The anonymous namespaces of a group share one unit, so their helpers are
 # named apart (the build says so when two collide). A group is kept at most about 25 CPU
-# seconds, so that the two cores stay busy to the end.
+# seconds (heed_cli's one unit, about 30, aside), so that the two cores stay busy to the end.
 function(heed_unity_group target group)
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   set_source_files_properties(${ARGN} PROPERTIES UNITY_GROUP ${target}_${group})
