@@ -12,7 +12,9 @@
 // every unit that calls fmt::print on a stream or fmt::format_to, although libfmt exports
 // it (later versions declare it extern themselves). Declared so here, every unit (all
 // include this header) calls the library's copy (docs/design.md, "Where the time goes").
-#if FMT_VERSION >= 90000 && FMT_VERSION < 100000 && !defined(FMT_HEADER_ONLY)
+// g++ only: clang mangles the signature (a std::conditional on a ::value) otherwise than the
+// g++ that built Debian's libfmt, and would not find the library's copy at the link.
+#if FMT_VERSION >= 90000 && FMT_VERSION < 100000 && !defined(FMT_HEADER_ONLY) && !defined(__clang__)
 namespace fmt {
 inline namespace v9 {
 namespace detail {
