@@ -109,6 +109,18 @@ class Server:
             fail(f"GET /api/state: {status} {body[:200]!r}")
         return json.loads(body)
 
+    def state_when(self, condition, what):
+        """The state once `condition(state)` holds (the trainer publishes its first plan a moment
+        after the server starts, later on a loaded machine); fails after DEADLINE seconds."""
+        end = time.monotonic() + DEADLINE
+        while True:
+            st = self.state()
+            if condition(st):
+                return st
+            if time.monotonic() > end:
+                fail(f"{what}: not within {DEADLINE} s; the last state: {json.dumps(st)[:300]}")
+            time.sleep(0.05)
+
     def stop(self):
         """SIGTERM, then the exit status within the deadline (0 expected: a clean stop)."""
         if self.proc.poll() is None:

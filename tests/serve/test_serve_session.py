@@ -45,7 +45,9 @@ def main(heed, args):
             check([(a["id"], a["sentence"], a["retracted"]) for a in advice] ==
                   [(1, "Start with one yellow block", False), (2, "End with a yellow block", True)],
                   f"the resumed advice: {advice}")
-            check(s.state()["trainer"]["plan"]["parts"][0] == "plate1", "the resumed plan")
+            # The plan is the trainer's, published once it has trained on the resumed advice.
+            st = s.state_when(lambda st: st["trainer"]["plan"]["parts"], "a plan after the restart")
+            check(st["trainer"]["plan"]["parts"][0] == "plate1", "the resumed plan")
         finally:
             s.stop()
 
