@@ -11,8 +11,10 @@
 namespace heed::grammar {
 namespace {
 
-/// The sentence before each remark boundary, latest first, on a built-in assembly.
-std::vector<std::string> cuts(const std::string& assembly, const std::string& sentence) {
+/// The sentence before each boundary that `boundaries` finds, latest first, on a built-in
+/// assembly.
+template <class Boundaries>
+std::vector<std::string> before_each(const std::string& assembly, const std::string& sentence, Boundaries boundaries) {
   const Assembly a = test::builtin(assembly);
   const Vocabulary v = make_vocabulary(a);
   auto lx = lex(sentence, v);
@@ -20,8 +22,22 @@ std::vector<std::string> cuts(const std::string& assembly, const std::string& se
   auto n = canonicalise(*lx, 0, lx->words.size(), v);
   if (!n) return {"error: " + n.error().message};
   std::vector<std::string> out;
-  for (const std::size_t at : remark_boundaries(*n, *lx, v)) out.push_back(before_separator(*n, at).text);
+  for (const std::size_t at : boundaries(*n, *lx, v)) out.push_back(before_separator(*n, at).text);
   return out;
+}
+
+/// The sentence before each remark boundary.
+std::vector<std::string> cuts(const std::string& assembly, const std::string& sentence) {
+  return before_each(assembly, sentence, [](const Normalised& n, const Lexed& lx, const Vocabulary& v) {
+    return remark_boundaries(n, lx, v);
+  });
+}
+
+/// The sentence before each softening boundary.
+std::vector<std::string> softened(const std::string& assembly, const std::string& sentence) {
+  return before_each(assembly, sentence, [](const Normalised& n, const Lexed& lx, const Vocabulary&) {
+    return softening_boundaries(n, lx);
+  });
 }
 
 using Strings = std::vector<std::string>;
@@ -31,19 +47,6 @@ TEST(Remarks, ARemarkAfterTheAdviceIsCutOff) {
             (Strings{"the wheel never before the brake caliper"}));
   EXPECT_EQ(cuts("gearbox", "Never put the seal in before both gears are on. Last week somebody did that and it leaked."),
             (Strings{"never the seal before both gears"}));
-}
-
-/// The sentence before each softening boundary, latest first.
-std::vector<std::string> softened(const std::string& assembly, const std::string& sentence) {
-  const Assembly a = test::builtin(assembly);
-  const Vocabulary v = make_vocabulary(a);
-  auto lx = lex(sentence, v);
-  if (!lx) return {"error: " + lx.error().message};
-  auto n = canonicalise(*lx, 0, lx->words.size(), v);
-  if (!n) return {"error: " + n.error().message};
-  std::vector<std::string> out;
-  for (const std::size_t at : softening_boundaries(*n, *lx)) out.push_back(before_separator(*n, at).text);
-  return out;
 }
 
 TEST(Remarks, ARemarkThatTheAdviceIsOnlyAWishSoftensIt) {
