@@ -386,6 +386,13 @@ void expect_reading(const std::string& assembly, const std::string& sentence, co
   EXPECT_EQ(r.predicates, predicates) << assembly << ": " << sentence;
 }
 
+/// The sentence is refused, and the refusal says `why` (a fragment of the message).
+void expect_refusal(const std::string& assembly, const std::string& sentence, const std::string& why) {
+  const Said r = say(assembly, sentence);
+  EXPECT_FALSE(r.ok) << assembly << ": " << sentence;
+  EXPECT_NE(r.error.find(why), std::string::npos) << assembly << ": " << sentence << ": " << r.error;
+}
+
 // Class 1 of issue 22: an ordinary English word no list names is skipped by its class (an
 // adjective or a modifier inside a reference, a verb, a frame word) and said as ignored; a
 // noun at the head of a reference, or a colour, that the assembly does not have is refused.
@@ -447,11 +454,8 @@ TEST(EnglishWords, AnInstanceAdjectiveNeverPicksAPartItDoesNotName) {
 // "the bottom panel" (side, base, top and back panels) and "the bottom board" (the only board
 // is the top board) were read as a guessed panel and as the top board. "Middle" is "centre".
 TEST(EnglishWords, APlaceNoPartHasIsRefused) {
-  for (const std::string sentence : {"the dowels before the bottom board", "the dowels before the bottom panel"}) {
-    const Said s = say("bookshelf", sentence);
-    EXPECT_FALSE(s.ok) << sentence;
-    EXPECT_NE(s.error.find("'bottom' does not say which part here"), std::string::npos) << s.error;
-  }
+  expect_refusal("bookshelf", "the dowels before the bottom board", "'bottom' does not say which part here");
+  expect_refusal("bookshelf", "the dowels before the bottom panel", "'bottom' does not say which part here");
   expect_reading("pyramid", "the middle red first", {"first(centre_block)"});
   expect_reading("cranfield", "the top plate last", {"last(plate2)"});  // identical plates: bound by the dialogue
 }
@@ -547,9 +551,7 @@ TEST(EnglishWords, ANounThatNamesNoThingIsSkipped) {
   EXPECT_EQ(g.ignored, std::vector<std::string>{"the foreman wants it that way"});
   expect_reading("shipping-box", "the lead before the adapter this time, the customer wants it that way", {"before({cable}, {charger})"});
   expect_reading("gearbox", "the seal before the cover this time", {"before({gasket}, {cover})"});
-  const Said s = say("gearbox", "the spring before the cover");
-  EXPECT_FALSE(s.ok);
-  EXPECT_NE(s.error.find("unknown word 'spring'"), std::string::npos) << s.error;
+  expect_refusal("gearbox", "the spring before the cover", "unknown word 'spring'");
 }
 
 // Class 6: "the moment X is in" is "once"; a condition that orders ("as long as the fan is
@@ -564,12 +566,8 @@ TEST(Conditions, TheMomentAndAsLongAs) {
 // A bare list with a relation after it could be one set or the sequence: refused with both.
 // A list said with a verb of its own ("we need ...") is no sequence.
 TEST(Lists, AListThenARelationIsRefusedAsAmbiguous) {
-  for (const auto& [assembly, sentence] : std::vector<std::pair<std::string, std::string>>{
-           {"wheel-hub", "disc, pads, caliper, after the hub"}, {"gearbox", "seal, cover, bolts, after the gears"}}) {
-    const Said s = say(assembly, sentence);
-    EXPECT_FALSE(s.ok) << sentence;
-    EXPECT_NE(s.error.find("one set or a sequence?"), std::string::npos) << s.error;
-  }
+  expect_refusal("wheel-hub", "disc, pads, caliper, after the hub", "'disc, pads, caliper': one set or a sequence?");
+  expect_refusal("gearbox", "seal, cover, bolts, after the gears", "one set or a sequence?");
   expect_reading("wheel-hub", "disc, pads and caliper after the hub", {"before({hub}, {disc, pad1, pad2, caliper})"});
   EXPECT_FALSE(say("gearbox", "we need the bolts, the seal, the cover today").ok);
 }
@@ -600,13 +598,8 @@ TEST(Lists, AnInventoryIsNoSequence) {
 // Class 7: a verb made of a part's name ("before the box is taped") says that part is on; it
 // is never skipped. A pronoun inside a reason is no place for a fronted part.
 TEST(EnglishWords, AVerbMadeOfAPartsNameIsNeverSkipped) {
-  for (const auto& [assembly, sentence] : std::vector<std::pair<std::string, std::string>>{
-           {"shipping-box", "the shipping label never goes on before the box is taped"},
-           {"gearbox", "the plug once the cover is bolted down"}}) {
-    const Said s = say(assembly, sentence);
-    EXPECT_FALSE(s.ok) << sentence;
-    EXPECT_NE(s.error.find("may change what this means"), std::string::npos) << s.error;
-  }
+  expect_refusal("shipping-box", "the shipping label never goes on before the box is taped", "'taped' may change what this means");
+  expect_refusal("gearbox", "the plug once the cover is bolted down", "'bolted' may change what this means");
   expect_reading("control-board",
                  "The processor, the black square one, comes before the silver heatsink, because the heatsink clamps down on top of it.",
                  {"before({chip}, {heatsink})"});
