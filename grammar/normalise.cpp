@@ -462,6 +462,13 @@ void read_list_marker(std::vector<Word>& w, const std::string& original) {
   if (!says_order && !w.empty()) w.insert(w.begin(), marker);
 }
 
+/// Whether words [b, e) of `w` have a part or colour word of the assembly.
+bool names_part(const std::vector<Word>& w, std::size_t b, std::size_t e, const Vocabulary& v) {
+  for (std::size_t k = b; k < std::min(e, w.size()); ++k)
+    if (is_assembly_word(v, w[k].text)) return true;
+  return false;
+}
+
 /// Words [begin, end) are parts said with commas only: three comma-separated pieces or more
 /// that each name a part, with nothing else but the words of a reference, a particle of placing
 /// ("dowels in, base on") or a lead-in ("so", "the order:"). A verb ("we need the bolts, the
@@ -535,11 +542,6 @@ void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v, const std::str
       if (w[k].text == "then" && then == end) then = k;
       else if (orders(w[k].text)) other_order = true;
     }
-    auto has_part = [&](std::size_t b, std::size_t e) {
-      for (std::size_t k = b; k < e; ++k)
-        if (is_assembly_word(v, w[k].text)) return true;
-      return false;
-    };
     // A bare list ("so blues, spacer, reds", "the order: plate, square pegs, spacer, ..."): three
     // parts or more said with commas only, in a clause that says nothing else of order, is the
     // sequence in that order (is_bare_list). A heading before a colon ("Brakes: disc, pads,
@@ -559,7 +561,7 @@ void chain_comma_lists(std::vector<Word>& w, const Vocabulary& v, const std::str
       std::size_t from = first;
       for (std::size_t c = 0; c < commas.size(); ++c) {
         const std::size_t to = c + 1 < commas.size() ? commas[c + 1] : then;
-        if (has_part(from, commas[c]) && has_part(commas[c] + 1, to)) {
+        if (names_part(w, from, commas[c], v) && names_part(w, commas[c] + 1, to, v)) {
           w[commas[c]].text = "then";
           w[commas[c]].word = true;
           w[commas[c]].canonical = true;
@@ -660,18 +662,13 @@ class Canonicaliser {
 
   /// The "," and "and" in out[begin, end) that have a part on each side become "then".
   void chain_joined_parts(std::size_t begin, std::size_t end) {
-    auto names_a_part = [&](std::size_t b, std::size_t e) {
-      for (std::size_t k = b; k < e; ++k)
-        if (is_assembly_word(v, out[k].text)) return true;
-      return false;
-    };
     std::size_t from = begin;
     for (std::size_t k = begin; k < end; ++k) {
       if (out[k].text != "," && out[k].text != "and") continue;
       if (k + 1 < end && (out[k + 1].text == "then" || out[k + 1].text == "and")) continue;  // ", then", ", and then"
       std::size_t next = k + 1;
       while (next < end && out[next].text != "," && out[next].text != "and") ++next;
-      if (names_a_part(from, k) && names_a_part(k + 1, next)) {
+      if (names_part(out, from, k, v) && names_part(out, k + 1, next, v)) {
         out[k].text = "then";
         out[k].word = true;
         out[k].canonical = true;
@@ -1552,9 +1549,7 @@ class Canonicaliser {
                                                  return one_of(x.text, {"order", "sequence", "leave", "left", "free",
                                                                         "question", "to", "anyorder"});
                                                });
-      bool names_a_part = false;
-      for (std::size_t k = begin; k < end; ++k) names_a_part = names_a_part || is_assembly_word(v, out[k].text);
-      if (!about_the_order && names_a_part)
+      if (!about_the_order && names_part(out, begin, end, v))
         for (std::size_t k = begin; k < end; ++k) {
           // A verb, not an adjective before a noun ("the open end of the pipe")
           const bool before_a_noun = k + 1 < end && out[k + 1].word && (out[k + 1].english & english::kNoun) &&
